@@ -1,5 +1,7 @@
 #include "signal/attitude_filter.h"
 
+#include "signal/fast_math.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -31,7 +33,9 @@ AttitudeFilter::AttitudeFilter(double crossoverHz, double damping) {
 }
 
 Attitude AttitudeFilter::update(const Vec3& accelG, const Vec3& gyroDps, double dt) noexcept {
-  const Attitude meas = attitudeFromAccel(accelG);
+  // The accelerometer's angles as attitudeFromAccel, with the fast atan2 (per sample).
+  const double yz = std::sqrt(accelG[1] * accelG[1] + accelG[2] * accelG[2]);
+  const Attitude meas{fastAtan2(accelG[1], accelG[2]) * kDeg, fastAtan2(-accelG[0], yz) * kDeg};
   if (!primed_) {
     att_ = meas;
     biasRoll_ = biasPitch_ = 0.0;
@@ -49,13 +53,31 @@ Attitude AttitudeFilter::update(const Vec3& accelG, const Vec3& gyroDps, double 
   const double ePitch = meas.pitchDeg - att_.pitchDeg;
   biasRoll_ += ki_ * eRoll * dt;
   biasPitch_ += ki_ * ePitch * dt;
-  att_.rollDeg = wrap180(att_.rollDeg + (rollRate + kp_ * eRoll + biasRoll_) * dt);
-  att_.pitchDeg = std::clamp(att_.pitchDeg + (pitchRate + kp_ * ePitch + biasPitch_) * dt, -90.0, 90.0);
-  updateTrig();
+  const double dRoll = (rollRate + kp_ * eRoll + biasRoll_) * dt;
+  const double pitchUnclamped = att_.pitchDeg + (pitchRate + kp_ * ePitch + biasPitch_) * dt;
+  const double pitch = std::clamp(pitchUnclamped, -90.0, 90.0);
+  const double dPitch = pitch - att_.pitchDeg;
+  att_.rollDeg = wrap180(att_.rollDeg + dRoll);  // sin/cos do not see the 360 deg wrap
+  att_.pitchDeg = pitch;
+  advanceTrig(dRoll * kRad, dPitch * kRad, pitch != pitchUnclamped);
   return att_;
 }
 
+// Small per-sample angle steps: rotate the stored sines and cosines (no libm
+// call); large steps, a clamped pitch, and every 1024th update (rounding
+// drift) take the exact path.
+void AttitudeFilter::advanceTrig(double dRollRad, double dPitchRad, bool pitchClamped) noexcept {
+  if (pitchClamped || ++sinceExactTrig_ >= 1024U || !(std::abs(dRollRad) <= kRotateSinCosMaxStepRad) ||
+      !(std::abs(dPitchRad) <= kRotateSinCosMaxStepRad)) {
+    updateTrig();
+    return;
+  }
+  rotateSinCos(sr_, cr_, dRollRad);
+  rotateSinCos(sp_, cp_, dPitchRad);
+}
+
 void AttitudeFilter::updateTrig() noexcept {
+  sinceExactTrig_ = 0;
   sr_ = std::sin(att_.rollDeg * kRad);
   cr_ = std::cos(att_.rollDeg * kRad);
   sp_ = std::sin(att_.pitchDeg * kRad);

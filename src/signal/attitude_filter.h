@@ -49,7 +49,9 @@ class AttitudeFilter {
   double biasRoll_ = 0.0, biasPitch_ = 0.0;
   double sr_ = 0.0, cr_ = 1.0, sp_ = 0.0, cp_ = 1.0;
   bool primed_ = false;
+  unsigned sinceExactTrig_ = 0;  // updates since the last exact sin/cos
   void updateTrig() noexcept;
+  void advanceTrig(double dRollRad, double dPitchRad, bool pitchClamped) noexcept;
 };
 
 }  // namespace stepfis::signal

@@ -18,11 +18,6 @@ Rotation Rotation::fromRows(const Vec3& bodyX, const Vec3& bodyY, const Vec3& bo
   return r;
 }
 
-Vec3 Rotation::apply(const Vec3& v) const noexcept {
-  return {m[0] * v[0] + m[1] * v[1] + m[2] * v[2], m[3] * v[0] + m[4] * v[1] + m[5] * v[2],
-          m[6] * v[0] + m[7] * v[1] + m[8] * v[2]};
-}
-
 Rotation Rotation::transposed() const noexcept {
   Rotation t;
   for (std::size_t i = 0; i < 3; ++i)

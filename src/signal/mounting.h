@@ -25,7 +25,11 @@ struct Rotation {
   [[nodiscard]] static Rotation identity() noexcept { return {}; }
   // From the three body axes given in sensor coordinates (rows).
   [[nodiscard]] static Rotation fromRows(const Vec3& bodyX, const Vec3& bodyY, const Vec3& bodyZ) noexcept;
-  [[nodiscard]] Vec3 apply(const Vec3& v) const noexcept;
+  // Inline: the streaming chain applies it twice per sample.
+  [[nodiscard]] Vec3 apply(const Vec3& v) const noexcept {
+    return {m[0] * v[0] + m[1] * v[1] + m[2] * v[2], m[3] * v[0] + m[4] * v[1] + m[5] * v[2],
+            m[6] * v[0] + m[7] * v[1] + m[8] * v[2]};
+  }
   [[nodiscard]] Vec3 row(int i) const noexcept { return {m[3 * i], m[3 * i + 1], m[3 * i + 2]}; }
   [[nodiscard]] Rotation transposed() const noexcept;
   [[nodiscard]] double determinant() const noexcept;

@@ -4,3 +4,5 @@ stepfis_add_gtest(test_mounting test_mounting.cpp)
 stepfis_add_gtest(test_step_counting test_step_counting.cpp)
 stepfis_add_gtest(test_calibration_fit test_calibration_fit.cpp)
 stepfis_add_gtest(test_step_pipeline test_step_pipeline.cpp)
+# The chain's fast atan2 / incremental sin-cos (lead).
+stepfis_add_gtest(test_fast_math test_fast_math.cpp)
