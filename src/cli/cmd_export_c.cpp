@@ -39,11 +39,12 @@ constexpr const char* kExportCHelp =
     "                   (default 33x33; each side 2..1025)\n"
     "  --lut-spacing S  where lut and q15 place their grid nodes:\n"
     "                   vertices (default): a node on every vertex of the input terms\n"
-    "                     (the surface has kinks there), the others where the\n"
-    "                     interpolation error is worst (up to 129 a side; evenly\n"
-    "                     between vertices above); the header holds the nodes and\n"
-    "                     finds the cell by binary search\n"
-    "                   uniform: evenly spaced nodes, the cell found by one multiply\n"
+    "                     (the surface has kinks there), the others spread so every\n"
+    "                     cell has about the same error; up to 65x65 nodes the table\n"
+    "                     holds minimax-fitted values, not the surface's samples;\n"
+    "                     the header holds the nodes and finds the cell by binary search\n"
+    "                   uniform: evenly spaced nodes holding the surface's samples,\n"
+    "                     the cell found by one multiply\n"
     "  --prefix NAME    name prefix of functions and tables (default StepFis); macros\n"
     "                   and the include guard use its upper snake case (STEP_FIS_...)\n";
 

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
 #include "export/export_error.h"
 #include "fis/evaluator.h"
 
@@ -79,12 +82,59 @@ namespace stepfis::cexport {
 
 namespace {
 
-constexpr int kMaxRefinedSide = 129;
+using Axis = std::vector<double>;
 
-// Reference points of one axis: evenly spaced plus the vertices.
-std::vector<double> referenceAxis(const fis::Variable& v, const std::vector<double>& vertices, int samples) {
-  const int even = std::min(513, std::max(257, 4 * (samples - 1) + 1));
-  std::vector<double> x = vertices;
+// The cell of x: the largest i <= nodes.size() - 2 with nodes[i] <= x.
+std::size_t cellOf(std::span<const double> nodes, double x) noexcept {
+  const auto it = std::upper_bound(nodes.begin() + 1, nodes.end() - 1, x);
+  return static_cast<std::size_t>(it - nodes.begin()) - 1;
+}
+
+// One point's place in the grid: the cell and the four bilinear weights of
+// its corners (00, 01 = next strength, 10 = next frequency, 11).
+struct Stencil {
+  std::size_t corner = 0;  // row-major index of corner 00
+  double w[4] = {0.0, 0.0, 0.0, 0.0};
+};
+
+Stencil stencilAt(std::span<const double> fn, std::span<const double> sn, double f, double s) noexcept {
+  const std::size_t i = cellOf(fn, f);
+  const std::size_t j = cellOf(sn, s);
+  const double u = (f - fn[i]) / (fn[i + 1] - fn[i]);
+  const double v = (s - sn[j]) / (sn[j + 1] - sn[j]);
+  Stencil st;
+  st.corner = i * sn.size() + j;
+  st.w[0] = (1.0 - u) * (1.0 - v);
+  st.w[1] = (1.0 - u) * v;
+  st.w[2] = u * (1.0 - v);
+  st.w[3] = u * v;
+  return st;
+}
+
+std::size_t cornerIndex(const Stencil& st, int c, std::size_t cols) noexcept {
+  return st.corner + (c >= 2 ? cols : 0) + static_cast<std::size_t>(c & 1);
+}
+
+double apply(const Stencil& st, std::span<const double> values, std::size_t cols) noexcept {
+  double p = 0.0;
+  for (int c = 0; c < 4; ++c) p += st.w[c] * values[cornerIndex(st, c, cols)];
+  return p;
+}
+
+// Each cell cut into `parts` equal parts.
+Axis subdivided(std::span<const double> nodes, int parts) {
+  Axis x;
+  for (std::size_t i = 0; i + 1 < nodes.size(); ++i)
+    for (int k = 0; k < parts; ++k) x.push_back(nodes[i] + (nodes[i + 1] - nodes[i]) * k / parts);
+  x.push_back(nodes.back());
+  return x;
+}
+
+// Fixed reference points of one axis for the placement: evenly spaced, about
+// 8 per cell of the final grid (257 .. 513), plus the vertices.
+Axis referenceAxis(const fis::Variable& v, const Axis& vertices, int samples) {
+  const int even = std::min(513, std::max(257, 8 * (samples - 1) + 1));
+  Axis x = vertices;
   const double tolerance = 1e-6 * (v.max - v.min);
   for (int k = 0; k < even; ++k) {
     const double p = v.min + (v.max - v.min) * k / (even - 1);
@@ -95,145 +145,226 @@ std::vector<double> referenceAxis(const fis::Variable& v, const std::vector<doub
   return x;
 }
 
-// Node positions as indices into an axis's reference points.
-struct RefAxis {
-  std::vector<double> x;     // reference points
-  std::vector<int> nodes;    // ascending indices into x
-  int target = 0;            // samples wanted
-  bool fixed = false;        // evenly spaced (gaussian terms): never refined
-};
-
-// For each reference point: its cell (index into nodes) and the fraction within it.
-void cellsOf(const RefAxis& a, std::vector<int>& cell, std::vector<double>& t) {
-  cell.resize(a.x.size());
-  t.resize(a.x.size());
-  int k = 0;
-  for (std::size_t p = 0; p < a.x.size(); ++p) {
-    while (k + 2 < static_cast<int>(a.nodes.size()) && static_cast<int>(p) >= a.nodes[static_cast<std::size_t>(k + 1)]) ++k;
-    const double x0 = a.x[static_cast<std::size_t>(a.nodes[static_cast<std::size_t>(k)])];
-    const double x1 = a.x[static_cast<std::size_t>(a.nodes[static_cast<std::size_t>(k + 1)])];
-    cell[p] = k;
-    t[p] = (a.x[p] - x0) / (x1 - x0);
-  }
-}
-
-struct Worst {
-  double error = -1.0;
-  std::size_t f = 0;
-  std::size_t s = 0;
-};
-
-Worst worstError(const RefAxis& fa, const RefAxis& sa, const std::vector<double>& z) {
-  std::vector<int> fc;
-  std::vector<int> sc;
-  std::vector<double> ft;
-  std::vector<double> st;
-  cellsOf(fa, fc, ft);
-  cellsOf(sa, sc, st);
-  const std::size_t cols = sa.x.size();
-  const auto at = [&](int fi, int si) {
-    return z[static_cast<std::size_t>(fa.nodes[static_cast<std::size_t>(fi)]) * cols +
-             static_cast<std::size_t>(sa.nodes[static_cast<std::size_t>(si)])];
+// New nodes for one axis from the worst error of each current cell: the
+// density rho = sqrt(error) / width (constant per cell; the error of a
+// curved stretch falls like width^2, so equal shares of its integral give
+// equal errors) is equidistributed, the anchors (vertices) staying nodes and
+// each anchor interval getting cells in proportion to its share (largest
+// share per cell first), then mixed with the old nodes (damping).
+Axis equidistributed(const Axis& nodes, const std::vector<double>& cellError, const Axis& anchors) {
+  constexpr double kDamping = 0.3;  // weight of the old nodes
+  const std::size_t n = nodes.size();
+  std::vector<double> rho(n - 1);
+  double least = 0.0;
+  for (double e : cellError) least = std::max(least, e);
+  least = std::max(least * 1e-3, 1e-9);  // cells with (nearly) no error still get some nodes
+  for (std::size_t i = 0; i + 1 < n; ++i) rho[i] = std::sqrt(std::max(cellError[i], least)) / (nodes[i + 1] - nodes[i]);
+  std::vector<double> cumulative(n, 0.0);
+  for (std::size_t i = 0; i + 1 < n; ++i) cumulative[i + 1] = cumulative[i] + rho[i] * (nodes[i + 1] - nodes[i]);
+  const auto massAt = [&](double x) {
+    const std::size_t i = cellOf(nodes, x);
+    return cumulative[i] + rho[i] * (x - nodes[i]);
   };
-  Worst w;
-  for (std::size_t p = 0; p < fa.x.size(); ++p) {
-    const int i = fc[p];
-    for (std::size_t q = 0; q < cols; ++q) {
-      const int j = sc[q];
-      const double top = at(i, j) + (at(i, j + 1) - at(i, j)) * st[q];
-      const double bottom = at(i + 1, j) + (at(i + 1, j + 1) - at(i + 1, j)) * st[q];
-      const double e = std::fabs(top + (bottom - top) * ft[p] - z[p * cols + q]);
-      if (e > w.error) w = {e, p, q};
-    }
+  const auto positionOf = [&](double mass) {
+    const auto it = std::upper_bound(cumulative.begin() + 1, cumulative.end() - 1, mass);
+    const auto i = static_cast<std::size_t>(it - cumulative.begin()) - 1;
+    return nodes[i] + (mass - cumulative[i]) / rho[i];
+  };
+  const std::size_t intervals = anchors.size() - 1;
+  std::vector<double> share(intervals);
+  for (std::size_t a = 0; a < intervals; ++a) share[a] = massAt(anchors[a + 1]) - massAt(anchors[a]);
+  std::vector<int> parts(intervals, 1);
+  for (std::size_t used = intervals; used + 1 < n; ++used) {
+    std::size_t best = 0;
+    for (std::size_t a = 1; a < intervals; ++a)
+      if (share[a] / parts[a] > share[best] / parts[best]) best = a;
+    ++parts[best];
   }
-  return w;
-}
-
-// A node at reference point p, inside a cell (the interpolation error is
-// worst there); false if p is already a node.
-bool splitAt(RefAxis& a, std::size_t p) {
-  const auto it = std::upper_bound(a.nodes.begin(), a.nodes.end(), static_cast<int>(p));
-  if (it == a.nodes.begin() || it == a.nodes.end() || *(it - 1) == static_cast<int>(p)) return false;
-  a.nodes.insert(it, static_cast<int>(p));
-  return true;
-}
-
-// Splits the widest cell that has an inner reference point, at its middle one;
-// false if none has.
-bool splitWidest(RefAxis& a) {
-  std::size_t widest = 0;
-  double width = -1.0;
-  for (std::size_t k = 0; k + 1 < a.nodes.size(); ++k) {
-    const double w = a.x[static_cast<std::size_t>(a.nodes[k + 1])] - a.x[static_cast<std::size_t>(a.nodes[k])];
-    if (a.nodes[k + 1] - a.nodes[k] >= 2 && w > width) {
-      width = w;
-      widest = k;
-    }
+  Axis out;
+  for (std::size_t a = 0; a < intervals; ++a) {
+    const double m0 = massAt(anchors[a]);
+    const double m1 = massAt(anchors[a + 1]);
+    out.push_back(anchors[a]);
+    for (int k = 1; k < parts[a]; ++k) out.push_back(positionOf(m0 + (m1 - m0) * k / parts[a]));
   }
-  if (width < 0.0) return false;
-  return splitAt(a, static_cast<std::size_t>((a.nodes[widest] + a.nodes[widest + 1]) / 2));
-}
-
-RefAxis refAxisOf(const fis::Variable& v, int samples) {
-  RefAxis a;
-  a.target = samples;
-  const std::vector<double> vertices = termVertices(v);
-  if (vertices.empty()) {
-    a.fixed = true;
-    a.x = axisNodes(v, samples, LutSpacing::Uniform);
-    for (int k = 0; k < samples; ++k) a.nodes.push_back(k);
-    return a;
+  out.push_back(anchors.back());
+  // Damping: where an interval keeps its number of cells, mix with the old
+  // nodes (an interval that gains or loses cells takes the new ones as they are).
+  std::size_t k = 0;
+  for (std::size_t a = 0; a < intervals; ++a) {
+    const auto first = std::lower_bound(nodes.begin(), nodes.end(), anchors[a]);
+    const auto last = std::lower_bound(nodes.begin(), nodes.end(), anchors[a + 1]);
+    if (last - first == parts[a])
+      for (int q = 1; q < parts[a]; ++q)
+        out[k + static_cast<std::size_t>(q)] =
+            (1.0 - kDamping) * out[k + static_cast<std::size_t>(q)] + kDamping * *(first + q);
+    k += static_cast<std::size_t>(parts[a]);
   }
-  (void)axisNodes(v, samples, LutSpacing::Vertices);  // throws if the vertices do not fit
-  a.x = referenceAxis(v, vertices, samples);
-  for (double vx : vertices)
-    a.nodes.push_back(static_cast<int>(std::lower_bound(a.x.begin(), a.x.end(), vx) - a.x.begin()));
-  return a;
-}
-
-std::vector<double> positions(const RefAxis& a) {
-  std::vector<double> out;
-  for (int k : a.nodes) out.push_back(a.x[static_cast<std::size_t>(k)]);
   return out;
+}
+
+std::vector<double> sampled(fis::Evaluator& evaluator, const Axis& fn, const Axis& sn) {
+  std::vector<double> z;
+  z.reserve(fn.size() * sn.size());
+  for (double x : fn)
+    for (double y : sn) z.push_back(evaluator.stepLength(x, y));
+  return z;
 }
 
 }  // namespace
 
+double bilinearAt(std::span<const double> frequencies, std::span<const double> strengths,
+                  std::span<const double> values, double f, double s) noexcept {
+  return apply(stencilAt(frequencies, strengths, f, s), values, strengths.size());
+}
+
 GridNodes gridNodes(const fis::Engine& engine, int rows, int cols, LutSpacing spacing) {
   const fis::Variable& f = engine.inputs.at(0);
   const fis::Variable& s = engine.inputs.at(1);
-  if (spacing == LutSpacing::Uniform || rows > kMaxRefinedSide || cols > kMaxRefinedSide)
-    return {axisNodes(f, rows, spacing), axisNodes(s, cols, spacing)};
-  RefAxis fa = refAxisOf(f, rows);
-  RefAxis sa = refAxisOf(s, cols);
+  GridNodes best{axisNodes(f, rows, spacing), axisNodes(s, cols, spacing)};
+  if (spacing == LutSpacing::Uniform) return best;
+  const Axis fVertices = termVertices(f);
+  const Axis sVertices = termVertices(s);
+  // A gaussian axis has no vertices: it stays evenly spaced (axisNodes did that).
+  const bool moveF = !fVertices.empty() && rows > static_cast<int>(fVertices.size());
+  const bool moveS = !sVertices.empty() && cols > static_cast<int>(sVertices.size());
+  if (!moveF && !moveS) return best;
+  const Axis fRef = referenceAxis(f, fVertices.empty() ? Axis{f.min, f.max} : fVertices, rows);
+  const Axis sRef = referenceAxis(s, sVertices.empty() ? Axis{s.min, s.max} : sVertices, cols);
   fis::Evaluator evaluator(engine);
-  std::vector<double> z;
-  z.reserve(fa.x.size() * sa.x.size());
-  for (double x : fa.x)
-    for (double y : sa.x) z.push_back(evaluator.stepLength(x, y));
-  const auto room = [](const RefAxis& a) { return !a.fixed && static_cast<int>(a.nodes.size()) < a.target; };
-  while (room(fa) || room(sa)) {
-    const Worst w = worstError(fa, sa, z);
-    RefAxis fTry = fa;
-    RefAxis sTry = sa;
-    const bool fOk = room(fa) && splitAt(fTry, w.f);
-    const bool sOk = room(sa) && splitAt(sTry, w.s);
-    if (fOk && sOk) {
-      if (worstError(fTry, sa, z).error <= worstError(fa, sTry, z).error) fa = std::move(fTry);
-      else sa = std::move(sTry);
-    } else if (fOk) {
-      fa = std::move(fTry);
-    } else if (sOk) {
-      sa = std::move(sTry);
-    } else if (!(room(fa) && splitWidest(fa)) && !(room(sa) && splitWidest(sa))) {
-      break;  // no reference point left to split at: fill evenly below
+  const std::vector<double> zRef = sampled(evaluator, fRef, sRef);
+  GridNodes g = best;
+  double bestError = INFINITY;
+  for (int round = 0; round < kLutPlacementRounds; ++round) {
+    const std::vector<double> z = sampled(evaluator, g.frequency, g.strength);
+    std::vector<double> fError(g.frequency.size() - 1, 0.0);
+    std::vector<double> sError(g.strength.size() - 1, 0.0);
+    double worst = 0.0;
+    std::vector<std::size_t> sCell(sRef.size());
+    for (std::size_t q = 0; q < sRef.size(); ++q) sCell[q] = cellOf(g.strength, sRef[q]);
+    for (std::size_t p = 0; p < fRef.size(); ++p) {
+      const std::size_t i = cellOf(g.frequency, fRef[p]);
+      for (std::size_t q = 0; q < sRef.size(); ++q) {
+        const double e = std::fabs(bilinearAt(g.frequency, g.strength, z, fRef[p], sRef[q]) - zRef[p * sRef.size() + q]);
+        fError[i] = std::max(fError[i], e);
+        sError[sCell[q]] = std::max(sError[sCell[q]], e);
+        worst = std::max(worst, e);
+      }
     }
+    if (worst < bestError) {
+      bestError = worst;
+      best = g;
+    }
+    if (moveF) g.frequency = equidistributed(g.frequency, fError, fVertices);
+    if (moveS) g.strength = equidistributed(g.strength, sError, sVertices);
   }
-  GridNodes out{positions(fa), positions(sa)};
-  // Should the reference points run out (they do not below 129 a side), even fill.
-  if (static_cast<int>(out.frequency.size()) != rows) out.frequency = axisNodes(f, rows, spacing);
-  if (static_cast<int>(out.strength.size()) != cols) out.strength = axisNodes(s, cols, spacing);
-  return out;
+  return best;
+}
+
+MinimaxFit minimaxBilinear(std::span<const double> frequencies, std::span<const double> strengths,
+                           std::span<const double> pf, std::span<const double> ps, std::span<const double> pz,
+                           std::span<const double> start, int rounds) {
+  const std::size_t cols = strengths.size();
+  const auto n = static_cast<Eigen::Index>(frequencies.size() * cols);
+  const std::size_t m = pz.size();
+  std::vector<Stencil> stencils(m);
+  for (std::size_t k = 0; k < m; ++k) stencils[k] = stencilAt(frequencies, strengths, pf[k], ps[k]);
+  const auto maxError = [&](std::span<const double> values, std::vector<double>* errors) {
+    double mx = 0.0;
+    for (std::size_t k = 0; k < m; ++k) {
+      const double e = std::fabs(apply(stencils[k], values, cols) - pz[k]);
+      if (errors != nullptr) (*errors)[k] = e;
+      mx = std::max(mx, e);
+    }
+    return mx;
+  };
+  std::vector<double> errors(m);
+  MinimaxFit best{{start.begin(), start.end()}, 0.0};
+  best.worstError = maxError(best.values, &errors);
+  // Lawson: weighted least squares, each point's weight multiplied by its
+  // error after every round; it converges to the minimax solution. Weights
+  // are floored so that no node loses all its points (the normal matrix
+  // stays definite).
+  std::vector<double> weight(m, 1.0);
+  // The normal matrix has the 3x3 stencil of the grid: accumulate it densely
+  // per node and offset, then hand it to a sparse Cholesky.
+  std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  bool analysed = false;
+  Eigen::VectorXd rhs(n);
+  std::vector<double> normal(static_cast<std::size_t>(n) * 9);
+  for (int round = 0; round < rounds; ++round) {
+    std::fill(normal.begin(), normal.end(), 0.0);
+    rhs.setZero();
+    for (std::size_t k = 0; k < m; ++k) {
+      const Stencil& st = stencils[k];
+      for (int a = 0; a < 4; ++a) {
+        const std::size_t ia = cornerIndex(st, a, cols);
+        rhs[static_cast<Eigen::Index>(ia)] += weight[k] * st.w[a] * pz[k];
+        for (int b = 0; b < 4; ++b) {
+          // offset of corner b from corner a: (di, dj) in {-1, 0, 1}^2 -> 0..8
+          const int di = (b >> 1) - (a >> 1);
+          const int dj = (b & 1) - (a & 1);
+          normal[ia * 9 + static_cast<std::size_t>((di + 1) * 3 + dj + 1)] += weight[k] * st.w[a] * st.w[b];
+        }
+      }
+    }
+    triplets.clear();
+    double diagonal = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) diagonal = std::max(diagonal, normal[static_cast<std::size_t>(i) * 9 + 4]);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const auto row = static_cast<std::size_t>(i) / cols;
+      const auto col = static_cast<std::size_t>(i) % cols;
+      for (int o = 0; o < 9; ++o) {
+        const double a = normal[static_cast<std::size_t>(i) * 9 + static_cast<std::size_t>(o)];
+        const int di = o / 3 - 1;
+        const int dj = o % 3 - 1;
+        // Every neighbour inside the grid, zero or not: the pattern stays the same each round.
+        if ((di < 0 && row == 0) || (dj < 0 && col == 0) || (dj > 0 && col + 1 == cols)) continue;
+        const auto j = static_cast<Eigen::Index>(static_cast<std::ptrdiff_t>(i) + di * static_cast<std::ptrdiff_t>(cols) + dj);
+        if (j >= n) continue;
+        triplets.emplace_back(i, j, o == 4 ? a + 1e-12 * diagonal : a);
+      }
+    }
+    Eigen::SparseMatrix<double> normalMatrix(n, n);
+    normalMatrix.setFromTriplets(triplets.begin(), triplets.end());
+    if (!analysed) {
+      solver.analyzePattern(normalMatrix);
+      analysed = true;
+    }
+    solver.factorize(normalMatrix);
+    if (solver.info() != Eigen::Success) break;
+    const Eigen::VectorXd x = solver.solve(rhs);
+    std::vector<double> values(x.data(), x.data() + n);
+    const double e = maxError(values, &errors);
+    if (e < best.worstError) best = {std::move(values), e};
+    double sum = 0.0;
+    for (std::size_t k = 0; k < m; ++k) sum += weight[k] *= errors[k];
+    if (!(sum > 0.0)) break;  // exact fit
+    double top = 0.0;
+    for (std::size_t k = 0; k < m; ++k) top = std::max(top, weight[k] /= sum);
+    for (std::size_t k = 0; k < m; ++k) weight[k] = std::max(weight[k], 1e-7 * top);
+  }
+  return best;
+}
+
+std::vector<double> fittedValues(const fis::Engine& engine, const std::vector<double>& frequencies,
+                                 const std::vector<double>& strengths) {
+  fis::Evaluator evaluator(engine);
+  const Axis fx = subdivided(frequencies, kLutFitParts);
+  const Axis sx = subdivided(strengths, kLutFitParts);
+  std::vector<double> pf;
+  std::vector<double> ps;
+  pf.reserve(fx.size() * sx.size());
+  ps.reserve(fx.size() * sx.size());
+  for (double x : fx)
+    for (double y : sx) {
+      pf.push_back(x);
+      ps.push_back(y);
+    }
+  const std::vector<double> pz = sampled(evaluator, fx, sx);
+  return minimaxBilinear(frequencies, strengths, pf, ps, pz, sampled(evaluator, frequencies, strengths), kLutFitRounds)
+      .values;
 }
 
 }  // namespace stepfis::cexport

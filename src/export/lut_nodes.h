@@ -1,13 +1,20 @@
 #pragma once
-// Where the lut and q15 variants place their grid nodes on one input axis.
+// The grid of the lut and q15 variants: where the nodes lie on each input
+// axis, and which values the table holds at them.
+//
 // The engine's surface has kinks (derivative jumps) along the lines where an
 // input term has a vertex; bilinear interpolation across a kink is only
-// first-order accurate, so by default every vertex is a node. Not every kink
-// is on a vertex line: where min() switches between a rule's two memberships,
-// or max() between two rules, the kink runs diagonally through a cell. So the
-// other nodes go, one at a time, where the interpolation error is worst.
+// first-order accurate, so by default every vertex is a node. Between the
+// vertices the surface is strongly curved in places (a centroid moves fast
+// where a clip level is small) and has further kinks that run diagonally
+// through the cells (where min() switches between a rule's two memberships,
+// or max() between two rules). So the other nodes are spread by the
+// interpolation error itself (equidistribution), and the table holds values
+// fitted to minimise the worst bilinear error instead of the surface's
+// samples (a minimax fit: on a convex stretch it halves the error).
 
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -17,8 +24,8 @@
 namespace stepfis::cexport {
 
 enum class LutSpacing : unsigned char {
-  Uniform,   // evenly spaced nodes: the cell is found by one multiply
-  Vertices,  // a node on every term vertex inside the range, the rest where the error is worst (gridNodes)
+  Uniform,   // evenly spaced nodes (the cell is found by one multiply), sampled values
+  Vertices,  // a node on every term vertex, the rest spread by the error, fitted values (gridNodes, fittedValues)
 };
 
 [[nodiscard]] std::string_view toString(LutSpacing spacing) noexcept;
@@ -44,12 +51,50 @@ struct GridNodes {
 
 // The nodes of a rows x cols table. Uniform: evenly spaced. Vertices: the
 // terms' vertices (termVertices(); an axis with a gaussian term is spaced
-// evenly), then, for grids of up to 129 per side, greedy refinement: the
-// engine's surface is sampled on a reference grid (257..513 points a side,
-// vertices included) and, while an axis has nodes to spare, a frequency or a
-// strength node goes at the reference point with the worst bilinear error,
-// whichever of the two lowers the worst error more. Larger grids spread their spare nodes as axisNodes() does.
-// Deterministic. Throws ExportError if there are more vertices than samples.
+// evenly) and, between them, nodes placed by equidistribution: starting from
+// axisNodes(), the bilinear error of the sampled surface is measured on a
+// fixed reference grid (up to 513 points a side, vertices included), and each
+// axis is re-spaced so that every cell gets an equal share of the integral of
+// sqrt(error) / width, a vertex interval getting as many cells as its share
+// (kLutPlacementRounds rounds, damped; the round with the smallest worst error
+// wins). Deterministic. Throws ExportError if there are more vertices than samples.
 [[nodiscard]] GridNodes gridNodes(const fis::Engine& engine, int rows, int cols, LutSpacing spacing);
+inline constexpr int kLutPlacementRounds = 24;
+
+// Tables of up to this many nodes hold fitted values (fittedValues); larger
+// ones, whose cells are small enough anyway, hold the surface's samples (the
+// fit's cost grows with nodes x bandwidth).
+inline constexpr int kMaxFittedNodes = 65 * 65;
+[[nodiscard]] constexpr bool holdsFittedValues(LutSpacing spacing, int rows, int cols) noexcept {
+  return spacing == LutSpacing::Vertices && rows * cols <= kMaxFittedNodes;
+}
+
+// Table values (row-major, frequency x strength) for bilinear interpolation on
+// the given nodes that minimise the worst |interpolant - engine| over every
+// cell cut into kLutFitParts x kLutFitParts parts: Lawson's iteratively
+// reweighted least squares (kLutFitRounds rounds), started from the samples;
+// the round with the smallest worst error wins. They are not the engine's
+// output at the nodes. Deterministic.
+[[nodiscard]] std::vector<double> fittedValues(const fis::Engine& engine, const std::vector<double>& frequencies,
+                                               const std::vector<double>& strengths);
+inline constexpr int kLutFitParts = 8;
+inline constexpr int kLutFitRounds = 30;
+
+// The fit itself, on any points: node values (row-major) of the bilinear
+// interpolant on the grid `frequencies` x `strengths` that minimise
+// max |interpolant(pf[k], ps[k]) - pz[k]|, starting from `start`, and the
+// worst error they reach on the points.
+struct MinimaxFit {
+  std::vector<double> values;
+  double worstError = 0.0;
+};
+[[nodiscard]] MinimaxFit minimaxBilinear(std::span<const double> frequencies, std::span<const double> strengths,
+                                         std::span<const double> pf, std::span<const double> ps,
+                                         std::span<const double> pz, std::span<const double> start, int rounds);
+
+// The bilinear interpolant of `values` (row-major) on the grid at (f, s),
+// both within the grid; in double, as the fit and the placement see it.
+[[nodiscard]] double bilinearAt(std::span<const double> frequencies, std::span<const double> strengths,
+                                std::span<const double> values, double f, double s) noexcept;
 
 }  // namespace stepfis::cexport

@@ -86,7 +86,10 @@ LutVariant::LutVariant(const fis::Engine& engine, int rows, int cols, LutSpacing
     const GridNodes nodes = gridNodes(engine, rows, cols, spacing);
     frequencyNodes_ = floatNodes(engine.inputs.at(0), nodes.frequency);
     strengthNodes_ = floatNodes(engine.inputs.at(1), nodes.strength);
-    surface = sampleSurface(engine, widened(frequencyNodes_), widened(strengthNodes_));
+    fitted_ = holdsFittedValues(spacing, rows, cols);
+    // Fitted (or sampled) at the nodes as the header holds them, in float.
+    surface = fitted_ ? fittedValues(engine, widened(frequencyNodes_), widened(strengthNodes_))
+                      : sampleSurface(engine, widened(frequencyNodes_), widened(strengthNodes_));
   }
   for (double v : surface) table_.push_back(static_cast<float>(v));
 }
@@ -106,8 +109,9 @@ std::vector<double> LutVariant::strengthNodes() const {
 }
 
 std::string LutVariant::summary() const {
-  return "lut: " + std::to_string(rows_) + "x" + std::to_string(cols_) + " float table of the engine's output, " +
-         (spacing_ == LutSpacing::Uniform ? "evenly spaced nodes" : "nodes on the input terms' vertices") +
+  return "lut: " + std::to_string(rows_) + "x" + std::to_string(cols_) + " float table of the engine's output" +
+         (fitted_ ? " (minimax-fitted values)" : "") + ", " +
+         (spacing_ == LutSpacing::Uniform ? "evenly spaced nodes" : "nodes on the input terms' vertices and spread by the error") +
          ", bilinear interpolation";
 }
 
@@ -157,12 +161,18 @@ std::string LutVariant::cCode(const CNames& names) const {
     s += "#define $M_LUT_ROWS " + std::to_string(rows_) + " /* frequency nodes, $PFrequencyNodes */\n";
     s += "#define $M_LUT_COLS " + std::to_string(cols_) + " /* strength nodes, $PStrengthNodes */\n\n";
     s += "/* Grid nodes, ascending, from MIN to MAX: every vertex of the input terms is a\n"
-         " * node (the output surface has kinks there); the others were placed where the\n"
-         " * bilinear error was worst. */\n";
+         " * node (the output surface has kinks there); the others are spread so that\n"
+         " * every cell has about the same bilinear error (equidistribution). */\n";
     s += "static const float $PFrequencyNodes[$M_LUT_ROWS] = { /* Hz */\n    " + floatArray(frequencyNodes_) + "};\n";
     s += "static const float $PStrengthNodes[$M_LUT_COLS] = { /* g */\n    " + floatArray(strengthNodes_) + "};\n\n";
-    s += "/* Step length (cm) at $PFrequencyNodes[row] (Hz) and $PStrengthNodes[column] (g),\n"
-         " * as the stepfis engine computes it. */\n";
+    if (fitted_)
+      s += "/* Step length (cm) at $PFrequencyNodes[row] (Hz) and $PStrengthNodes[column] (g):\n"
+           " * values fitted so that the bilinear interpolation below has the smallest worst\n"
+           " * error against the stepfis engine (minimax), not the engine's output at the\n"
+           " * nodes; they differ from it by up to about the error stated above. */\n";
+    else
+      s += "/* Step length (cm) at $PFrequencyNodes[row] (Hz) and $PStrengthNodes[column] (g),\n"
+           " * as the stepfis engine computes it. */\n";
   }
   s += "static const float $PStepLengthTable[$M_LUT_ROWS][$M_LUT_COLS] = {\n";
   for (int i = 0; i < rows_; ++i) {

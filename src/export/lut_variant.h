@@ -3,10 +3,10 @@
 // grid (rows over frequency, columns over strength) as a float table, with
 // bilinear interpolation. Any model with two inputs fits, whatever its terms
 // or defuzzifier. The nodes are evenly spaced (the cell is found by one
-// multiply) or, by default, on the input terms' vertices and where the error
-// is worst (lut_nodes.h;
-// the header then holds the node arrays and finds the cell by binary search).
-// stepLength() is the header's arithmetic in C++.
+// multiply, the table holds the surface's samples) or, by default, on the
+// input terms' vertices and spread by the error, with minimax-fitted values
+// (lut_nodes.h; the header then holds the node arrays and finds the cell by
+// binary search). stepLength() is the header's arithmetic in C++.
 
 #include <string>
 #include <vector>
@@ -33,7 +33,7 @@ class LutVariant {
   [[nodiscard]] float stepLength(float frequencyHz, float strengthG) const noexcept;
   [[nodiscard]] std::string cCode(const CNames& names) const;
   [[nodiscard]] std::string summary() const;
-  // The nodes as the header holds them (Hz, g), widened: where the table is exact.
+  // The nodes as the header holds them (Hz, g), widened.
   [[nodiscard]] std::vector<double> frequencyNodes() const;
   [[nodiscard]] std::vector<double> strengthNodes() const;
 
@@ -42,6 +42,7 @@ class LutVariant {
   int rows_;
   int cols_;
   LutSpacing spacing_;
+  bool fitted_ = false;  // the table holds minimax-fitted values (holdsFittedValues), not samples
   float frequencyScale_ = 0.0f;  // rows per Hz (uniform)
   float strengthScale_ = 0.0f;   // columns per g (uniform)
   std::vector<float> frequencyNodes_;  // Hz, ascending (vertices)

@@ -89,9 +89,11 @@ Q15Variant::Q15Variant(const fis::Engine& engine, int rows, int cols, LutSpacing
     frequency_ = axisOf(engine.inputs.at(0), rows, &nodes.frequency);
     strength_ = axisOf(engine.inputs.at(1), cols, &nodes.strength);
   }
-  const std::vector<double> surface = spacing == LutSpacing::Uniform
-                                          ? sampleSurface(engine, rows, cols)
-                                          : sampleSurface(engine, frequencyNodes(), strengthNodes());
+  fitted_ = holdsFittedValues(spacing, rows, cols);
+  // Fitted (or sampled) at the nodes as the header holds them, in Q16.16.
+  const std::vector<double> surface = spacing == LutSpacing::Uniform ? sampleSurface(engine, rows, cols)
+                                      : fitted_ ? fittedValues(engine, frequencyNodes(), strengthNodes())
+                                                : sampleSurface(engine, frequencyNodes(), strengthNodes());
   const auto [lo, hi] = std::minmax_element(surface.begin(), surface.end());
   // The finest LSB whose codes span fits 16 bits.
   fractionBits_ = -1;
@@ -113,8 +115,8 @@ Q15Variant::Q15Variant(const fis::Engine& engine, int rows, int cols, LutSpacing
 
 std::string Q15Variant::summary() const {
   return "q15: " + std::to_string(rows_) + "x" + std::to_string(cols_) + " table of 16-bit codes (LSB 2^-" +
-         std::to_string(fractionBits_) + " cm), " +
-         (spacing_ == LutSpacing::Uniform ? "evenly spaced nodes" : "nodes on the input terms' vertices") +
+         std::to_string(fractionBits_) + " cm" + (fitted_ ? ", minimax-fitted values" : "") + "), " +
+         (spacing_ == LutSpacing::Uniform ? "evenly spaced nodes" : "nodes on the input terms' vertices and spread by the error") +
          ", Q16.16 inputs, Q15 integer bilinear interpolation";
 }
 
@@ -181,9 +183,9 @@ std::string Q15Variant::cCode(const CNames& names) const {
       return t;
     };
     s += "/* Grid nodes, ascending, from MIN_Q16 to MAX_Q16: every vertex of the input terms\n"
-         " * is a node (the output surface has kinks there); the others were placed where\n"
-         " * the bilinear error was worst. Per cell, 2^47 / (node[i + 1] - node[i]): (offset in the\n"
-         " * cell * it) >> 32 is the Q15 fraction. */\n";
+         " * is a node (the output surface has kinks there); the others are spread so that\n"
+         " * every cell has about the same bilinear error (equidistribution). Per cell,\n"
+         " * 2^47 / (node[i + 1] - node[i]): (offset in the cell * it) >> 32 is the Q15 fraction. */\n";
     s += "static const int32_t $PFrequencyNodesQ16[$M_LUT_ROWS] = { /* Hz * 65536 */\n    " +
          list(frequency_.nodesQ16, i32) + "};\n";
     s += "static const uint64_t $PFrequencyCellScales[$M_LUT_ROWS - 1] = {\n    " +
@@ -193,8 +195,14 @@ std::string Q15Variant::cCode(const CNames& names) const {
     s += "static const uint64_t $PStrengthCellScales[$M_LUT_COLS - 1] = {\n    " +
          list(strength_.cellScale, u64) + "};\n\n";
   }
-  s += "/* Step length codes: cm = (BASE + code) * LSB at frequency row and strength column,\n"
-       " * as the stepfis engine computes it. */\n";
+  if (fitted_)
+    s += "/* Step length codes: cm = (BASE + code) * LSB at frequency row and strength column:\n"
+         " * values fitted so that the bilinear interpolation below has the smallest worst\n"
+         " * error against the stepfis engine (minimax), not the engine's output at the\n"
+         " * nodes; they differ from it by up to about the error stated above. */\n";
+  else
+    s += "/* Step length codes: cm = (BASE + code) * LSB at frequency row and strength column,\n"
+         " * as the stepfis engine computes it. */\n";
   s += "static const uint16_t $PStepLengthCodes[$M_LUT_ROWS][$M_LUT_COLS] = {\n";
   for (int i = 0; i < rows_; ++i) {
     s += "    {";

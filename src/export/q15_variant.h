@@ -4,9 +4,11 @@
 // in cm * 2^fractionBits), inputs in Q16.16, cell positions and weights in
 // Q15, integer bilinear interpolation (32-bit, one 64-bit multiply per input).
 // A float entry point converts once. The nodes are evenly spaced or, by
-// default, on the input terms' vertices (lut_nodes.h): the header then holds
-// them in Q16.16 with a Q15 scale per cell and finds the cell by binary search. stepLengthFixed() and stepLength() are
-// the header's arithmetic in C++ (bit for bit: integers only).
+// default, on the input terms' vertices and spread by the error, with
+// minimax-fitted values (lut_nodes.h): the header then holds them in Q16.16
+// with a Q15 scale per cell and finds the cell by binary search.
+// stepLengthFixed() and stepLength() are the header's arithmetic in C++ (bit
+// for bit: integers only).
 
 #include <cstdint>
 #include <string>
@@ -30,7 +32,7 @@ class Q15Variant {
   [[nodiscard]] int fractionBits() const noexcept { return fractionBits_; }
   [[nodiscard]] std::string cCode(const CNames& names) const;
   [[nodiscard]] std::string summary() const;
-  // The nodes as the header holds them (Q16.16 / 65536: Hz, g): where the table is exact.
+  // The nodes as the header holds them (Q16.16 / 65536: Hz, g).
   [[nodiscard]] std::vector<double> frequencyNodes() const;
   [[nodiscard]] std::vector<double> strengthNodes() const;
 
@@ -51,6 +53,7 @@ class Q15Variant {
   int rows_;
   int cols_;
   LutSpacing spacing_;
+  bool fitted_ = false;  // the codes hold minimax-fitted values (holdsFittedValues), not samples
   Axis frequency_{};
   Axis strength_{};
   int fractionBits_ = 0;

@@ -10,8 +10,10 @@
 #include "export/c_text.h"
 #include "export/export_error.h"
 #include "export/fnv1a.h"
+#include "export/accuracy.h"
 #include "export/lut_nodes.h"
 #include "export_test_support.h"
+#include "fis/evaluator.h"
 #include "fis/paper_model.h"
 #include "fis/rule_table.h"
 
@@ -153,9 +155,7 @@ TEST(CExport, LutHeaderStaysWithinTheErrorItReports) {
   EXPECT_LE(c.cxx17.maxVsEngine, e.reportedMaxError);
   EXPECT_LT(c.c99.maxVsTwin, 1e-4);
   EXPECT_NE(e.header.find("StepFisFindCell"), std::string::npos);  // the default: nodes on the term vertices
-  // The default model's surface has kinks, some diagonal through the cells,
-  // so 33x33 misses 0.5 cm; see docs/firmware-export.md. What is asserted is
-  // the figure it reports.
+  EXPECT_NE(e.header.find("values fitted so that the bilinear interpolation"), std::string::npos);
   std::printf("  lut 33x33 reported worst case: %.4g cm (target 0.5 cm)\n", e.reportedMaxError);
 }
 
@@ -182,7 +182,8 @@ TEST(CExport, A97x97GridMeetsHalfACentimetreOnTheDefaultModel) {
 }
 
 TEST(CExport, AVertexAligned77x77GridMeetsHalfACentimetreOnTheDefaultModel) {
-  // The smallest grid tested that meets issue 5's target (75x75: 0.549 cm).
+  // Over 65x65 nodes the table holds samples, not fitted values (kMaxFittedNodes).
+  ASSERT_FALSE(holdsFittedValues(LutSpacing::Vertices, 77, 77));
   const fis::Engine engine = fis::paperTargetSubjectModel();
   for (CVariant v : {CVariant::Lut, CVariant::Q15}) {
     const CExport e = exportC(engine, optionsFor(v, 77));
@@ -254,14 +255,78 @@ TEST(CExport, VertexGridHasANodeOnEveryTermVertexAndTheHeaderHoldsTheNodes) {
   for (std::size_t k = 0; k < 33; ++k) EXPECT_DOUBLE_EQ(g.strength[k], 2.0 + 23.0 * static_cast<double>(k) / 32.0);
 }
 
-// Issue 5's target for the default grid. Vertex alignment does not reach it:
-// the surface also has kinks that run diagonally through the cells (where
-// min() switches between a rule's two memberships and max() between rules),
-// and 33x33 reports 1.57 cm (uniform: 1.59). Kept as a disabled test so the
-// target stays visible; the smallest grid tested that meets it is 77x77 (above).
-TEST(CExport, DISABLED_VertexAligned33x33MeetsHalfACentimetreOnTheDefaultModel) {
+// Issue 5's target for the default grid: 0.5 cm at 33x33. Sampled values on
+// vertex-aligned nodes gave 1.57 cm (uniform: 1.59); what meets it is the
+// node placement by equidistribution and the minimax-fitted values (see
+// lut_nodes.h). The compiled headers are checked against the figure they
+// report in LutHeaderStays... and Q15HeaderStays...
+TEST(CExport, VertexAligned33x33MeetsHalfACentimetreOnTheDefaultModel) {
   const fis::Engine engine = fis::paperTargetSubjectModel();
-  for (CVariant v : {CVariant::Lut, CVariant::Q15}) EXPECT_LE(exportC(engine, optionsFor(v, 33)).reportedMaxError, 0.5);
+  for (CVariant v : {CVariant::Lut, CVariant::Q15}) {
+    const CExport e = exportC(engine, optionsFor(v, 33));
+    std::printf("[%s 33x33 vertices] reported worst case %.4g cm, rms %.4g cm, on %dx%d + %d points\n",
+                std::string(toString(v)).c_str(), e.reportedMaxError, e.accuracy.rmsError, e.accuracy.gridRows,
+                e.accuracy.gridCols, e.accuracy.randomPoints);
+    EXPECT_LE(e.reportedMaxError, 0.5) << toString(v);
+    EXPECT_GE(e.accuracy.gridRows, 33 * 16 - 15);  // every cell measured 16 times each way
+    EXPECT_EQ(e.accuracy.randomPoints, 10000);
+  }
+}
+
+TEST(CExport, FittedValuesBeatTheSamplesOnTheSameNodes) {
+  const fis::Engine engine = fis::paperTargetSubjectModel();
+  const GridNodes nodes = gridNodes(engine, 33, 33, LutSpacing::Vertices);
+  const std::vector<double> fitted = fittedValues(engine, nodes.frequency, nodes.strength);
+  fis::Evaluator evaluator(engine);
+  std::vector<double> samples;
+  for (double f : nodes.frequency)
+    for (double s : nodes.strength) samples.push_back(evaluator.stepLength(f, s));
+  ASSERT_EQ(fitted.size(), samples.size());
+  // Not samples: the fit moves most values (by up to about the error).
+  int moved = 0;
+  double largestMove = 0.0;
+  for (std::size_t k = 0; k < fitted.size(); ++k) {
+    if (std::fabs(fitted[k] - samples[k]) > 1e-3) ++moved;
+    largestMove = std::max(largestMove, std::fabs(fitted[k] - samples[k]));
+  }
+  EXPECT_GT(moved, static_cast<int>(fitted.size()) / 2);
+  EXPECT_LT(largestMove, 1.0);
+  // On points the fit never saw (each cell cut into 13 parts), it beats the samples.
+  const auto worstOn = [&](const std::vector<double>& values) {
+    double worst = 0.0;
+    for (double f : refinedAxis(nodes.frequency, 13))
+      for (double s : refinedAxis(nodes.strength, 13))
+        worst = std::max(worst, std::fabs(bilinearAt(nodes.frequency, nodes.strength, values, f, s) -
+                                          evaluator.stepLength(f, s)));
+    return worst;
+  };
+  const double sampledError = worstOn(samples);
+  const double fittedError = worstOn(fitted);
+  std::printf("  33x33 on the same nodes: sampled %.4f cm, fitted %.4f cm\n", sampledError, fittedError);
+  EXPECT_LT(fittedError, 0.75 * sampledError);
+  EXPECT_LE(fittedError, 0.5);
+}
+
+TEST(CExport, MinimaxFitHalvesTheErrorOfInterpolatingAParabola) {
+  // z = f^2 on one cell [0, 1] x [0, 1]: interpolation is off by 1/4 at f =
+  // 1/2; the best line (Chebyshev) by 1/8, at f = 0, 1/2 and 1.
+  const std::vector<double> nodes{0.0, 1.0};
+  std::vector<double> pf;
+  std::vector<double> ps;
+  std::vector<double> pz;
+  for (int a = 0; a <= 64; ++a)
+    for (int b = 0; b <= 4; ++b) {
+      pf.push_back(a / 64.0);
+      ps.push_back(b / 4.0);
+      pz.push_back(a / 64.0 * (a / 64.0));
+    }
+  const std::vector<double> start{0.0, 0.0, 1.0, 1.0};  // the samples: off by 1/4
+  const MinimaxFit fit = minimaxBilinear(nodes, nodes, pf, ps, pz, start, 60);
+  const std::vector<double>& v = fit.values;
+  EXPECT_NEAR(fit.worstError, 0.125, 2e-3);
+  EXPECT_NEAR(v[0], -0.125, 4e-3);  // the line f - 1/8
+  EXPECT_NEAR(v[3], 0.875, 4e-3);
+  EXPECT_DOUBLE_EQ(bilinearAt(nodes, nodes, v, 1.0, 0.0), v[2]);
 }
 
 TEST(CExport, TwoHeadersWithDifferentPrefixesLiveInOneProgram) {
