@@ -80,8 +80,17 @@ ProcessResult processRecording(const io::Recording& recording, const SensorCalib
   for (const auto& s : recording.samples) {
     ChainOutput o = pipeline.push(s);
     if (o.extremum) r.extrema.push_back(*o.extremum);
-    if (o.step) r.steps.push_back(*o.step);
+    if (o.step) {
+      if (o.stepIsInitiation) r.initiationSteps.push_back(r.steps.size());
+      r.steps.push_back(*o.step);
+    }
     if (options.keepTraces) r.traces.push_back(o.sample);
+  }
+  // A recording that ends while walking: the steps the chain still holds.
+  bool initiation = false;
+  while (const auto step = pipeline.drain(&initiation)) {
+    if (initiation) r.initiationSteps.push_back(r.steps.size());
+    r.steps.push_back(*step);
   }
   if (pipeline.gapCount() > 0)
     r.warnings.push_back(recording.stem() + format(": %.0f time gap(s) longer than %.1f sample periods; the velocity and step search restarted after each",

@@ -20,6 +20,7 @@ struct ProcessOptions {
 
 struct ProcessResult {
   std::vector<StepFeatures> steps;
+  std::vector<std::size_t> initiationSteps;  // indices into steps: walks' initiation steps (ChainOutput::stepIsInitiation)
   std::vector<VxExtremum> extrema;   // every confirmed peak and valley
   std::vector<ChainSample> traces;   // per sample, when ProcessOptions::keepTraces
   double sampleRateHz = 0.0;         // the rate the chain ran at

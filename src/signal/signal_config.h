@@ -61,6 +61,35 @@ struct SignalConfig {
   // sway, a pause): 2.5 s is 0.4 Hz, below the model's 0.6 Hz range.
   double maxStepTimeS = 2.5;
 
+  // Ours (the paper says nothing): an interval that lasts much longer than
+  // the gait's rhythm holds more than one step. 0 disables both rules (the
+  // paper's one step per valley-to-valley interval).
+  //  - Gait initiation: the first interval after the start of motion runs
+  //    from the start (standing, weight shift) to the mid-stance of the second
+  //    step, so it holds the initiation step and one more. When it lasts at
+  //    least splitLongStepRatio times the interval that follows it, it ends
+  //    in m = floor(T / next + 0.3) - 1 steps as long as that next interval (a
+  //    valley lost in the first slow steps makes m > 1) and the rest, at
+  //    least half a step, is the initiation step. This delays only the first
+  //    step of a walk, until the second is known.
+  //  - Within a walk: an interval lasting at least splitLongStepRatio times
+  //    the previous one-step interval (a valley lost in a turn, a shuffle or
+  //    a slow step) is split into max(2, floor(T / previous + 0.3)) equal
+  //    steps, at most maxStepsPerInterval. Split pieces never become the
+  //    reference, so one wrong split cannot cascade.
+  //  Counts round down from 0.7, not 0.5: the last interval of a walk runs on
+  //  to the stop (half a step longer than the steps it holds) and a slow step
+  //  is longer than the rhythm, so the count errs towards fewer steps.
+  // 1.5: halfway between one and two steps, so it splits as soon as a second
+  // step is more likely than a slow one.
+  double splitLongStepRatio = 1.5;
+  int maxStepsPerInterval = 4;
+  // With splitting on, an interval longer than maxStepTimeS is still taken
+  // (and split) up to this long: the first of a walk (slow walks start with a
+  // long one), or one within maxStepsPerInterval previous steps; anything
+  // longer is a pause. 5 s: two of the slowest steps (2 x maxStepTimeS).
+  double maxSplitIntervalS = 5.0;
+
   // Eq. 7 is a sum over samples, so its value scales with the sample rate; we
   // express it at this reference rate (multiply by referenceRate / fs) so a
   // model made at 100 Hz works at any rate.

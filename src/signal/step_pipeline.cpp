@@ -10,6 +10,14 @@ namespace stepfis::signal {
 
 namespace {
 
+// How many steps of `rhythm` an interval of `duration` holds: rounded down
+// from 0.7, not 0.5. The last interval of a walk runs on to the stop, about
+// half a step longer than the steps it holds, and a slow step is longer than
+// the rhythm, so the count errs towards fewer steps.
+int stepsIn(double duration, double rhythm) noexcept {
+  return static_cast<int>(std::floor(duration / rhythm + 0.3));
+}
+
 void requirePositive(double v, const char* what) {
   if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string("signal config: ") + what + " must be positive");
 }
@@ -35,7 +43,15 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
   requirePositive(config.gapPeriods, "gapPeriods");
   if (config.staticHoldS < 0.0 || config.extremumMinDeltaMps < 0.0 || config.extremumMinIntervalS < 0.0)
     throw std::invalid_argument("signal config: hold time and extremum thresholds must not be negative");
-  const auto ringSize = std::bit_ceil(static_cast<std::uint64_t>(std::ceil(config.maxStepTimeS * sampleRateHz)) + 4U);
+  if (config.splitLongStepRatio < 0.0 || (config.splitLongStepRatio > 0.0 && config.splitLongStepRatio <= 1.0) ||
+      config.maxStepsPerInterval < 1 || config.maxStepsPerInterval > 6)
+    throw std::invalid_argument("signal config: splitLongStepRatio must be 0 (off) or above 1, maxStepsPerInterval 1..6");
+  if (!(config.maxSplitIntervalS >= 0.0 && config.maxSplitIntervalS <= 60.0))
+    throw std::invalid_argument("signal config: maxSplitIntervalS must be within 0..60 s");
+  // The longest interval and one more step: the first interval of a walk is
+  // held until the next one closes, and its features are computed then.
+  const double longest = std::max(config.maxStepTimeS, config.maxSplitIntervalS);
+  const auto ringSize = std::bit_ceil(static_cast<std::uint64_t>(std::ceil((longest + config.maxStepTimeS) * sampleRateHz)) + 4U);
   ringDev_.assign(ringSize, 0.0);
   ringVert_.assign(ringSize, 0.0);
   ringMask_ = ringSize - 1U;
@@ -47,10 +63,15 @@ void StepPipeline::reset() noexcept {
   static_.reset();
   extrema_.stop();
   lastValley_.reset();
+  firstInterval_ = false;
+  pending_.reset();
+  previousStepS_ = 0.0;
+  queueHead_ = queueSize_ = 0;
   index_ = 0;
   vx_ = 0.0;
   gaps_ = 0;
   rejectedLong_ = 0;
+  splitSteps_ = 0;
 }
 
 void StepPipeline::restartSearch(double t, double vx) noexcept {
@@ -58,6 +79,121 @@ void StepPipeline::restartSearch(double t, double vx) noexcept {
   // the start of motion is the first step.
   extrema_.startAtValley(t, vx, index_);
   lastValley_ = VxExtremum{t, vx, false, index_};
+  firstInterval_ = true;
+  previousStepS_ = 0.0;
+}
+
+StepFeatures StepPipeline::features(const Interval& iv) const noexcept {
+  StepFeatures f;
+  f.tStart = iv.tStart;
+  f.tEnd = iv.tEnd;
+  f.frequencyHz = 1.0 / iv.duration();  // Eq. 6
+  double sum = 0.0, vmax = ringVert_[iv.iStart & ringMask_], vmin = vmax;
+  for (std::uint64_t k = iv.iStart; k < iv.iEnd; ++k) {
+    sum += ringDev_[k & ringMask_];
+    vmax = std::max(vmax, ringVert_[k & ringMask_]);
+    vmin = std::min(vmin, ringVert_[k & ringMask_]);
+  }
+  f.strengthG = sum * config_.strengthReferenceRateHz / rate_;  // Eq. 7 at the reference rate
+  f.verticalMaxG = vmax;
+  f.verticalMinG = vmin;
+  return f;
+}
+
+// The part of iv between two fractions of its duration, as a step (queued).
+void StepPipeline::emitPart(const Interval& iv, double fromFrac, double toFrac, bool initiation) noexcept {
+  const double n = static_cast<double>(iv.iEnd - iv.iStart);
+  Interval part;
+  part.tStart = iv.tStart + fromFrac * iv.duration();
+  part.tEnd = iv.tStart + toFrac * iv.duration();
+  part.iStart = iv.iStart + static_cast<std::uint64_t>(std::llround(fromFrac * n));
+  part.iEnd = iv.iStart + static_cast<std::uint64_t>(std::llround(toFrac * n));
+  if (part.iEnd <= part.iStart || !(part.duration() > 0.0) || index_ - part.iStart > ringMask_ ||
+      queueSize_ == queue_.size()) {
+    ++rejectedLong_;
+    return;
+  }
+  queue_[(queueHead_ + queueSize_) % queue_.size()] = ReadyStep{features(part), initiation};
+  ++queueSize_;
+}
+
+std::optional<StepFeatures> StepPipeline::popReady(bool* initiation) noexcept {
+  if (queueSize_ == 0) return std::nullopt;
+  const ReadyStep& r = queue_[queueHead_];
+  queueHead_ = (queueHead_ + 1) % queue_.size();
+  --queueSize_;
+  if (initiation) *initiation = r.initiation;
+  return r.features;
+}
+
+std::optional<StepFeatures> StepPipeline::drain(bool* initiation) noexcept {
+  flushPending();
+  return popReady(initiation);
+}
+
+void StepPipeline::emitSplit(const Interval& iv, int pieces) noexcept {
+  splitSteps_ += pieces - 1;
+  for (int k = 0; k < pieces; ++k)
+    emitPart(iv, static_cast<double>(k) / pieces, static_cast<double>(k + 1) / pieces);
+}
+
+// The held first interval of a walk, when no next interval will come (the
+// wearer stopped, a gap): handed out as it is.
+void StepPipeline::flushPending() noexcept {
+  if (!pending_) return;
+  const Interval first = *pending_;
+  pending_.reset();
+  emitPart(first, 0.0, 1.0);
+}
+
+// A valley-to-valley interval of acceptable length (SignalConfig::splitLongStepRatio).
+void StepPipeline::onInterval(const Interval& iv) noexcept {
+  const double ratio = config_.splitLongStepRatio;
+  if (ratio <= 0.0) {
+    emitPart(iv, 0.0, 1.0);
+    return;
+  }
+  // The rhythm a long interval is judged by: the last interval that was one
+  // step (split pieces do not count, or one wrong split would cascade).
+  const auto whole = [&](const Interval& one) {
+    emitPart(one, 0.0, 1.0);
+    previousStepS_ = one.duration();
+  };
+  if (firstInterval_) {
+    firstInterval_ = false;
+    pending_ = iv;  // wait for the second step
+    return;
+  }
+  if (pending_) {
+    // Gait initiation: the first interval holds the initiation step and, at
+    // its end, a step as long as this one.
+    const Interval first = *pending_;
+    pending_.reset();
+    const double next = iv.duration();
+    if (first.duration() >= ratio * next) {
+      // m steps as long as the next one end it; the rest (at least half a
+      // step) is the initiation step.
+      const int m = std::clamp(stepsIn(first.duration(), next) - 1, 1, config_.maxStepsPerInterval - 1);
+      splitSteps_ += m;
+      const double piece = next / first.duration();
+      double from = 0.0;
+      for (int k = m; k >= 0; --k) {
+        const double to = 1.0 - k * piece;
+        emitPart(first, from, to, k == m);
+        from = to;
+      }
+    } else {
+      emitPart(first, 0.0, 1.0);
+    }
+    whole(iv);  // this interval is judged by its own length, not split
+    return;
+  }
+  if (previousStepS_ > 0.0 && iv.duration() >= ratio * previousStepS_) {
+    const int pieces = std::clamp(stepsIn(iv.duration(), previousStepS_), 2, config_.maxStepsPerInterval);
+    emitSplit(iv, pieces);
+    return;
+  }
+  whole(iv);
 }
 
 ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
@@ -103,6 +239,7 @@ ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
     vx_ = 0.0;
     extrema_.stop();
     lastValley_.reset();
+    flushPending();
   } else {
     if (dt != leakDt_) {
       leakDt_ = dt;
@@ -124,29 +261,32 @@ ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
         if (lastValley_) {
           const double stepTime = e->t - lastValley_->t;
           const std::uint64_t n = e->index - lastValley_->index;
-          if (stepTime > config_.maxStepTimeS || n == 0 || index_ - lastValley_->index > ringMask_) {
+          // With splitting on, an interval may hold several steps and last up
+          // to twice maxStepTimeS: the first of a walk (initiation and at
+          // least one more step), or one of at most maxStepsPerInterval
+          // previous steps (valleys lost in slow steps); longer is a pause.
+          double limit = config_.maxStepTimeS;
+          if (config_.splitLongStepRatio > 0.0) {
+            if (firstInterval_)
+              limit = std::max(limit, config_.maxSplitIntervalS);
+            else if (previousStepS_ > 0.0)
+              limit = std::max(limit, std::min(config_.maxSplitIntervalS, config_.maxStepsPerInterval * previousStepS_));
+          }
+          if (stepTime > limit || n == 0 || index_ - lastValley_->index > ringMask_) {
             ++rejectedLong_;
+            // Not a step (a pause): what follows starts afresh.
+            flushPending();
+            firstInterval_ = false;
+            previousStepS_ = 0.0;
           } else {
-            StepFeatures f;
-            f.tStart = lastValley_->t;
-            f.tEnd = e->t;
-            f.frequencyHz = 1.0 / stepTime;  // Eq. 6
-            double sum = 0.0, vmax = ringVert_[lastValley_->index & ringMask_], vmin = vmax;
-            for (std::uint64_t k = lastValley_->index; k < e->index; ++k) {
-              sum += ringDev_[k & ringMask_];
-              vmax = std::max(vmax, ringVert_[k & ringMask_]);
-              vmin = std::min(vmin, ringVert_[k & ringMask_]);
-            }
-            f.strengthG = sum * config_.strengthReferenceRateHz / rate_;  // Eq. 7 at the reference rate
-            f.verticalMaxG = vmax;
-            f.verticalMinG = vmin;
-            out.step = f;
+            onInterval(Interval{lastValley_->t, e->t, lastValley_->index, e->index});
           }
         }
         lastValley_ = e;
       }
     }
   }
+  out.step = popReady(&out.stepIsInitiation);
   ++index_;
   return out;
 }

@@ -8,8 +8,15 @@
 //   -> roll/pitch (2nd-order complementary filter) -> forward and vertical
 //      acceleration in the local level frame -> Vx (leaky, reset when static)
 //   -> peaks and valleys of Vx -> a step per valley-peak-valley, with
-//      frequency (Eq. 6), strength (Eq. 7) and the vertical range (Eq. 5).
+//      frequency (Eq. 6), strength (Eq. 7) and the vertical range (Eq. 5);
+//      an interval much longer than the gait's rhythm (gait initiation, a
+//      valley lost in a turn) is split (SignalConfig::splitLongStepRatio).
+//
+// A push returns at most one step. The first interval of a walk is held
+// until the next one is known; when an interval is split, its steps come out
+// on consecutive samples (a few ms apart: steps are >= 0.15 s apart).
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -48,6 +55,11 @@ struct ChainOutput {
   ChainSample sample;
   std::optional<VxExtremum> extremum;  // a peak or valley confirmed by this sample
   std::optional<StepFeatures> step;    // a step completed by this sample
+  // The step is a walk's initiation step, split off the first interval after
+  // the start of motion (SignalConfig::splitLongStepRatio): its features are
+  // atypical (the body only speeds up), so a length model may leave it out
+  // of its training.
+  bool stepIsInitiation = false;
 };
 
 class StepPipeline {
@@ -61,15 +73,33 @@ class StepPipeline {
   // a non-increasing or too long time step is treated as a gap (restart).
   ChainOutput push(const ImuSample& raw) noexcept;
 
+  // At the end of a stream: the steps still held (the first interval of a
+  // walk that had no second, split steps not yet handed out), one per call,
+  // until none is left. initiation, when given, is set as ChainOutput's.
+  std::optional<StepFeatures> drain(bool* initiation = nullptr) noexcept;
+
   void reset() noexcept;
   [[nodiscard]] const SignalConfig& config() const noexcept { return config_; }
   [[nodiscard]] double sampleRateHz() const noexcept { return rate_; }
   [[nodiscard]] std::uint64_t samplesSeen() const noexcept { return index_; }
   [[nodiscard]] int gapCount() const noexcept { return gaps_; }
   [[nodiscard]] int rejectedLongSteps() const noexcept { return rejectedLong_; }
+  // Steps added by splitting long intervals (SignalConfig::splitLongStepRatio).
+  [[nodiscard]] int splitSteps() const noexcept { return splitSteps_; }
 
  private:
+  struct Interval {
+    double tStart = 0.0, tEnd = 0.0;
+    std::uint64_t iStart = 0, iEnd = 0;  // sample indices of the two valleys
+    [[nodiscard]] double duration() const noexcept { return tEnd - tStart; }
+  };
   void restartSearch(double t, double vx) noexcept;
+  void onInterval(const Interval& iv) noexcept;
+  void flushPending() noexcept;
+  void emitSplit(const Interval& iv, int pieces) noexcept;
+  void emitPart(const Interval& iv, double fromFrac, double toFrac, bool initiation = false) noexcept;
+  std::optional<StepFeatures> popReady(bool* initiation) noexcept;
+  [[nodiscard]] StepFeatures features(const Interval& iv) const noexcept;
 
   SignalConfig config_;
   double rate_;
@@ -92,8 +122,18 @@ class StepPipeline {
   double vx_ = 0.0;
   double leakDt_ = -1.0, leak_ = 1.0;  // exp(-dt/tau) cached for the last dt
   std::optional<VxExtremum> lastValley_;
+  bool firstInterval_ = false;      // the next interval is the first after a (re)start
+  std::optional<Interval> pending_; // the first interval of a walk, held for the split
+  double previousStepS_ = 0.0;      // duration of the last step handed out; 0: none yet
+  struct ReadyStep {
+    StepFeatures features;
+    bool initiation = false;
+  };
+  std::array<ReadyStep, 8> queue_{};  // steps ready to hand out, one per push
+  std::size_t queueHead_ = 0, queueSize_ = 0;
   int gaps_ = 0;
   int rejectedLong_ = 0;
+  int splitSteps_ = 0;
 };
 
 }  // namespace stepfis::signal

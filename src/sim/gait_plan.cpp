@@ -10,8 +10,10 @@ namespace stepfis::sim {
 namespace {
 
 // Gait initiation and stopping, as factors on the steady step length and time.
+// The first step runs from the first weight shift to the first heel strike:
+// 1.1-1.4 steady step times on mobgap-lab's standing starts (test5).
 constexpr double kStartLength[] = {0.6, 0.85, 0.95};
-constexpr double kStartTime[] = {1.15, 1.05, 1.0};
+constexpr double kStartTime[] = {1.3, 1.05, 1.0};
 constexpr double kStopLength[] = {0.9, 0.65};  // second to last, last
 constexpr double kStopTime[] = {1.0, 1.1};
 

@@ -75,6 +75,13 @@ Pose Walker::poseAt(double t) const {
     // Once per step: the pelvis tilts forward as the body rolls over the stance leg.
     pitch = blend(p.pitchDeg, q.pitchDeg, w) * kDeg * std::sin(2.0 * kPi * phi);
   }
+  // Gait initiation: the weight shift before the first toe-off rolls and
+  // turns the pelvis (a smooth bump: no jump in angle or rate).
+  if (const double u = (t - plan_.walkStart()) / options_.initiationS; u > 0.0 && u < 1.0) {
+    const double bump = 0.5 * (1.0 - std::cos(2.0 * kPi * u));
+    roll -= options_.initiationRollDeg * kDeg * bump;
+    yaw -= options_.initiationYawDeg * kDeg * bump;
+  }
   // Heel-strike transients: a quick dip of the pelvis (vertical spike up)
   // and a braking jolt, as position bumps (the velocity returns to zero).
   const double sigma = options_.heelStrikeWidthS;

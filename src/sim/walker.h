@@ -20,6 +20,15 @@ struct WalkerOptions {
   double heelStrikeWidthS = 0.015;    // sd of the transient (Gaussian position bump)
   double posturalSwayM = 0.002;       // standing sway amplitude
   double turnEaseM = 0.6;             // the heading follows the course averaged over this distance
+  // Gait initiation from standing (the anticipatory postural adjustment): at
+  // the start of the first step the pelvis rolls and turns towards the swing
+  // side and back, a smooth bump of these amplitudes over this time. Real
+  // lower-back recordings (mobgap-lab test5, standing starts) show 19-89 deg/s
+  // of pelvic rotation before the first heel strike; the walker otherwise
+  // starts its rotations from zero and stayed below 15 deg/s.
+  double initiationS = 0.35;
+  double initiationRollDeg = 2.5;
+  double initiationYawDeg = 2.0;
 };
 
 class Walker {

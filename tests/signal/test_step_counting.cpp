@@ -3,10 +3,13 @@
 // daily-life walks where only some bouts are referenced.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "io/recording_reader.h"
 #include "signal/calibration_fit.h"
@@ -52,33 +55,81 @@ TEST(StepCountingMobgap, Test5StraightWalksWithinOneStep) {
   std::printf("  test5 total: reference %d, detected %d\n", reference, detected);
 }
 
+namespace {
+// Detected steps whose closing valley lies inside a referenced bout (a run of
+// contiguous true steps): matching alone cannot see over-counting.
+int detectedInBouts(const std::vector<signal::StepFeatures>& steps, const std::vector<io::TrueStep>& truth) {
+  int n = 0;
+  for (const auto& s : steps) {
+    for (std::size_t k = 0; k < truth.size(); ++k) {
+      std::size_t last = k;
+      while (last + 1 < truth.size() && std::abs(truth[last + 1].tStart - truth[last].tEnd) < 0.01) ++last;
+      if (s.tEnd >= truth[k].tStart && s.tEnd < truth[last].tEnd) {
+        ++n;
+        break;
+      }
+      k = last;
+    }
+  }
+  return n;
+}
+}  // namespace
+
 TEST(StepCountingMobgap, Test11ReferencedStepsMatched) {
   const auto files = trials("test11");
   if (files.empty()) GTEST_SKIP() << "no mobgap-lab test11 trials under " << mobgapDir();
-  int total = 0, matched = 0;
+  int total = 0, matched = 0, inBouts = 0;
   for (const auto& f : files) {
     const io::Recording rec = io::readRecording(f);
     const auto result = signal::processRecording(rec, {});
     const int m = matchedTrueSteps(result.steps, rec.info.trueSteps);
-    std::printf("  %-24s true steps %3zu  matched %3d (%.1f %%)  detected %3zu\n", rec.stem().c_str(),
-                rec.info.trueSteps.size(), m, 100.0 * m / static_cast<double>(rec.info.trueSteps.size()),
-                result.steps.size());
+    const int b = detectedInBouts(result.steps, rec.info.trueSteps);
+    std::printf("  %-24s true steps %3zu  matched %3d (%.1f %%)  detected in bouts %3d  detected %3zu\n",
+                rec.stem().c_str(), rec.info.trueSteps.size(), m,
+                100.0 * m / static_cast<double>(rec.info.trueSteps.size()), b, result.steps.size());
     total += static_cast<int>(rec.info.trueSteps.size());
     matched += m;
+    inBouts += b;
   }
   ASSERT_GT(total, 0);
-  std::printf("  test11 total: %d of %d true steps matched (%.1f %%)\n", matched, total, 100.0 * matched / total);
-  // The target was 95 %; with the paper's thresholds the chain reaches 77.9 %
-  // (the misses are turning steps and slow steps after standing; see
-  // docs/signal-chain.md). This floor guards the measured level.
+  std::printf("  test11 total: %d of %d true steps matched (%.1f %%), %d detected inside the bouts\n", matched,
+              total, 100.0 * matched / total, inBouts);
+  // The target is 95 % (116 of 122): MISSED. Splitting long intervals
+  // (SignalConfig::splitLongStepRatio) raised the paper's chain from 95 to
+  // 114 of 122 (93.4 %). The rest are steps turned on the spot or shuffled
+  // (4-30 cm, 40-75 deg of turn) with no valley of their own, and bout ends.
+  // This floor guards the measured level; the second check that it was not
+  // bought by counting steps that are not there (measured: 126 detected
+  // inside the bouts for 122 true steps).
+  EXPECT_GE(matched, 114);
+  EXPECT_LE(inBouts, total + total / 10);
+}
+
+TEST(StepCountingMobgap, Test11PaperChainWithoutSplitting) {
+  // The paper's chain (one step per valley-to-valley interval) for comparison:
+  // 95 of 122 matched. Shows what the splitting adds, and that turning it off
+  // gives the paper's behaviour back.
+  const auto files = trials("test11");
+  if (files.empty()) GTEST_SKIP() << "no mobgap-lab test11 trials under " << mobgapDir();
+  signal::SignalConfig paper;
+  paper.splitLongStepRatio = 0.0;
+  int total = 0, matched = 0;
+  for (const auto& f : files) {
+    const io::Recording rec = io::readRecording(f);
+    matched += matchedTrueSteps(signal::processRecording(rec, {}, std::nullopt, paper).steps, rec.info.trueSteps);
+    total += static_cast<int>(rec.info.trueSteps.size());
+  }
+  std::printf("  test11, paper's chain: %d of %d true steps matched (%.1f %%)\n", matched, total,
+              100.0 * matched / total);
+  EXPECT_LE(matched, 100);
   EXPECT_GE(matched, 0.77 * total);
 }
 
 TEST(StepCountingDemoSubject, SimulatedTrialsWithinOneStep) {
-  // Helper D's simulated demo subject (recordings/demo-subject), calibrated
-  // with its own calibration recordings. A walk from standing loses its
-  // initiation step (the forward velocity has no valley before the first
-  // heel strike).
+  // The simulated demo subject (recordings/demo-subject), calibrated with its
+  // own calibration recordings. A walk from standing has one valley-to-valley
+  // interval fewer than steps; the chain counts the initiation step by
+  // splitting the first interval (SignalConfig::splitLongStepRatio).
   const fs::path dir = fs::path(STEPFIS_SOURCE_DIR) / "recordings" / "demo-subject";
   if (!fs::exists(dir / "accel-calibration.csv") || !fs::exists(dir / "gyro-calibration.csv"))
     GTEST_SKIP() << "no demo-subject recordings under " << dir;
@@ -89,23 +140,30 @@ TEST(StepCountingDemoSubject, SimulatedTrialsWithinOneStep) {
     const auto g = io::readRecording(dir / "gyro-calibration");
     cal.gyro = signal::calibrateGyroscope(g.samples, signal::measuredSampleRate(g), *g.info.turntableRateDps).calibration;
   }
-  int reference = 0, detected = 0, trialsCounted = 0;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.path().extension() != ".csv") continue;
-    const io::Recording rec = io::readRecording(e.path());
+  int reference = 0, miscounted = 0, trialsCounted = 0;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".csv") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    const io::Recording rec = io::readRecording(f);
     if (!rec.info.referenceStepCount || rec.info.kind == "accel-calibration" || rec.info.kind == "gyro-calibration") continue;
     const auto result = signal::processRecording(rec, cal);
     const int n = static_cast<int>(result.steps.size());
-    std::printf("  %-24s reference %3d  detected %3d\n", rec.stem().c_str(), *rec.info.referenceStepCount, n);
-    EXPECT_LE(n, *rec.info.referenceStepCount) << rec.stem() << ": more steps than taken";
+    const int off = n - *rec.info.referenceStepCount;
+    std::printf("  %-24s reference %3d  detected %3d  off %+d\n", rec.stem().c_str(), *rec.info.referenceStepCount, n,
+                off);
+    EXPECT_LE(std::abs(off), 1) << rec.stem();
     reference += *rec.info.referenceStepCount;
-    detected += std::min(n, *rec.info.referenceStepCount);
+    miscounted += std::abs(off);  // a step too many is as wrong as one missed
     ++trialsCounted;
   }
   ASSERT_GT(trialsCounted, 0);
-  std::printf("  demo subject: %d of %d reference steps detected (%.2f %%) in %d trials\n", detected, reference,
-              100.0 * detected / reference, trialsCounted);
-  // The target was 99.5 %; measured 97.4 % (990 of 1016): one initiation step
-  // per walk, and 4 of 20 in the 30 cm / 1 Hz trial. This floor guards it.
-  EXPECT_GE(detected, 0.97 * reference);
+  const double accuracy = 100.0 * (reference - miscounted) / reference;
+  std::printf("  demo subject: %d steps miscounted of %d (%.2f %% counted right) in %d trials\n", miscounted,
+              reference, accuracy, trialsCounted);
+  // Issue #3 / paper Table 4: at least 99.5 %, no trial off by more than one
+  // (measured: every trial exact, 1016 of 1016; the paper's chain, without
+  // splitting, 988).
+  EXPECT_GE(accuracy, 99.5);
 }

@@ -214,3 +214,128 @@ TEST(StepPipeline, RestartsAfterAGap) {
   for (const auto& x : s) (void)p.push(x);
   EXPECT_EQ(p.gapCount(), 1);
 }
+
+namespace {
+
+// A walk whose forward velocity is v(t) = ramp(t) + dv sin(w t): steps at
+// `cadence`, with the oscillation held at a peak (muteAt, walk time, must be
+// one) for muteWidth (an interval that lost its valley; width 0: none), and
+// an optional initiation
+// of `leadS` before the oscillation in which the wearer moves (vertical
+// acceleration) and speeds up without a valley.
+std::vector<ImuSample> walkWithGaps(double fs, int steps, double cadence, double muteAt, double muteWidth,
+                                    double leadS = 0.0) {
+  const double quietS = 3.0, dv = 0.15, av = 0.3, w = 2 * kPi * cadence;
+  const double walkS = steps / cadence;
+  std::vector<ImuSample> out;
+  const auto velocity = [&](double t) {
+    const double tl = t - quietS;  // time since the start of motion
+    if (tl < 0.0) return 0.0;
+    const double ramp = tl < leadS ? 0.3 * 0.5 * (1.0 - std::cos(kPi * tl / leadS)) : 0.3;
+    const double tw = tl - leadS;
+    if (tw < 0.0 || tw >= walkS) return ramp;
+    // The oscillation holds still at its peak for muteWidth from muteAt (no
+    // jump in velocity or acceleration), so that valley-to-valley interval
+    // lasts one step plus muteWidth.
+    double phaseT = tw;
+    if (muteWidth > 0.0 && tw > muteAt) phaseT = tw < muteAt + muteWidth ? muteAt : tw - muteWidth;
+    return ramp + dv * std::sin(w * phaseT);
+  };
+  const double total = 2 * quietS + leadS + walkS;
+  for (int k = 0; k < static_cast<int>(total * fs); ++k) {
+    const double t = k / fs, tl = t - quietS;
+    const double ax = (velocity(t + 0.5 / fs) - velocity(t - 0.5 / fs)) * fs / kStandardGravity;
+    const bool moving = tl >= 0.0 && tl < leadS + walkS;
+    const double az = moving ? 1.0 + av * std::sin(w * (tl - leadS)) : 1.0;
+    out.push_back({t, {ax, 0.0, az}, {0.0, 0.0, 0.0}});
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(StepPipeline, SplitsAnIntervalThatLostAValley) {
+  // 30 steps at 1.5 Hz; Vx holds at the peak at 9.5 s (walk time) for one
+  // step: one valley-to-valley interval of two steps, 1.33 s.
+  const auto s = walkWithGaps(100.0, 30, 1.5, 9.5, 1.0 / 1.5);
+  SignalConfig paper;
+  paper.splitLongStepRatio = 0.0;
+  const auto plain = run(s, 100.0, paper);
+  const auto split = run(s, 100.0);
+  ASSERT_GT(plain.size(), 20U);
+  EXPECT_EQ(split.size(), plain.size() + 1) << "the paper's chain: " << plain.size();
+  std::size_t longest = 0;
+  for (std::size_t i = 0; i < plain.size(); ++i)
+    if (plain[i].tEnd - plain[i].tStart > plain[longest].tEnd - plain[longest].tStart) longest = i;
+  const double t = plain[longest].tEnd - plain[longest].tStart;
+  EXPECT_NEAR(t, 2.0 / 1.5, 0.1);
+  // In time order and contiguous: two equal halves tile the long interval,
+  // with features from their own samples.
+  for (std::size_t i = 1; i < split.size(); ++i) EXPECT_NEAR(split[i].tStart, split[i - 1].tEnd, 1e-9) << i;
+  for (std::size_t i = longest; i < longest + 2; ++i) {
+    EXPECT_NEAR(split[i].tEnd - split[i].tStart, t / 2.0, 1e-9) << i;
+    EXPECT_GT(split[i].strengthG, 0.0) << i;
+  }
+  EXPECT_NEAR(split[longest].tStart, plain[longest].tStart, 1e-9);
+  EXPECT_NEAR(split[longest + 1].tEnd, plain[longest].tEnd, 1e-9);
+}
+
+TEST(StepPipeline, CountsTheInitiationStepOfAWalkFromStanding) {
+  // 1 s of initiation (moving, speeding up, no valley) before 20 steps at
+  // 1.5 Hz: the first interval lasts 1 s + 3/4 step, about 2.4 steps of the
+  // rhythm after it, and ends in steps as long as the next one.
+  const auto s = walkWithGaps(100.0, 20, 1.5, 0.0, 0.0, 1.0);
+  SignalConfig paper;
+  paper.splitLongStepRatio = 0.0;
+  const auto plain = run(s, 100.0, paper);
+  const auto split = run(s, 100.0);
+  ASSERT_GT(plain.size(), 10U);
+  EXPECT_GT(plain[0].tEnd - plain[0].tStart, 1.5 / 1.5);  // one long first interval
+  EXPECT_EQ(split.size(), plain.size() + 1);
+  EXPECT_NEAR(split[0].tStart, plain[0].tStart, 1e-9);
+  EXPECT_NEAR(split[1].tEnd, plain[0].tEnd, 1e-9);
+  EXPECT_NEAR(split[1].tEnd - split[1].tStart, split[2].tEnd - split[2].tStart, 1e-9);  // as long as the next
+  for (std::size_t i = 1; i < split.size(); ++i) EXPECT_NEAR(split[i].tStart, split[i - 1].tEnd, 1e-9) << i;
+}
+
+TEST(StepPipeline, RefusesABadSplitConfiguration) {
+  SignalConfig c;
+  c.splitLongStepRatio = 0.8;
+  EXPECT_THROW(StepPipeline(100.0, {}, Rotation::identity(), c), std::invalid_argument);
+  c.splitLongStepRatio = 1.5;
+  c.maxStepsPerInterval = 0;
+  EXPECT_THROW(StepPipeline(100.0, {}, Rotation::identity(), c), std::invalid_argument);
+}
+
+TEST(StepPipeline, MarksTheInitiationStepAndDrainsWhatItHolds) {
+  // The walk ends without standing still; drain() hands out whatever the
+  // chain still holds (nothing here) and never an initiation step twice.
+  auto s = walkWithGaps(100.0, 20, 1.5, 0.0, 0.0, 1.0);
+  s.resize(static_cast<std::size_t>((3.0 + 1.0 + 20 / 1.5) * 100.0));  // cut at the end of the walk
+  StepPipeline p(100.0);
+  std::vector<StepFeatures> steps;
+  std::vector<std::size_t> initiation;
+  for (const auto& x : s)
+    if (const auto o = p.push(x); o.step) {
+      if (o.stepIsInitiation) initiation.push_back(steps.size());
+      steps.push_back(*o.step);
+    }
+  bool init = false;
+  while (const auto f = p.drain(&init)) {
+    EXPECT_FALSE(init);
+    steps.push_back(*f);
+  }
+  ASSERT_EQ(initiation.size(), 1U);
+  EXPECT_EQ(initiation[0], 0U);  // the first step of the walk, and only that one
+  EXPECT_GE(steps.size(), 19U);
+  EXPECT_FALSE(p.drain().has_value());
+  // Cut after the first valley of the oscillation (4.5 s) but before the
+  // second closes an interval: the first interval is held, then drained.
+  StepPipeline q(100.0);
+  int seen = 0;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(4.9 * 100.0); ++k) seen += q.push(s[k]).step ? 1 : 0;
+  int drained = 0;
+  while (q.drain()) ++drained;
+  EXPECT_EQ(seen, 0);
+  EXPECT_EQ(drained, 1);
+}
