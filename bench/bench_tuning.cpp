@@ -70,8 +70,7 @@ void BM_TuneRecommended(benchmark::State& state) {
   TuneOptions o;
   o.searchRules = true;
   o.monotone = true;
-  o.objective.huberDeltaCm = 8.0;
-  o.objective.pullWeight = 5.0;
+  o.objective.pullWeight = 5.0;  // docs/tuning.md's recommendation for design walks
   run(state, o);
 }
 

@@ -34,8 +34,7 @@ TuneOptions recommended() {
   TuneOptions o;
   o.searchRules = true;
   o.monotone = true;
-  o.objective.huberDeltaCm = 8.0;
-  o.objective.pullWeight = 5.0;
+  o.objective.pullWeight = 5.0;  // squared error: chosen over Huber 4 / 8 cm by the design walks' leave-one-out CV
   return o;
 }
 
@@ -78,24 +77,22 @@ std::optional<DemoResult> runDemo() {
 
 }  // namespace
 
-TEST(DemoSubject, TunedFuzzyMeetsTheMeanErrorTargetAndBeatsWeinbergPerStep) {
+TEST(DemoSubject, TunedFuzzyMeetsTheTable4TargetsAndBeatsWeinbergPerStep) {
   const auto r = runDemo();
   if (!r) GTEST_SKIP() << "no demo-subject recordings";
   EXPECT_LT(r->report.fuzzy.perStepRmseCm, r->report.weinberg.perStepRmseCm) << r->table;
-  EXPECT_LE(r->report.fuzzy.maxMeanErrorCm, 1.73) << r->table;  // paper Table 4: worst mean error 1.73 cm
-  // A regression guard, looser than the paper (see the disabled test below).
-  EXPECT_LE(r->report.fuzzy.distanceErrorPct, 4.0) << r->table;
+  EXPECT_LE(r->report.fuzzy.maxMeanErrorCm, 1.73) << r->table;    // paper Table 4: worst mean error 1.73 cm
+  EXPECT_LE(r->report.fuzzy.distanceErrorPct, 1.4) << r->table;   // paper Table 4: total distance error < 1.4 %
+  EXPECT_LT(r->report.fuzzy.meanAbsTrialDistanceErrorPct, r->report.weinberg.meanAbsTrialDistanceErrorPct) << r->table;
 }
 
-// The paper's Table 4 distance targets. NOT MET at the time of writing: fuzzy
-// total distance error 1.75 % (1.07 % over the detected steps alone) against
-// the paper's 1.4 %, and Weinberg's total 0.60 % is lower -- by cancellation:
-// its per-trial mean errors reach 15 cm. The chain misses the first
-// (gait-initiation) step of every walk (49 of 50), which is most of the gap.
-// Run with --gtest_also_run_disabled_tests.
-TEST(DemoSubject, DISABLED_MeetsThePaperTable4DistanceTargets) {
+// The issue also asks for the fuzzy model ahead of Weinberg on the TOTAL distance
+// error. NOT MET at the time of writing: fuzzy 0.88 %, Weinberg 0.53 % -- Weinberg
+// only by cancellation (its 30 cm walks are over-estimated by ~15 cm a step and
+// its 90 cm walks under-estimated by ~15 cm; mean per-trial distance error 22.6 % against the
+// fuzzy model's 1.3 %). Run with --gtest_also_run_disabled_tests.
+TEST(DemoSubject, DISABLED_FuzzyAheadOfWeinbergOnTotalDistance) {
   const auto r = runDemo();
   if (!r) GTEST_SKIP() << "no demo-subject recordings";
-  EXPECT_LE(r->report.fuzzy.distanceErrorPct, 1.4) << r->table;  // paper: total distance error < 1.4 %
   EXPECT_LT(r->report.fuzzy.distanceErrorPct, r->report.weinberg.distanceErrorPct) << r->table;
 }
