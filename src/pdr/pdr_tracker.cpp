@@ -31,8 +31,10 @@ PdrTracker::PdrTracker(double sampleRateHz, StepLengthModel model, const signal:
   if (config.initialHeadingSteps < 1) throw std::invalid_argument("pdr config: initialHeadingSteps must be at least 1");
   if (config.gyroRangeDps && !(*config.gyroRangeDps > 0.0)) throw std::invalid_argument("pdr config: gyroRangeDps must be positive");
   if (config.flatRunSamples < 2) throw std::invalid_argument("pdr config: flatRunSamples must be at least 2");
-  // Room for the longest step, plus the time it takes the chain to confirm its closing valley.
-  const double span = signalConfig.maxStepTimeS + 2.0;
+  // Room for the longest step, plus the time it takes the chain to confirm its
+  // closing valley; the chain holds a walk's first step until the second one
+  // closes (SignalConfig::splitLongStepRatio), hence two of them.
+  const double span = 2.0 * signalConfig.maxStepTimeS + 2.0;
   const auto size = std::bit_ceil(static_cast<std::uint64_t>(std::ceil(span * sampleRateHz)) + 4U);
   recent_.assign(size, Recent{});
   recentMask_ = size - 1U;
@@ -81,7 +83,7 @@ PdrOutput PdrTracker::push(const signal::ImuSample& raw) {
       walkStarted_ = true;
       if (biasSource_ != BiasSource::StaticStart) biasSource_ = BiasSource::Assumed;
     }
-    out.step = makeStep(*out.chain.step);
+    out.step = makeStep(*out.chain.step, index_);
     if (!initialised_ && static_cast<int>(track_.size()) >= config_.initialHeadingSteps) {
       initialiseHeading(config_.initialHeadingSteps);
       out.step = track_.back();
@@ -92,14 +94,14 @@ PdrOutput PdrTracker::push(const signal::ImuSample& raw) {
   return out;
 }
 
-PdrStep PdrTracker::makeStep(const signal::StepFeatures& f) {
+PdrStep PdrTracker::makeStep(const signal::StepFeatures& f, std::uint64_t newest) {
   PdrStep st;
   st.features = f;
   // Mean heading over the step (the pelvic yaw swing averages out over it).
   double sum = 0.0;
   std::uint64_t n = 0;
-  for (std::uint64_t back = 0; back <= recentMask_ && back <= index_; ++back) {
-    const Recent& r = recent_[(index_ - back) & recentMask_];
+  for (std::uint64_t back = 0; back <= recentMask_ && back <= newest; ++back) {
+    const Recent& r = recent_[(newest - back) & recentMask_];
     if (r.t < f.tStart) break;
     if (r.t <= f.tEnd) {
       sum += r.headingDeg;
@@ -107,7 +109,7 @@ PdrStep PdrTracker::makeStep(const signal::StepFeatures& f) {
       st.gyroSaturated = st.gyroSaturated || r.saturated;
     }
   }
-  st.headingDeg = (n > 0 ? sum / static_cast<double>(n) : recent_[index_ & recentMask_].headingDeg) - h0_;
+  st.headingDeg = (n > 0 ? sum / static_cast<double>(n) : recent_[newest & recentMask_].headingDeg) - h0_;
   if (st.gyroSaturated) ++saturatedSteps_;
   const double len = model_.lengthCm(f);
   st.lengthCm = std::isfinite(len) ? len : 0.0;
@@ -145,6 +147,17 @@ void PdrTracker::initialiseHeading(int steps) {
 }
 
 void PdrTracker::finish() {
+  // A stream that ends while walking: the steps the chain still holds (a first
+  // step waiting for its second, split steps not yet handed out).
+  if (index_ > 0) {
+    while (const auto f = pipeline_.drain()) {
+      if (!walkStarted_) {
+        walkStarted_ = true;
+        if (biasSource_ != BiasSource::StaticStart) biasSource_ = BiasSource::Assumed;
+      }
+      makeStep(*f, index_ - 1U);
+    }
+  }
   if (!initialised_ && !track_.empty()) initialiseHeading(static_cast<int>(track_.size()));
 }
 

@@ -55,8 +55,9 @@ class PdrTracker {
              const PdrConfig& config = {});
 
   PdrOutput push(const signal::ImuSample& raw);
-  // At the end of a stream: fixes the initial heading if the walk had fewer
-  // steps than initialHeadingSteps (and says so in warnings()).
+  // At the end of a stream: adds the steps the chain still holds to track(),
+  // and fixes the initial heading if the walk had fewer steps than
+  // initialHeadingSteps (and says so in warnings()).
   void finish();
 
   [[nodiscard]] const std::vector<PdrStep>& track() const noexcept { return track_; }
@@ -85,7 +86,8 @@ class PdrTracker {
  private:
   bool detectSaturation(const signal::ImuSample& raw) noexcept;
   void initialiseHeading(int steps);
-  PdrStep makeStep(const signal::StepFeatures& f);
+  // newest: index of the newest sample in the heading ring.
+  PdrStep makeStep(const signal::StepFeatures& f, std::uint64_t newest);
 
   signal::StepPipeline pipeline_;
   StepLengthModel model_;

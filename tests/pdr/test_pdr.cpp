@@ -206,6 +206,24 @@ TEST(PdrTracker, StreamingMatchesBatchAndRealignsOnce) {
   EXPECT_NEAR(first / 4.0, 0.0, 1e-9);  // x is along the mean heading of the first steps
 }
 
+// A recording that ends mid-walk: the steps the chain still holds at the end
+// (a first step waiting for its second) reach the track, as in the batch chain.
+TEST(PdrTracker, RecordingCutMidWalkKeepsTheStepsTheChainHeld) {
+  auto rec = sim::simulate(walk("path:10,L90,5", 1, 8)).recording;
+  const signal::Rotation mount = signal::parseSensorToBody(*rec.info.sensorToBody);
+  for (double cutS : {1.2, 2.0, 6.0}) {  // inside the first steps, and later
+    const double walkStart = rec.info.trueSteps.empty() ? 5.0 : rec.info.trueSteps.front().tStart;
+    io::Recording cut = rec;
+    std::erase_if(cut.samples, [&](const signal::ImuSample& s) { return s.t > walkStart + cutS; });
+    const auto batch = signal::processRecording(cut, {}, mount, {});
+    pdr::PdrTracker t(100.0, fuzzyDefault(), {}, mount);
+    for (const auto& s : cut.samples) (void)t.push(s);
+    t.finish();
+    EXPECT_EQ(t.track().size(), batch.steps.size()) << "cut " << cutS << " s into the walk";
+    EXPECT_GT(t.track().size(), 0u) << "cut " << cutS << " s into the walk";
+  }
+}
+
 // ---- closed courses: the paper's Tables 6 and 7 ----------------------------
 
 namespace {
@@ -335,10 +353,9 @@ TEST(ClosedCourse, GeneratedCoursesWithBiasDriftAndTurnsBothWays) {
     if (demo.available) {
       const CourseRow t = courseRow(c.name, rec, pdr::StepLengthModel::fuzzy(demo.tunedModel, "tuned"), opt);
       tuned.push_back(t);
-      // The brief's target is 2 %; the model tuned on the design (marker)
-      // trials reached 2.7-4.7 % on these free walks (docs/pdr.md), so this
-      // asserts what it does reach and that tuning helps, not the target.
-      EXPECT_LE(t.errPct, 5.0) << c.name;
+      // The target: distance error at most 2 % (measured 0.84 / 0.99 %
+      // with the model tuned on the design trials, docs/pdr.md).
+      EXPECT_LE(t.errPct, 2.0) << c.name;
       EXPECT_LT(t.errPct, row.errPct) << c.name;
       EXPECT_LE(t.sePct, 2.0) << c.name;
     }
@@ -374,8 +391,8 @@ TEST(ClosedCourse, ShippedDemoSubjectFreeWalks) {
   printTable("Shipped demo-subject courses, NOT calibrated (identity), tuned model", uncalibrated);
   for (std::size_t k = 0; k < tuned.size(); ++k) {
     const CourseRow& r = tuned[k];
-    // Target 2 %; reached: 2.4-4.3 % so far (docs/pdr.md).
-    EXPECT_LE(r.errPct, 5.0) << r.name;
+    // Target 2 %; measured 1.87 / 1.05 % (docs/pdr.md).
+    EXPECT_LE(r.errPct, 2.0) << r.name;
     EXPECT_LT(r.errPct, untuned[k].errPct) << r.name;
     EXPECT_LE(r.sePct, 2.0) << r.name;
     EXPECT_LE(r.seTruthLenM / r.refM * 100.0, 2.0) << r.name;
