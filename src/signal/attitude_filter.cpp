@@ -32,6 +32,19 @@ AttitudeFilter::AttitudeFilter(double crossoverHz, double damping) {
   ki_ = w * w;
 }
 
+// Small per-sample angle steps: rotate the stored sines and cosines (no libm
+// call); large steps, a clamped pitch, and every 1024th update (rounding
+// drift) take the exact path.
+[[gnu::always_inline]] inline void AttitudeFilter::advanceTrig(double dRollRad, double dPitchRad, bool pitchClamped) noexcept {
+  if (pitchClamped || ++sinceExactTrig_ >= 1024U || !(std::abs(dRollRad) <= kRotateSinCosMaxStepRad) ||
+      !(std::abs(dPitchRad) <= kRotateSinCosMaxStepRad)) {
+    updateTrig();
+    return;
+  }
+  rotateSinCos(sr_, cr_, dRollRad);
+  rotateSinCos(sp_, cp_, dPitchRad);
+}
+
 Attitude AttitudeFilter::update(const Vec3& accelG, const Vec3& gyroDps, double dt) noexcept {
   // The accelerometer's angles as attitudeFromAccel, with the fast atan2 (per sample).
   const double yz = std::sqrt(accelG[1] * accelG[1] + accelG[2] * accelG[2]);
@@ -61,19 +74,6 @@ Attitude AttitudeFilter::update(const Vec3& accelG, const Vec3& gyroDps, double 
   att_.pitchDeg = pitch;
   advanceTrig(dRoll * kRad, dPitch * kRad, pitch != pitchUnclamped);
   return att_;
-}
-
-// Small per-sample angle steps: rotate the stored sines and cosines (no libm
-// call); large steps, a clamped pitch, and every 1024th update (rounding
-// drift) take the exact path.
-void AttitudeFilter::advanceTrig(double dRollRad, double dPitchRad, bool pitchClamped) noexcept {
-  if (pitchClamped || ++sinceExactTrig_ >= 1024U || !(std::abs(dRollRad) <= kRotateSinCosMaxStepRad) ||
-      !(std::abs(dPitchRad) <= kRotateSinCosMaxStepRad)) {
-    updateTrig();
-    return;
-  }
-  rotateSinCos(sr_, cr_, dRollRad);
-  rotateSinCos(sp_, cp_, dPitchRad);
 }
 
 void AttitudeFilter::updateTrig() noexcept {

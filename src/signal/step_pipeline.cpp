@@ -241,11 +241,18 @@ ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
     lastValley_.reset();
     flushPending();
   } else {
-    if (dt != leakDt_) {
+    // exp(-dt/tau) for this dt: recomputed when dt moves by more than 1e-4 of
+    // itself; time-stamp jitter below that (every sample of a real recording)
+    // takes the first-order correction exp(-(dt-dt0)/tau) ~ 1 - (dt-dt0)/tau,
+    // off by < 1e-10 relative, instead of an exp call per sample.
+    double leak = leak_;
+    if (const double d = dt - leakDt_; std::abs(d) > 1e-4 * leakDt_) {
       leakDt_ = dt;
-      leak_ = std::exp(-dt / config_.velocityLeakTimeConstantS);
+      leak_ = leak = std::exp(-dt / config_.velocityLeakTimeConstantS);
+    } else if (d != 0.0) {
+      leak = leak_ * (1.0 - d / config_.velocityLeakTimeConstantS);
     }
-    vx_ = leak_ * vx_ + s.forwardAccelMps2 * dt;
+    vx_ = leak * vx_ + s.forwardAccelMps2 * dt;
   }
   s.vxMps = vx_;
 
