@@ -1,5 +1,6 @@
-// Evaluator::evaluate on the paper model: exact and sampled-101 centroid,
-// over a fixed set of random in-range inputs (one evaluation per iteration).
+// Evaluator::evaluate on the paper model: exact, sampled-101 (MATLAB) and
+// sampled-trapz-101 (Octave) centroid, over a fixed set of random in-range
+// inputs (one evaluation per iteration).
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -35,9 +36,13 @@ void run(benchmark::State& state, stepfis::fis::DefuzzMode mode, int samples) {
 
 void BM_EvaluateExact(benchmark::State& state) { run(state, stepfis::fis::DefuzzMode::CentroidExact, 101); }
 void BM_EvaluateSampled101(benchmark::State& state) { run(state, stepfis::fis::DefuzzMode::CentroidSampled, 101); }
+void BM_EvaluateSampledTrapz101(benchmark::State& state) {
+  run(state, stepfis::fis::DefuzzMode::CentroidSampledTrapz, 101);
+}
 
 }  // namespace
 
 BENCHMARK(BM_EvaluateExact);
 BENCHMARK(BM_EvaluateSampled101);
+BENCHMARK(BM_EvaluateSampledTrapz101);
 BENCHMARK_MAIN();

@@ -22,9 +22,11 @@ constexpr const char* kConvertHelp =
     "outputs) is refused with the list, and an invalid model is refused with its\n"
     "errors. OUT is written atomically.\n"
     "\n"
-    "A .fis file is evaluated by MATLAB and Octave with a 101-point centroid;\n"
-    "the stepfis defuzzifier (e.g. centroid-exact) travels in a '% stepfis:'\n"
-    "comment so that .json -> .fis -> .json loses nothing.\n";
+    "A .fis file is evaluated by MATLAB with a plain sum over 101 points (stepfis's\n"
+    "centroid-sampled, 101) and by Octave's fuzzy-logic-toolkit with trapz over 101\n"
+    "points (centroid-sampled-trapz, 101). The stepfis defuzzifier (e.g.\n"
+    "centroid-exact) travels in a '% stepfis:' comment so that .json -> .fis ->\n"
+    ".json loses nothing.\n";
 
 }  // namespace
 
@@ -42,14 +44,21 @@ int cmdConvert(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "stepfis convert: %s\n", issue.toString().c_str());
   io::saveModel(engine, out);
   const bool toFis = out.size() >= 4 && (out.substr(out.size() - 4) == ".fis" || out.substr(out.size() - 4) == ".FIS");
-  if (toFis && !(engine.defuzzifier.mode == fis::DefuzzMode::CentroidSampled && engine.defuzzifier.samples == 101))
-    std::fprintf(stderr,
-                 "stepfis convert: note: the model uses %s; MATLAB and Octave will evaluate %s with their 101-point "
-                 "centroid (stepfis reads its own setting back from the file)\n",
-                 engine.defuzzifier.mode == fis::DefuzzMode::CentroidExact
-                     ? "the exact centroid"
-                     : ("a " + std::to_string(engine.defuzzifier.samples) + "-point centroid").c_str(),
-                 out.c_str());
+  if (toFis) {
+    const fis::Defuzzifier& d = engine.defuzzifier;
+    const bool matlab = d.mode == fis::DefuzzMode::CentroidSampled && d.samples == 101;
+    const bool octave = d.mode == fis::DefuzzMode::CentroidSampledTrapz && d.samples == 101;
+    {  // at most one of the two tools computes what stepfis computes: say which
+      const std::string mode = std::string(fis::toString(d.mode)) +
+                               (fis::isSampled(d.mode) ? " with " + std::to_string(d.samples) + " points" : "");
+      std::fprintf(stderr,
+                   "stepfis convert: note: the model uses %s; MATLAB evaluates %s with a 101-point plain sum%s, "
+                   "Octave's fuzzy-logic-toolkit with a 101-point trapz%s (stepfis reads its own setting back from the "
+                   "file)\n",
+                   mode.c_str(), out.c_str(), matlab ? " (the same)" : " (can differ slightly)",
+                   octave ? " (the same)" : " (can differ slightly)");
+    }
+  }
   std::fprintf(stderr, "stepfis convert: wrote %s\n", out.c_str());
   return 0;
 }

@@ -47,6 +47,8 @@ std::string roundedUp(double x) {
 
 std::string defuzzifierText(const fis::Defuzzifier& d) {
   if (d.mode == fis::DefuzzMode::CentroidExact) return "exact centroid";
+  if (d.mode == fis::DefuzzMode::CentroidSampledTrapz)
+    return "sampled centroid (trapezoidal rule) over " + std::to_string(d.samples) + " points";
   return "sampled centroid over " + std::to_string(d.samples) + " points";
 }
 

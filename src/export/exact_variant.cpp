@@ -67,6 +67,10 @@ ExactVariant::ExactVariant(const fis::Engine& engine) : ranges_(CRanges::of(engi
   takeTerms(engine.inputs.at(0), "input", frequency_, frequencyNames_);
   takeTerms(engine.inputs.at(1), "input", strength_, strengthNames_);
   takeTerms(engine.output, "output", output_, outputNames_);
+  if (engine.defuzzifier.mode == fis::DefuzzMode::CentroidSampledTrapz)
+    throw ExportError("the exact variant computes the closed-form or the plain-sum sampled centroid, not "
+                      "centroid-sampled-trapz; use --variant lut or q15 (they sample the engine) or the "
+                      "centroid-sampled mode");
   if (engine.defuzzifier.mode == fis::DefuzzMode::CentroidSampled) {
     samples_ = engine.defuzzifier.samples;
     sampleStep_ = static_cast<float>((engine.output.max - engine.output.min) / (samples_ - 1));

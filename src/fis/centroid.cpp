@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cassert>
+#include <cstdint>
+#include <vector>
 
 namespace stepfis::fis {
 
@@ -21,53 +24,108 @@ struct Line {  // f(y) = c0 + c1 y; no default initialisers: arrays of it stay u
 
 struct Event {
   double x;
-  unsigned char term;
-  Piece piece;  // the piece that starts at x
+  unsigned char term;  // index into the active terms
+  Piece piece;         // the piece that starts at x
 };
 
-struct Clipped {
-  double a, b, c, d, h;
-};
+constexpr int kMaxTerms = 32;  // active terms are bits of a 32-bit mask
+using Mask = std::uint32_t;
 
-Clipped clipTerm(const Term& t, double h) {
-  const auto& p = t.params;
-  if (t.shape == TermShape::Triangle) return {p[0], p[1], p[1], p[2], h};
-  return {p[0], p[1], p[2], p[3], h};
+// Integrals of f and y f over [u, w] for f = c0 + c1 y, about the midpoint m:
+// h f(m) and h (m f(m) + c1 h^2 / 12), exact for a line.
+inline void integrate(const Line& l, double u, double w, double& area, double& moment) noexcept {
+  const double h = w - u;
+  const double m = 0.5 * (u + w);
+  const double fm = l.c0 + l.c1 * m;
+  area += h * fm;
+  moment += h * (m * fm + l.c1 * h * h * (1.0 / 12.0));
 }
 
-Line lineOf(const Clipped& k, Piece piece) noexcept {
-  switch (piece) {
-    case Piece::Zero: return {0.0, 0.0};
-    case Piece::Flat: return {k.h, 0.0};
-    case Piece::Rise: {
-      const double s = 1.0 / (k.b - k.a);  // a < b here: a vertical edge has no Rise piece
-      return {-k.a * s, s};
-    }
-    case Piece::Fall: {
-      const double s = 1.0 / (k.d - k.c);
-      return {k.d * s, -s};
+inline double at(const Line& l, double x) noexcept { return l.c0 + l.c1 * x; }
+
+// Upper envelope of three or more lines on [x0, x1] (all >= 0 there): start
+// with the top line at x0 and follow the steeper lines that overtake it.
+void integrateEnvelope(const Line* lines, Mask live, double x0, double x1, double& area, double& moment) noexcept {
+  int cur = std::countr_zero(live);
+  double best = at(lines[cur], x0);
+  for (Mask m = live & (live - 1); m; m &= m - 1) {
+    const int i = std::countr_zero(m);
+    const double v = at(lines[i], x0);
+    if (v > best || (v == best && lines[i].c1 > lines[cur].c1)) {
+      best = v;
+      cur = i;
     }
   }
-  return {};
+  double pos = x0;
+  for (int guard = 0; guard <= kMaxTerms; ++guard) {
+    double next = x1;
+    int nextLine = cur;
+    for (Mask m = live; m; m &= m - 1) {
+      const int j = std::countr_zero(m);
+      if (lines[j].c1 <= lines[cur].c1) continue;
+      // A steeper line overtakes cur at t; t <= pos (ties, rounding) means
+      // it is already on top right after pos. Slopes only rise, so this ends.
+      double t = (lines[cur].c0 - lines[j].c0) / (lines[j].c1 - lines[cur].c1);
+      if (t < pos) t = pos;
+      if (t < next || (t == next && nextLine != cur && lines[j].c1 > lines[nextLine].c1)) {
+        next = t;
+        nextLine = j;
+      }
+    }
+    integrate(lines[cur], pos, next, area, moment);
+    if (nextLine == cur) break;
+    pos = next;
+    cur = nextLine;
+  }
 }
 
-// Integrals of f and y f over [u, w] for f = c0 + c1 y.
-void integrate(const Line& l, double u, double w, double& area, double& moment) noexcept {
-  const double d1 = w - u;
-  const double d2 = 0.5 * (w * w - u * u);
-  const double d3 = (w * w * w - u * u * u) / 3.0;
-  area += l.c0 * d1 + l.c1 * d2;
-  moment += l.c0 * d2 + l.c1 * d3;
+// Two lines on [x0, x1]: the upper one, switching once where they cross.
+inline void integrateUpperOfTwo(const Line& p, const Line& q, double x0, double x1, double& area, double& moment) noexcept {
+  const double dp0 = at(p, x0) - at(q, x0);
+  const double dp1 = at(p, x1) - at(q, x1);
+  if (dp0 >= 0.0 && dp1 >= 0.0) return integrate(p, x0, x1, area, moment);
+  if (dp0 <= 0.0 && dp1 <= 0.0) return integrate(q, x0, x1, area, moment);
+  // They cross inside (x0, x1): the difference changes sign.
+  double t = (q.c0 - p.c0) / (p.c1 - q.c1);
+  t = t < x0 ? x0 : (t > x1 ? x1 : t);
+  const Line& left = dp0 > 0.0 ? p : q;
+  const Line& right = dp0 > 0.0 ? q : p;
+  integrate(left, x0, t, area, moment);
+  integrate(right, t, x1, area, moment);
 }
-
-constexpr int kMaxTerms = 32;
 
 }  // namespace
 
+CentroidTerm centroidTerm(const Term& t) noexcept {
+  const auto& p = t.params;
+  CentroidTerm k{};
+  if (t.shape == TermShape::Triangle) k = {p[0], p[1], p[1], p[2], 0.0, 0.0, 0.0, 0.0};
+  else k = {p[0], p[1], p[2], p[3], 0.0, 0.0, 0.0, 0.0};
+  if (k.b > k.a) {
+    const double s = 1.0 / (k.b - k.a);
+    k.riseC0 = -k.a * s;
+    k.riseC1 = s;
+  }
+  if (k.d > k.c) {
+    const double s = 1.0 / (k.d - k.c);
+    k.fallC0 = k.d * s;
+    k.fallC1 = -s;
+  }
+  return k;
+}
+
 CentroidResult exactCentroid(std::span<const Term> terms, std::span<const double> clip, double lo, double hi) {
+  std::vector<CentroidTerm> prepared;
+  prepared.reserve(terms.size());
+  for (const Term& t : terms) prepared.push_back(centroidTerm(t));
+  return exactCentroid(prepared, clip, lo, hi);
+}
+
+CentroidResult exactCentroid(std::span<const CentroidTerm> terms, std::span<const double> clip, double lo, double hi) {
   assert(terms.size() == clip.size());
   // Left uninitialised on purpose: zeroing them cost more than the integration.
-  std::array<Clipped, kMaxTerms> active;
+  std::array<const CentroidTerm*, kMaxTerms> active;
+  std::array<double, kMaxTerms> height;
   std::array<Line, kMaxTerms> lines;
   std::array<Event, 4 * kMaxTerms> events;
   std::size_t nActive = 0;
@@ -75,13 +133,16 @@ CentroidResult exactCentroid(std::span<const Term> terms, std::span<const double
   for (std::size_t i = 0; i < terms.size() && nActive < kMaxTerms; ++i) {
     const double h = clip[i] > 1.0 ? 1.0 : clip[i];
     if (!(h > 0.0)) continue;
-    const Clipped k = clipTerm(terms[i], h);
+    const CentroidTerm& k = terms[i];
     const auto id = static_cast<unsigned char>(nActive);
-    active[nActive] = k;
-    lines[nActive] = Line{0.0, 0.0};
+    active[nActive] = &k;
+    height[nActive] = h;
     ++nActive;
-    const double xr = k.a + h * (k.b - k.a);
-    const double xf = k.d - h * (k.d - k.c);
+    // Where the edges meet the clip level, kept inside [a, b] and [c, d]:
+    // rounding must never put xf before xr (at h = 1 a triangle's flat piece
+    // would then start after its fall and run on to d).
+    const double xr = std::min(k.a + h * (k.b - k.a), k.b);
+    const double xf = std::max(k.d - h * (k.d - k.c), k.c);
     if (k.b > k.a) events[nEvents++] = {k.a, id, Piece::Rise};
     events[nEvents++] = {xr, id, Piece::Flat};
     if (k.d > k.c) events[nEvents++] = {xf, id, Piece::Fall};
@@ -89,8 +150,9 @@ CentroidResult exactCentroid(std::span<const Term> terms, std::span<const double
   }
   CentroidResult result;
   if (nActive == 0) return result;
-  // Insertion sort by x; a term's own events are in order, ties keep insertion
-  // order so that a term's later piece wins at a shared x.
+  // Insertion sort by x (nearly in order already: each term's own events are,
+  // and models list their terms left to right); ties keep insertion order so
+  // that a term's later piece wins at a shared x.
   for (std::size_t i = 1; i < nEvents; ++i) {
     const Event e = events[i];
     std::size_t j = i;
@@ -98,78 +160,37 @@ CentroidResult exactCentroid(std::span<const Term> terms, std::span<const double
     events[j] = e;
   }
 
+  // The terms whose current piece is not Zero, as bits: an interval touches
+  // only the one or two terms present there.
+  Mask live = 0;
+  const auto apply = [&](const Event& e) {
+    const CentroidTerm& k = *active[e.term];
+    const Mask bit = Mask{1} << e.term;
+    switch (e.piece) {
+      case Piece::Zero: live &= ~bit; return;
+      case Piece::Rise: lines[e.term] = {k.riseC0, k.riseC1}; break;
+      case Piece::Flat: lines[e.term] = {height[e.term], 0.0}; break;
+      case Piece::Fall: lines[e.term] = {k.fallC0, k.fallC1}; break;
+    }
+    live |= bit;
+  };
   double area = 0.0;
   double moment = 0.0;
-  double x0 = lo;
   std::size_t q = 0;
-  // The terms whose current piece is not Zero, so that an interval touches
-  // only the one or two terms present there.
-  std::array<unsigned char, kMaxTerms> live;
-  std::array<bool, kMaxTerms> isLive;
-  std::fill_n(isLive.begin(), nActive, false);
-  std::size_t nLive = 0;
-  const auto apply = [&](const Event& e) {
-    lines[e.term] = lineOf(active[e.term], e.piece);
-    const bool nowLive = e.piece != Piece::Zero;
-    if (nowLive == isLive[e.term]) return;
-    isLive[e.term] = nowLive;
-    if (nowLive) {
-      live[nLive++] = e.term;
-      return;
-    }
-    for (std::size_t n = 0; n < nLive; ++n)
-      if (live[n] == e.term) {
-        live[n] = live[--nLive];
-        break;
-      }
-  };
   for (; q < nEvents && events[q].x <= lo; ++q) apply(events[q]);
-  while (x0 < hi) {
-    const double x1 = q < nEvents && events[q].x < hi ? events[q].x : hi;
-    if (x1 > x0) {
-      if (nLive == 1) {
-        integrate(lines[live[0]], x0, x1, area, moment);
-      } else if (nLive > 1) {
-        // Upper envelope of the live lines on [x0, x1] (all are >= 0 there).
-        std::size_t cur = live[0];
-        double best = lines[cur].c0 + lines[cur].c1 * x0;
-        for (std::size_t n = 1; n < nLive; ++n) {
-          const std::size_t i = live[n];
-          const double v = lines[i].c0 + lines[i].c1 * x0;
-          if (v > best || (v == best && lines[i].c1 > lines[cur].c1)) {
-            best = v;
-            cur = i;
-          }
-        }
-        double pos = x0;
-        for (std::size_t guard = 0; guard <= nLive; ++guard) {
-          double next = x1;
-          std::size_t nextLine = cur;
-          for (std::size_t n = 0; n < nLive; ++n) {
-            const std::size_t j = live[n];
-            if (lines[j].c1 <= lines[cur].c1) continue;
-            // A steeper line overtakes cur at t; t <= pos (ties, rounding) means
-            // it is already on top right after pos. Slopes only rise, so this ends.
-            double t = (lines[cur].c0 - lines[j].c0) / (lines[j].c1 - lines[cur].c1);
-            if (t < pos) t = pos;
-            if (t < next || (t == next && nextLine != cur && lines[j].c1 > lines[nextLine].c1)) {
-              next = t;
-              nextLine = j;
-            }
-          }
-          integrate(lines[cur], pos, next, area, moment);
-          if (nextLine == cur) break;
-          pos = next;
-          cur = nextLine;
-        }
-      }
+  // Past the last event every term is zero.
+  for (double x0 = lo; x0 < hi && q < nEvents;) {
+    const double x1 = events[q].x < hi ? events[q].x : hi;
+    if (x1 > x0 && live) {
+      const Mask rest = live & (live - 1);
+      if (!rest) integrate(lines[static_cast<std::size_t>(std::countr_zero(live))], x0, x1, area, moment);
+      else if (!(rest & (rest - 1)))
+        integrateUpperOfTwo(lines[static_cast<std::size_t>(std::countr_zero(live))],
+                            lines[static_cast<std::size_t>(std::countr_zero(rest))], x0, x1, area, moment);
+      else integrateEnvelope(lines.data(), live, x0, x1, area, moment);
     }
     x0 = x1;
     for (; q < nEvents && events[q].x <= x0; ++q) apply(events[q]);
-    if (q >= nEvents && x0 < hi) {
-      // Past every breakpoint: all terms are zero from here on.
-      break;
-    }
   }
   result.area = area;
   result.centroid = area > 0.0 ? moment / area : 0.0;
@@ -185,19 +206,50 @@ double aggregateMembership(std::span<const Term> terms, std::span<const double> 
   return mu;
 }
 
+namespace {
+struct SampleSums {
+  double sum = 0.0;     // sum of mu(y_k)
+  double moment = 0.0;  // sum of y_k mu(y_k)
+  double first = 0.0;   // mu(lo)
+  double last = 0.0;    // mu(hi)
+};
+
+// Over n >= 2 evenly spaced y_k from lo to hi inclusive.
+SampleSums sampleSums(std::span<const Term> terms, std::span<const double> clip, double lo, double hi, int n) {
+  SampleSums s;
+  const double step = (hi - lo) / (n - 1);
+  s.first = aggregateMembership(terms, clip, lo);
+  s.sum = s.first;
+  s.moment = lo * s.first;
+  double mu = s.first;
+  for (int k = 1; k < n; ++k) {
+    const double y = k == n - 1 ? hi : lo + k * step;
+    mu = aggregateMembership(terms, clip, y);
+    s.sum += mu;
+    s.moment += y * mu;
+  }
+  s.last = mu;
+  return s;
+}
+}  // namespace
+
 CentroidResult sampledCentroid(std::span<const Term> terms, std::span<const double> clip, double lo, double hi, int n) {
   CentroidResult result;
   if (n < 2) return result;
-  double sum = 0.0;
-  double moment = 0.0;
-  const double step = (hi - lo) / (n - 1);
-  for (int k = 0; k < n; ++k) {
-    const double y = k == n - 1 ? hi : lo + k * step;
-    const double mu = aggregateMembership(terms, clip, y);
-    sum += mu;
-    moment += y * mu;
-  }
-  result.area = sum;
+  const SampleSums s = sampleSums(terms, clip, lo, hi, n);
+  result.area = s.sum;
+  result.centroid = s.sum > 0.0 ? s.moment / s.sum : 0.0;
+  return result;
+}
+
+CentroidResult sampledTrapzCentroid(std::span<const Term> terms, std::span<const double> clip, double lo, double hi, int n) {
+  CentroidResult result;
+  if (n < 2) return result;
+  const SampleSums s = sampleSums(terms, clip, lo, hi, n);
+  // The trapezoidal rule: the two end samples weigh 1/2.
+  const double sum = s.sum - 0.5 * (s.first + s.last);
+  const double moment = s.moment - 0.5 * (lo * s.first + hi * s.last);
+  result.area = sum * (hi - lo) / (n - 1);  // trapz(y, mu), an integral like the exact mode's area
   result.centroid = sum > 0.0 ? moment / sum : 0.0;
   return result;
 }

@@ -14,17 +14,35 @@ struct CentroidResult {
   double area = 0.0;  // integral (exact) or sum (sampled) of mu; 0 when nothing fired
 };
 
+// A piecewise-linear output term prepared for exactCentroid: its trapezoid
+// (a triangle has b == c) and the lines of its edges, mu = c0 + c1 y.
+// Evaluators prepare these once per model instead of once per evaluation.
+struct CentroidTerm {
+  double a, b, c, d;
+  double riseC0, riseC1;  // on [a, b]; zero when a == b (vertical edge)
+  double fallC0, fallC1;  // on [c, d]; zero when c == d
+};
+[[nodiscard]] CentroidTerm centroidTerm(const Term& t) noexcept;
+
 // Exact: the aggregate of clipped piecewise-linear terms is piecewise linear;
 // its breakpoints are the term vertices, the clip crossings and the crossings
-// of neighbouring edges. Integrates y*mu and mu over each linear piece in
-// closed form. Terms with clip <= 0 are skipped. Gaussian terms are not
-// allowed here (validate() refuses them for this mode).
+// of overlapping edges. Integrates y*mu and mu over each linear piece in
+// closed form. Terms with clip <= 0 are skipped; at most 32 terms take part.
+// Gaussian terms are not allowed here (validate() refuses them for this mode).
+[[nodiscard]] CentroidResult exactCentroid(std::span<const CentroidTerm> terms, std::span<const double> clip, double lo,
+                                           double hi);
 [[nodiscard]] CentroidResult exactCentroid(std::span<const Term> terms, std::span<const double> clip, double lo, double hi);
 
 // Sampled: sum(y_k mu(y_k)) / sum(mu(y_k)) over n evenly spaced y_k from lo to
-// hi inclusive -- MATLAB's and Octave's discrete centroid.
+// hi inclusive -- MATLAB's discrete centroid (defuzz.m). area = the sum.
 [[nodiscard]] CentroidResult sampledCentroid(std::span<const Term> terms, std::span<const double> clip, double lo, double hi,
                                              int n);
+
+// Sampled, trapezoidal rule: trapz(y, y mu) / trapz(y, mu) over the same n
+// points -- Octave's fuzzy-logic-toolkit (its defuzz.m centroid). The same
+// sums with the two end samples weighted 1/2; area = trapz(y, mu).
+[[nodiscard]] CentroidResult sampledTrapzCentroid(std::span<const Term> terms, std::span<const double> clip, double lo,
+                                                  double hi, int n);
 
 // The aggregate membership at y, for plots (rule viewer).
 [[nodiscard]] double aggregateMembership(std::span<const Term> terms, std::span<const double> clip, double y) noexcept;

@@ -54,7 +54,35 @@ void Evaluator::reload(const Engine& engine, AssumeValid) {
     engine_.output.terms[i].params = engine.output.terms[i].params;
   }
   engine_.defuzzifier = engine.defuzzifier;
+  prepareTerms();
 }
+
+void Evaluator::prepareTerms() {
+  outputTerms_.clear();
+  if (engine_.defuzzifier.mode == DefuzzMode::CentroidExact)
+    for (const Term& t : engine_.output.terms) outputTerms_.push_back(centroidTerm(t));
+  inputTerms_.clear();
+  for (const Variable& v : engine_.inputs)
+    for (const Term& t : v.terms) {
+      if (!t.isPiecewiseLinear()) {
+        inputTerms_.clear();
+        return;
+      }
+      const auto& p = t.params;
+      inputTerms_.push_back(t.shape == TermShape::Triangle ? Trapezoid{p[0], p[1], p[1], p[2]}
+                                                           : Trapezoid{p[0], p[1], p[2], p[3]});
+    }
+}
+
+namespace {
+// Term::membership of a trapezoid, inlined for the hot path (same arithmetic, same bits).
+inline double trapezoidMembership(double x, double a, double b, double c, double d) noexcept {
+  if (x < a || x > d) return 0.0;
+  if (x < b) return (x - a) / (b - a);
+  if (x <= c) return 1.0;
+  return (d - x) / (d - c);
+}
+}  // namespace
 
 void Evaluator::compile() {
   termOffset_.clear();
@@ -81,9 +109,11 @@ void Evaluator::compile() {
   tableCols_ = 0;
   if (const auto table = ruleTableOf(engine_)) {
     tableCols_ = table->cols();
+    firedCols_.assign(static_cast<std::size_t>(tableCols_), 0);
     for (int r = 0; r < table->rows(); ++r)
       for (int c = 0; c < table->cols(); ++c) tableCells_.push_back(table->at(r, c));
   }
+  prepareTerms();
 }
 
 double Evaluator::run(std::span<const double> inputs, Flags& flags, bool wantFiring) {
@@ -103,7 +133,12 @@ double Evaluator::run(std::span<const double> inputs, Flags& flags, bool wantFir
     }
     clamped_[k] = x;
     double* mu = mu_.data() + termOffset_[k];
-    for (const Term& t : v.terms) *mu++ = t.membership(x);
+    if (!inputTerms_.empty()) {
+      const Trapezoid* t = inputTerms_.data() + termOffset_[k];
+      for (int i = 0, n = v.termCount(); i < n; ++i, ++t) *mu++ = trapezoidMembership(x, t->a, t->b, t->c, t->d);
+    } else {
+      for (const Term& t : v.terms) *mu++ = t.membership(x);
+    }
   }
   std::fill(clip_.begin(), clip_.end(), 0.0);
   bool anyFired = false;
@@ -112,11 +147,16 @@ double Evaluator::run(std::span<const double> inputs, Flags& flags, bool wantFir
     const std::size_t cols = static_cast<std::size_t>(tableCols_);
     const double* mu0 = mu_.data();
     const double* mu1 = mu_.data() + rows;
+    // Only the cells whose two terms are both non-zero (a few of the table).
+    std::size_t nCols = 0;
+    for (std::size_t j = 0; j < cols; ++j)
+      if (mu1[j] > 0.0) firedCols_[nCols++] = static_cast<int>(j);
     for (int i = 0; i < rows; ++i) {
       if (!(mu0[i] > 0.0)) continue;
       const int* row = tableCells_.data() + static_cast<std::size_t>(i) * cols;
-      for (std::size_t j = 0; j < cols; ++j) {
-        if (!(mu1[j] > 0.0) || row[j] == kNoRule) continue;
+      for (std::size_t n = 0; n < nCols; ++n) {
+        const auto j = static_cast<std::size_t>(firedCols_[n]);
+        if (row[j] == kNoRule) continue;
         const double w = std::min(mu0[i], mu1[j]);
         double& c = clip_[static_cast<std::size_t>(row[j])];
         if (w > c) c = w;
@@ -146,9 +186,12 @@ double Evaluator::run(std::span<const double> inputs, Flags& flags, bool wantFir
   const Variable& out = engine_.output;
   CentroidResult cr;
   if (anyFired) {
-    cr = engine_.defuzzifier.mode == DefuzzMode::CentroidExact
-             ? exactCentroid(out.terms, clip_, out.min, out.max)
-             : sampledCentroid(out.terms, clip_, out.min, out.max, engine_.defuzzifier.samples);
+    const int n = engine_.defuzzifier.samples;
+    switch (engine_.defuzzifier.mode) {
+      case DefuzzMode::CentroidExact: cr = exactCentroid(outputTerms_, clip_, out.min, out.max); break;
+      case DefuzzMode::CentroidSampled: cr = sampledCentroid(out.terms, clip_, out.min, out.max, n); break;
+      case DefuzzMode::CentroidSampledTrapz: cr = sampledTrapzCentroid(out.terms, clip_, out.min, out.max, n); break;
+    }
   }
   if (!(cr.area > 0.0)) {
     flags.noRule = true;

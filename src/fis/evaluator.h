@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "fis/centroid.h"
 #include "fis/engine.h"
 
 namespace stepfis::fis {
@@ -65,6 +66,7 @@ class Evaluator {
   };
   double run(std::span<const double> inputs, Flags& flags, bool wantFiring);
   void compile();
+  void prepareTerms();  // the per-term geometry below, after any parameter change
 
   Engine engine_;
   std::vector<int> termOffset_;   // per input: first index into mu_
@@ -74,6 +76,12 @@ class Evaluator {
   std::vector<double> firing_;
   std::vector<double> clip_;
   std::vector<double> clamped_;
+  std::vector<CentroidTerm> outputTerms_;  // exact centroid: edge lines prepared once per model
+  struct Trapezoid {
+    double a, b, c, d;  // a triangle has b == c
+  };
+  std::vector<Trapezoid> inputTerms_;  // as mu_; empty if an input has a gaussian term
+  std::vector<int> firedCols_;         // rule-table path: the strength terms with mu > 0
   // Two-input rule-table models (the paper's shape): cell -> output term or
   // kNoRule. Only the few cells whose two terms are both non-zero are visited.
   std::vector<int> tableCells_;

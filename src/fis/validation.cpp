@@ -168,7 +168,7 @@ ValidationReport validate(const Engine& e) {
     varsOk = checkVariable(c, e.inputs[i], "inputs[" + std::to_string(i) + "]") && varsOk;
   varsOk = checkVariable(c, e.output, "output") && varsOk;
 
-  if (e.defuzzifier.mode == DefuzzMode::CentroidSampled && e.defuzzifier.samples < 2)
+  if (isSampled(e.defuzzifier.mode) && e.defuzzifier.samples < 2)
     c.error("defuzzifier.samples", "need at least 2 samples, got " + std::to_string(e.defuzzifier.samples));
   if (e.defuzzifier.mode == DefuzzMode::CentroidExact) {
     for (std::size_t i = 0; i < e.output.terms.size(); ++i)

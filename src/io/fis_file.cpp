@@ -498,9 +498,8 @@ void FisReader::applyStepfisComment(FisImport& imp) const {
     if (auto u = j.find("output_unit"); u != j.end()) e.output.unit = u->get<std::string>();
     if (auto d = j.find("defuzzifier"); d != j.end()) {
       const std::string mode = d->value("mode", "centroid-sampled");
-      if (mode == "centroid-exact") e.defuzzifier.mode = fis::DefuzzMode::CentroidExact;
-      else if (mode == "centroid-sampled") e.defuzzifier.mode = fis::DefuzzMode::CentroidSampled;
-      else bad("unknown defuzzifier mode '" + mode + "'");
+      if (const auto m = fis::defuzzModeFromString(mode)) e.defuzzifier.mode = *m;
+      else bad("unknown defuzzifier mode '" + mode + "' (expected " + std::string(fis::kDefuzzModeNames) + ")");
       e.defuzzifier.samples = d->value("samples", 101);
     }
     // Shoulders were written with a vertex moved outside the range; restore
@@ -629,7 +628,7 @@ std::string fisText(const fis::Engine& e) {
   for (const auto& v : e.inputs) units.push_back(v.unit);
   meta["units"] = units;
   meta["output_unit"] = e.output.unit;
-  meta["defuzzifier"] = {{"mode", e.defuzzifier.mode == fis::DefuzzMode::CentroidExact ? "centroid-exact" : "centroid-sampled"},
+  meta["defuzzifier"] = {{"mode", std::string(fis::toString(e.defuzzifier.mode))},
                          {"samples", e.defuzzifier.samples}};
   meta["shoulders"] = shoulders;
   const std::string metaText = meta.dump(-1, ' ', true);  // one line, ASCII only

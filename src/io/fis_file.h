@@ -20,10 +20,12 @@ struct FisImport {
 // Throws IoError (file, line) on syntax errors. Unsupported features are
 // reported in FisImport::unsupported, never silently dropped.
 [[nodiscard]] FisImport parseFis(std::string_view text, const std::string& sourceName);
-// Text that loads in MATLAB and in Octave's fuzzy-logic-toolkit and evaluates
-// like the engine's sampled-101 centroid. Throws std::invalid_argument if the
-// model cannot be expressed (e.g. the exact defuzzifier is written as the
-// sampled one: the caller decides).
+// Text that loads in MATLAB and in Octave's fuzzy-logic-toolkit; MATLAB
+// evaluates it like the engine's centroid-sampled mode at 101 points, the
+// toolkit like centroid-sampled-trapz. The model's own defuzzifier (any mode)
+// is kept in a "% stepfis:" comment, so parseFis() restores it. Throws
+// std::invalid_argument if the model cannot be expressed (e.g. a vertical
+// edge inside a range).
 [[nodiscard]] std::string fisText(const fis::Engine& engine);
 
 }  // namespace stepfis::io

@@ -234,9 +234,8 @@ fis::Defuzzifier readDefuzzifier(const Reader& r, const json& j, const std::stri
   r.onlyKeys(j, path, {"mode", "samples"});
   fis::Defuzzifier d;
   const std::string mode = r.string(*r.member(j, path, "mode", true), child(path, "mode"));
-  if (mode == "centroid-exact") d.mode = fis::DefuzzMode::CentroidExact;
-  else if (mode == "centroid-sampled") d.mode = fis::DefuzzMode::CentroidSampled;
-  else r.fail(child(path, "mode"), "unknown mode '" + mode + "' (expected centroid-exact or centroid-sampled)");
+  if (const auto m = fis::defuzzModeFromString(mode)) d.mode = *m;
+  else r.fail(child(path, "mode"), "unknown mode '" + mode + "' (expected " + std::string(fis::kDefuzzModeNames) + ")");
   if (const json* s = r.member(j, path, "samples", false)) d.samples = r.integer(*s, child(path, "samples"));
   if (d.samples < 2) r.fail(child(path, "samples"), "need at least 2 samples, got " + std::to_string(d.samples));
   return d;
@@ -454,7 +453,7 @@ std::string modelToJson(const fis::Engine& e) {
   out += ",\n";
   out += "  \"methods\": {\"and\": \"min\", \"or\": \"max\", \"implication\": \"min\", \"aggregation\": \"max\"},\n";
   out += "  \"defuzzifier\": {\"mode\": \"";
-  out += e.defuzzifier.mode == fis::DefuzzMode::CentroidExact ? "centroid-exact" : "centroid-sampled";
+  out += fis::toString(e.defuzzifier.mode);
   out += "\", \"samples\": " + std::to_string(e.defuzzifier.samples) + "},\n";
   if (auto table = exactTable(e)) {
     out += "  \"rule_table\": [";

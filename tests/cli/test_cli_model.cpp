@@ -183,7 +183,7 @@ TEST_F(CliModel, ConvertJsonToFisAndBack) {
   const auto dir = scratch();
   const CommandRun a = stepfisRun("convert " + quote(kModel.string()) + " " + quote((dir / "p.fis").string()));
   ASSERT_EQ(a.code, 0) << a.err;
-  EXPECT_TRUE(has(a.err, "101-point centroid")) << a.err;  // says the exact mode is not what MATLAB computes
+  EXPECT_TRUE(has(a.err, "101-point plain sum")) << a.err;  // says the exact mode is not what MATLAB computes
   const CommandRun b = stepfisRun("convert " + quote((dir / "p.fis").string()) + " " + quote((dir / "p.json").string()));
   ASSERT_EQ(b.code, 0) << b.err;
   EXPECT_EQ(slurp(dir / "p.json"), slurp(kModel));

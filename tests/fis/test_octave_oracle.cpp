@@ -1,28 +1,33 @@
 // The engine against Octave's fuzzy-logic-toolkit (evalfis) as an oracle,
-// through the .fis files stepfis exports. One octave-cli run for all models.
+// through the .fis files stepfis exports. One octave-cli run for all models;
+// each model's inputs go to evalfis as one matrix.
 //
 // What the toolkit 0.4.6 computes (read from its sources):
 //   - inputs must lie inside the variable ranges (evalfis refuses others;
 //     MATLAB clamps, as the engine does), so the inputs here are in range;
 //   - memberships trimf/trapmf/gaussmf, AND = min, OR = max, NOT = 1 - mu,
 //     firing = weight * min/max, implication min, aggregation max, on
-//     linspace(lo, hi, 101) of the output range;
+//     linspace(lo, hi, num_points) of the output range (default 101);
 //   - centroid = trapz(x, x.*y) / trapz(x, y): the trapezoidal rule, which
-//     halves the two end samples. MATLAB's defuzz (and the engine's sampled
-//     mode) take sum(x.*y) / sum(y) instead. The two agree exactly where the
-//     aggregate is 0 at both ends of the output range and differ elsewhere
-//     (by up to about 1 cm on these models; the test prints it);
+//     halves the two end samples -- the engine's centroid-sampled-trapz mode.
+//     MATLAB's defuzz (the engine's centroid-sampled mode) takes
+//     sum(x.*y) / sum(y) instead. The two agree exactly where the aggregate is
+//     0 at both ends of the output range and differ elsewhere (by up to about
+//     1 cm on these models; the test prints it);
 //   - where no rule fires the toolkit returns NaN (0/0); the engine returns
 //     the middle of the output range and flags it (MATLAB does the same).
-// So the tests check, per input: (1) the engine's aggregate, defuzzified with
-// the toolkit's formula, equals evalfis within 1e-6 cm -- memberships,
-// rules, implication, aggregation and the .fis export are all right; (2) the
-// engine's sampled-101 value is the discrete-sum centroid of that aggregate;
-// (3) where the two formulas coincide, the engine's sampled-101 value equals
-// evalfis within 1e-6 cm directly.
+// So the tests check, per input: (1) the engine's centroid-sampled-trapz
+// value equals evalfis within 1e-6 cm, at 101 and at 51 points, through a .fis
+// that records the mode in its "% stepfis:" comment (Octave must still load
+// it); (2) the sampled modes are the discrete-sum and trapezoidal centroids
+// of the engine's aggregate, recomputed here; (3) where the two formulas
+// coincide, the engine's centroid-sampled (MATLAB) value equals evalfis within
+// 1e-6 cm directly.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -31,9 +36,9 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "fis/centroid.h"
@@ -50,22 +55,26 @@ namespace {
 
 constexpr int kRandomModels = 20;
 constexpr int kToolkitPoints = 101;
+constexpr int kOtherPoints = 51;   // evalfis(x, fis, 51): the point count is honoured, not just 101
+constexpr int kOtherInputs = 100;  // per model at kOtherPoints
 
-// Evaluations per model sent to Octave. The toolkit evaluates ~20 ms per
-// input (it calls an anonymous function per sample point), so the default
-// keeps this test in seconds; STEPFIS_ORACLE_INPUTS=1000 runs the full check.
+// Evaluations per model sent to Octave: the 1,000 by default;
+// STEPFIS_ORACLE_INPUTS=N changes the count (e.g. 25 for a quick run). The
+// toolkit takes about 25-40 ms of CPU per evaluation, matrix input or not.
 int oracleInputs() {
   if (const char* s = std::getenv("STEPFIS_ORACLE_INPUTS")) {
     const int n = std::atoi(s);
     if (n > 0) return n;
   }
-  return 25;
+  return 1000;
 }
 
-Engine sampled101(Engine e) {
-  e.defuzzifier = {fis::DefuzzMode::CentroidSampled, kToolkitPoints};
+Engine withDefuzzifier(Engine e, fis::DefuzzMode mode, int points) {
+  e.defuzzifier = {mode, points};
   return e;
 }
+Engine sampled101(Engine e) { return withDefuzzifier(std::move(e), fis::DefuzzMode::CentroidSampled, kToolkitPoints); }
+Engine trapz(Engine e, int points) { return withDefuzzifier(std::move(e), fis::DefuzzMode::CentroidSampledTrapz, points); }
 
 // Random valid model of the paper's shape: sorted random peaks, overlapping
 // triangles or trapezoids, ends either true shoulders (vertical edge at the
@@ -126,14 +135,15 @@ std::vector<std::array<double, 2>> randomInputs(const Engine& e, int n, unsigned
 }
 
 // The aggregate at the toolkit's sample points, from the engine's clip levels.
-std::vector<double> aggregate(const Engine& e, const std::vector<double>& clip, std::vector<double>& xs) {
+std::vector<double> aggregate(const Engine& e, const std::vector<double>& clip, std::vector<double>& xs, int points) {
   const double lo = e.output.min, hi = e.output.max;
-  const double step = (hi - lo) / (kToolkitPoints - 1);
-  xs.resize(kToolkitPoints);
-  std::vector<double> mu(kToolkitPoints);
-  for (int k = 0; k < kToolkitPoints; ++k) {
-    xs[static_cast<std::size_t>(k)] = k == kToolkitPoints - 1 ? hi : lo + k * step;
-    mu[static_cast<std::size_t>(k)] = fis::aggregateMembership(e.output.terms, clip, xs[static_cast<std::size_t>(k)]);
+  const double step = (hi - lo) / (points - 1);
+  xs.resize(static_cast<std::size_t>(points));
+  std::vector<double> mu(static_cast<std::size_t>(points));
+  for (int k = 0; k < points; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    xs[i] = k == points - 1 ? hi : lo + k * step;
+    mu[i] = fis::aggregateMembership(e.output.terms, clip, xs[i]);
   }
   return mu;
 }
@@ -172,116 +182,154 @@ std::string findOnPath(const std::string& exe) {
 struct OracleRun {
   bool skipped = false;
   std::string why;
-  std::vector<Engine> models;
+  std::vector<Engine> models;  // in centroid-sampled-trapz mode, 101 points, as exported
   std::vector<std::vector<std::array<double, 2>>> inputs;
-  std::vector<std::vector<double>> octave;  // evalfis per model and input (NaN where the toolkit gives NaN)
+  // evalfis per model and input (NaN where the toolkit gives NaN): at 101
+  // points on every input, at kOtherPoints on the first kOtherInputs.
+  std::vector<std::vector<double>> octave, octaveOther;
+  std::string timing;  // what Octave measured for the evalfis calls
 };
 
-// Runs once for all tests of this file.
-const OracleRun& oracle() {
-  static const OracleRun run = [] {
-    OracleRun r;
-    const std::string octave = findOnPath("octave-cli");
-    if (octave.empty()) {
-      r.skipped = true;
-      r.why = "octave-cli is not on PATH (install octave and octave-fuzzy-logic-toolkit to run the oracle)";
-      return r;
+std::vector<double> readColumn(const std::filesystem::path& file) {
+  std::ifstream out(file);
+  std::vector<double> y;
+  std::string tok;
+  while (out >> tok) y.push_back(tok == "NaN" || tok == "nan" ? std::nan("") : std::stod(tok));
+  return y;
+}
+
+std::string fileText(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The toolkit evaluates row by row (a matrix input is no faster than single
+// calls), so the models are split over one octave-cli process per core.
+OracleRun runOracle() {
+  OracleRun r;
+  const std::string octave = findOnPath("octave-cli");
+  if (octave.empty()) {
+    r.skipped = true;
+    r.why = "octave-cli is not on PATH (install octave and octave-fuzzy-logic-toolkit to run the oracle)";
+    return r;
+  }
+  for (const Engine& e : oracleModels()) r.models.push_back(trapz(e, kToolkitPoints));
+  const auto dir = std::filesystem::temp_directory_path() / ("stepfis-oracle-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const int n = oracleInputs();
+  const std::size_t procs = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 4);
+  std::vector<std::string> scripts(procs);
+  for (auto& script : scripts)
+    script = "try\n  pkg load fuzzy-logic-toolkit\ncatch\n  disp('STEPFIS_NO_TOOLKIT');\n  exit(3);\nend\n";
+  for (std::size_t m = 0; m < r.models.size(); ++m) {
+    const std::string stem = (dir / ("m" + std::to_string(m))).string();
+    // The file carries "centroid-sampled-trapz" in its "% stepfis:" comment; Octave must ignore it.
+    std::ofstream(stem + ".fis") << io::fisText(r.models[m]);
+    r.inputs.push_back(randomInputs(r.models[m], n, static_cast<unsigned>(1000 + m)));
+    std::ofstream in(stem + ".in");
+    char buf[80];
+    for (const auto& x : r.inputs.back()) {
+      std::snprintf(buf, sizeof buf, "%.17g %.17g\n", x[0], x[1]);
+      in << buf;
     }
-    r.models = oracleModels();
-    const auto dir = std::filesystem::temp_directory_path() / ("stepfis-oracle-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    std::string script =
-        "try\n  pkg load fuzzy-logic-toolkit\ncatch\n  disp('STEPFIS_NO_TOOLKIT');\n  exit(3);\nend\n";
-    const int n = oracleInputs();
-    for (std::size_t m = 0; m < r.models.size(); ++m) {
-      const std::string stem = (dir / ("m" + std::to_string(m))).string();
-      std::ofstream(stem + ".fis") << io::fisText(sampled101(r.models[m]));
-      r.inputs.push_back(randomInputs(r.models[m], n, static_cast<unsigned>(1000 + m)));
-      std::ofstream in(stem + ".in");
-      char buf[80];
-      for (const auto& x : r.inputs.back()) {
-        std::snprintf(buf, sizeof buf, "%.17g %.17g\n", x[0], x[1]);
-        in << buf;
-      }
-      script += "fis = readfis('" + stem + ".fis');\nx = load('" + stem + ".in');\ny = evalfis(x, fis);\n" +
-                "fid = fopen('" + stem + ".out', 'w'); fprintf(fid, '%.17g\\n', y); fclose(fid);\n";
-    }
-    std::ofstream(dir / "oracle.m") << script;
-    const std::string cmd = "cd '" + dir.string() + "' && '" + octave + "' --no-gui -q oracle.m > octave.log 2>&1";
-    const int status = std::system(cmd.c_str());
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    scripts[m % procs] += "fis = readfis('" + stem + ".fis');\nx = load('" + stem + ".in');\n" +
+                          "c0 = cputime; y = evalfis(x, fis); t = cputime - c0;\n" +
+                          "z = evalfis(x(1:min(rows(x), " + std::to_string(kOtherInputs) + "), :), fis, " +
+                          std::to_string(kOtherPoints) + ");\n" +
+                          "fid = fopen('" + stem + ".out', 'w'); fprintf(fid, '%.17g\\n', y); fclose(fid);\n" +
+                          "fid = fopen('" + stem + ".other', 'w'); fprintf(fid, '%.17g\\n', z); fclose(fid);\n" +
+                          "fid = fopen('" + stem + ".time', 'w'); fprintf(fid, '%.6f', t); fclose(fid);\n";
+  }
+  std::string cmd = "cd '" + dir.string() + "' && ( ";
+  for (std::size_t p = 0; p < procs; ++p) {
+    const std::string name = "oracle" + std::to_string(p);
+    std::ofstream(dir / (name + ".m")) << scripts[p];
+    cmd += "{ '" + octave + "' --no-gui -q " + name + ".m > " + name + ".log 2>&1; echo $? > " + name + ".rc; } & ";
+  }
+  cmd += "wait )";
+  const auto t0 = std::chrono::steady_clock::now();
+  const int status = std::system(cmd.c_str());
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (std::size_t p = 0; p < procs && r.why.empty() && !r.skipped; ++p) {
+    const std::string name = "oracle" + std::to_string(p);
+    const std::string rc = fileText(dir / (name + ".rc"));
+    const int code = status != 0 || rc.empty() ? -1 : std::atoi(rc.c_str());
     if (code == 3) {
       r.skipped = true;
       r.why = "Octave's fuzzy-logic-toolkit is not installed (pkg load fuzzy-logic-toolkit failed)";
     } else if (code != 0) {
-      std::ifstream log(dir / "octave.log");
-      std::stringstream ss;
-      ss << log.rdbuf();
-      r.skipped = false;
-      r.why = "octave-cli failed (exit " + std::to_string(code) + "):\n" + ss.str();
-      r.models.clear();
-    } else {
-      for (std::size_t m = 0; m < r.models.size(); ++m) {
-        std::ifstream out(dir / ("m" + std::to_string(m) + ".out"));
-        std::vector<double> y;
-        std::string tok;
-        while (out >> tok) y.push_back(tok == "NaN" || tok == "nan" ? std::nan("") : std::stod(tok));
-        r.octave.push_back(std::move(y));
-      }
+      r.why = "octave-cli failed (exit " + std::to_string(code) + "):\n" + fileText(dir / (name + ".log"));
     }
-    std::filesystem::remove_all(dir);
-    return r;
-  }();
-  return run;
+  }
+  if (!r.skipped && r.why.empty()) {
+    double cpu = 0.0;
+    for (std::size_t m = 0; m < r.models.size(); ++m) {
+      const std::string stem = "m" + std::to_string(m);
+      r.octave.push_back(readColumn(dir / (stem + ".out")));
+      r.octaveOther.push_back(readColumn(dir / (stem + ".other")));
+      cpu += std::atof(fileText(dir / (stem + ".time")).c_str());
+    }
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "evalfis at 101 points: %.1f CPU s for %zu x %d inputs (%.1f ms each); %zu octave-cli processes, "
+                  "%.0f s wall in all (with the 51-point check and start-up)",
+                  cpu, r.models.size(), n, 1000.0 * cpu / (static_cast<double>(r.models.size()) * n), procs, wall);
+    r.timing = buf;
+  }
+  if (!r.why.empty()) r.models.clear();
+  std::filesystem::remove_all(dir);
+  return r;
 }
 
-}  // namespace
-
-TEST(OctaveOracle, EngineAggregateWithToolkitCentroidMatchesEvalfis) {
-  const OracleRun& r = oracle();
-  if (r.skipped) GTEST_SKIP() << r.why;
-  ASSERT_FALSE(r.models.empty()) << r.why;
+// The engine's trapz mode at `points` against the toolkit's values (the first
+// `perModel` inputs of each model).
+void expectTrapzModeMatches(const OracleRun& r, int points, const std::vector<std::vector<double>>& octave, int perModel) {
   double worst = 0.0;
   int compared = 0, nan = 0;
+  const auto count = static_cast<std::size_t>(perModel);
   for (std::size_t m = 0; m < r.models.size(); ++m) {
-    fis::Evaluator ev(sampled101(r.models[m]));
-    ASSERT_EQ(r.octave[m].size(), r.inputs[m].size()) << "model " << m;
-    for (std::size_t i = 0; i < r.inputs[m].size(); ++i) {
+    fis::Evaluator ev(trapz(r.models[m], points));
+    ASSERT_EQ(octave[m].size(), std::min(count, r.inputs[m].size())) << "model " << m;
+    for (std::size_t i = 0; i < octave[m].size(); ++i) {
       const fis::Evaluation e = ev.evaluateDetailed(r.inputs[m][i]);
-      std::vector<double> xs;
-      const auto mu = aggregate(ev.engine(), e.clipLevels, xs);
-      const double oct = r.octave[m][i];
+      const double oct = octave[m][i];
       if (std::isnan(oct)) {
         ++nan;
-        EXPECT_TRUE(e.noRuleFired) << "toolkit NaN but a rule fired: model " << m << " input " << i;
+        EXPECT_TRUE(e.noRuleFired) << "toolkit NaN but the engine has a centroid: model " << m << " input " << i;
         continue;
       }
-      const double mine = trapzCentroid(xs, mu);
-      worst = std::max(worst, std::fabs(mine - oct));
-      ASSERT_NEAR(mine, oct, 1e-6) << "model " << m << " at (" << r.inputs[m][i][0] << ", " << r.inputs[m][i][1] << ")";
+      ASSERT_FALSE(e.noRuleFired) << "model " << m << " input " << i << ": engine fallback, toolkit " << oct;
+      worst = std::max(worst, std::fabs(e.value - oct));
+      ASSERT_NEAR(e.value, oct, 1e-6) << "model " << m << " at (" << r.inputs[m][i][0] << ", " << r.inputs[m][i][1] << ")";
       ++compared;
     }
   }
-  std::printf("[ oracle   ] %zu models, %d evaluations compared, %d NaN; max |trapz(engine aggregate) - evalfis| = %.3g cm\n",
-              r.models.size(), compared, nan, worst);
-  EXPECT_GT(compared, static_cast<int>(r.models.size()) * oracleInputs() * 9 / 10);
+  std::printf("[ oracle   ] centroid-sampled-trapz, %d points: %zu models, %d evaluations compared, %d NaN; "
+              "max |engine - evalfis| = %.3g cm\n",
+              points, r.models.size(), compared, nan, worst);
+  EXPECT_GT(compared, static_cast<int>(r.models.size()) * std::min(perModel, oracleInputs()) * 9 / 10);
 }
 
-TEST(OctaveOracle, EngineSampledModeIsTheDiscreteCentroidAndMatchesEvalfisWhereFormulasCoincide) {
-  const OracleRun& r = oracle();
-  if (r.skipped) GTEST_SKIP() << r.why;
-  ASSERT_FALSE(r.models.empty()) << r.why;
+// The sampled modes are the discrete-sum and trapezoidal centroids of the
+// engine's aggregate (recomputed here), and MATLAB's formula equals evalfis
+// where the two coincide (aggregate 0 at both output ends).
+void expectSampledModesAreDiscreteCentroids(const OracleRun& r) {
   double worstAll = 0.0, worstCoincide = 0.0;
   int coincide = 0, total = 0;
   for (std::size_t m = 0; m < r.models.size(); ++m) {
-    fis::Evaluator ev(sampled101(r.models[m]));
+    fis::Evaluator sum(sampled101(r.models[m]));
+    fis::Evaluator trap(r.models[m]);
     for (std::size_t i = 0; i < r.inputs[m].size(); ++i) {
-      const fis::Evaluation e = ev.evaluateDetailed(r.inputs[m][i]);
+      const fis::Evaluation e = sum.evaluateDetailed(r.inputs[m][i]);
       const double oct = r.octave[m][i];
       if (std::isnan(oct)) continue;
       std::vector<double> xs;
-      const auto mu = aggregate(ev.engine(), e.clipLevels, xs);
+      const auto mu = aggregate(sum.engine(), e.clipLevels, xs, kToolkitPoints);
+      // Both formulas recomputed here from the engine's aggregate.
       ASSERT_NEAR(e.value, sumCentroid(xs, mu), 1e-9) << "model " << m << " input " << i;
+      ASSERT_NEAR(trap.evaluate(r.inputs[m][i]), trapzCentroid(xs, mu), 1e-9) << "model " << m << " input " << i;
       ++total;
       worstAll = std::max(worstAll, std::fabs(e.value - oct));
       if (mu.front() == 0.0 && mu.back() == 0.0) {
@@ -291,12 +339,47 @@ TEST(OctaveOracle, EngineSampledModeIsTheDiscreteCentroidAndMatchesEvalfisWhereF
       }
     }
   }
-  std::printf("[ oracle   ] engine sampled-101 vs evalfis: %d of %d points with zero aggregate at both output ends, "
-              "max diff there %.3g cm; max diff overall %.3g cm (sum vs trapz centroid)\n",
+  std::printf("[ oracle   ] engine centroid-sampled (MATLAB's sum) vs evalfis: %d of %d points with zero aggregate at "
+              "both output ends, max diff there %.3g cm; max diff overall %.3g cm (sum vs trapz centroid)\n",
               coincide, total, worstCoincide, worstAll);
   // Random models often have shoulders at the output ends, so the formulas
   // coincide at only a few per cent of the points; they must still be there.
   EXPECT_GE(coincide, total / 50);
+  // And the difference the trapz mode exists for must show up somewhere.
+  EXPECT_GT(worstAll, 1e-3);
+}
+
+}  // namespace
+
+// Every check against Octave in one test: ctest runs each test in its own
+// process, and the toolkit takes minutes for all inputs.
+TEST(OctaveOracle, EvalfisAgreesWithTheEngine) {
+  const OracleRun r = runOracle();
+  if (r.skipped) GTEST_SKIP() << r.why;
+  ASSERT_FALSE(r.models.empty()) << r.why;
+  std::printf("[ oracle   ] %s\n", r.timing.c_str());
+  {
+    SCOPED_TRACE("centroid-sampled-trapz, 101 points");
+    expectTrapzModeMatches(r, kToolkitPoints, r.octave, oracleInputs());
+  }
+  {
+    SCOPED_TRACE("centroid-sampled-trapz, 51 points");
+    expectTrapzModeMatches(r, kOtherPoints, r.octaveOther, kOtherInputs);
+  }
+  {
+    SCOPED_TRACE("centroid-sampled (MATLAB's formula)");
+    expectSampledModesAreDiscreteCentroids(r);
+  }
+}
+
+TEST(OctaveOracle, ExportedTrapzModelsRoundTrip) {
+  // The files Octave evaluated above read back into the same models, mode included.
+  for (const Engine& e : oracleModels()) {
+    const Engine t = trapz(e, kToolkitPoints);
+    const io::FisImport imp = io::parseFis(io::fisText(t), "oracle.fis");
+    EXPECT_TRUE(imp.unsupported.empty());
+    ASSERT_TRUE(imp.engine == t);
+  }
 }
 
 TEST(OctaveOracle, ExactModeAgreesWithDenseSampling) {

@@ -51,7 +51,7 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 
 // A random valid model that uses every feature of the format: any number of
 // inputs, triangles, trapezoids and gaussians, shoulders at the range ends,
-// negation, don't care, OR, weights, metadata extras, both defuzzifiers.
+// negation, don't care, OR, weights, metadata extras, all three defuzzifiers.
 Engine richRandomModel(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Engine e;
@@ -62,7 +62,8 @@ Engine richRandomModel(std::mt19937& rng) {
   e.metadata.extra["tuned_on"] = "2026-12-13";
   e.metadata.extra["objective"] = "rmse";
   const bool gaussOk = rng() % 2 == 0;
-  e.defuzzifier = gaussOk ? fis::Defuzzifier{fis::DefuzzMode::CentroidSampled, 101 + static_cast<int>(rng() % 500)}
+  const auto sampledMode = rng() % 2 == 0 ? fis::DefuzzMode::CentroidSampled : fis::DefuzzMode::CentroidSampledTrapz;
+  e.defuzzifier = gaussOk ? fis::Defuzzifier{sampledMode, 101 + static_cast<int>(rng() % 500)}
                           : fis::Defuzzifier{fis::DefuzzMode::CentroidExact, 101};
   const int nIn = 1 + static_cast<int>(rng() % 3);
   auto makeVar = [&](const std::string& name, bool allowGauss) {
@@ -322,6 +323,26 @@ TEST(FisFile, JsonToFisToJsonLosesNothing) {
   io::saveModel(io::loadModel(dir / "b.fis"), dir / "c.json");
   EXPECT_EQ(io::readTextFile(dir / "a.json"), io::readTextFile(dir / "c.json"));
   std::filesystem::remove_all(dir);
+}
+
+TEST(FisFile, TrapzDefuzzifierTravelsInJsonAndFis) {
+  Engine e = fis::paperTargetSubjectModel();
+  e.defuzzifier = {fis::DefuzzMode::CentroidSampledTrapz, 51};
+  const std::string json = io::modelToJson(e);
+  EXPECT_TRUE(contains(json, R"("defuzzifier": {"mode": "centroid-sampled-trapz", "samples": 51})")) << json;
+  EXPECT_TRUE(io::parseModelJson(json, "trapz.json") == e);
+  const std::string fisText = io::fisText(e);
+  EXPECT_TRUE(contains(fisText, "DefuzzMethod='centroid'")) << "the [System] section keeps MATLAB's only centroid name";
+  const Engine back = io::parseFis(fisText, "trapz.fis").engine;
+  EXPECT_EQ(back.defuzzifier.mode, fis::DefuzzMode::CentroidSampledTrapz);
+  EXPECT_EQ(back.defuzzifier.samples, 51);
+  EXPECT_TRUE(back == e);
+  // A misspelt mode names the field and lists the accepted ones.
+  std::string bad = json;
+  bad.replace(bad.find("centroid-sampled-trapz"), 22, "centroid-trapz");
+  const io::IoError ex = ioErrorOf([&] { (void)io::parseModelJson(bad, "bad.json"); });
+  EXPECT_EQ(ex.field(), "defuzzifier.mode") << ex.what();
+  EXPECT_TRUE(contains(ex.what(), "centroid-sampled-trapz")) << ex.what();
 }
 
 TEST(FisFile, ShouldersAreWrittenAsToolkitAcceptsAndGiveIdenticalMembership) {
