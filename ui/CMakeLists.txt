@@ -11,6 +11,10 @@ add_library(stepfis_ui STATIC
   models/term_table_model.cpp
   models/rule_table_model.cpp
   models/term_colors.cpp
+  models/step_points.cpp
+  views/error_legend.cpp
+  views/residual_bars.cpp
+  views/calibration_panel.cpp
   views/membership_chart.cpp
   views/variable_editor.cpp
   views/membership_editor.cpp
@@ -25,6 +29,13 @@ add_library(stepfis_ui STATIC
   views/recording_view.cpp
   views/live_fit_panel.cpp
   views/trajectory_view.cpp
+  models/true_path.cpp
+  models/trajectory_model.cpp
+  models/surface_difference.cpp
+  models/table4_model.cpp
+  models/model_comparison.cpp
+  views/compare_difference_map.cpp
+  views/compare_view.cpp
   views/tuning_panel.cpp
   views/export_panel.cpp
   app/model_document.cpp

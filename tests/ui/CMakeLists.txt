@@ -16,6 +16,14 @@ endfunction()
 stepfis_add_qttest(test_ui_models test_ui_models.cpp)
 stepfis_add_qttest(test_workbench test_workbench.cpp)
 stepfis_add_qttest(test_subject test_subject.cpp)
+# Steps on the model views, calibration residuals (compared with the stepfis CLI).
+stepfis_add_qttest(test_model_steps test_model_steps.cpp)
+target_compile_definitions(test_model_steps PRIVATE STEPFIS_CLI="$<TARGET_FILE:stepfis>")
+add_dependencies(test_model_steps stepfis)
+# The Compare and Trajectory tabs (the track's end compared with `stepfis pdr --json`).
+stepfis_add_qttest(test_compare_trajectory test_compare_trajectory.cpp)
+target_compile_definitions(test_compare_trajectory PRIVATE STEPFIS_CLI="$<TARGET_FILE:stepfis>")
+add_dependencies(test_compare_trajectory stepfis)
 
 # The real window with the OpenGL 3-D surface, rendered once to a PNG under a
 # virtual X server (only where xvfb-run exists).

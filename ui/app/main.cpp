@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
       else std::printf("wrote %s (%dx%d)\n", qPrintable(options->screenshot), shot.width(), shot.height());
       QApplication::exit(ok ? 0 : 1);
     };
+    // Compare and trajectory wait for their data (a tuning, a track): startup.h.
+    if (stepfis::ui::prepareStartupPanels(window, *options, capture)) return QApplication::exec();
     if (options->screenshotPanel == QStringLiteral("tuning")) {
       // Mid-run: start a tuning and capture after some progress reports.
       stepfis::ui::TuningPanel* tuning = window.tuningPanel();
@@ -75,6 +77,7 @@ int main(int argc, char** argv) {
     QTimer::singleShot(800, &window, capture);
     return QApplication::exec();
   }
+  stepfis::ui::prepareStartupPanels(window, *options, {});  // --compare-with
   if (!options->noRecovery) QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
   return QApplication::exec();
 }

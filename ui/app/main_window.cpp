@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
@@ -14,6 +15,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTableWidget>
 
 #include "app/autosave.h"
 #include "app/message_sink.h"
@@ -24,6 +26,7 @@
 #include "io/io_error.h"
 #include "io/model_file.h"
 #include "app/subject_session.h"
+#include "views/compare_view.h"
 #include "views/export_panel.h"
 #include "views/live_fit_panel.h"
 #include "views/membership_editor.h"
@@ -33,6 +36,7 @@
 #include "views/rule_viewer.h"
 #include "views/surface_3d_view.h"
 #include "views/surface_panel.h"
+#include "views/trajectory_view.h"
 #include "views/tuning_panel.h"
 #include "views/validation_panel.h"
 
@@ -72,6 +76,8 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   tabs_->setTabToolTip(3, tr("Why the model answers what it answers at one point (Ctrl+4)"));
 
   session_ = new SubjectSession(this);
+  surface_->setSession(session_);     // the subject's steps on the surface and heat map
+  membership_->setSession(session_);  // and along the membership charts' axes
   subject_ = new SubjectPanel(session_, tabs_);
   recording_ = new RecordingView(doc_, session_, tabs_);
   liveFit_ = new LiveFitPanel(doc_, session_, tabs_);
@@ -87,6 +93,25 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   tabs_->addTab(export_, tr("E&xport C"));
   tabs_->setTabToolTip(7, tr("Tune the model on the subject's walks (Ctrl+8)"));
   tabs_->setTabToolTip(8, tr("The model as a C99 header for firmware (Ctrl+9)"));
+  compare_ = new CompareView(doc_, session_, tabs_);
+  trajectory_ = new TrajectoryView(doc_, session_, tabs_);
+  tabs_->setTabToolTip(tabs_->addTab(compare_, tr("C&ompare")), tr("Two models side by side: surfaces, B - A, Table 4 (Ctrl+0)"));
+  tabs_->setTabToolTip(tabs_->addTab(trajectory_, tr("Tr&ajectory")),
+                       tr("The PDR track of a walk under the current model (Ctrl+T)"));
+  connect(compare_, &CompareView::loadRequested, this, [this] {
+    const QString path = sink_->openFileName(this, tr("Load model B"), tr("Models (*.json *.fis);;All files (*)"));
+    if (path.isEmpty()) return;
+    QString error;
+    if (!compare_->loadModelB(path, &error))
+      sink_->error(this, tr("Cannot load model B"), tr("%1 could not be opened:\n%2").arg(QDir::toNativeSeparators(path), error));
+  });
+  // The trajectory follows the recording chosen in the subject panel and the recording view.
+  connect(subject_, &SubjectPanel::recordingActivated, trajectory_, &TrajectoryView::showRecording);
+  connect(subject_->table(), &QTableWidget::itemSelectionChanged, this, [this] {
+    if (const int k = subject_->selectedRecording(); k >= 0) trajectory_->showRecording(k);  // a cleared selection keeps the track
+  });
+  connect(recording_->recordingBox(), &QComboBox::activated, this,
+          [this] { trajectory_->showRecording(recording_->currentRecording()); });
   connect(export_, &ExportPanel::saveRequested, this, [this] {
     const QString suggestion = QFileInfo(doc_->filePath()).completeBaseName();
     const QString path = sink_->saveFileName(this, tr("Save C header"),
@@ -207,6 +232,10 @@ void MainWindow::createActions() {
     a = view->addAction(names[k], this, [this, k] { tabs_->setCurrentIndex(k); });
     a->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_1 + k)));
   }
+  a = view->addAction(tr("C&ompare models"), this, [this] { showPanel(Panel::Compare); });
+  a->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+  a = view->addAction(tr("Tr&ajectory"), this, [this] { showPanel(Panel::Trajectory); });
+  a->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
   view->addSeparator();
   view->addAction(validationDock_->toggleViewAction());
 
@@ -221,9 +250,18 @@ void MainWindow::updateTitle() {
   setWindowModified(doc_->isModified());
 }
 
-void MainWindow::showPanel(Panel panel) { tabs_->setCurrentIndex(static_cast<int>(panel)); }
+void MainWindow::showPanel(Panel panel) {
+  // The two late tabs by widget: their index depends on what was added before them.
+  if (panel == Panel::Compare) tabs_->setCurrentWidget(compare_);
+  else if (panel == Panel::Trajectory) tabs_->setCurrentWidget(trajectory_);
+  else tabs_->setCurrentIndex(static_cast<int>(panel));
+}
 
 bool MainWindow::showPanel(const QString& name) {
+  if (name == QStringLiteral("compare") || name == QStringLiteral("trajectory")) {
+    showPanel(name == QStringLiteral("compare") ? Panel::Compare : Panel::Trajectory);
+    return true;
+  }
   static const QStringList kNames{QStringLiteral("membership"), QStringLiteral("rules"),     QStringLiteral("surface"),
                                   QStringLiteral("viewer"),     QStringLiteral("subject"),   QStringLiteral("recording"),
                                   QStringLiteral("live"),       QStringLiteral("tuning"),    QStringLiteral("export")};
@@ -287,12 +325,14 @@ bool MainWindow::exportFis(const QString& path) {
     sink_->error(this, tr("Cannot export"), tr("The model has errors (see the Validation panel); fix them first."));
     return false;
   }
-  if (e.defuzzifier.mode == fis::DefuzzMode::CentroidExact &&
+  if (!(e.defuzzifier.mode == fis::DefuzzMode::CentroidSampled && e.defuzzifier.samples == 101) &&
+      !(e.defuzzifier.mode == fis::DefuzzMode::CentroidSampledTrapz && e.defuzzifier.samples == 101) &&
       !sink_->askYesNo(this, tr("Export MATLAB .fis"),
-                       tr("MATLAB and Octave compute the centroid on %1 sample points; this model uses the exact "
-                          "centroid. The exported file will evaluate like stepfis's sampled centroid, which can differ "
-                          "slightly. Export?")
-                           .arg(e.defuzzifier.samples))) {
+                       tr("MATLAB computes the centroid as a plain sum over 101 points, Octave's fuzzy-logic-toolkit "
+                          "with trapz over 101 points; this model uses %1. In those tools the exported file can "
+                          "evaluate slightly differently (stepfis reads its own setting back). Export?")
+                           .arg(QString::fromUtf8(fis::toString(e.defuzzifier.mode).data(),
+                                                  static_cast<qsizetype>(fis::toString(e.defuzzifier.mode).size()))))) {
     return false;
   }
   try {
@@ -448,7 +488,13 @@ void MainWindow::showShortcuts() {
                         "Ctrl+E export .fis, Ctrl+Q quit.\n"
                         "Edit: Ctrl+Z undo, Ctrl+Shift+Z / Ctrl+Y redo (a whole drag is one step).\n"
                         "Panels: Ctrl+1 membership, Ctrl+2 rules, Ctrl+3 surface, Ctrl+4 rule viewer, Ctrl+5 subject, "
-                        "Ctrl+6 recording, Ctrl+7 live fit, Ctrl+8 tuning, Ctrl+9 export C.\n"
+                        "Ctrl+6 recording, Ctrl+7 live fit, Ctrl+8 tuning, Ctrl+9 export C, Ctrl+0 compare models, "
+                        "Ctrl+T trajectory.\n"
+                        "Compare: Alt+D load model B, Alt+N B = before the last tuning, Alt+S B = snapshot of A; "
+                        "click a map to read A, B and B - A.\n"
+                        "Trajectory: Alt+K picks the walk (it also follows the subject panel); Alt+Y colours by step "
+                        "length or time; on the track, wheel or +/- zoom, drag or arrows "
+                        "pan, Home or double-click resets.\n"
                         "Subject: Ctrl+Shift+O open a profile, F5 reload changed recordings; drop recordings on the "
                         "subject panel to add them.\n"
                         "Recording charts: drag to zoom in time, wheel zooms, Shift+wheel or middle-drag pans, "

@@ -19,6 +19,7 @@ struct Engine;
 namespace stepfis::ui {
 
 class Autosave;
+class CompareView;
 class ExportPanel;
 class LiveFitPanel;
 class MembershipEditor;
@@ -30,6 +31,7 @@ class RuleViewer;
 class SubjectPanel;
 class SubjectSession;
 class SurfacePanel;
+class TrajectoryView;
 class TuningPanel;
 class ValidationPanel;
 
@@ -42,7 +44,7 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
-  enum class Panel { Membership = 0, Rules, Surface, Viewer, Subject, Recording, LiveFit, Tuning, Export };
+  enum class Panel { Membership = 0, Rules, Surface, Viewer, Subject, Recording, LiveFit, Tuning, Export, Compare, Trajectory };
 
   explicit MainWindow(MainWindowOptions options = {}, QWidget* parent = nullptr);
   ~MainWindow() override;
@@ -61,13 +63,15 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] LiveFitPanel* liveFitPanel() const noexcept { return liveFit_; }
   [[nodiscard]] TuningPanel* tuningPanel() const noexcept { return tuning_; }
   [[nodiscard]] ExportPanel* exportPanel() const noexcept { return export_; }
+  [[nodiscard]] CompareView* compareView() const noexcept { return compare_; }
+  [[nodiscard]] TrajectoryView* trajectoryView() const noexcept { return trajectory_; }
 
   void setMessageSink(std::unique_ptr<MessageSink> sink);
   [[nodiscard]] MessageSink& messages() const noexcept { return *sink_; }
 
   void showPanel(Panel panel);
   // "membership", "rules", "surface", "viewer", "subject", "recording", "live",
-  // "tuning", "export"; false if unknown.
+  // "tuning", "export", "compare", "trajectory"; false if unknown.
   bool showPanel(const QString& name);
 
   // File commands; false when cancelled or failed (the sink got the message).
@@ -118,6 +122,8 @@ class MainWindow : public QMainWindow {
   LiveFitPanel* liveFit_;
   TuningPanel* tuning_ = nullptr;
   ExportPanel* export_ = nullptr;
+  CompareView* compare_ = nullptr;
+  TrajectoryView* trajectory_ = nullptr;
   QDockWidget* validationDock_;
   QMenu* recentMenu_ = nullptr;
 };

@@ -4,7 +4,16 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QTimer>
 #include <cstdio>
+#include <memory>
+
+#include "app/main_window.h"
+#include "app/subject_session.h"
+#include "models/trajectory_model.h"
+#include "views/compare_view.h"
+#include "views/trajectory_view.h"
+#include "views/tuning_panel.h"
 
 namespace stepfis::ui {
 
@@ -22,10 +31,14 @@ std::optional<StartupOptions> parseStartupOptions(const QStringList& arguments, 
                                 QStringLiteral("Render the main window to this PNG and exit."), QStringLiteral("FILE.png"));
   const QCommandLineOption panel(QStringLiteral("screenshot-panel"),
                                  QStringLiteral("Panel to show: membership, rules, surface, viewer, subject, recording, live, "
-                                                "tuning (a run is started and captured mid-run) or export."),
+                                                "tuning (a run is started and captured mid-run), export, compare (with "
+                                                "--screenshot and no --compare-with: a tuning is run and applied, B is the "
+                                                "model before it) or trajectory."),
                                  QStringLiteral("NAME"));
   const QCommandLineOption noRecovery(QStringLiteral("no-recovery"), QStringLiteral("Don't offer to recover crashed sessions."));
-  p.addOptions({model, profile, shot, panel, noRecovery});
+  const QCommandLineOption compareWith(QStringLiteral("compare-with"),
+                                       QStringLiteral("Model B of the Compare tab (.json or MATLAB .fis)."), QStringLiteral("B"));
+  p.addOptions({model, profile, shot, panel, noRecovery, compareWith});
   p.addPositionalArgument(QStringLiteral("file"), QStringLiteral("Model to open (same as --model)."), QStringLiteral("[FILE]"));
   if (!p.parse(arguments)) {
     std::fprintf(stderr, "stepfis-workbench: %s\n", qPrintable(p.errorText()));
@@ -54,6 +67,7 @@ std::optional<StartupOptions> parseStartupOptions(const QStringList& arguments, 
   o.screenshot = p.value(shot);
   o.screenshotPanel = p.value(panel);
   o.noRecovery = p.isSet(noRecovery) || !o.screenshot.isEmpty();
+  o.compareWith = p.value(compareWith);
   static const QStringList kPanels{QString(),
                                    QStringLiteral("membership"),
                                    QStringLiteral("rules"),
@@ -63,10 +77,12 @@ std::optional<StartupOptions> parseStartupOptions(const QStringList& arguments, 
                                    QStringLiteral("recording"),
                                    QStringLiteral("live"),
                                    QStringLiteral("tuning"),
-                                   QStringLiteral("export")};
+                                   QStringLiteral("export"),
+                                   QStringLiteral("compare"),
+                                   QStringLiteral("trajectory")};
   if (!kPanels.contains(o.screenshotPanel)) {
     std::fprintf(stderr, "stepfis-workbench: --screenshot-panel must be membership, rules, surface, viewer, subject, "
-                 "recording, live, tuning or export, not '%s'\n",
+                 "recording, live, tuning, export, compare or trajectory, not '%s'\n",
                  qPrintable(o.screenshotPanel));
     exitCode = 2;
     return std::nullopt;
@@ -84,6 +100,67 @@ QString findDefaultModelFile() {
   for (const QString& c : candidates)
     if (QFileInfo::exists(c)) return QFileInfo(c).canonicalFilePath();
   return {};
+}
+
+}  // namespace stepfis::ui
+
+namespace stepfis::ui {
+
+bool prepareStartupPanels(MainWindow& window, const StartupOptions& options, const std::function<void()>& capture) {
+  CompareView* compare = window.compareView();
+  bool haveB = false;
+  if (!options.compareWith.isEmpty()) {
+    QString error;
+    haveB = compare->loadModelB(options.compareWith, &error);
+    if (!haveB) std::fprintf(stderr, "stepfis-workbench: --compare-with %s: %s\n", qPrintable(options.compareWith), qPrintable(error));
+  }
+  if (options.screenshot.isEmpty()) return false;
+  const auto settleThenCapture = [&window, capture] { QTimer::singleShot(600, &window, capture); };
+
+  if (options.screenshotPanel == QStringLiteral("compare")) {
+    TuningPanel* tuning = window.tuningPanel();
+    if (haveB || !window.session()->hasWalkTrials()) {
+      if (!haveB) compare->snapshotAsB();  // no subject to tune on: B = A (a zero difference)
+      settleThenCapture();
+      return true;
+    }
+    // B = the model before a tuning: run one with the panel's defaults, apply it.
+    QObject::connect(tuning, &TuningPanel::tuningFinished, &window, [&window, tuning, settleThenCapture](bool completed) {
+      if (!completed || !tuning->applyResult()) std::fprintf(stderr, "stepfis-workbench: the tuning did not complete\n");
+      window.showPanel(MainWindow::Panel::Compare);
+      settleThenCapture();
+    });
+    QTimer::singleShot(300, &window, [tuning, capture] {
+      if (!tuning->startTuning()) {
+        std::fprintf(stderr, "stepfis-workbench: the tuning could not start\n");
+        capture();
+      }
+    });
+    return true;
+  }
+  if (options.screenshotPanel == QStringLiteral("trajectory")) {
+    if (!window.session()->isOpen()) {  // no walk, no track: the panel says so
+      settleThenCapture();
+      return true;
+    }
+    TrajectoryModel* track = window.trajectoryView()->model();
+    auto done = std::make_shared<bool>(false);
+    const auto ready = [track, done, settleThenCapture] {
+      if (*done || track->isBusy() || !track->result()) return;
+      *done = true;
+      settleThenCapture();
+    };
+    QObject::connect(track, &TrajectoryModel::resultChanged, &window, ready);
+    QTimer::singleShot(0, &window, ready);
+    QTimer::singleShot(30000, &window, [done, capture] {  // never hang: capture what there is
+      if (*done) return;
+      *done = true;
+      std::fprintf(stderr, "stepfis-workbench: no track after 30 s\n");
+      capture();
+    });
+    return true;
+  }
+  return false;
 }
 
 }  // namespace stepfis::ui

@@ -1,11 +1,13 @@
 #pragma once
 // The command line and where the default model comes from.
 //   stepfis-workbench [--model M] [--profile P] [--screenshot FILE.png]
-//                     [--screenshot-panel membership|rules|surface|viewer|subject|recording|live|tuning|export]
-//                     [FILE]
+//                     [--screenshot-panel membership|rules|surface|viewer|subject|recording|live|tuning|export|
+//                                         compare|trajectory]
+//                     [--compare-with B] [FILE]
 
 #include <QString>
 #include <QStringList>
+#include <functional>
 #include <optional>
 
 namespace stepfis::ui {
@@ -16,7 +18,10 @@ struct StartupOptions {
   QString screenshot;       // render the main window to this PNG and exit
   QString screenshotPanel;  // which panel to show for the screenshot
   bool noRecovery = false;  // --no-recovery: don't offer crashed sessions
+  QString compareWith;      // --compare-with: model B of the compare tab
 };
+
+class MainWindow;
 
 // Parses QCoreApplication::arguments(); on --help/--version or an error,
 // prints and returns nullopt with `exitCode` set.
@@ -26,5 +31,13 @@ struct StartupOptions {
 // from the executable) or in the current directory; empty if neither exists
 // (then the built-in fis::paperTargetSubjectModel() is used).
 [[nodiscard]] QString findDefaultModelFile();
+
+// After the window is set up: loads --compare-with as model B. For a
+// --screenshot of the compare or trajectory tab, also prepares what the
+// picture needs and calls `capture` once it is ready (compare without
+// --compare-with: a tuning with the panel's defaults is run and applied, so
+// that B is the model before it; trajectory: the first track has been drawn).
+// Returns true when it will call `capture` itself.
+bool prepareStartupPanels(MainWindow& window, const StartupOptions& options, const std::function<void()>& capture);
 
 }  // namespace stepfis::ui

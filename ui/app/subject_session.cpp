@@ -18,7 +18,7 @@ std::filesystem::path fsPath(const QString& p) { return std::filesystem::path(p.
 
 SubjectSession::SubjectSession(QObject* parent) : QObject(parent) {}
 
-RecordingEntry SubjectSession::loadEntry(const QString& path, const tuning::LoadOptions& options) const {
+RecordingEntry SubjectSession::loadEntry(const QString& path, const tuning::LoadOptions& options) {
   const io::RecordingPaths rp = io::recordingPaths(fsPath(path));
   const io::Recording rec = io::readRecording(rp.json);  // throws io::IoError naming file and line/field
   RecordingEntry e;
@@ -139,6 +139,70 @@ int SubjectSession::reloadChanged(QStringList* errors) {
     emit trialDataChanged();
   }
   return reloaded;
+}
+
+bool SubjectSession::writeCalibration(const signal::SensorCalibration& calibration, QString* error) {
+  std::optional<io::SubjectProfile> saved = saveCalibration(calibration, error);
+  if (!saved) return false;
+  Reprocessed r = reprocess(std::move(*saved), entryPaths());
+  if (error) *error = r.failed.join(QLatin1Char('\n'));
+  return adopt(std::move(r));
+}
+
+std::optional<io::SubjectProfile> SubjectSession::saveCalibration(const signal::SensorCalibration& calibration,
+                                                                  QString* error) const {
+  if (!open_) {
+    if (error) *error = tr("no subject is open");
+    return std::nullopt;
+  }
+  io::SubjectProfile profile = profile_;
+  profile.calibration = calibration;
+  try {
+    io::saveProfile(profile, fsPath(profilePath_));
+  } catch (const std::exception& e) {
+    if (error) *error = qs(e.what());
+    return std::nullopt;
+  }
+  return profile;
+}
+
+QStringList SubjectSession::entryPaths() const {
+  QStringList paths;
+  for (const RecordingEntry& e : entries_) paths << e.path;
+  return paths;
+}
+
+SubjectSession::Reprocessed SubjectSession::reprocess(io::SubjectProfile profile, const QStringList& paths) {
+  Reprocessed r;
+  r.profile = std::move(profile);
+  r.paths = paths;
+  const tuning::LoadOptions options = tuning::loadOptionsFor(r.profile);
+  for (const QString& path : paths) {
+    try {
+      r.entries.emplace_back(loadEntry(path, options));
+    } catch (const std::exception& ex) {
+      r.entries.emplace_back(std::nullopt);
+      r.failed << qs(ex.what());
+    }
+  }
+  return r;
+}
+
+bool SubjectSession::adopt(Reprocessed result) {
+  if (!open_ || result.paths != entryPaths() || result.entries.size() != entries_.size()) return false;
+  profile_ = std::move(result.profile);
+  options_ = tuning::loadOptionsFor(profile_);
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    if (!result.entries[i]) continue;  // no longer reads: the old entry stays
+    RecordingEntry fresh = std::move(*result.entries[i]);
+    fresh.fromProfile = entries_[i].fromProfile;
+    entries_[i] = std::move(fresh);
+  }
+  updateWeinberg();
+  emit calibrationChanged();
+  emit recordingsChanged();
+  emit trialDataChanged();
+  return true;
 }
 
 QString SubjectSession::modelPath() const {

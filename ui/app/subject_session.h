@@ -56,6 +56,26 @@ class SubjectSession : public QObject {
   // Re-reads files changed on disk since they were read; returns how many.
   // A changed file that no longer reads keeps its old entry and adds a line to *errors.
   int reloadChanged(QStringList* errors);
+  // Writes `calibration` into the profile file (atomically; every other field
+  // kept) and processes every recording again with it. False with *error if
+  // the file cannot be written: then nothing changed. A recording that no
+  // longer reads keeps its old entry (and is named in *error, returning true).
+  bool writeCalibration(const signal::SensorCalibration& calibration, QString* error);
+  // writeCalibration in three steps, so that the slow middle one can run on a
+  // worker: save (changes only the file), reprocess (thread-safe: touches no
+  // member), adopt (back on the GUI thread).
+  struct Reprocessed {
+    io::SubjectProfile profile;
+    QStringList paths;  // the entries processed, in order
+    std::vector<std::optional<RecordingEntry>> entries;  // nullopt: no longer reads (the old entry stays)
+    QStringList failed;
+  };
+  [[nodiscard]] std::optional<io::SubjectProfile> saveCalibration(const signal::SensorCalibration& calibration,
+                                                                  QString* error) const;
+  [[nodiscard]] QStringList entryPaths() const;
+  [[nodiscard]] static Reprocessed reprocess(io::SubjectProfile profile, const QStringList& paths);
+  // False (nothing changed) if the list of recordings is no longer the one processed.
+  bool adopt(Reprocessed result);
 
   [[nodiscard]] bool isOpen() const noexcept { return open_; }
   [[nodiscard]] const io::SubjectProfile& profile() const noexcept { return profile_; }
@@ -78,10 +98,11 @@ class SubjectSession : public QObject {
   void subjectChanged();             // a new profile
   void recordingsChanged();          // entries added or reloaded
   void trialDataChanged();           // the walks' step data (live fit, tuning)
+  void calibrationChanged();         // the profile's calibration was rewritten (then the two above follow)
 
  private:
   // Throws io::IoError (unreadable) or std::exception.
-  [[nodiscard]] RecordingEntry loadEntry(const QString& path, const tuning::LoadOptions& options) const;
+  [[nodiscard]] static RecordingEntry loadEntry(const QString& path, const tuning::LoadOptions& options);
   void updateWeinberg();
 
   bool open_ = false;

@@ -46,9 +46,35 @@ MembershipChart::MembershipChart(QWidget* parent) : QWidget(parent) {
 }
 
 void MembershipChart::setVariable(const fis::Variable& variable) {
+  const bool rangeChanged = variable.min != variable_.min || variable.max != variable_.max;
   variable_ = variable;
   if (selected_ >= variable_.termCount()) selected_ = std::max(0, variable_.termCount() - 1);
+  if (rangeChanged) binSamples();
   update();
+}
+
+void MembershipChart::setSamples(std::vector<double> values, const QString& what) {
+  samples_ = std::move(values);
+  samplesWhat_ = what;
+  binSamples();
+  update();
+}
+
+void MembershipChart::binSamples() {
+  histogram_.assign(samples_.empty() ? 0 : kHistogramBins, 0);
+  rugTicks_ = 0;
+  outside_ = 0;
+  const double span = variable_.max - variable_.min;
+  for (double v : samples_) {
+    if (!std::isfinite(v)) continue;
+    if (v < variable_.min || v > variable_.max || !(span > 0)) {
+      ++outside_;
+      continue;
+    }
+    ++rugTicks_;
+    const int bin = std::min(kHistogramBins - 1, static_cast<int>((v - variable_.min) / span * kHistogramBins));
+    ++histogram_[static_cast<std::size_t>(bin)];
+  }
 }
 
 void MembershipChart::setSelectedTerm(int term) {
@@ -68,7 +94,7 @@ QRectF MembershipChart::plotRect() const {
   const QFontMetrics fm(font());
   const double left = fm.horizontalAdvance(QStringLiteral("0.0")) + 12.0;
   const double top = fm.height() + 8.0;
-  const double bottom = 2.0 * fm.height() + 8.0;
+  const double bottom = 2.0 * fm.height() + 8.0 + rugSpace();
   return QRectF(left, top, std::max(10.0, width() - left - 14.0), std::max(10.0, height() - top - bottom));
 }
 
@@ -162,11 +188,40 @@ void MembershipChart::paintEvent(QPaintEvent* /*event*/) {
     g.setPen(QPen(QColor(0, 0, 0, 30), 1.0, Qt::DotLine));
     g.drawLine(QPointF(x, r.top()), QPointF(x, r.bottom()));
     g.setPen(palette().color(QPalette::Text));
-    g.drawText(QRectF(x - 40, r.bottom() + 2, 80, fm.height()), Qt::AlignCenter, niceNumber(v));
+    g.drawText(QRectF(x - 40, r.bottom() + 2 + rugSpace(), 80, fm.height()), Qt::AlignCenter, niceNumber(v));
   }
-  const QString title = QString::fromStdString(variable_.name) +
-                        (variable_.unit.empty() ? QString() : QStringLiteral(" (%1)").arg(QString::fromStdString(variable_.unit)));
-  g.drawText(QRectF(r.left(), r.bottom() + fm.height() + 4, r.width(), fm.height()), Qt::AlignCenter, title);
+  QString title = QString::fromStdString(variable_.name) +
+                  (variable_.unit.empty() ? QString() : QStringLiteral(" (%1)").arg(QString::fromStdString(variable_.unit)));
+  if (!samples_.empty()) {
+    const int peak = histogram_.empty() ? 0 : *std::max_element(histogram_.begin(), histogram_.end());
+    title += tr("   |   %1 %2 (rug, histogram: tallest bar %3)").arg(rugTicks_).arg(samplesWhat_).arg(peak);
+    if (outside_ > 0) title += tr(", %1 outside the range").arg(outside_);
+  }
+  g.drawText(QRectF(r.left(), r.bottom() + fm.height() + 4 + rugSpace(), r.width(), fm.height()), Qt::AlignCenter, title);
+
+  // The data along the axis: the histogram behind the terms (tallest bar at
+  // 40 % of the plot height), the rug under the axis.
+  if (!samples_.empty() && !histogram_.empty()) {
+    const int peak = *std::max_element(histogram_.begin(), histogram_.end());
+    if (peak > 0) {
+      const double binW = r.width() / kHistogramBins;
+      g.setPen(Qt::NoPen);
+      g.setBrush(QColor(90, 110, 140, 60));
+      for (int b = 0; b < kHistogramBins; ++b) {
+        const int count = histogram_[static_cast<std::size_t>(b)];
+        if (count == 0) continue;
+        const double h = 0.4 * r.height() * count / peak;
+        g.drawRect(QRectF(r.left() + b * binW, r.bottom() - h, binW, h));
+      }
+      g.setBrush(Qt::NoBrush);
+    }
+    g.setPen(QPen(QColor(40, 40, 60, 90), 1.0));
+    for (double v : samples_) {
+      if (!std::isfinite(v) || v < variable_.min || v > variable_.max) continue;
+      const double x = toX(v);
+      g.drawLine(QPointF(x, r.bottom() + 1.5), QPointF(x, r.bottom() + rugSpace() - 1.0));
+    }
+  }
 
   // Terms: sampled curves (exact for every shape), the vertices added so corners stay sharp.
   g.save();

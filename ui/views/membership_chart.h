@@ -4,10 +4,14 @@
 // term's new parameters; ordering (a <= b <= c <= d) and the variable's range
 // are enforced while dragging, and values snap to `snapStep` when set.
 // The chart edits nothing itself: whoever owns the model applies the signal.
+// Optionally the data along the axis (e.g. a subject's step frequencies): a
+// rug (one tick per value, under the axis) and a histogram behind the terms.
 
+#include <QString>
 #include <QWidget>
 #include <array>
 #include <optional>
+#include <vector>
 
 #include "fis/variable.h"
 
@@ -26,6 +30,16 @@ class MembershipChart : public QWidget {
   void setSnapStep(double step) { snap_ = step; }  // 0: no snapping
   // A vertical marker (e.g. the rule viewer's input); NaN hides it.
   void setMarker(double x);
+  // Values drawn along the axis as a rug and a histogram (`what` names them in
+  // the caption, e.g. "step frequencies"); an empty vector hides both.
+  // Values outside the variable's range are counted in the caption, not drawn.
+  void setSamples(std::vector<double> values, const QString& what);
+  [[nodiscard]] const std::vector<double>& samples() const noexcept { return samples_; }
+  // The rug's ticks (the finite values inside the range) and the histogram's
+  // counts per bin (kHistogramBins equal bins over the range).
+  [[nodiscard]] int rugTickCount() const noexcept { return rugTicks_; }
+  [[nodiscard]] const std::vector<int>& histogram() const noexcept { return histogram_; }
+  static constexpr int kHistogramBins = 40;
 
   // Widget coordinates of a term's handle for parameter `param` (tests use it
   // to aim the mouse); nullopt if the term has no such handle.
@@ -59,6 +73,8 @@ class MembershipChart : public QWidget {
   [[nodiscard]] std::optional<Handle> handleAt(QPointF pos) const;
   [[nodiscard]] std::array<double, 4> constrained(const fis::Term& term, int param, double value) const;
   void nudgeSelected(double delta);
+  void binSamples();
+  [[nodiscard]] double rugSpace() const noexcept { return samples_.empty() ? 0.0 : 9.0; }
 
   fis::Variable variable_;
   int selected_ = 0;
@@ -68,6 +84,11 @@ class MembershipChart : public QWidget {
   std::optional<Handle> drag_;
   double dragLo_ = 0.0, dragHi_ = 0.0;  // the allowed interval of the dragged parameter
   int dragId_ = 0;
+  std::vector<double> samples_;
+  QString samplesWhat_;
+  std::vector<int> histogram_;
+  int rugTicks_ = 0;
+  int outside_ = 0;  // finite samples outside the range
 };
 
 }  // namespace stepfis::ui

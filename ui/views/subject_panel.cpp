@@ -9,12 +9,15 @@
 #include <QLabel>
 #include <QMimeData>
 #include <QPushButton>
+#include <QGroupBox>
 #include <QScrollBar>
+#include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
 
 #include "app/subject_session.h"
+#include "views/calibration_panel.h"
 
 namespace stepfis::ui {
 
@@ -58,10 +61,20 @@ SubjectPanel::SubjectPanel(SubjectSession* session, QWidget* parent) : QWidget(p
   auto* hint = new QLabel(tr("Drop recordings (.csv + .json) here to add them. Double-click one to plot it."), this);
   buttons->addWidget(hint);
 
+  calibration_ = new CalibrationPanel(session_, this);
+  auto* calibrationBox = new QGroupBox(tr("Sensor calibration from the calibration recordings"), this);
+  auto* calibrationLayout = new QVBoxLayout(calibrationBox);
+  calibrationLayout->addWidget(calibration_);
+  auto* split = new QSplitter(Qt::Vertical, this);
+  split->addWidget(table_);
+  split->addWidget(calibrationBox);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 1);
+
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(profile_);
   layout->addLayout(buttons);
-  layout->addWidget(table_, 1);
+  layout->addWidget(split, 1);
 
   connect(session_, &SubjectSession::subjectChanged, this, &SubjectPanel::refreshProfile);
   connect(session_, &SubjectSession::trialDataChanged, this, &SubjectPanel::refreshProfile);  // K may be refitted

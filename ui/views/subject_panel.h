@@ -3,7 +3,9 @@
 // trial's metadata (kind, marker length, cadence, reference and detected
 // steps, distance, warnings). Recordings are added with the button or by
 // dropping .csv/.json files on the panel; the window does the adding (and
-// reports failures through its MessageSink).
+// reports failures through its MessageSink). Below the list, the
+// calibration recordings can be run through the calibration estimator
+// (CalibrationPanel: residuals, parameters beside the profile's, Write).
 
 #include <QStringList>
 #include <QWidget>
@@ -13,6 +15,7 @@ class QTableWidget;
 
 namespace stepfis::ui {
 
+class CalibrationPanel;
 class SubjectSession;
 
 class SubjectPanel : public QWidget {
@@ -25,6 +28,7 @@ class SubjectPanel : public QWidget {
 
   [[nodiscard]] QTableWidget* table() const noexcept { return table_; }
   [[nodiscard]] QLabel* profileLabel() const noexcept { return profile_; }
+  [[nodiscard]] CalibrationPanel* calibrationPanel() const noexcept { return calibration_; }
   // The selected recording's index in the session, or -1.
   [[nodiscard]] int selectedRecording() const;
   void selectRecording(int index);
@@ -47,6 +51,7 @@ class SubjectPanel : public QWidget {
   SubjectSession* session_;
   QLabel* profile_;
   QTableWidget* table_;
+  CalibrationPanel* calibration_;
 };
 
 }  // namespace stepfis::ui

@@ -1,12 +1,20 @@
 #include "views/surface_3d_view.h"
 
+#include <QFile>
 #include <QGuiApplication>
+#include <QHash>
 #include <QLabel>
+#include <QTemporaryDir>
+#include <QTextStream>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <QtDataVisualization/Q3DSurface>
+#include <QtDataVisualization/QCustom3DItem>
 #include <QtDataVisualization/QSurface3DSeries>
 #include <QtDataVisualization/QSurfaceDataProxy>
 #include <QtDataVisualization/QValue3DAxis>
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "models/term_colors.h"
@@ -19,10 +27,25 @@ bool platformHasOpenGL() {
   return p != QLatin1String("offscreen") && p != QLatin1String("minimal");
 }
 
+namespace {
+constexpr int kTexelsPerColour = 8;  // a block per colour, so filtering never mixes two
+constexpr double kPointRadius = 0.018;  // of the half box (mesh coordinates span -1 .. 1)
+}  // namespace
+
 struct Surface3DView::Impl {
   Q3DSurface* graph = nullptr;  // owned by the window container
   QSurface3DSeries* series = nullptr;
   QLabel* placeholder = nullptr;
+  // The step markers: one custom item (owned by the graph once added).
+  std::vector<Surface3DPoint> points;
+  QCustom3DItem* pointsItem = nullptr;
+  std::unique_ptr<QTemporaryDir> meshDir;
+  QStringList meshFiles;  // the newest last; older ones are removed once replaced twice
+  int meshSerial = 0;
+  int drawn = 0;
+  QTimer* rebuild = nullptr;
+  bool hasRange = false;
+  double xMin = 0, xMax = 1, yMin = 0, yMax = 1, zMin = 0, zMax = 1;
 };
 
 Surface3DView::Surface3DView(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
@@ -57,6 +80,10 @@ Surface3DView::Surface3DView(QWidget* parent) : QWidget(parent), impl_(std::make
   impl_->graph->activeTheme()->setType(Q3DTheme::ThemeQt);
   impl_->graph->scene()->activeCamera()->setCameraPreset(Q3DCamera::CameraPresetIsometricRight);
   impl_->graph->setHorizontalAspectRatio(1.0);
+  impl_->rebuild = new QTimer(this);
+  impl_->rebuild->setSingleShot(true);
+  impl_->rebuild->setInterval(30);  // coalesces the model changes of a drag
+  connect(impl_->rebuild, &QTimer::timeout, this, &Surface3DView::rebuildPoints);
 }
 
 Surface3DView::~Surface3DView() = default;
@@ -85,6 +112,128 @@ void Surface3DView::setGrid(const SurfaceGrid& grid, const QString& xLabel, cons
   impl_->graph->axisY()->setTitle(zLabel);
   impl_->graph->axisY()->setTitleVisible(true);
   impl_->graph->axisY()->setRange(static_cast<float>(grid.zMin), static_cast<float>(grid.zMax));
+  const bool rangeChanged = !impl_->hasRange || impl_->xMin != grid.xMin || impl_->xMax != grid.xMax ||
+                            impl_->yMin != grid.yMin || impl_->yMax != grid.yMax || impl_->zMin != grid.zMin ||
+                            impl_->zMax != grid.zMax;
+  impl_->hasRange = true;
+  impl_->xMin = grid.xMin;
+  impl_->xMax = grid.xMax;
+  impl_->yMin = grid.yMin;
+  impl_->yMax = grid.yMax;
+  impl_->zMin = grid.zMin;
+  impl_->zMax = grid.zMax;
+  if (rangeChanged && !impl_->points.empty()) impl_->rebuild->start();
+}
+
+void Surface3DView::setPoints(std::vector<Surface3DPoint> points) {
+  impl_->points = std::move(points);
+  if (impl_->graph != nullptr) impl_->rebuild->start();
+}
+
+const std::vector<Surface3DPoint>& Surface3DView::points() const noexcept { return impl_->points; }
+
+int Surface3DView::drawnPointCount() const noexcept { return impl_->drawn; }
+
+void Surface3DView::rebuildPoints() {
+  Impl& d = *impl_;
+  if (d.graph == nullptr) return;
+  if (!d.meshDir) d.meshDir = std::make_unique<QTemporaryDir>();
+  // Points inside the box, in mesh coordinates: -1 .. 1 spans each axis range.
+  // Data Visualization: X = input 0, Y (up) = output, Z = input 1; its Z
+  // translation runs against the data, hence the sign.
+  struct Placed {
+    double x, y, z;
+    int colour;
+  };
+  std::vector<Placed> placed;
+  QHash<QRgb, int> colourIndex;
+  QList<QColor> colours;
+  const auto norm = [](double v, double lo, double hi) { return hi > lo ? 2.0 * (v - lo) / (hi - lo) - 1.0 : 0.0; };
+  for (const Surface3DPoint& p : d.points) {
+    if (!d.hasRange || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    if (p.x < d.xMin || p.x > d.xMax || p.y < d.yMin || p.y > d.yMax) continue;
+    // Quantised so that the palette texture stays small.
+    const QColor q(p.color.red() & 0xF0, p.color.green() & 0xF0, p.color.blue() & 0xF0);
+    auto it = colourIndex.find(q.rgb());
+    if (it == colourIndex.end()) {
+      it = colourIndex.insert(q.rgb(), static_cast<int>(colours.size()));
+      colours.push_back(q);
+    }
+    placed.push_back({norm(p.x, d.xMin, d.xMax), std::clamp(norm(p.z, d.zMin, d.zMax), -1.0, 1.0),
+                      -norm(p.y, d.yMin, d.yMax), it.value()});
+  }
+  if (placed.empty()) {
+    if (d.pointsItem != nullptr) d.pointsItem->setVisible(false);
+    d.drawn = 0;
+    return;
+  }
+  // The octahedra look round on screen: Y is drawn 1/aspectRatio as long as X and Z.
+  const double rx = kPointRadius;
+  const double ry = kPointRadius * static_cast<double>(d.graph->aspectRatio());
+  const double rz = kPointRadius;
+  const QString file = d.meshDir->filePath(QStringLiteral("steps-%1.obj").arg(++d.meshSerial));
+  {
+    QFile f(file);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate)) return;
+    QTextStream out(&f);
+    out.setRealNumberNotation(QTextStream::FixedNotation);
+    out.setRealNumberPrecision(5);
+    static const int kSigns[8][3] = {{1, 1, 1}, {-1, 1, 1}, {-1, -1, 1}, {1, -1, 1},
+                                     {1, 1, -1}, {-1, 1, -1}, {-1, -1, -1}, {1, -1, -1}};
+    for (const auto& s : kSigns) out << "vn " << s[0] * 0.57735 << ' ' << s[1] * 0.57735 << ' ' << s[2] * 0.57735 << '\n';
+    for (const Placed& p : placed) {
+      out << "v " << p.x + rx << ' ' << p.y << ' ' << p.z << '\n';
+      out << "v " << p.x - rx << ' ' << p.y << ' ' << p.z << '\n';
+      out << "v " << p.x << ' ' << p.y + ry << ' ' << p.z << '\n';
+      out << "v " << p.x << ' ' << p.y - ry << ' ' << p.z << '\n';
+      out << "v " << p.x << ' ' << p.y << ' ' << p.z + rz << '\n';
+      out << "v " << p.x << ' ' << p.y << ' ' << p.z - rz << '\n';
+      out << "vt " << (p.colour + 0.5) / static_cast<double>(colours.size()) << " 0.5\n";
+    }
+    // Vertex order +x -x +y -y +z -z; faces wound outwards, one per octant.
+    static const int kFaces[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+    for (std::size_t k = 0; k < placed.size(); ++k) {
+      const std::size_t v0 = 6 * k + 1, t = k + 1;
+      for (int face = 0; face < 8; ++face) {
+        out << 'f';
+        for (int c = 0; c < 3; ++c) out << ' ' << v0 + static_cast<std::size_t>(kFaces[face][c]) << '/' << t << '/' << face + 1;
+        out << '\n';
+      }
+    }
+  }
+  QImage texture(static_cast<int>(colours.size()) * kTexelsPerColour, kTexelsPerColour, QImage::Format_RGB32);
+  for (int c = 0; c < colours.size(); ++c)
+    for (int i = 0; i < kTexelsPerColour; ++i)
+      for (int j = 0; j < kTexelsPerColour; ++j) texture.setPixelColor(c * kTexelsPerColour + i, j, colours[c]);
+  const QVector3D centre(static_cast<float>(0.5 * (d.xMin + d.xMax)), static_cast<float>(0.5 * (d.zMin + d.zMax)),
+                         static_cast<float>(0.5 * (d.yMin + d.yMax)));
+  const QVector3D span(static_cast<float>(d.xMax - d.xMin), static_cast<float>(d.zMax - d.zMin),
+                       static_cast<float>(d.yMax - d.yMin));
+  const bool created = d.pointsItem == nullptr;
+  if (created) {
+    d.pointsItem = new QCustom3DItem;
+    d.pointsItem->setPositionAbsolute(false);
+    d.pointsItem->setScalingAbsolute(false);  // scaling in data units: the mesh's -1 .. 1 spans the axes
+    d.pointsItem->setShadowCasting(false);
+  }
+  d.pointsItem->setPosition(centre);
+  d.pointsItem->setScaling(span);
+  d.pointsItem->setTextureImage(texture);
+  d.pointsItem->setMeshFile(file);
+  d.pointsItem->setVisible(true);
+  if (created) {
+    d.graph->addCustomItem(d.pointsItem);  // the graph owns it
+    // The renderer takes the texture when it first meets the item and then
+    // also applies the pending texture change, by then emptied (the points
+    // came out black): hand the texture over again once it has drawn a frame.
+    QTimer::singleShot(150, this, [this, texture] {
+      if (impl_->pointsItem != nullptr) impl_->pointsItem->setTextureImage(texture);
+    });
+  }
+  d.drawn = static_cast<int>(placed.size());
+  // The renderer reads the file on its next frame: keep the previous one too.
+  d.meshFiles << file;
+  while (d.meshFiles.size() > 2) QFile::remove(d.meshFiles.takeFirst());
 }
 
 QImage Surface3DView::renderImage() const {
