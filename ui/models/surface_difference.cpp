@@ -19,34 +19,6 @@ std::optional<InputBox> commonInputBox(const fis::Engine& a, const fis::Engine& 
   return box;
 }
 
-SurfaceGrid computeSurfaceOver(const fis::Engine& engine, int n, const InputBox& box) {
-  SurfaceGrid g;
-  if (engine.inputCount() != 2 || n < 2 || !fis::validate(engine).ok()) return g;
-  g.n = n;
-  g.xMin = box.xMin;
-  g.xMax = box.xMax;
-  g.yMin = box.yMin;
-  g.yMax = box.yMax;
-  g.zMin = engine.output.min;
-  g.zMax = engine.output.max;
-  fis::Evaluator ev(engine);
-  const auto cells = static_cast<std::size_t>(n) * static_cast<std::size_t>(n);
-  g.z.resize(cells);
-  g.noRule.resize(cells);
-  const double fallback = fis::fallbackValue(engine);
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      const double in[2] = {g.x(i), g.y(j)};
-      const double v = ev.evaluate(in);
-      const auto k = static_cast<std::size_t>(i * n + j);
-      g.z[k] = v;
-      // Only a value equal to the fallback can be a point where no rule fires.
-      g.noRule[k] = v == fallback ? static_cast<char>(ev.evaluateDetailed(in).noRuleFired) : 0;
-    }
-  }
-  return g;
-}
-
 SurfaceDifference surfaceDifference(const SurfaceGrid& a, const SurfaceGrid& b) {
   SurfaceDifference d;
   if (!a.valid() || !b.valid() || a.n != b.n || a.xMin != b.xMin || a.xMax != b.xMax || a.yMin != b.yMin ||

@@ -12,19 +12,9 @@
 
 namespace stepfis::ui {
 
-struct InputBox {
-  double xMin = 0, xMax = 1;  // input 0 (frequency)
-  double yMin = 0, yMax = 1;  // input 1 (strength)
-  bool operator==(const InputBox&) const = default;
-};
-
 // The inputs both two-input models cover; nullopt when they do not overlap
 // (or a model does not have two inputs).
 [[nodiscard]] std::optional<InputBox> commonInputBox(const fis::Engine& a, const fis::Engine& b);
-
-// Like computeSurface, on `box` instead of the model's own input ranges.
-// An invalid model gives an empty grid.
-[[nodiscard]] SurfaceGrid computeSurfaceOver(const fis::Engine& engine, int n, const InputBox& box);
 
 struct SurfaceDifference {
   int n = 0;

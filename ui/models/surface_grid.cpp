@@ -6,13 +6,18 @@
 namespace stepfis::ui {
 
 SurfaceGrid computeSurface(const fis::Engine& engine, int n) {
+  if (engine.inputCount() != 2) return {};
+  return computeSurfaceOver(engine, n, {engine.inputs[0].min, engine.inputs[0].max, engine.inputs[1].min, engine.inputs[1].max});
+}
+
+SurfaceGrid computeSurfaceOver(const fis::Engine& engine, int n, const InputBox& box) {
   SurfaceGrid g;
   if (engine.inputCount() != 2 || n < 2 || !fis::validate(engine).ok()) return g;
   g.n = n;
-  g.xMin = engine.inputs[0].min;
-  g.xMax = engine.inputs[0].max;
-  g.yMin = engine.inputs[1].min;
-  g.yMax = engine.inputs[1].max;
+  g.xMin = box.xMin;
+  g.xMax = box.xMax;
+  g.yMin = box.yMin;
+  g.yMax = box.yMax;
   g.zMin = engine.output.min;
   g.zMax = engine.output.max;
   fis::Evaluator ev(engine);

@@ -22,8 +22,17 @@ struct SurfaceGrid {
   [[nodiscard]] double at(int i, int j) const { return z.at(static_cast<std::size_t>(i * n + j)); }
 };
 
-// Evaluates a two-input model on the grid. An invalid model (or one without
-// two inputs) gives an empty grid: the views then say why instead of drawing.
+struct InputBox {
+  double xMin = 0, xMax = 1;  // input 0 (frequency)
+  double yMin = 0, yMax = 1;  // input 1 (strength)
+  bool operator==(const InputBox&) const = default;
+};
+
+// Evaluates a two-input model on the grid over its own input ranges. An
+// invalid model (or one without two inputs) gives an empty grid: the views
+// then say why instead of drawing.
 [[nodiscard]] SurfaceGrid computeSurface(const fis::Engine& engine, int n);
+// The same on `box` instead of the model's own input ranges (the compare view).
+[[nodiscard]] SurfaceGrid computeSurfaceOver(const fis::Engine& engine, int n, const InputBox& box);
 
 }  // namespace stepfis::ui

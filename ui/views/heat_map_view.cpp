@@ -1,5 +1,7 @@
 #include "views/heat_map_view.h"
 
+#include "views/map_axes.h"
+
 #include <QMouseEvent>
 #include <QPainter>
 #include <array>
@@ -159,24 +161,7 @@ void HeatMapView::paintEvent(QPaintEvent* /*event*/) {
 
   // Axes.
   g.setPen(palette().color(QPalette::Text));
-  g.drawRect(r);
-  for (int k = 0; k <= 5; ++k) {
-    const double x = grid_.xMin + (grid_.xMax - grid_.xMin) * k / 5;
-    const double y = grid_.yMin + (grid_.yMax - grid_.yMin) * k / 5;
-    const QPointF px = toWidget(x, grid_.yMin);
-    const QPointF py = toWidget(grid_.xMin, y);
-    g.drawLine(px, px + QPointF(0, 4));
-    g.drawText(QRectF(px.x() - 30, r.bottom() + 5, 60, fm.height()), Qt::AlignCenter, QString::number(x, 'g', 3));
-    g.drawLine(py, py - QPointF(4, 0));
-    g.drawText(QRectF(0, py.y() - fm.height() / 2.0, r.left() - 6, fm.height()), Qt::AlignRight | Qt::AlignVCenter,
-               QString::number(y, 'g', 3));
-  }
-  g.drawText(QRectF(r.left(), r.bottom() + fm.height() + 6, r.width(), fm.height()), Qt::AlignCenter, xLabel_);
-  g.save();
-  g.translate(fm.height() / 2.0 + 2, r.center().y());
-  g.rotate(-90);
-  g.drawText(QRectF(-r.height() / 2, -fm.height() / 2.0, r.height(), fm.height()), Qt::AlignCenter, yLabel_);
-  g.restore();
+  drawMapAxes(g, r, {grid_.xMin, grid_.xMax, grid_.yMin, grid_.yMax}, xLabel_, yLabel_);
 
   // Colour bar.
   const QRectF bar(r.right() + 12, r.top(), 14, r.height());
