@@ -12,8 +12,8 @@
 #include "cli/commands.h"
 #include "io/recording_reader.h"
 #include "io/subject_profile.h"
+#include "signal/calibrate_recording.h"
 #include "signal/calibration_fit.h"
-#include "signal/process_recording.h"
 
 namespace stepfis::cli {
 
@@ -79,22 +79,12 @@ int cmdCalibrate(const std::vector<std::string>& argv) {
                  rec.info.subject.c_str(), profile.id.c_str());
   for (const auto& w : rec.warnings) std::fprintf(stderr, "stepfis calibrate: warning: %s: %s\n", w.where.c_str(), w.message.c_str());
 
-  const double rate = signal::measuredSampleRate(rec);
-  signal::CalibrationFit fit;
-  double reference = 1.0;
+  const signal::RecordingCalibration result =
+      signal::calibrateRecording(rec, triad == "accel" ? signal::CalibrationTriad::Accel : signal::CalibrationTriad::Gyro);
+  const signal::CalibrationFit& fit = result.fit;
+  const double rate = result.sampleRateHz;
+  const double reference = result.reference;
   const char* unit = triad == "accel" ? "g" : "deg/s";
-  try {
-    if (triad == "accel") {
-      fit = signal::calibrateAccelerometer(rec.samples, rate);
-    } else {
-      if (!rec.info.turntableRateDps)
-        throw std::runtime_error(rec.jsonPath.string() + ": field 'turntable_rate_dps' is required for gyro calibration");
-      reference = *rec.info.turntableRateDps;
-      fit = signal::calibrateGyroscope(rec.samples, rate, reference);
-    }
-  } catch (const signal::CalibrationError& e) {
-    throw std::runtime_error(rec.csvPath.string() + ": " + e.what());
-  }
 
   (triad == "accel" ? profile.calibration.accel : profile.calibration.gyro) = fit.calibration;
   if (!dryRun) io::saveProfile(profile, profilePath);

@@ -7,6 +7,7 @@ target_sources(stepfis_core PRIVATE
 target_sources(stepfis_core PRIVATE
   calibration_model.cpp
   calibration_fit.cpp
+  calibrate_recording.cpp
   steady_segments.cpp
   butterworth.cpp
   attitude_filter.cpp

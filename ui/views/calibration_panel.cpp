@@ -15,8 +15,8 @@
 
 #include "app/subject_session.h"
 #include "io/recording_reader.h"
+#include "signal/calibrate_recording.h"
 #include "signal/calibration_model.h"
-#include "signal/process_recording.h"
 #include "views/residual_bars.h"
 
 namespace stepfis::ui {
@@ -34,20 +34,13 @@ CalibrationOutcome runCalibration(const QString& recordingJson, bool accel, cons
   out.accel = accel;
   out.profileCalibration = profileCalibration;
   try {
-    // As cmd_calibrate: the reader, the measured rate, the default options.
+    // What `stepfis calibrate` runs.
     const io::Recording rec = io::readRecording(recordingJson.toStdString());
-    const std::string want = accel ? "accel-calibration" : "gyro-calibration";
-    if (rec.info.kind != want)
-      throw std::runtime_error(rec.jsonPath.string() + ": kind is '" + rec.info.kind + "', not '" + want + "'");
-    out.sampleRateHz = signal::measuredSampleRate(rec);
-    if (accel) {
-      out.fit = signal::calibrateAccelerometer(rec.samples, out.sampleRateHz);
-    } else {
-      if (!rec.info.turntableRateDps)
-        throw std::runtime_error(rec.jsonPath.string() + ": field 'turntable_rate_dps' is required for gyro calibration");
-      out.reference = *rec.info.turntableRateDps;
-      out.fit = signal::calibrateGyroscope(rec.samples, out.sampleRateHz, out.reference);
-    }
+    signal::RecordingCalibration result =
+        signal::calibrateRecording(rec, accel ? signal::CalibrationTriad::Accel : signal::CalibrationTriad::Gyro);
+    out.sampleRateHz = result.sampleRateHz;
+    out.reference = result.reference;
+    out.fit = std::move(result.fit);
     // The same segments corrected with the profile's model.
     const signal::TriadCorrector corrector(profileCalibration);
     double sumSq = 0.0;
