@@ -26,6 +26,7 @@
 
 #include "app/main_window.h"
 #include "app/message_sink.h"
+#include "scripted_sink.h"
 #include "app/model_document.h"
 #include "app/subject_session.h"
 #include "fis/evaluator.h"
@@ -51,25 +52,6 @@ using namespace stepfis;
 using namespace stepfis::ui;
 
 namespace {
-
-struct SinkLog {
-  QStringList errors;
-  QString openAnswer;
-};
-
-class ScriptedSink final : public MessageSink {
- public:
-  explicit ScriptedSink(SinkLog& log) : log_(log) {}
-  void error(QWidget*, const QString& title, const QString& text) override { log_.errors << title + ": " + text; }
-  void information(QWidget*, const QString&, const QString&) override {}
-  SaveChoice askSaveChanges(QWidget*, const QString&) override { return SaveChoice::Discard; }
-  bool askYesNo(QWidget*, const QString&, const QString&) override { return false; }
-  QString openFileName(QWidget*, const QString&, const QString&) override { return log_.openAnswer; }
-  QString saveFileName(QWidget*, const QString&, const QString&, const QString&) override { return {}; }
-
- private:
-  SinkLog& log_;
-};
 
 const QString kSource = QStringLiteral(STEPFIS_SOURCE_DIR);
 QString demoProfile() { return kSource + QStringLiteral("/subject_profiles/demo-subject.json"); }
@@ -115,7 +97,7 @@ class TestCompareTrajectory : public QObject {
 
  private:
   QTemporaryDir dir_;
-  SinkLog log_;
+  test::SinkLog log_;
   std::unique_ptr<MainWindow> window_;
 
   QString path(const QString& name) const { return dir_.filePath(name); }
@@ -144,11 +126,11 @@ class TestCompareTrajectory : public QObject {
   }
 
   void init() {
-    log_ = SinkLog{};
+    log_ = test::SinkLog{};
     MainWindowOptions options;
     options.autosaveDirectory = path(QStringLiteral("autosave"));
     window_ = std::make_unique<MainWindow>(options);
-    window_->setMessageSink(std::make_unique<ScriptedSink>(log_));
+    window_->setMessageSink(std::make_unique<test::ScriptedSink>(log_));
     window_->show();
   }
 

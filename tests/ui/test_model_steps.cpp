@@ -30,6 +30,7 @@
 
 #include "app/main_window.h"
 #include "app/message_sink.h"
+#include "scripted_sink.h"
 #include "app/model_document.h"
 #include "app/subject_session.h"
 #include "fis/evaluator.h"
@@ -51,20 +52,6 @@ using namespace stepfis;
 using namespace stepfis::ui;
 
 namespace {
-
-class QuietSink final : public MessageSink {
- public:
-  explicit QuietSink(QStringList& errors) : errors_(errors) {}
-  void error(QWidget*, const QString& title, const QString& text) override { errors_ << title + ": " + text; }
-  void information(QWidget*, const QString&, const QString&) override {}
-  SaveChoice askSaveChanges(QWidget*, const QString&) override { return SaveChoice::Discard; }
-  bool askYesNo(QWidget*, const QString&, const QString&) override { return false; }
-  QString openFileName(QWidget*, const QString&, const QString&) override { return {}; }
-  QString saveFileName(QWidget*, const QString&, const QString&, const QString&) override { return {}; }
-
- private:
-  QStringList& errors_;
-};
 
 const QString kSource = QStringLiteral(STEPFIS_SOURCE_DIR);
 QString demoProfile() { return kSource + QStringLiteral("/subject_profiles/demo-subject.json"); }
@@ -111,7 +98,7 @@ class TestModelSteps : public QObject {
 
  private:
   QTemporaryDir dir_;
-  QStringList errors_;
+  test::SinkLog log_;
   std::unique_ptr<MainWindow> window_;
   QString profileCopy_;  // the demo profile with absolute paths, in dir_ (Write may change it)
 
@@ -160,11 +147,11 @@ class TestModelSteps : public QObject {
   }
 
   void init() {
-    errors_.clear();
+    log_ = test::SinkLog{};
     MainWindowOptions options;
     options.autosaveDirectory = dir_.filePath(QStringLiteral("autosave"));
     window_ = std::make_unique<MainWindow>(options);
-    window_->setMessageSink(std::make_unique<QuietSink>(errors_));
+    window_->setMessageSink(std::make_unique<test::ScriptedSink>(log_));
     window_->show();
   }
 
@@ -375,7 +362,7 @@ class TestModelSteps : public QObject {
     qInfo("stepfis calibrate %s: rms %s %%, max %s %%", qPrintable(triad), qPrintable(m.captured(1)), qPrintable(m.captured(2)));
     const QString label = cal->summaryLabel()->text();
     QVERIFY2(label.contains(QStringLiteral("rms <b>%1 %</b>, max %2 %").arg(m.captured(1), m.captured(2))), qPrintable(label));
-    QVERIFY(errors_.isEmpty());
+    QVERIFY(log_.errors.isEmpty());
 
     // STEPFIS_SCREENSHOT_DIR=docs/screenshots refreshes the subject panel's picture (after the accel run).
     const QString shots = qEnvironmentVariable("STEPFIS_SCREENSHOT_DIR");
@@ -459,7 +446,7 @@ class TestModelSteps : public QObject {
     QVERIFY(restored.calibration == original.calibration);
     QVERIFY(window_->session()->profile().calibration == original.calibration);
     QVERIFY(!cal->restoreButton()->isEnabled());
-    QVERIFY(errors_.isEmpty());
+    QVERIFY(log_.errors.isEmpty());
   }
 };
 

@@ -28,6 +28,7 @@
 
 #include "app/main_window.h"
 #include "app/message_sink.h"
+#include "scripted_sink.h"
 #include "app/model_document.h"
 #include "app/subject_session.h"
 #include "io/model_file.h"
@@ -48,26 +49,6 @@ using namespace stepfis;
 using namespace stepfis::ui;
 
 namespace {
-
-struct SinkLog {
-  QStringList errors;
-  QStringList infos;
-  QString saveAnswerPath;
-};
-
-class RecordingSink final : public MessageSink {
- public:
-  explicit RecordingSink(SinkLog& log) : log_(log) {}
-  void error(QWidget*, const QString& title, const QString& text) override { log_.errors << title + ": " + text; }
-  void information(QWidget*, const QString& title, const QString& text) override { log_.infos << title + ": " + text; }
-  SaveChoice askSaveChanges(QWidget*, const QString&) override { return SaveChoice::Discard; }
-  bool askYesNo(QWidget*, const QString&, const QString&) override { return false; }
-  QString openFileName(QWidget*, const QString&, const QString&) override { return {}; }
-  QString saveFileName(QWidget*, const QString&, const QString&, const QString&) override { return log_.saveAnswerPath; }
-
- private:
-  SinkLog& log_;
-};
 
 const QString kSource = QStringLiteral(STEPFIS_SOURCE_DIR);
 QString demoProfile() { return kSource + QStringLiteral("/subject_profiles/demo-subject.json"); }
@@ -133,7 +114,7 @@ class TestSubject : public QObject {
 
  private:
   QTemporaryDir dir_;
-  SinkLog log_;
+  test::SinkLog log_;
   std::unique_ptr<MainWindow> window_;
 
   QString path(const QString& name) const { return dir_.filePath(name); }
@@ -150,11 +131,11 @@ class TestSubject : public QObject {
   }
 
   void init() {
-    log_ = SinkLog{};
+    log_ = test::SinkLog{};
     MainWindowOptions options;
     options.autosaveDirectory = path(QStringLiteral("autosave"));
     window_ = std::make_unique<MainWindow>(options);
-    window_->setMessageSink(std::make_unique<RecordingSink>(log_));
+    window_->setMessageSink(std::make_unique<test::ScriptedSink>(log_));
     window_->show();
   }
 
@@ -451,7 +432,7 @@ class TestSubject : public QObject {
       QVERIFY(panel->accuracyLabel()->text().contains(QStringLiteral("max |error|")));
       const QString variant = panel->variantBox()->currentData().toString();
       const QString header = path(QStringLiteral("step_length_%1.h").arg(variant));
-      log_.saveAnswerPath = header;
+      log_.saveAnswer = header;
       QFile::remove(header);
       emit panel->saveRequested();  // what the button does: the window asks for the name, then saves
       QVERIFY2(QFile::exists(header), qPrintable(log_.errors.join('\n')));
