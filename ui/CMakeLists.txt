@@ -20,7 +20,7 @@ add_library(stepfis_ui STATIC
   views/membership_editor.cpp
   views/rule_table_view.cpp
   views/heat_map_view.cpp
-  views/map_axes.cpp
+  views/map_painting.cpp
   views/surface_3d_view.cpp
   views/surface_panel.cpp
   views/rule_viewer.cpp

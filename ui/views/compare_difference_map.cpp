@@ -1,6 +1,6 @@
 #include "views/compare_difference_map.h"
 
-#include "views/map_axes.h"
+#include "views/map_painting.h"
 
 #include <QMouseEvent>
 #include <QPainter>
@@ -95,13 +95,7 @@ void CompareDifferenceMap::paintEvent(QPaintEvent* /*event*/) {
     return;
   }
   const QRectF r = plotRect();
-  const double cellW = r.width() / (diff_.n - 1);
-  const double cellH = r.height() / (diff_.n - 1);
-  g.save();
-  g.setClipRect(r);
-  g.setRenderHint(QPainter::SmoothPixmapTransform);
-  g.drawImage(r.adjusted(-cellW / 2, -cellH / 2, cellW / 2, cellH / 2), image_);
-  g.restore();
+  drawGridImage(g, r, diff_.n, image_);
   g.setRenderHint(QPainter::Antialiasing);
 
   // The zero contour (marching squares), where the models agree, when they differ at all.

@@ -1,6 +1,6 @@
 #include "views/heat_map_view.h"
 
-#include "views/map_axes.h"
+#include "views/map_painting.h"
 
 #include <QMouseEvent>
 #include <QPainter>
@@ -97,18 +97,12 @@ void HeatMapView::paintEvent(QPaintEvent* /*event*/) {
     return;
   }
   const QRectF r = plotRect();
-  // Each grid value is the colour at a grid point, so pixel centres sit on the
-  // plot's edges: map the image's pixel centres (0.5 .. n-0.5) onto r.
-  const double cellW = r.width() / (grid_.n - 1);
-  const double cellH = r.height() / (grid_.n - 1);
-  g.save();
-  g.setClipRect(r);
-  g.setRenderHint(QPainter::SmoothPixmapTransform);
-  g.drawImage(r.adjusted(-cellW / 2, -cellH / 2, cellW / 2, cellH / 2), image_);
-  g.restore();
+  drawGridImage(g, r, grid_.n, image_);
   g.setRenderHint(QPainter::Antialiasing);
 
-  // No-rule points.
+  // No-rule points, one cell around each.
+  const double cellW = r.width() / (grid_.n - 1);
+  const double cellH = r.height() / (grid_.n - 1);
   g.setPen(Qt::NoPen);
   g.setBrush(QBrush(QColor(255, 255, 255, 180), Qt::DiagCrossPattern));
   for (int i = 0; i < grid_.n; ++i)

@@ -1,6 +1,16 @@
-#include "views/map_axes.h"
+#include "views/map_painting.h"
 
 namespace stepfis::ui {
+
+void drawGridImage(QPainter& g, const QRectF& r, int n, const QImage& image) {
+  const double cellW = r.width() / (n - 1);
+  const double cellH = r.height() / (n - 1);
+  g.save();
+  g.setClipRect(r);
+  g.setRenderHint(QPainter::SmoothPixmapTransform);
+  g.drawImage(r.adjusted(-cellW / 2, -cellH / 2, cellW / 2, cellH / 2), image);
+  g.restore();
+}
 
 void drawMapAxes(QPainter& g, const QRectF& r, const InputBox& b, const QString& xLabel, const QString& yLabel) {
   const QFontMetrics fm = g.fontMetrics();
