@@ -101,24 +101,9 @@ void CompareDifferenceMap::paintEvent(QPaintEvent* /*event*/) {
   // The zero contour (marching squares), where the models agree, when they differ at all.
   if (diff_.maxAbs > 1e-9) {
     g.setPen(QPen(QColor(60, 60, 60, 160), 1.0, Qt::DashLine));
-    for (int i = 0; i + 1 < diff_.n; ++i) {
-      for (int j = 0; j + 1 < diff_.n; ++j) {
-        const std::array<double, 4> z{diff_.at(i, j), diff_.at(i + 1, j), diff_.at(i + 1, j + 1), diff_.at(i, j + 1)};
-        const std::array<QPointF, 4> p{toWidget(diff_.x(i), diff_.y(j)), toWidget(diff_.x(i + 1), diff_.y(j)),
-                                       toWidget(diff_.x(i + 1), diff_.y(j + 1)), toWidget(diff_.x(i), diff_.y(j + 1))};
-        std::array<QPointF, 4> cross;
-        int nc = 0;
-        for (std::size_t e = 0; e < 4; ++e) {
-          const double za = z[e], zb = z[(e + 1) % 4];
-          if ((za < 0) != (zb < 0)) {
-            const double t = za / (za - zb);
-            cross[static_cast<std::size_t>(nc++)] = p[e] + t * (p[(e + 1) % 4] - p[e]);
-          }
-        }
-        if (nc >= 2) g.drawLine(cross[0], cross[1]);
-        if (nc == 4) g.drawLine(cross[2], cross[3]);
-      }
-    }
+    drawContour(
+        g, diff_.n, 0.0, [this](int i, int j) { return diff_.at(i, j); },
+        [this](int i, int j) { return toWidget(diff_.x(i), diff_.y(j)); });
     // Where |B - A| is largest.
     const QPointF m = toWidget(diff_.maxX, diff_.maxY);
     g.setPen(QPen(Qt::black, 2.0));

@@ -117,27 +117,9 @@ void HeatMapView::paintEvent(QPaintEvent* /*event*/) {
     for (double level = first; level <= grid_.zMax; level += contourStep_) {
       const bool major = std::fmod(std::abs(level), 2 * contourStep_) < 1e-9;
       g.setPen(QPen(QColor(255, 255, 255, major ? 220 : 130), major ? 1.4 : 0.9));
-      for (int i = 0; i + 1 < grid_.n; ++i) {
-        for (int j = 0; j + 1 < grid_.n; ++j) {
-          const std::array<double, 4> z{grid_.at(i, j), grid_.at(i + 1, j), grid_.at(i + 1, j + 1), grid_.at(i, j + 1)};
-          const std::array<QPointF, 4> p{toWidget(grid_.x(i), grid_.y(j)), toWidget(grid_.x(i + 1), grid_.y(j)),
-                                         toWidget(grid_.x(i + 1), grid_.y(j + 1)), toWidget(grid_.x(i), grid_.y(j + 1))};
-          std::array<QPointF, 4> cross;
-          int nc = 0;
-          for (int e = 0; e < 4; ++e) {
-            const double za = z[static_cast<std::size_t>(e)];
-            const double zb = z[static_cast<std::size_t>((e + 1) % 4)];
-            if ((za < level) != (zb < level)) {
-              const double t = (level - za) / (zb - za);
-              const QPointF& a = p[static_cast<std::size_t>(e)];
-              const QPointF& b = p[static_cast<std::size_t>((e + 1) % 4)];
-              cross[static_cast<std::size_t>(nc++)] = a + t * (b - a);
-            }
-          }
-          if (nc >= 2) g.drawLine(cross[0], cross[1]);
-          if (nc == 4) g.drawLine(cross[2], cross[3]);
-        }
-      }
+      drawContour(
+          g, grid_.n, level, [this](int i, int j) { return grid_.at(i, j); },
+          [this](int i, int j) { return toWidget(grid_.x(i), grid_.y(j)); });
     }
   }
 

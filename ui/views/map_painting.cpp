@@ -1,5 +1,7 @@
 #include "views/map_painting.h"
 
+#include <array>
+
 namespace stepfis::ui {
 
 void drawGridImage(QPainter& g, const QRectF& r, int n, const QImage& image) {
@@ -10,6 +12,27 @@ void drawGridImage(QPainter& g, const QRectF& r, int n, const QImage& image) {
   g.setRenderHint(QPainter::SmoothPixmapTransform);
   g.drawImage(r.adjusted(-cellW / 2, -cellH / 2, cellW / 2, cellH / 2), image);
   g.restore();
+}
+
+void drawContour(QPainter& g, int n, double level, const std::function<double(int, int)>& z,
+                 const std::function<QPointF(int, int)>& at) {
+  for (int i = 0; i + 1 < n; ++i) {
+    for (int j = 0; j + 1 < n; ++j) {
+      const std::array<double, 4> v{z(i, j), z(i + 1, j), z(i + 1, j + 1), z(i, j + 1)};
+      const std::array<QPointF, 4> p{at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
+      std::array<QPointF, 4> cross;
+      std::size_t nc = 0;
+      for (std::size_t e = 0; e < 4; ++e) {
+        const double va = v[e], vb = v[(e + 1) % 4];
+        if ((va < level) != (vb < level)) {
+          const double t = (level - va) / (vb - va);
+          cross[nc++] = p[e] + t * (p[(e + 1) % 4] - p[e]);
+        }
+      }
+      if (nc >= 2) g.drawLine(cross[0], cross[1]);
+      if (nc == 4) g.drawLine(cross[2], cross[3]);
+    }
+  }
 }
 
 void drawMapAxes(QPainter& g, const QRectF& r, const InputBox& b, const QString& xLabel, const QString& yLabel) {
