@@ -30,6 +30,7 @@
 
 #include "app/main_window.h"
 #include "app/message_sink.h"
+#include "gap_probe.h"
 #include "scripted_sink.h"
 #include "app/model_document.h"
 #include "app/subject_session.h"
@@ -55,27 +56,6 @@ namespace {
 
 const QString kSource = QStringLiteral(STEPFIS_SOURCE_DIR);
 QString demoProfile() { return kSource + QStringLiteral("/subject_profiles/demo-subject.json"); }
-
-// The largest gap between the ticks of a 10 ms timer (the GUI thread's stalls).
-struct GapProbe {
-  QTimer timer;
-  QElapsedTimer clock;
-  qint64 last = -1;
-  qint64 maxGap = 0;
-  GapProbe() {
-    timer.setInterval(10);
-    timer.setTimerType(Qt::PreciseTimer);
-    QObject::connect(&timer, &QTimer::timeout, [this] {
-      const qint64 now = clock.elapsed();
-      if (last >= 0) maxGap = std::max(maxGap, now - last);
-      last = now;
-    });
-  }
-  void start() {
-    clock.start();
-    timer.start();
-  }
-};
 
 bool sameColour(const QColor& a, const QColor& b, int tolerance) {
   return std::abs(a.red() - b.red()) <= tolerance && std::abs(a.green() - b.green()) <= tolerance &&
@@ -298,12 +278,12 @@ class TestModelSteps : public QObject {
     const QString recording = box->itemData(index).toString();
 
     QSignalSpy done(cal, &CalibrationPanel::calibrationFinished);
-    GapProbe idle;  // the machine's own scheduling noise, for comparison
+    test::GapProbe idle;  // the machine's own scheduling noise, for comparison
     idle.start();
     QTest::qWait(300);
     idle.timer.stop();
     qInfo("idle GUI timer gap over 300 ms: %lld ms", idle.maxGap);
-    GapProbe probe;
+    test::GapProbe probe;
     probe.start();
     QTest::mouseClick(cal->runButton(), Qt::LeftButton);
     QVERIFY(cal->isRunning());
@@ -406,7 +386,7 @@ class TestModelSteps : public QObject {
     connect(window_->session(), &SubjectSession::calibrationChanged, this, [&] { stage.start(); atCalibration = 1; });
     connect(window_->session(), &SubjectSession::recordingsChanged, this, [&] { afterRecordings = stage.elapsed(); });
     connect(window_->session(), &SubjectSession::trialDataChanged, this, [&] { afterTrialData = stage.elapsed(); });
-    GapProbe probe;
+    test::GapProbe probe;
     probe.start();
     QElapsedTimer writing;
     writing.start();

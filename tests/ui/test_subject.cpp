@@ -28,6 +28,7 @@
 
 #include "app/main_window.h"
 #include "app/message_sink.h"
+#include "gap_probe.h"
 #include "scripted_sink.h"
 #include "app/model_document.h"
 #include "app/subject_session.h"
@@ -82,30 +83,6 @@ void dropFiles(QWidget* target, const QStringList& paths) {
 }
 
 QString modelJson(const ModelDocument* doc) { return QString::fromStdString(io::modelToJson(doc->engine())); }
-
-// The biggest gap between the ticks of a 10 ms timer while `busy()` holds.
-struct GapProbe {
-  QTimer timer;
-  QElapsedTimer clock;
-  qint64 last = -1;
-  qint64 maxGap = 0;
-  long ticks = 0;
-  GapProbe() {
-    timer.setInterval(10);
-    timer.setTimerType(Qt::PreciseTimer);
-    QObject::connect(&timer, &QTimer::timeout, [this] {
-      const qint64 now = clock.elapsed();
-      if (last >= 0) maxGap = std::max(maxGap, now - last);
-      last = now;
-      ++ticks;
-    });
-  }
-  void start() {
-    clock.start();
-    last = -1;
-    timer.start();
-  }
-};
 
 }  // namespace
 
@@ -356,13 +333,13 @@ class TestSubject : public QObject {
     QSignalSpy finished(panel, &TuningPanel::tuningFinished);
     // The same probe with nothing running: what the (shared, loaded) machine's scheduler alone costs.
     {
-      GapProbe idle;
+      test::GapProbe idle;
       idle.start();
       QTest::qWait(1000);
       idle.timer.stop();
       qInfo("GUI thread idle: max gap between 10 ms timer ticks over 1 s: %lld ms (%ld ticks)", idle.maxGap, idle.ticks);
     }
-    GapProbe probe;
+    test::GapProbe probe;
     probe.start();
     QVERIFY(panel->startTuning());
     QVERIFY(panel->isRunning());
@@ -399,7 +376,7 @@ class TestSubject : public QObject {
     const int undoCount = window_->document()->undoStack()->count();
     QSignalSpy reports(panel, &TuningPanel::progressReported);
     QSignalSpy finished(panel, &TuningPanel::tuningFinished);
-    GapProbe probe;
+    test::GapProbe probe;
     probe.start();
     QVERIFY(panel->startTuning());
     while (reports.count() < 3) QVERIFY(reports.wait(60000));
