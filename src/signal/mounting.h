@@ -78,6 +78,11 @@ struct MountingEstimate {
   Rotation sensorToBody;
   Vec3 upInSensor{};        // body z in sensor coordinates (unit)
   Vec3 forwardInSensor{};   // body x in sensor coordinates (unit)
+  // The two cues forward is the mean of (unit, horizontal, sensor coordinates;
+  // zero when no walking was found): the accelerometer's (forward acceleration
+  // leads the vertical) and the gyroscope's (pitch rate lags it).
+  Vec3 accelForwardInSensor{};
+  Vec3 gyroForwardInSensor{};
   Vec3 eulerDeg{};          // eulerZyxDeg(sensorToBody): roll, pitch, yaw
   std::string gravitySource;  // "quiet standing (N s)" or "long-run mean"
   double quietSeconds = 0.0;  // length of the quiet-standing data used for gravity

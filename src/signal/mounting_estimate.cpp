@@ -9,12 +9,15 @@
 //  - accelerometer: the forward acceleration leads V by ~90 deg (inverted
 //    pendulum: forward velocity is highest when the trunk is lowest, i.e. in
 //    phase with V), so forward ~ Im(A_h(f) conj(V(f))), A_h the horizontal
-//    acceleration's spectrum;
+//    acceleration's spectrum less what the trunk's rotation adds to it (from
+//    the gyroscope): gravity leaking in as it tilts, and the sideways swing of
+//    a sensor behind the yaw axis;
 //  - gyroscope: the trunk's pitch rate about body +y lags V by ~90 deg (measured
 //    on all 8 mobgap lab recordings), so forward ~ -(Im(G_h(f) conj(V(f))) x up).
 // The two unit directions are averaged; their disagreement sets the quality.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -52,6 +55,13 @@ constexpr double kMinStepHz = 1.0;       // below this the vertical peak was tra
 constexpr double kMaxStepHz = 3.0;
 constexpr double kMaxYawRateDps = 20.0;  // turning windows are left out
 constexpr double kMinWalkS = 4.0;
+// A sensor on the back of the waist sits behind the trunk's vertical (yaw)
+// axis; the trunk's yaw acceleration swings it sideways (a = alpha x r). About
+// half the pelvis' depth, 20-25 cm back to front (an anatomical figure, not
+// fitted to the reference; on the 8 mobgap recordings the spread of the
+// accelerometer cue's window headings is smallest at 0.05-0.1 m; see the docs).
+constexpr double kYawLeverArmM = 0.10;
+constexpr double kStandardGravity = 9.80665;  // m/s^2 per g
 
 struct Window {
   std::size_t start;
@@ -59,6 +69,9 @@ struct Window {
   double stepHz;
   Vec3 accelCue;  // horizontal, in sensor coordinates
   Vec3 gyroCue;
+  // The accelerometer cue's lateral part from the yaw lever arm, per metre of
+  // the sensor's distance behind the trunk's yaw axis (g/m): see kYawLeverArmM.
+  double yawLeverCue;
 };
 
 class Spectrum {
@@ -94,12 +107,15 @@ std::optional<Window> analyseWalking(std::span<const ImuSample> s, std::size_t s
   if (std::abs(dot(gm, up)) > kMaxYawRateDps) return std::nullopt;
   std::vector<double> v(n);
   std::vector<Vec3> h(n), g(n);
+  std::vector<double> yaw(n);
   double var = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const Vec3 a = minus(s[start + k].accel, mu);
     v[k] = dot(a, up);
     h[k] = horizontal(a, up);
-    g[k] = horizontal(minus(s[start + k].gyro, gm), up);
+    const Vec3 dg = minus(s[start + k].gyro, gm);
+    g[k] = horizontal(dg, up);
+    yaw[k] = dot(dg, up);
     var += v[k] * v[k];
   }
   if (std::sqrt(var / static_cast<double>(n)) < kWalkVerticalStdG) return std::nullopt;
@@ -115,15 +131,31 @@ std::optional<Window> analyseWalking(std::span<const ImuSample> s, std::size_t s
   if (bestHz < kMinStepHz || bestHz > kMaxStepHz) return std::nullopt;
   const Complex cv = spectrum.at(vertical, bestHz);
   const double scale = 1.0 / std::abs(cv);
-  Window w{start, mu, bestHz, {}, {}};
+  Window w{start, mu, bestHz, {}, {}, 0.0};
+  std::array<Complex, 3> ca{}, cg{};
+  for (std::size_t j = 0; j < 3; ++j) {
+    ca[j] = spectrum.at([&h, j](std::size_t k) { return h[k][j]; }, bestHz);
+    cg[j] = spectrum.at([&g, j](std::size_t k) { return g[k][j]; }, bestHz);
+  }
+  // Gravity leakage: as the trunk rotates, gravity's direction in sensor axes
+  // moves by du/dt = u x omega, and the accelerometer (specific force a + u, in
+  // g) sees that as horizontal "acceleration". At f: dU = (u x Omega) / (i 2 pi f),
+  // Omega in rad/s. Taken out so the cue is the trunk's linear acceleration.
+  const Complex iw(0.0, 2.0 * std::numbers::pi * bestHz);
+  constexpr double kRadPerDeg = std::numbers::pi / 180.0;
   Vec3 gq{};
   for (std::size_t j = 0; j < 3; ++j) {
-    const Complex ca = spectrum.at([&h, j](std::size_t k) { return h[k][j]; }, bestHz);
-    const Complex cg = spectrum.at([&g, j](std::size_t k) { return g[k][j]; }, bestHz);
-    w.accelCue[j] = std::imag(ca * std::conj(cv)) * scale;
-    gq[j] = std::imag(cg * std::conj(cv)) * scale;
+    const std::size_t j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+    const Complex leak = (up[j1] * cg[j2] - up[j2] * cg[j1]) * kRadPerDeg / iw;
+    w.accelCue[j] = std::imag((ca[j] - leak) * std::conj(cv)) * scale;
+    gq[j] = std::imag(cg[j] * std::conj(cv)) * scale;
   }
   w.gyroCue = scaled(cross(gq, up), -1.0);
+  // Yaw lever arm: the sensor at r = -d x (behind the axis) feels
+  // a = i w Omega_z up x r = -i w d Omega_z y (y = left); the cue has that
+  // added back along left once left is known: Im(i w d Oz conj V) = w d Re(Oz conj V).
+  const Complex cz = spectrum.at([&yaw](std::size_t k) { return yaw[k]; }, bestHz);
+  w.yawLeverCue = std::imag(iw) * kRadPerDeg / kStandardGravity * std::real(cz * std::conj(cv)) * scale;
   return w;
 }
 
@@ -212,15 +244,27 @@ MountingEstimate estimateMounting(std::span<const ImuSample> samples, double rat
 
   // Forward / body x.
   Vec3 accelCue{}, gyroCue{};
-  double stepHz = 0.0;
+  double stepHz = 0.0, yawLever = 0.0;
   for (const auto& w : walking) {
     accelCue = plus(accelCue, w.accelCue);
     gyroCue = plus(gyroCue, w.gyroCue);
+    yawLever += w.yawLeverCue;
     stepHz += w.stepHz;
   }
-  const Vec3 ua = unit(horizontal(accelCue, up));
+  // The yaw lever arm acts along left, which needs forward: start without it;
+  // it turns the accelerometer cue by a few degrees, so three passes settle it.
+  const auto leverCorrected = [&up](const Vec3& cue, double lever, const Vec3& fwd) {
+    return plus(cue, scaled(cross(up, fwd), kYawLeverArmM * lever));
+  };
   const Vec3 ug = unit(horizontal(gyroCue, up));
+  Vec3 ua = unit(horizontal(accelCue, up));
   Vec3 forward = unit(plus(ua, ug));
+  for (int pass = 0; pass < 3 && norm(forward) > 0.0; ++pass) {
+    ua = unit(horizontal(leverCorrected(accelCue, yawLever, forward), up));
+    forward = unit(plus(ua, ug));
+  }
+  est.accelForwardInSensor = ua;
+  est.gyroForwardInSensor = ug;
   if (walking.empty() || norm(forward) == 0.0) {
     est.notes.push_back("no walking found: forward is unknown; a sensor axis perpendicular to gravity is used");
     // The sensor axis most perpendicular to up, made horizontal: a placeholder with zero quality.
@@ -242,7 +286,7 @@ MountingEstimate estimateMounting(std::span<const ImuSample> samples, double rat
     // Sign: the share of windows whose cues point forward, not backward.
     std::size_t agree = 0;
     for (const auto& w : walking) {
-      agree += dot(horizontal(w.accelCue, up), forward) > 0.0 ? 1 : 0;
+      agree += dot(horizontal(leverCorrected(w.accelCue, w.yawLeverCue, forward), up), forward) > 0.0 ? 1 : 0;
       agree += dot(horizontal(w.gyroCue, up), forward) > 0.0 ? 1 : 0;
     }
     const double share = static_cast<double>(agree) / (2.0 * static_cast<double>(walking.size()));
