@@ -1,6 +1,8 @@
 // stepfis inspect RECORDING [--json]: what a recording is, and what is wrong with it.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -62,12 +64,20 @@ int cmdInspect(const std::vector<std::string>& argv) {
         mountingText = *info.sensorToBody + " (from the sidecar)";
       } else {
         const auto& e = *m.estimate;
+        // The two cues forward is the mean of; far apart = an unreliable forward (forward_quality says so too).
+        const double cosApart = e.accelForwardInSensor[0] * e.gyroForwardInSensor[0] +
+                                e.accelForwardInSensor[1] * e.gyroForwardInSensor[1] +
+                                e.accelForwardInSensor[2] * e.gyroForwardInSensor[2];
+        const double cuesApartDeg = std::acos(std::clamp(cosApart, -1.0, 1.0)) * 180.0 / std::numbers::pi;
         mounting = {{"source", "estimated"},
                     {"nearest_axis_aligned", e.nearest.text},
                     {"nearest_axis_aligned_deg", e.nearest.angleDeg},
                     {"residual_euler_deg", {{"roll", e.nearest.residualEulerDeg[0]}, {"pitch", e.nearest.residualEulerDeg[1]}, {"yaw", e.nearest.residualEulerDeg[2]}}},
                     {"up_in_sensor", e.upInSensor},
                     {"forward_in_sensor", e.forwardInSensor},
+                    {"forward_cues", {{"accelerometer", e.accelForwardInSensor},
+                                      {"gyroscope", e.gyroForwardInSensor},
+                                      {"apart_deg", cuesApartDeg}}},
                     {"euler_zyx_deg", {{"roll", e.eulerDeg[0]}, {"pitch", e.eulerDeg[1]}, {"yaw", e.eulerDeg[2]}}},
                     {"gravity_source", e.gravitySource},
                     {"walking_s", e.walkingSeconds},
@@ -82,12 +92,13 @@ int cmdInspect(const std::vector<std::string>& argv) {
         std::snprintf(buf, sizeof buf,
                       "estimated (no sensor_to_body in the sidecar): nearest axis-aligned %s, %.1f deg from the estimate\n"
                       "  the estimate from %s: roll %.1f, pitch %.1f, yaw %.1f deg\n"
-                      "  up in sensor axes %s, forward %s\n"
+                      "  up in sensor axes %s, forward %s (cues: accelerometer %s, gyroscope %s)\n"
                       "  gravity from %s; %.0f s of walking at %.2f steps/s\n"
                       "  quality: gravity %.2f, forward %.2f, sign %.2f; confidence %.2f",
                       e.nearest.text.c_str(), e.nearest.angleDeg, e.nearest.text.c_str(), e.nearest.residualEulerDeg[0],
                       e.nearest.residualEulerDeg[1], e.nearest.residualEulerDeg[2], vec(e.upInSensor).c_str(),
-                      vec(e.forwardInSensor).c_str(), e.gravitySource.c_str(), e.walkingSeconds,
+                      vec(e.forwardInSensor).c_str(), vec(e.accelForwardInSensor).c_str(),
+                      vec(e.gyroForwardInSensor).c_str(), e.gravitySource.c_str(), e.walkingSeconds,
                       e.stepFrequencyHz, e.gravityQuality, e.forwardQuality, e.signQuality, e.confidence);
         mountingText = buf;
         for (const auto& note : e.notes) mountingText += "\n  note: " + note;

@@ -1,0 +1,99 @@
+// stepfis inspect, run as a user would run it: a sidecar's mounting is
+// reported as given; without one, the estimate with its two forward cues.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include "io/recording_writer.h"
+#include "sim/simulate.h"
+
+namespace fs = std::filesystem;
+using namespace stepfis;
+
+namespace {
+
+const fs::path kBin = fs::path(STEPFIS_BIN_DIR) / "stepfis";
+
+struct CommandRun {
+  int code = -1;
+  std::string out;
+};
+
+CommandRun run(const std::string& args) {
+  CommandRun r;
+  const std::string cmd = kBin.string() + " " + args + " 2>/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path scratch() {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("stepfis-cli-inspect-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A 40-step walk in the mounting "+z,-y,+x" (the mobgap-lab sensor's).
+sim::SimulationResult walk() {
+  sim::SimulationOptions o;
+  o.kind = "free";
+  o.steps = 40;
+  o.seed = 5;
+  o.mounting = "+z,-y,+x";
+  return sim::simulate(o);
+}
+
+}  // namespace
+
+TEST(CliInspect, SidecarMountingIsReportedAsGiven) {
+  if (!fs::exists(kBin)) GTEST_SKIP() << kBin << " not built";
+  const fs::path dir = scratch();
+  io::writeRecording(walk().recording, dir / "walk");
+  const CommandRun r = run("inspect " + (dir / "walk.csv").string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("mounting").at("source"), "sidecar");
+  EXPECT_EQ(j.at("mounting").at("sensor_to_body"), "+z,-y,+x");
+}
+
+TEST(CliInspect, EstimatedMountingShowsBothForwardCues) {
+  if (!fs::exists(kBin)) GTEST_SKIP() << kBin << " not built";
+  const fs::path dir = scratch();
+  sim::SimulationResult s = walk();
+  s.recording.info.sensorToBody.reset();
+  io::writeRecording(s.recording, dir / "walk");
+  const CommandRun r = run("inspect " + (dir / "walk.csv").string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto m = nlohmann::json::parse(r.out).at("mounting");
+  EXPECT_EQ(m.at("source"), "estimated");
+  EXPECT_EQ(m.at("nearest_axis_aligned"), "+z,-y,+x");
+  // Body x (forward) is sensor +z in this mounting: the estimate and each cue point there.
+  const auto forwardZ = [](const nlohmann::json& v) { return v.at(2).get<double>(); };
+  EXPECT_GT(forwardZ(m.at("forward_in_sensor")), std::cos(5.0 * M_PI / 180.0));
+  const auto& cues = m.at("forward_cues");
+  for (const char* cue : {"accelerometer", "gyroscope"}) {
+    const auto& v = cues.at(cue);
+    const double norm = std::hypot(v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>());
+    EXPECT_NEAR(norm, 1.0, 1e-9) << cue;
+    EXPECT_GT(forwardZ(v), std::cos(15.0 * M_PI / 180.0)) << cue;
+  }
+  const double apart = cues.at("apart_deg").get<double>();
+  EXPECT_GE(apart, 0.0);
+  EXPECT_LT(apart, 20.0);
+  // The text form names the cues too.
+  const CommandRun text = run("inspect " + (dir / "walk.csv").string());
+  ASSERT_EQ(text.code, 0);
+  EXPECT_NE(text.out.find("cues: accelerometer ["), std::string::npos) << text.out;
+}
