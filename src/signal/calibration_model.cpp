@@ -39,4 +39,10 @@ TriadCorrector::TriadCorrector(const TriadCalibration& c) : bias_(c.bias) {
   inv_ = {i00, 0.0, 0.0, i10, i11, 0.0, i20, i21, i22};
 }
 
+TriadCorrector::TriadCorrector(const TriadCalibration& c, const Mat3& r) : TriadCorrector(c) {
+  const Mat3 k = inv_;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) inv_[3 * i + j] = r[3 * i] * k[j] + r[3 * i + 1] * k[3 + j] + r[3 * i + 2] * k[6 + j];
+}
+
 }  // namespace stepfis::signal

@@ -22,6 +22,9 @@ class TriadCorrector {
  public:
   TriadCorrector() = default;  // identity
   explicit TriadCorrector(const TriadCalibration& c);
+  // The inverse model followed by a rotation (row-major; body = rotation * u):
+  // one 3x3 product per sample for both.
+  TriadCorrector(const TriadCalibration& c, const Mat3& rotation);
   [[nodiscard]] Vec3 correct(const Vec3& y) const noexcept {
     const Vec3 d{y[0] - bias_[0], y[1] - bias_[1], y[2] - bias_[2]};
     return {inv_[0] * d[0] + inv_[1] * d[1] + inv_[2] * d[2], inv_[3] * d[0] + inv_[4] * d[1] + inv_[5] * d[2],
@@ -38,6 +41,7 @@ class TriadCorrector {
 struct SensorCorrector {
   SensorCorrector() = default;
   explicit SensorCorrector(const SensorCalibration& c) : accel(c.accel), gyro(c.gyro) {}
+  SensorCorrector(const SensorCalibration& c, const Mat3& rotation) : accel(c.accel, rotation), gyro(c.gyro, rotation) {}
   [[nodiscard]] ImuSample correct(const ImuSample& raw) const noexcept {
     return {raw.t, accel.correct(raw.accel), gyro.correct(raw.gyro)};
   }

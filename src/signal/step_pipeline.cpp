@@ -29,7 +29,7 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
       rate_(sampleRateHz),
       period_(1.0 / sampleRateHz),
       maxDt_(config.gapPeriods / sampleRateHz),
-      corrector_(calibration),
+      corrector_(calibration, sensorToBody.m),  // the mounting folded into the calibration's matrix
       mounting_(sensorToBody),
       lowPass_(butterworthLowPass(config.accelCutoffHz, sampleRateHz)),
       attitude_(config.attitudeCrossoverHz, config.attitudeDamping),
@@ -200,9 +200,11 @@ ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
   ChainOutput out;
   ChainSample& s = out.sample;
   s.t = raw.t;
-  const ImuSample cal = corrector_.correct(raw);
-  s.accel = mounting_.apply(cal.accel);
-  s.gyro = mounting_.apply(cal.gyro);
+  // Calibration (Eq. 1-3 inverted) and mounting in one 3x3 product per triad
+  // (exact for an axis-aligned mounting: the same products in the same order).
+  const ImuSample body = corrector_.correct(raw);
+  s.accel = body.accel;
+  s.gyro = body.gyro;
 
   double dt = period_;
   bool gap = false;
@@ -230,7 +232,8 @@ ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
   const double sr = attitude_.sinRoll(), cr = attitude_.cosRoll();
   const double sp = attitude_.sinPitch(), cp = attitude_.cosPitch();
   const double yz = sr * a[1] + cr * a[2];
-  s.forwardAccelMps2 = (cp * a[0] + sp * yz) * kStandardGravity;
+  const double forwardG = cp * a[0] + sp * yz;
+  s.forwardAccelMps2 = forwardG * kStandardGravity;
   s.verticalAccelG = -sp * a[0] + cp * yz - 1.0;
 
   // Forward velocity: leaky integrator, reset when static (see SignalConfig).
@@ -249,10 +252,10 @@ ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
     if (const double d = dt - leakDt_; std::abs(d) > 1e-4 * leakDt_) {
       leakDt_ = dt;
       leak_ = leak = std::exp(-dt / config_.velocityLeakTimeConstantS);
-    } else if (d != 0.0) {
+    } else {  // no branch on d == 0 (the jitter's pattern is random): then leak = leak_ exactly
       leak = leak_ * (1.0 - d / config_.velocityLeakTimeConstantS);
     }
-    vx_ = leak * vx_ + s.forwardAccelMps2 * dt;
+    vx_ = leak * vx_ + forwardG * (kStandardGravity * dt);  // one multiply less on the chain to Vx
   }
   s.vxMps = vx_;
 
