@@ -84,6 +84,19 @@ struct SignalConfig {
   // step is more likely than a slow one.
   double splitLongStepRatio = 1.5;
   int maxStepsPerInterval = 4;
+  // Where the pieces of a split interval (within a walk) end. false (the
+  // default): equal pieces. true: every piece but the last is as long as the
+  // previous one-step interval (the rhythm), counted from the opening valley,
+  // and the last takes the rest (never less than the others): the interval
+  // that ends a walk runs on to the stop (its valley comes late because the
+  // body decelerates), so the slow-down goes to the last step. Measured
+  // (docs/signal-chain.md): mobgap test11 116 of 122 true steps matched
+  // against 114 with equal pieces, the demo subject 1016 of 1016 either way;
+  // but it moves one split boundary in the design trials (the end of the
+  // 30 cm / 1 Hz walk), and the model tuned on those trials then misses the
+  // Table 4 and PDR distance targets (PDR free walks 5.96 / 5.13 % instead of
+  // 1.87 / 1.05 %), so it is off by default.
+  bool splitPiecesAtRhythm = false;
   // With splitting on, an interval longer than maxStepTimeS is still taken
   // (and split) up to this long: the first of a walk (slow walks start with a
   // long one), or one within maxStepsPerInterval previous steps; anything

@@ -133,8 +133,17 @@ std::optional<StepFeatures> StepPipeline::drain(bool* initiation) noexcept {
 
 void StepPipeline::emitSplit(const Interval& iv, int pieces) noexcept {
   splitSteps_ += pieces - 1;
-  for (int k = 0; k < pieces; ++k)
-    emitPart(iv, static_cast<double>(k) / pieces, static_cast<double>(k + 1) / pieces);
+  // Equal pieces, or (splitPiecesAtRhythm) pieces as long as the rhythm from
+  // the opening valley and the rest, never less, in the last one: an
+  // interval that ends a walk runs on to the stop, and that slow-down belongs
+  // to its last step.
+  const double rhythm = std::min(previousStepS_ / iv.duration(), 1.0 / pieces);
+  for (int k = 0; k < pieces; ++k) {
+    if (config_.splitPiecesAtRhythm)
+      emitPart(iv, k * rhythm, k + 1 == pieces ? 1.0 : (k + 1) * rhythm);
+    else
+      emitPart(iv, static_cast<double>(k) / pieces, static_cast<double>(k + 1) / pieces);
+  }
 }
 
 // The held first interval of a walk, when no next interval will come (the

@@ -94,14 +94,41 @@ TEST(StepCountingMobgap, Test11ReferencedStepsMatched) {
   ASSERT_GT(total, 0);
   std::printf("  test11 total: %d of %d true steps matched (%.1f %%), %d detected inside the bouts\n", matched,
               total, 100.0 * matched / total, inBouts);
-  // The target is 95 % (116 of 122): MISSED. Splitting long intervals
-  // (SignalConfig::splitLongStepRatio) raised the paper's chain from 95 to
-  // 114 of 122 (93.4 %). The rest are steps turned on the spot or shuffled
-  // (4-30 cm, 40-75 deg of turn) with no valley of their own, and bout ends.
-  // This floor guards the measured level; the second check that it was not
-  // bought by counting steps that are not there (measured: 126 detected
-  // inside the bouts for 122 true steps).
+  // The target is 95 % (116 of 122): MISSED by 2 steps. Splitting long
+  // intervals (SignalConfig::splitLongStepRatio) raised the paper's chain
+  // from 95 to 114 of 122 (93.4 %). The 8 left: short steps turned on the
+  // spot or shuffled (4-18 cm; Vx swings once per two steps, or its valley
+  // falls 0.01 s before the step), the first step out of a slow turn on the
+  // spot, and the last steps of three bouts whose valley comes after the
+  // last heel strike. This floor guards the measured level; the second check
+  // that it was not bought by counting steps that are not there (measured:
+  // 126 detected inside the bouts for 122 true steps).
   EXPECT_GE(matched, 114);
+  EXPECT_LE(inBouts, total + total / 10);
+}
+
+TEST(StepCountingMobgap, Test11SplitPiecesAtRhythm) {
+  // SignalConfig::splitPiecesAtRhythm (off by default, see signal_config.h):
+  // the pieces of a split interval keep the previous step's length and the
+  // last one takes the walk's slow-down. Measured 116 of 122 (95.1 %), 129
+  // inside the bouts: the last steps of two bouts that equal pieces close
+  // 0.06-0.1 s too late.
+  const auto files = trials("test11");
+  if (files.empty()) GTEST_SKIP() << "no mobgap-lab test11 trials under " << mobgapDir();
+  signal::SignalConfig atRhythm;
+  atRhythm.splitPiecesAtRhythm = true;
+  int total = 0, matched = 0, inBouts = 0;
+  for (const auto& f : files) {
+    const io::Recording rec = io::readRecording(f);
+    const auto steps = signal::processRecording(rec, {}, std::nullopt, atRhythm).steps;
+    matched += matchedTrueSteps(steps, rec.info.trueSteps);
+    inBouts += detectedInBouts(steps, rec.info.trueSteps);
+    total += static_cast<int>(rec.info.trueSteps.size());
+  }
+  ASSERT_GT(total, 0);
+  std::printf("  test11, split pieces at the rhythm: %d of %d true steps matched (%.1f %%), %d detected inside the bouts\n",
+              matched, total, 100.0 * matched / total, inBouts);
+  EXPECT_GE(matched, 116);
   EXPECT_LE(inBouts, total + total / 10);
 }
 

@@ -280,6 +280,48 @@ TEST(StepPipeline, SplitsAnIntervalThatLostAValley) {
   EXPECT_NEAR(split[longest + 1].tEnd, plain[longest].tEnd, 1e-9);
 }
 
+TEST(StepPipeline, ALongIntervalKeepsTheRhythmAndItsLastPieceTakesTheRest) {
+  // Vx holds at its peak for 1.2 steps: an interval of 2.2 steps, split into
+  // floor(2.2 + 0.3) = 2. With SignalConfig::splitPiecesAtRhythm the first
+  // piece is one step and the second 1.2 steps (where a walk's end would put
+  // its slow-down); equal pieces (the default) give 1.1 and 1.1.
+  const auto s = walkWithGaps(100.0, 30, 1.5, 9.5, 1.2 / 1.5);
+  SignalConfig paper;
+  paper.splitLongStepRatio = 0.0;
+  SignalConfig atRhythm;
+  atRhythm.splitPiecesAtRhythm = true;
+  const auto plain = run(s, 100.0, paper);
+  const auto split = run(s, 100.0, atRhythm);
+  const auto halves = run(s, 100.0);
+  ASSERT_EQ(split.size(), plain.size() + 1);
+  ASSERT_EQ(halves.size(), split.size());
+  std::size_t longest = 0;
+  for (std::size_t i = 0; i < plain.size(); ++i)
+    if (plain[i].tEnd - plain[i].tStart > plain[longest].tEnd - plain[longest].tStart) longest = i;
+  ASSERT_GT(longest, 0U);
+  const double t = plain[longest].tEnd - plain[longest].tStart;
+  EXPECT_NEAR(t, 2.2 / 1.5, 0.05);
+  const double rhythm = split[longest - 1].tEnd - split[longest - 1].tStart;
+  EXPECT_NEAR(rhythm, 1.0 / 1.5, 0.03);
+  EXPECT_NEAR(split[longest].tEnd - split[longest].tStart, rhythm, 1e-9);
+  EXPECT_NEAR(split[longest + 1].tEnd - split[longest + 1].tStart, t - rhythm, 1e-9);
+  EXPECT_NEAR(halves[longest].tEnd - halves[longest].tStart, t / 2.0, 1e-9);
+  EXPECT_NEAR(split[longest + 1].tEnd, plain[longest].tEnd, 1e-9);
+
+  // 1.6 steps, still split in two: the last piece would be shorter than the
+  // rhythm, so the pieces are equal with the rhythm option too.
+  const auto s16 = walkWithGaps(100.0, 30, 1.5, 9.5, 0.6 / 1.5);
+  const auto plain16 = run(s16, 100.0, paper);
+  const auto split16 = run(s16, 100.0, atRhythm);
+  ASSERT_EQ(split16.size(), plain16.size() + 1);
+  std::size_t l16 = 0;
+  for (std::size_t i = 0; i < plain16.size(); ++i)
+    if (plain16[i].tEnd - plain16[i].tStart > plain16[l16].tEnd - plain16[l16].tStart) l16 = i;
+  const double t16 = plain16[l16].tEnd - plain16[l16].tStart;
+  EXPECT_NEAR(t16, 1.6 / 1.5, 0.05);
+  for (std::size_t i = l16; i < l16 + 2; ++i) EXPECT_NEAR(split16[i].tEnd - split16[i].tStart, t16 / 2.0, 1e-9) << i;
+}
+
 TEST(StepPipeline, CountsTheInitiationStepOfAWalkFromStanding) {
   // 1 s of initiation (moving, speeding up, no valley) before 20 steps at
   // 1.5 Hz: the first interval lasts 1 s + 3/4 step, about 2.4 steps of the
