@@ -74,6 +74,16 @@ void BM_TuneRecommended(benchmark::State& state) {
   run(state, o);
 }
 
+// The recommended options with four starts (--starts 4): the cost of a stable optimum.
+void BM_TuneRecommendedFourStarts(benchmark::State& state) {
+  TuneOptions o;
+  o.searchRules = true;
+  o.monotone = true;
+  o.objective.pullWeight = 5.0;
+  o.starts = 4;
+  run(state, o);
+}
+
 void BM_ObjectiveEvaluation(benchmark::State& state) {
   const Data& d = data();
   ObjectiveOptions oo;
@@ -88,6 +98,7 @@ void BM_ObjectiveEvaluation(benchmark::State& state) {
 
 BENCHMARK(BM_TuneDefault)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_TuneRecommended)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_TuneRecommendedFourStarts)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_ObjectiveEvaluation)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

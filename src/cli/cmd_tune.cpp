@@ -32,7 +32,8 @@ constexpr const char* kTuneHelp =
     "usage: stepfis tune --profile P [--trials DIR_OR_RECORDING...] [--model START] --out TUNED.json\n"
     "                    [--report R.md|R.json|R.csv] [--algorithm NAME] [--max-evals N] [--max-time S]\n"
     "                    [--seed S] [--free frequency,strength,length] [--fixed-feet] [--min-width F]\n"
-    "                    [--rules] [--monotone] [--huber DELTA] [--pull W] [--no-cv] [--update-profile] [--quiet]\n"
+    "                    [--rules] [--monotone] [--huber DELTA] [--pull W] [--transient-weight W]\n"
+    "                    [--starts N] [--no-cv] [--update-profile] [--quiet]\n"
     "\n"
     "Tunes the subject's fuzzy step-length model on its trials: the step features are\n"
     "extracted once (with the profile's calibration and mounting), then NLopt moves the\n"
@@ -60,6 +61,10 @@ constexpr const char* kTuneHelp =
     "                     non-increasing in frequency\n"
     "  --huber DELTA      Huber loss with DELTA cm instead of the squared error\n"
     "  --pull W           L2 pull of weight W (cm^2) towards the starting model\n"
+    "  --transient-weight W  weight in [0, 1] of each trial's first 2 and last detected\n"
+    "                     step (gait initiation and termination) in the per-step loss (1)\n"
+    "  --starts N         multi-start: tune N times (the start, then N-1 random moves of\n"
+    "                     it, seeded by --seed), keep the lowest objective (1)\n"
     "  --no-cv            skip the leave-one-trial-out cross-validation (it tunes once per trial)\n"
     "  --update-profile   store the fitted Weinberg K in the profile (atomic rewrite)\n"
     "  --quiet            no progress bar\n"
@@ -153,7 +158,7 @@ std::vector<tuning::TrialData> loadTuningTrials(const io::SubjectProfile& profil
 int cmdTune(const std::vector<std::string>& argv) {
   const Args args(argv,
                   {"profile", "trials", "model", "out", "report", "algorithm", "max-evals", "max-time", "seed", "free",
-                   "min-width", "huber", "pull"},
+                   "min-width", "huber", "pull", "transient-weight", "starts"},
                   {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet"});
   if (args.help()) {
     std::fputs(kTuneHelp, stdout);
@@ -205,6 +210,14 @@ int cmdTune(const std::vector<std::string>& argv) {
     if (!(std::isfinite(*p) && *p >= 0)) throw UsageError("--pull must be a number >= 0");
     options.objective.pullWeight = *p;
   }
+  if (auto w = args.optionalNumber("transient-weight")) {
+    if (!(std::isfinite(*w) && *w >= 0 && *w <= 1)) throw UsageError("--transient-weight must be a number in [0, 1]");
+    options.objective.transientWeight = *w;
+  }
+  if (auto n = args.optionalInteger("starts")) {
+    if (*n < 1 || *n > 1000) throw UsageError("--starts must be an integer in [1, 1000]");
+    options.starts = static_cast<int>(*n);
+  }
   options.searchRules = args.flag("rules");
   options.monotone = args.flag("monotone");
   if (options.monotone && !options.searchRules) throw UsageError("--monotone constrains the rule search: give --rules too");
@@ -255,7 +268,12 @@ int cmdTune(const std::vector<std::string>& argv) {
   {
     std::ostringstream note;
     note << "Tuned with " << options.algorithm << (options.searchRules ? " + rule search" : "")
-         << (options.monotone ? " (monotone)" : "") << ", " << result.evaluations << " evaluations in " << result.seconds
+         << (options.monotone ? " (monotone)" : "")
+         << (options.starts > 1 ? ", best of " + std::to_string(options.starts) + " starts" : "")
+         << (options.objective.transientWeight != 1.0
+                 ? ", transient-step weight " + std::to_string(options.objective.transientWeight).substr(0, 4)
+                 : "")
+         << ", " << result.evaluations << " evaluations in " << result.seconds
          << " s (" << result.stopReason << "); objective " << result.startObjective << " -> " << result.finalObjective
          << " cm^2" << (options.objective.huberDeltaCm ? " (Huber)" : "") << ". Start: " << startName << ".";
     report.notes.push_back(note.str());

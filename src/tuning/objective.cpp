@@ -21,11 +21,20 @@ Objective::Objective(const std::vector<TrialData>& trials, ObjectiveOptions opti
     : options_(std::move(options)), predictor_(gather(trials), options_.threads) {
   if (options_.huberDeltaCm && !(*options_.huberDeltaCm > 0.0))
     throw TrainingDataError("the Huber delta must be > 0 cm, got " + std::to_string(*options_.huberDeltaCm));
+  if (!(options_.transientWeight >= 0.0 && options_.transientWeight <= 1.0))
+    throw TrainingDataError("the transient-step weight must be in [0, 1], got " + std::to_string(options_.transientWeight));
+  if (options_.initiationSteps < 0 || options_.terminationSteps < 0)
+    throw TrainingDataError("the numbers of initiation and termination steps must be >= 0");
   std::size_t at = 0;
   for (const TrialData& t : trials) {
-    for (double target : t.targetCm) {
-      target_.push_back(target);
-      if (!std::isnan(target)) terms_ += 1.0;
+    const auto n = t.targetCm.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool transient = i < static_cast<std::size_t>(options_.initiationSteps) ||
+                             i + static_cast<std::size_t>(options_.terminationSteps) >= n;
+      const double w = transient ? options_.transientWeight : 1.0;
+      target_.push_back(t.targetCm[i]);
+      weight_.push_back(w);
+      if (!std::isnan(t.targetCm[i])) terms_ += w;
     }
     if (t.truth == TruthKind::DistanceOnly && t.referenceDistanceM) {
       distanceTrials_.push_back({at, at + t.steps.size(), *t.referenceDistanceM * 100.0});
@@ -33,7 +42,8 @@ Objective::Objective(const std::vector<TrialData>& trials, ObjectiveOptions opti
     }
     at += t.steps.size();
   }
-  if (terms_ == 0.0) throw TrainingDataError("no trial has a step-length or distance reference to tune against");
+  if (terms_ == 0.0)
+    throw TrainingDataError("no trial has a step-length or distance reference to tune against (or every step with one has weight 0)");
 }
 
 double Objective::dataLoss(const fis::Engine& candidate) {
@@ -41,7 +51,7 @@ double Objective::dataLoss(const fis::Engine& candidate) {
   const std::span<const double> pred = predictor_.predict(candidate);
   double sum = 0.0;
   for (std::size_t i = 0; i < pred.size(); ++i)
-    if (!std::isnan(target_[i])) sum += robustLoss(pred[i] - target_[i], options_.huberDeltaCm);
+    if (!std::isnan(target_[i])) sum += weight_[i] * robustLoss(pred[i] - target_[i], options_.huberDeltaCm);
   for (const DistanceTrial& d : distanceTrials_) {
     double total = 0.0;
     for (std::size_t i = d.begin; i < d.end; ++i) total += pred[i];

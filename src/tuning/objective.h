@@ -1,12 +1,13 @@
 #pragma once
 // What the tuner minimises over a subject's trials:
 //
-//   J = ( sum over steps with a per-step target   rho(L_est - L_target)
+//   J = ( sum over steps with a per-step target   w_i rho(L_est - L_target)
 //       + sum over distance-only trials  N * rho((sum L_est - D_ref) / N) )
-//       / (number of terms)
+//       / (sum of the weights)
 //     + pull * mean over parameters ((x - x0) / (ub - lb))^2
 //
-// in cm^2. rho is the square, or Huber's loss (quadratic within +-delta,
+// in cm^2, w_i = 1 except for gait initiation / termination steps
+// (ObjectiveOptions::transientWeight). rho is the square, or Huber's loss (quadratic within +-delta,
 // linear beyond, scaled to match r^2 inside) so that a few gait-initiation
 // steps do not dominate. A distance-only trial counts as N steps whose mean
 // error is the trial's; the pull keeps the model near its start when the data
@@ -26,6 +27,17 @@ struct ObjectiveOptions {
   std::optional<double> huberDeltaCm;  // robust loss; none: squared error
   double pullWeight = 0.0;             // weight of the L2 pull towards the start (cm^2 per unit)
   int threads = 2;
+  // Gait initiation and termination: the first `initiationSteps` and the last
+  // `terminationSteps` detected steps of every trial with per-step targets
+  // count with this weight (1: like any step). A walk from standing starts
+  // with a weight shift and a short, weak first step and ends with a slow
+  // closing step; their (frequency, strength) fall among the steady steps of
+  // other step lengths, which two inputs cannot tell apart. In 20-step design
+  // walks they are a quarter of the steps and bias the steady state that long
+  // walks consist of (docs/tuning.md).
+  double transientWeight = 1.0;
+  int initiationSteps = 2;
+  int terminationSteps = 1;
 };
 
 // rho(r): r^2, or Huber's with the given delta (2*delta*|r| - delta^2 beyond it).
@@ -56,6 +68,7 @@ class Objective {
   ObjectiveOptions options_;
   StepPredictor predictor_;
   std::vector<double> target_;  // per step (all trials, concatenated); NaN: none
+  std::vector<double> weight_;  // per step: 1, or transientWeight for initiation / termination steps
   std::vector<DistanceTrial> distanceTrials_;
   double terms_ = 0.0;
   long evaluations_ = 0;

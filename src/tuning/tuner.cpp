@@ -1,9 +1,14 @@
 #include "tuning/tuner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <deque>
 #include <limits>
+#include <memory>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -50,16 +55,32 @@ std::string reasonOf(nlopt::result r) {
 // State shared by the NLopt callback and the rule search.
 class Search {
  public:
-  Search(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options, ProgressSink& progress)
+  // startIndex > 0: begin at the starting model's parameters moved at random
+  // (TuneOptions::starts); 0: at the starting model itself.
+  Search(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options, ProgressSink& progress,
+         int startIndex = 0)
       : options_(options),
         progress_(progress),
         map_(start, options.map),
         objective_(trials, options.objective),
-        x_(map_.initial()),
+        x_(perturbed(map_, options, startIndex)),
         work_(map_.apply(x_)),
         began_(Clock::now()) {
     best_ = value(x_, work_);
     startObjective_ = best_;
+  }
+
+  static std::vector<double> perturbed(const ParameterMap& map, const TuneOptions& options, int startIndex) {
+    std::vector<double> x = map.initial();
+    if (startIndex == 0) return x;
+    std::mt19937_64 rng(static_cast<std::uint64_t>(options.seed) * 7919u + static_cast<std::uint64_t>(startIndex));
+    std::uniform_real_distribution<double> u(-options.startSpread, options.startSpread);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double lo = map.lowerBounds()[i];
+      const double hi = map.upperBounds()[i];
+      x[i] = std::clamp(x[i] + u(rng) * (hi - lo), lo, hi);
+    }
+    return x;
   }
 
   double value(std::span<const double> x, const fis::Engine& model) {
@@ -206,6 +227,22 @@ class Search {
   bool budgetHit_ = false;
 };
 
+// The NLopt runs alternating with the rule sweeps; returns the cells changed.
+int runRounds(Search& search, const TuneOptions& options, ProgressSink& progress) {
+  int changes = 0;
+  const int rounds = options.searchRules ? options.rounds : 1;
+  for (int round = 0; round < rounds; ++round) {
+    if (search.outOfBudget() || progress.cancelled()) break;
+    const long remaining = options.maxEvaluations - search.objective().evaluations();
+    search.continuous(remaining / (rounds - round));
+    if (!options.searchRules || progress.cancelled()) continue;
+    const int changed = search.ruleSweep();
+    changes += changed;
+    if (changed == 0 && round > 0) break;  // nothing left to gain from alternating
+  }
+  return changes;
+}
+
 }  // namespace
 
 TuneResult tune(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
@@ -214,6 +251,8 @@ TuneResult tune(const fis::Engine& start, const std::vector<TrialData>& trials, 
   if (options.maxEvaluations <= 0) throw std::invalid_argument("the evaluation limit must be > 0");
   if (options.maxTimeS < 0.0 || !std::isfinite(options.maxTimeS)) throw std::invalid_argument("the time limit must be >= 0 s");
   if (options.rounds < 1) throw std::invalid_argument("rounds must be >= 1");
+  if (options.starts < 1) throw std::invalid_argument("starts must be >= 1");
+  if (!(options.startSpread >= 0.0 && options.startSpread <= 1.0)) throw std::invalid_argument("the start spread must be in [0, 1]");
   if (trials.empty()) throw TrainingDataError("no trials to tune on");
   const fis::ValidationReport report = fis::validate(start);
   if (!report.ok()) throw std::invalid_argument("the starting model is invalid:\n" + report.summary());
@@ -224,19 +263,29 @@ TuneResult tune(const fis::Engine& start, const std::vector<TrialData>& trials, 
     throw std::invalid_argument("the rule search needs rules that form a frequency x strength table (plain AND rules, weight 1, "
                                 "one per cell); this model's rules do not");
 
-  Search search(start, trials, options, progress);
-  search.report("start", true);
   TuneResult result;
-  const int rounds = options.searchRules ? options.rounds : 1;
-  for (int round = 0; round < rounds; ++round) {
-    if (search.outOfBudget() || progress.cancelled()) break;
-    const long remaining = options.maxEvaluations - search.objective().evaluations();
-    search.continuous(remaining / (rounds - round));
-    if (!options.searchRules || progress.cancelled()) continue;
-    const int changed = search.ruleSweep();
-    result.ruleChanges += changed;
-    if (changed == 0 && round > 0) break;  // nothing left to gain from alternating
+  const auto began = Clock::now();
+  std::deque<SubProgress> sinks;  // outlive the searches that report to them
+  std::unique_ptr<Search> winner;
+  long evaluations = 0;
+  double startObjective = 0.0;
+  for (int s = 0; s < options.starts; ++s) {
+    if (s > 0 && progress.cancelled()) break;
+    ProgressSink* sink = &progress;
+    if (options.starts > 1)
+      sink = &sinks.emplace_back(progress, static_cast<double>(s) / options.starts, static_cast<double>(s + 1) / options.starts,
+                                 "start " + std::to_string(s + 1) + "/" + std::to_string(options.starts) + ": ");
+    auto search = std::make_unique<Search>(start, trials, options, *sink, s);
+    if (s == 0) startObjective = search->startObjective();
+    search->report("start", true);
+    const int changes = runRounds(*search, options, *sink);
+    evaluations += search->objective().evaluations();
+    if (!winner || search->best() < winner->best()) {
+      result.ruleChanges = changes;
+      winner = std::move(search);
+    }
   }
+  Search& search = *winner;
   result.cancelled = progress.cancelled();
   if (result.cancelled) search.setStopReason("cancelled");
 
@@ -244,11 +293,11 @@ TuneResult tune(const fis::Engine& start, const std::vector<TrialData>& trials, 
   search.map().applyTo(search.x(), result.model);
   result.parameters = search.x();
   result.parameterNames = search.map().names();
-  result.startObjective = search.startObjective();
+  result.startObjective = startObjective;
   result.finalObjective = search.best();
-  result.evaluations = search.objective().evaluations();
+  result.evaluations = evaluations;
   result.stopReason = search.stopReason();
-  result.seconds = search.elapsed();
+  result.seconds = std::chrono::duration<double>(Clock::now() - began).count();
   result.projectionError = search.map().projectionError();
   const fis::ValidationReport check = fis::validate(result.model);
   if (!check.ok()) throw std::logic_error("tuning produced an invalid model (a bug in the parameter map):\n" + check.summary());

@@ -24,6 +24,13 @@ struct TuneOptions {
   bool searchRules = false;  // also search the rule table's consequents
   bool monotone = false;     // rule search: keep length non-decreasing in strength, non-increasing in frequency
   int rounds = 3;            // continuous / rule-search alternations when searchRules
+  // Multi-start: the whole search (NLopt and rule rounds) is run `starts`
+  // times, the first from the starting model, the others from it with every
+  // parameter moved by up to +-startSpread of its box (uniform, seeded by
+  // `seed`), and the lowest J wins. maxEvaluations and maxTimeS are per
+  // start. The pull always pulls towards the starting model.
+  int starts = 1;
+  double startSpread = 0.1;
 };
 
 struct TuneResult {

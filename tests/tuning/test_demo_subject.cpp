@@ -90,7 +90,11 @@ TEST(DemoSubject, TunedFuzzyMeetsTheTable4TargetsAndBeatsWeinbergPerStep) {
 // error. NOT MET at the time of writing: fuzzy 0.88 %, Weinberg 0.53 % -- Weinberg
 // only by cancellation (its 30 cm walks are over-estimated by ~15 cm a step and
 // its 90 cm walks under-estimated by ~15 cm; mean per-trial distance error 22.6 % against the
-// fuzzy model's 1.3 %). Run with --gtest_also_run_disabled_tests.
+// fuzzy model's 1.3 %). Still not met in session 3: over about 70 tunings the fuzzy
+// total came out 0.03-4 % short in 62 (steady steps of the validation walks inherit the
+// misfit of the neighbouring design walks; gait initiation pulls the 30 cm cells down);
+// see docs/tuning.md, "Why the validation total is low". Run with
+// --gtest_also_run_disabled_tests.
 TEST(DemoSubject, DISABLED_FuzzyAheadOfWeinbergOnTotalDistance) {
   const auto r = runDemo();
   if (!r) GTEST_SKIP() << "no demo-subject recordings";

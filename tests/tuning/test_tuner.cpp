@@ -207,3 +207,73 @@ TEST(Tuner, ReachesThePaperTargetsOnSyntheticData) {
   EXPECT_LE(rep.fuzzy.distanceErrorPct, 1.4) << toMarkdown(rep);
   EXPECT_LE(rep.fuzzy.maxMeanErrorCm, 1.73 + 2.0) << toMarkdown(rep);  // synthetic first steps are deliberately short
 }
+
+TEST(Tuner, MultiStartIsNoWorseThanOneStartAndRepeatable) {
+  TuneOptions o;
+  o.maxEvaluations = 400;
+  NullProgress quiet;
+  const TuneResult one = tune(fis::paperTargetSubjectModel(), trials(), o, quiet);
+  o.starts = 3;
+  const TuneResult three = tune(fis::paperTargetSubjectModel(), trials(), o, quiet);
+  const TuneResult again = tune(fis::paperTargetSubjectModel(), trials(), o, quiet);
+  // The first start is the single-start run itself, so the best of three cannot be worse.
+  EXPECT_LE(three.finalObjective, one.finalObjective);
+  EXPECT_EQ(three.startObjective, one.startObjective);
+  EXPECT_GT(three.evaluations, one.evaluations);  // the budget is per start
+  EXPECT_LE(three.evaluations, 3 * o.maxEvaluations);
+  EXPECT_EQ(three.parameters, again.parameters);  // seeded: same options, same result
+  EXPECT_TRUE(fis::validate(three.model).ok());
+  o.seed = 2;
+  const TuneResult otherSeed = tune(fis::paperTargetSubjectModel(), trials(), o, quiet);
+  EXPECT_TRUE(fis::validate(otherSeed.model).ok());
+}
+
+TEST(Tuner, BadMultiStartOptionsAreRefused) {
+  NullProgress quiet;
+  TuneOptions o;
+  o.starts = 0;
+  EXPECT_THROW((void)tune(fis::paperTargetSubjectModel(), trials(), o, quiet), std::invalid_argument);
+  o.starts = 2;
+  o.startSpread = 1.5;
+  EXPECT_THROW((void)tune(fis::paperTargetSubjectModel(), trials(), o, quiet), std::invalid_argument);
+}
+
+TEST(Objective, TransientWeightScalesTheFirstAndLastSteps) {
+  SyntheticOptions so;
+  so.stepsPerTrial = 12;
+  so.frequenciesHz = {1.5};
+  const std::vector<TrialData> small = syntheticTrials(so);
+  const fis::Engine model = fis::paperTargetSubjectModel();
+  // Squared errors by hand: transient (first 2, last 1 of each trial) and steady sums.
+  double transient = 0.0;
+  double steady = 0.0;
+  double nTransient = 0.0;
+  double nSteady = 0.0;
+  for (const TrialData& t : small) {
+    const TrialEstimate e = estimateFuzzy(model, t);
+    const std::size_t n = t.steps.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r2 = (e.lengthsCm[i] - t.targetCm[i]) * (e.lengthsCm[i] - t.targetCm[i]);
+      const bool isTransient = i < 2 || i + 1 == n;
+      (isTransient ? transient : steady) += r2;
+      (isTransient ? nTransient : nSteady) += 1.0;
+    }
+  }
+  ASSERT_GT(nTransient, 0.0);
+  for (double w : {1.0, 0.25, 0.0}) {
+    ObjectiveOptions oo;
+    oo.transientWeight = w;
+    oo.threads = 1;
+    Objective objective(small, oo);
+    const double expected = (steady + w * transient) / (nSteady + w * nTransient);
+    EXPECT_NEAR(objective.dataLoss(model), expected, 1e-9 * expected) << "weight " << w;
+  }
+  ObjectiveOptions bad;
+  bad.transientWeight = 1.5;
+  EXPECT_THROW(Objective(small, bad), TrainingDataError);
+  // Every step transient and weighted 0: nothing left to fit.
+  ObjectiveOptions none;
+  none.transientWeight = 0.0;
+  none.initiationSteps = 100;
+  EXPECT_THROW(Objective(small, none), TrainingDataError);
+}
