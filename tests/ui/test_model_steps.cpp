@@ -82,9 +82,14 @@ class TestModelSteps : public QObject {
   std::unique_ptr<MainWindow> window_;
   QString profileCopy_;  // the demo profile with absolute paths, in dir_ (Write may change it)
 
+  // The live fit's table comes from a worker thread.
+  bool waitForLiveFit() {
+    return QTest::qWaitFor([this] { return !window_->liveFitPanel()->isBusy(); }, 60000);
+  }
   void openDemo(const QString& profile) {
     QVERIFY(window_->openSubject(profile));
     QVERIFY(window_->openFile(window_->session()->modelPath()));
+    QVERIFY(waitForLiveFit());
   }
 
   [[nodiscard]] int walkSteps() const {

@@ -96,9 +96,14 @@ class TestSubject : public QObject {
 
   QString path(const QString& name) const { return dir_.filePath(name); }
 
+  // The live fit's table comes from a worker thread.
+  bool waitForLiveFit() {
+    return QTest::qWaitFor([this] { return !window_->liveFitPanel()->isBusy(); }, 60000);
+  }
   void openDemo() {
     QVERIFY(window_->openSubject(demoProfile()));
     QVERIFY(window_->openFile(window_->session()->modelPath()));
+    QVERIFY(waitForLiveFit());
   }
 
  private slots:
@@ -199,11 +204,35 @@ class TestSubject : public QObject {
     const int out = doc->variableCount() - 1;
     std::array<double, 4> p = doc->variable(out).terms.at(3).params;
     for (double& v : p) v += 10.0;
+    QElapsedTimer editClock;
+    editClock.start();
     doc->setTermParams(out, 3, p);
+    const double editMs = static_cast<double>(editClock.nsecsElapsed()) / 1e6;
+    QVERIFY(live->isBusy());  // scheduled on the worker, not run on the GUI thread
+    QVERIFY(waitForLiveFit());
     QCOMPARE(live->evaluations(), evals + 1);  // one fuzzy re-evaluation per change
     QVERIFY(means() != before);
-    doc->undoStack()->undo();
+    // Three quick edits while the worker runs: the table ends on the last, the middle one is skipped.
+    for (int i = 0; i < 3; ++i) {
+      for (double& v : p) v += 1.0;
+      doc->setTermParams(out, 3, p);
+    }
+    QVERIFY(waitForLiveFit());
+    QVERIFY(live->evaluations() <= evals + 4);
+    const QStringList afterThree = means();
+    const std::vector<tuning::TrialData> walks = window_->session()->walkTrials();
+    QElapsedTimer reportClock;
+    reportClock.start();
+    const tuning::Table4Report direct = tuning::buildReport(doc->engine(), window_->session()->weinbergK(), walks);
+    qInfo("one edit's modelChanged handlers on the GUI thread: %.1f ms; the live fit's table (now on a worker): %.1f ms",
+          editMs, static_cast<double>(reportClock.nsecsElapsed()) / 1e6);
+    QCOMPARE(live->report()->rows.size(), direct.rows.size());
+    for (std::size_t r = 0; r < direct.rows.size(); ++r)
+      QCOMPARE(live->report()->rows[r].fuzzy.meanCm, direct.rows[r].fuzzy.meanCm);
+    for (int i = 0; i < 4; ++i) doc->undoStack()->undo();
+    QVERIFY(waitForLiveFit());
     QCOMPARE(means(), before);
+    QVERIFY(afterThree != before);
   }
 
   void malformedDropShowsReaderMessageAndChangesNothing() {
@@ -250,6 +279,7 @@ class TestSubject : public QObject {
     const auto entries = window_->session()->entries().size();
     const int liveRows = window_->liveFitPanel()->table()->rowCount();
     dropFiles(window_->subjectPanel(), {path(QStringLiteral("extra-61cm.json"))});
+    QVERIFY(waitForLiveFit());
     QVERIFY2(log_.errors.isEmpty(), qPrintable(log_.errors.join('\n')));
     QCOMPARE(window_->session()->entries().size(), entries + 1);
     QCOMPARE(window_->liveFitPanel()->table()->rowCount(), liveRows + 1);

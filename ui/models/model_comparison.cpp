@@ -9,10 +9,11 @@ namespace stepfis::ui {
 
 namespace {
 std::optional<tuning::Table4Report> reportOf(const fis::Engine& e, double k,
-                                             const std::vector<tuning::TrialData>& trials) {
+                                             const std::vector<tuning::TrialData>& trials, std::string& error) {
   try {
     return tuning::buildReport(e, k, trials);
-  } catch (const std::exception&) {
+  } catch (const std::exception& ex) {
+    error = ex.what();
     return std::nullopt;  // the table stays empty, the summary says "-"
   }
 }
@@ -25,12 +26,12 @@ ComparisonResult compareModels(const ComparisonInput& in) {
   r.box = in.box;
   const bool tables = in.trials && !in.trials->empty();
   if (in.aValid) {
-    r.gridA = computeSurfaceOver(in.a, in.gridPoints, in.gridBox);
-    if (tables) r.reportA = reportOf(in.a, in.weinbergK, *in.trials);
+    if (in.surfaces) r.gridA = computeSurfaceOver(in.a, in.gridPoints, in.gridBox);
+    if (tables) r.reportA = reportOf(in.a, in.weinbergK, *in.trials, r.reportErrorA);
   }
   if (in.computeB) {
-    if (in.b && in.box) r.gridB = computeSurfaceOver(*in.b, in.gridPoints, *in.box);
-    if (in.b && tables) r.reportB = reportOf(*in.b, in.weinbergK, *in.trials);
+    if (in.b && in.box && in.surfaces) r.gridB = computeSurfaceOver(*in.b, in.gridPoints, *in.box);
+    if (in.b && tables) r.reportB = reportOf(*in.b, in.weinbergK, *in.trials, r.reportErrorB);
   } else {
     r.gridB = in.gridB;
     r.reportB = in.reportB;

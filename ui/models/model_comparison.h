@@ -9,6 +9,7 @@
 #include <QObject>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "fis/engine.h"
@@ -27,6 +28,7 @@ struct ComparisonInput {
   std::optional<InputBox> box;  // the common grid box (commonInputBox), else A's own
   InputBox gridBox;             // what the grid spans
   int gridPoints = 41;
+  bool surfaces = true;  // false: the tables only (the live fit draws its own grid at once)
   std::shared_ptr<const std::vector<tuning::TrialData>> trials;  // empty: no tables
   double weinbergK = 0.0;
   // B's side is recomputed only when asked; otherwise these come back as given.
@@ -40,6 +42,7 @@ struct ComparisonResult {
   std::optional<InputBox> box;
   SurfaceDifference difference;  // valid() when both grids are
   std::optional<tuning::Table4Report> reportA, reportB;
+  std::string reportErrorA, reportErrorB;  // why a report is missing (buildReport's message)
   double workMs = 0.0;  // worker time
 };
 

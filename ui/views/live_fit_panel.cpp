@@ -10,6 +10,7 @@
 
 #include "app/model_document.h"
 #include "app/subject_session.h"
+#include "models/model_comparison.h"
 #include "models/surface_grid.h"
 #include "views/heat_map_view.h"
 #include "views/surface_panel.h"
@@ -58,6 +59,7 @@ LiveFitPanel::LiveFitPanel(ModelDocument* doc, SubjectSession* session, QWidget*
   errors_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   errors_->setFixedHeight(4 * (errors_->fontMetrics().height() + 4) + errors_->horizontalHeader()->sizeHint().height() + 4);
 
+  computing_ = new ModelComparison(this);
   heatMap_ = new HeatMapView(this);
   heatMap_->setToolTip(tr("The subject's steps on the model's surface; colour: |fuzzy - truth| (green 0, red >= 20 cm), "
                           "grey: no per-step truth."));
@@ -83,45 +85,70 @@ LiveFitPanel::LiveFitPanel(ModelDocument* doc, SubjectSession* session, QWidget*
   layout->addWidget(status_);
   layout->addWidget(split, 1);
 
+  connect(computing_, &ModelComparison::finished, this, &LiveFitPanel::showReport);
   connect(session_, &SubjectSession::trialDataChanged, this, &LiveFitPanel::reloadTrials);
   connect(doc_, &ModelDocument::modelChanged, this, &LiveFitPanel::recompute);
   reloadTrials();
 }
 
 void LiveFitPanel::reloadTrials() {
-  trials_ = session_->walkTrials();  // features as extracted once per recording
+  // Features as extracted once per recording; shared with the worker, never copied per edit.
+  trials_ = std::make_shared<const std::vector<tuning::TrialData>>(session_->walkTrials());
   recompute();
 }
 
 void LiveFitPanel::recompute() {
-  report_.reset();
+  // The surface at once (41 x 41 evaluations, well under a millisecond); the table from the worker.
   const SurfaceGrid grid = computeSurface(doc_->engine(), kSurfaceGridPoints);
   heatMap_->setGrid(grid, tr("frequency (Hz)"), tr("strength (g)"), tr("step length (cm)"));
-  if (!session_->isOpen() || trials_.empty()) {
-    status_->setText(session_->isOpen() ? tr("The subject has no usable walk recordings.")
-                                        : tr("No subject open (File > Open Subject): the table needs its walks."));
+  QString why;
+  if (!session_->isOpen() || trials_->empty()) {
+    why = session_->isOpen() ? tr("The subject has no usable walk recordings.")
+                             : tr("No subject open (File > Open Subject): the table needs its walks.");
   } else if (!doc_->canEvaluate() || doc_->engine().inputCount() != 2) {
-    status_->setText(tr("The model cannot be evaluated (see the Validation panel)."));
+    why = tr("The model cannot be evaluated (see the Validation panel).");
+  }
+  if (!why.isEmpty()) {
+    awaiting_ = false;  // a result still on its way is out of date: drop it
+    report_.reset();
+    status_->setText(why);
+    fillTable();
+    fillPoints();
+    emit updated();
+    return;
+  }
+  ComparisonInput in;
+  in.a = doc_->engine();
+  in.aValid = true;
+  in.surfaces = false;
+  in.trials = trials_;
+  in.weinbergK = session_->weinbergK();
+  awaiting_ = true;
+  computing_->request(std::move(in));  // the newest request replaces one that waits
+}
+
+void LiveFitPanel::showReport(const ComparisonResult& result) {
+  if (!awaiting_) return;
+  awaiting_ = false;
+  report_ = result.reportA;
+  if (report_) {
+    ++evaluations_;
+    int steps = 0;
+    for (const auto& t : *trials_) steps += t.stepCount();
+    status_->setText(tr("<b>%1</b>: %2 walks, %3 detected steps; model %4; Weinberg K = %5 cm/g<sup>1/4</sup> (%6). "
+                        "Updated on every edit.")
+                         .arg(QString::fromStdString(session_->profile().id).toHtmlEscaped())
+                         .arg(trials_->size())
+                         .arg(steps)
+                         .arg(doc_->displayName().toHtmlEscaped())
+                         .arg(session_->weinbergK(), 0, 'f', 3)
+                         .arg(session_->weinbergKSource().toHtmlEscaped()));
   } else {
-    try {
-      report_ = tuning::buildReport(doc_->engine(), session_->weinbergK(), trials_);
-      ++evaluations_;
-      int steps = 0;
-      for (const auto& t : trials_) steps += t.stepCount();
-      status_->setText(tr("<b>%1</b>: %2 walks, %3 detected steps; model %4; Weinberg K = %5 cm/g<sup>1/4</sup> (%6). "
-                          "Updated on every edit.")
-                           .arg(QString::fromStdString(session_->profile().id).toHtmlEscaped())
-                           .arg(trials_.size())
-                           .arg(steps)
-                           .arg(doc_->displayName().toHtmlEscaped())
-                           .arg(session_->weinbergK(), 0, 'f', 3)
-                           .arg(session_->weinbergKSource().toHtmlEscaped()));
-    } catch (const std::exception& e) {
-      status_->setText(tr("Cannot build the table: %1").arg(QString::fromStdString(e.what())));
-    }
+    status_->setText(tr("Cannot build the table: %1").arg(QString::fromStdString(result.reportErrorA)));
   }
   fillTable();
   fillPoints();
+  emit updated();
 }
 
 void LiveFitPanel::fillTable() {
@@ -188,8 +215,8 @@ void LiveFitPanel::fillTable() {
 
 void LiveFitPanel::fillPoints() {
   std::vector<HeatMapPoint> points;
-  for (std::size_t i = 0; i < trials_.size(); ++i) {
-    const tuning::TrialData& t = trials_[i];
+  for (std::size_t i = 0; i < trials_->size(); ++i) {
+    const tuning::TrialData& t = (*trials_)[i];
     const std::vector<double>* lengths = report_ && i < report_->rows.size() ? &report_->rows[i].fuzzy.lengthsCm : nullptr;
     for (std::size_t k = 0; k < t.steps.size(); ++k) {
       double err = NAN;

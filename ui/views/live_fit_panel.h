@@ -3,10 +3,14 @@
 // estimated steps, fuzzy and 4th-root means and standard deviations,
 // distances, errors), recomputed whenever the model changes. The step
 // features were extracted once per recording (SubjectSession); an edit only
-// re-runs the fuzzy evaluation. Beside the table, the subject's steps as
-// points on the heat map, coloured by the fuzzy model's error.
+// re-runs the fuzzy evaluation, on a worker thread (tuning::buildReport takes
+// 25-45 ms on the demo subject: too long for the GUI thread while a term is
+// dragged); the surface behind the points is drawn at once. Beside the table,
+// the subject's steps as points on the heat map, coloured by the fuzzy
+// model's error.
 
 #include <QWidget>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -19,8 +23,10 @@ class QTableWidget;
 namespace stepfis::ui {
 
 class HeatMapView;
+class ModelComparison;
 class ModelDocument;
 class SubjectSession;
+struct ComparisonResult;
 
 class LiveFitPanel : public QWidget {
   Q_OBJECT
@@ -40,10 +46,16 @@ class LiveFitPanel : public QWidget {
   [[nodiscard]] const std::optional<tuning::Table4Report>& report() const noexcept { return report_; }
   // How many times the fuzzy evaluation ran (tests: once per model change).
   [[nodiscard]] int evaluations() const noexcept { return evaluations_; }
+  // The table is being recomputed off the GUI thread; updated() follows.
+  [[nodiscard]] bool isBusy() const noexcept { return awaiting_; }
+
+ signals:
+  void updated();
 
  private:
   void reloadTrials();
   void recompute();
+  void showReport(const ComparisonResult& result);
   void fillTable();
   void fillPoints();
 
@@ -53,9 +65,11 @@ class LiveFitPanel : public QWidget {
   QTableWidget* table_;
   QTableWidget* errors_;
   HeatMapView* heatMap_;
-  std::vector<tuning::TrialData> trials_;
+  ModelComparison* computing_;
+  std::shared_ptr<const std::vector<tuning::TrialData>> trials_;
   std::optional<tuning::Table4Report> report_;
   int evaluations_ = 0;
+  bool awaiting_ = false;  // a request is out and its result is still wanted
 };
 
 // Green (|error| small) .. red (|error| >= scaleCm); grey when there is no truth.
