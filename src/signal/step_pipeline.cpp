@@ -30,7 +30,6 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
       period_(1.0 / sampleRateHz),
       maxDt_(config.gapPeriods / sampleRateHz),
       corrector_(calibration, sensorToBody.m),  // the mounting folded into the calibration's matrix
-      mounting_(sensorToBody),
       lowPass_(butterworthLowPass(config.accelCutoffHz, sampleRateHz)),
       attitude_(config.attitudeCrossoverHz, config.attitudeDamping),
       static_(config.staticThresholdG, config.staticHoldS, config.staticGyroThresholdDps),

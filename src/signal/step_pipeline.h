@@ -105,8 +105,7 @@ class StepPipeline {
   double rate_;
   double period_;
   double maxDt_;
-  SensorCorrector corrector_;
-  Rotation mounting_;
+  SensorCorrector corrector_;  // calibration and mounting in one map
   LowPass3 lowPass_;
   AttitudeFilter attitude_;
   StaticDetector static_;
