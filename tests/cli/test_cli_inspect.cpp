@@ -3,47 +3,24 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 #include "io/recording_writer.h"
 #include "sim/simulate.h"
+#include "support/cli_run.h"
 
 namespace fs = std::filesystem;
 using namespace stepfis;
 
 namespace {
 
-const fs::path kBin = fs::path(STEPFIS_BIN_DIR) / "stepfis";
-
-struct CommandRun {
-  int code = -1;
-  std::string out;
-};
-
-CommandRun run(const std::string& args) {
-  CommandRun r;
-  const std::string cmd = kBin.string() + " " + args + " 2>/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("stepfis-cli-inspect-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  fs::create_directories(dir);
-  return dir;
-}
+const fs::path& kBin = stepfis::testing::stepfisBinary();
+using CommandRun = stepfis::testing::CliRun;
+CommandRun run(const std::string& args) { return stepfis::testing::runStepfis(args); }
+fs::path scratch() { return stepfis::testing::testScratchDir("stepfis-cli-inspect-"); }
 
 // A 40-step walk in the mounting "+z,-y,+x" (the mobgap-lab sensor's).
 sim::SimulationResult walk() {
