@@ -73,24 +73,37 @@ int detectedInBouts(const std::vector<signal::StepFeatures>& steps, const std::v
   }
   return n;
 }
+
+// The test11 recordings through the chain with `config`: referenced true
+// steps, those matched by a detected step, detections inside the bouts
+// (per recording printed when `perRecording`).
+struct Test11Tally {
+  int total = 0, matched = 0, inBouts = 0;
+};
+Test11Tally tallyTest11(const std::vector<std::filesystem::path>& files, const signal::SignalConfig& config,
+                        bool perRecording) {
+  Test11Tally t;
+  for (const auto& f : files) {
+    const io::Recording rec = io::readRecording(f);
+    const auto steps = signal::processRecording(rec, {}, std::nullopt, config).steps;
+    const int m = matchedTrueSteps(steps, rec.info.trueSteps);
+    const int b = detectedInBouts(steps, rec.info.trueSteps);
+    if (perRecording)
+      std::printf("  %-24s true steps %3zu  matched %3d (%.1f %%)  detected in bouts %3d  detected %3zu\n",
+                  rec.stem().c_str(), rec.info.trueSteps.size(), m,
+                  100.0 * m / static_cast<double>(rec.info.trueSteps.size()), b, steps.size());
+    t.total += static_cast<int>(rec.info.trueSteps.size());
+    t.matched += m;
+    t.inBouts += b;
+  }
+  return t;
+}
 }  // namespace
 
 TEST(StepCountingMobgap, Test11ReferencedStepsMatched) {
   const auto files = trials("test11");
   if (files.empty()) GTEST_SKIP() << "no mobgap-lab test11 trials under " << mobgapDir();
-  int total = 0, matched = 0, inBouts = 0;
-  for (const auto& f : files) {
-    const io::Recording rec = io::readRecording(f);
-    const auto result = signal::processRecording(rec, {});
-    const int m = matchedTrueSteps(result.steps, rec.info.trueSteps);
-    const int b = detectedInBouts(result.steps, rec.info.trueSteps);
-    std::printf("  %-24s true steps %3zu  matched %3d (%.1f %%)  detected in bouts %3d  detected %3zu\n",
-                rec.stem().c_str(), rec.info.trueSteps.size(), m,
-                100.0 * m / static_cast<double>(rec.info.trueSteps.size()), b, result.steps.size());
-    total += static_cast<int>(rec.info.trueSteps.size());
-    matched += m;
-    inBouts += b;
-  }
+  const auto [total, matched, inBouts] = tallyTest11(files, {}, true);
   ASSERT_GT(total, 0);
   std::printf("  test11 total: %d of %d true steps matched (%.1f %%), %d detected inside the bouts\n", matched,
               total, 100.0 * matched / total, inBouts);
@@ -117,14 +130,7 @@ TEST(StepCountingMobgap, Test11SplitPiecesAtRhythm) {
   if (files.empty()) GTEST_SKIP() << "no mobgap-lab test11 trials under " << mobgapDir();
   signal::SignalConfig atRhythm;
   atRhythm.splitPiecesAtRhythm = true;
-  int total = 0, matched = 0, inBouts = 0;
-  for (const auto& f : files) {
-    const io::Recording rec = io::readRecording(f);
-    const auto steps = signal::processRecording(rec, {}, std::nullopt, atRhythm).steps;
-    matched += matchedTrueSteps(steps, rec.info.trueSteps);
-    inBouts += detectedInBouts(steps, rec.info.trueSteps);
-    total += static_cast<int>(rec.info.trueSteps.size());
-  }
+  const auto [total, matched, inBouts] = tallyTest11(files, atRhythm, false);
   ASSERT_GT(total, 0);
   std::printf("  test11, split pieces at the rhythm: %d of %d true steps matched (%.1f %%), %d detected inside the bouts\n",
               matched, total, 100.0 * matched / total, inBouts);
@@ -140,12 +146,7 @@ TEST(StepCountingMobgap, Test11PaperChainWithoutSplitting) {
   if (files.empty()) GTEST_SKIP() << "no mobgap-lab test11 trials under " << mobgapDir();
   signal::SignalConfig paper;
   paper.splitLongStepRatio = 0.0;
-  int total = 0, matched = 0;
-  for (const auto& f : files) {
-    const io::Recording rec = io::readRecording(f);
-    matched += matchedTrueSteps(signal::processRecording(rec, {}, std::nullopt, paper).steps, rec.info.trueSteps);
-    total += static_cast<int>(rec.info.trueSteps.size());
-  }
+  const auto [total, matched, inBouts] = tallyTest11(files, paper, false);
   std::printf("  test11, paper's chain: %d of %d true steps matched (%.1f %%)\n", matched, total,
               100.0 * matched / total);
   EXPECT_LE(matched, 100);
