@@ -1,8 +1,6 @@
 // stepfis inspect RECORDING [--json]: what a recording is, and what is wrong with it.
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -65,10 +63,7 @@ int cmdInspect(const std::vector<std::string>& argv) {
       } else {
         const auto& e = *m.estimate;
         // The two cues forward is the mean of; far apart = an unreliable forward (forward_quality says so too).
-        const double cosApart = e.accelForwardInSensor[0] * e.gyroForwardInSensor[0] +
-                                e.accelForwardInSensor[1] * e.gyroForwardInSensor[1] +
-                                e.accelForwardInSensor[2] * e.gyroForwardInSensor[2];
-        const double cuesApartDeg = std::acos(std::clamp(cosApart, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+        const double cuesApartDeg = signal::angleBetweenDeg(e.accelForwardInSensor, e.gyroForwardInSensor);
         mounting = {{"source", "estimated"},
                     {"nearest_axis_aligned", e.nearest.text},
                     {"nearest_axis_aligned_deg", e.nearest.angleDeg},

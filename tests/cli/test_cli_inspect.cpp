@@ -17,9 +17,9 @@ using namespace stepfis;
 
 namespace {
 
-const fs::path& kBin = stepfis::testing::stepfisBinary();
-using CommandRun = stepfis::testing::CliRun;
-CommandRun run(const std::string& args) { return stepfis::testing::runStepfis(args); }
+using stepfis::testing::CliRun;
+using stepfis::testing::runStepfis;
+using stepfis::testing::stepfisBinary;
 fs::path scratch() { return stepfis::testing::testScratchDir("stepfis-cli-inspect-"); }
 
 // A 40-step walk in the mounting "+z,-y,+x" (the mobgap-lab sensor's).
@@ -35,10 +35,10 @@ sim::SimulationResult walk() {
 }  // namespace
 
 TEST(CliInspect, SidecarMountingIsReportedAsGiven) {
-  if (!fs::exists(kBin)) GTEST_SKIP() << kBin << " not built";
+  if (!fs::exists(stepfisBinary())) GTEST_SKIP() << stepfisBinary() << " not built";
   const fs::path dir = scratch();
   io::writeRecording(walk().recording, dir / "walk");
-  const CommandRun r = run("inspect " + (dir / "walk.csv").string() + " --json");
+  const CliRun r = runStepfis("inspect " + (dir / "walk.csv").string() + " --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("mounting").at("source"), "sidecar");
@@ -46,12 +46,12 @@ TEST(CliInspect, SidecarMountingIsReportedAsGiven) {
 }
 
 TEST(CliInspect, EstimatedMountingShowsBothForwardCues) {
-  if (!fs::exists(kBin)) GTEST_SKIP() << kBin << " not built";
+  if (!fs::exists(stepfisBinary())) GTEST_SKIP() << stepfisBinary() << " not built";
   const fs::path dir = scratch();
   sim::SimulationResult s = walk();
   s.recording.info.sensorToBody.reset();
   io::writeRecording(s.recording, dir / "walk");
-  const CommandRun r = run("inspect " + (dir / "walk.csv").string() + " --json");
+  const CliRun r = runStepfis("inspect " + (dir / "walk.csv").string() + " --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto m = nlohmann::json::parse(r.out).at("mounting");
   EXPECT_EQ(m.at("source"), "estimated");
@@ -70,7 +70,7 @@ TEST(CliInspect, EstimatedMountingShowsBothForwardCues) {
   EXPECT_GE(apart, 0.0);
   EXPECT_LT(apart, 20.0);
   // The text form names the cues too.
-  const CommandRun text = run("inspect " + (dir / "walk.csv").string());
+  const CliRun text = runStepfis("inspect " + (dir / "walk.csv").string());
   ASSERT_EQ(text.code, 0);
   EXPECT_NE(text.out.find("cues: accelerometer ["), std::string::npos) << text.out;
 }

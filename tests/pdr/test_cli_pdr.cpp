@@ -20,9 +20,9 @@ using namespace stepfis;
 
 namespace {
 
-const fs::path& kBin = stepfis::testing::stepfisBinary();
-using CommandRun = stepfis::testing::CliRun;
-CommandRun run(const std::string& args) { return stepfis::testing::runStepfis(args); }
+using stepfis::testing::CliRun;
+using stepfis::testing::runStepfis;
+using stepfis::testing::stepfisBinary;
 fs::path scratch() { return stepfis::testing::testScratchDir("stepfis-cli-pdr-"); }
 
 std::string slurp(const fs::path& p) {
@@ -35,7 +35,7 @@ std::string slurp(const fs::path& p) {
 }  // namespace
 
 TEST(CliPdr, JsonKeysTrackCsvAndLoopClosure) {
-  if (!fs::exists(kBin)) GTEST_SKIP() << kBin << " not built";
+  if (!fs::exists(stepfisBinary())) GTEST_SKIP() << stepfisBinary() << " not built";
   sim::SimulationOptions o;
   o.kind = "free";
   o.course = "loop:40";
@@ -43,7 +43,7 @@ TEST(CliPdr, JsonKeysTrackCsvAndLoopClosure) {
   o.standingS = 5.0;
   const fs::path dir = scratch();
   io::writeRecording(sim::simulate(o).recording, dir / "loop");
-  const CommandRun r = run("pdr " + (dir / "loop").string() + " --json --length truth --out " + (dir / "track.csv").string());
+  const CliRun r = runStepfis("pdr " + (dir / "loop").string() + " --json --length truth --out " + (dir / "track.csv").string());
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"step_count", "distance_m", "end_position_m", "loop_closure_m", "heading_change_deg", "track", "warnings"})
@@ -62,14 +62,14 @@ TEST(CliPdr, JsonKeysTrackCsvAndLoopClosure) {
 }
 
 TEST(CliPdr, NoStaticStartIsAWarningInTheOutput) {
-  if (!fs::exists(kBin)) GTEST_SKIP() << kBin << " not built";
+  if (!fs::exists(stepfisBinary())) GTEST_SKIP() << stepfisBinary() << " not built";
   sim::SimulationOptions o;
   o.kind = "free";
   o.course = "path:10,L90,10";
   o.standingS = 0.5;
   const fs::path dir = scratch();
   io::writeRecording(sim::simulate(o).recording, dir / "nostatic");
-  const CommandRun r = run("pdr " + (dir / "nostatic").string());
+  const CliRun r = runStepfis("pdr " + (dir / "nostatic").string());
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("NOT ESTIMATED"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("the gyro bias could not be estimated"), std::string::npos) << r.out;
@@ -77,9 +77,9 @@ TEST(CliPdr, NoStaticStartIsAWarningInTheOutput) {
 }
 
 TEST(CliPdr, UsageErrors) {
-  if (!fs::exists(kBin)) GTEST_SKIP() << kBin << " not built";
-  EXPECT_EQ(run("pdr --help").code, 0);
-  EXPECT_EQ(run("pdr").code, 2);
-  EXPECT_EQ(run("pdr x --length bogus").code, 2);
-  EXPECT_EQ(run("pdr /nonexistent/recording").code, 1);
+  if (!fs::exists(stepfisBinary())) GTEST_SKIP() << stepfisBinary() << " not built";
+  EXPECT_EQ(runStepfis("pdr --help").code, 0);
+  EXPECT_EQ(runStepfis("pdr").code, 2);
+  EXPECT_EQ(runStepfis("pdr x --length bogus").code, 2);
+  EXPECT_EQ(runStepfis("pdr /nonexistent/recording").code, 1);
 }
