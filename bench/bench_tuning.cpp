@@ -8,6 +8,7 @@
 #include "fis/paper_model.h"
 #include "io/model_file.h"
 #include "io/subject_profile.h"
+#include "tuning/recommended_options.h"
 #include "tuning/synthetic_trials.h"
 #include "tuning/trial_loader.h"
 #include "tuning/tuner.h"
@@ -66,20 +67,12 @@ void run(benchmark::State& state, const TuneOptions& options) {
 
 void BM_TuneDefault(benchmark::State& state) { run(state, TuneOptions{}); }
 
-void BM_TuneRecommended(benchmark::State& state) {
-  TuneOptions o;
-  o.searchRules = true;
-  o.monotone = true;
-  o.objective.pullWeight = 5.0;  // docs/tuning.md's recommendation for design walks
-  run(state, o);
-}
+// docs/tuning.md's recommendation for design walks (stepfis tune --recommended).
+void BM_TuneRecommended(benchmark::State& state) { run(state, recommendedOptions()); }
 
-// The recommended options with four starts (--starts 4): the cost of a stable optimum.
+// The recommended options with four starts (--starts 4).
 void BM_TuneRecommendedFourStarts(benchmark::State& state) {
-  TuneOptions o;
-  o.searchRules = true;
-  o.monotone = true;
-  o.objective.pullWeight = 5.0;
+  TuneOptions o = recommendedOptions();
   o.starts = 4;
   run(state, o);
 }

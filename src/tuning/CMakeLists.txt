@@ -3,6 +3,7 @@ target_sources(stepfis_core PRIVATE
   algorithms.cpp
   cross_validation.cpp
   objective.cpp
+  recommended_options.cpp
   parameter_map.cpp
   step_predictor.cpp
   synthetic_trials.cpp

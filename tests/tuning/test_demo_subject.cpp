@@ -9,6 +9,7 @@
 
 #include "io/model_file.h"
 #include "io/subject_profile.h"
+#include "tuning/recommended_options.h"
 #include "tuning/table_report.h"
 #include "tuning/trial_loader.h"
 #include "tuning/tuner.h"
@@ -29,14 +30,6 @@ std::vector<TrialData> load(const std::string& prefix, const LoadOptions& option
   return out;
 }
 
-// The options docs/tuning.md recommends for a subject's design trials.
-TuneOptions recommended() {
-  TuneOptions o;
-  o.searchRules = true;
-  o.monotone = true;
-  o.objective.pullWeight = 5.0;  // squared error: chosen over Huber 4 / 8 cm by the design walks' leave-one-out CV
-  return o;
-}
 
 struct DemoResult {
   Table4Report report;
@@ -56,7 +49,7 @@ std::optional<DemoResult> runDemo() {
   EXPECT_EQ(validation.size(), 9u);
   const fis::Engine start = io::loadModel(io::resolveProfilePath(profileFile, profile.model));
   NullProgress quiet;
-  const TuneResult tuned = tune(start, design, recommended(), quiet);
+  const TuneResult tuned = tune(start, design, recommendedOptions(), quiet);
   DemoResult r;
   r.report = buildReport(tuned.model, fitWeinberg(design).k, validation);
   r.table = toMarkdown(r.report);
