@@ -19,6 +19,7 @@
 #include "io/subject_profile.h"
 #include "tuning/algorithms.h"
 #include "tuning/cross_validation.h"
+#include "tuning/recommended_options.h"
 #include "tuning/table_report.h"
 #include "tuning/trial_loader.h"
 #include "tuning/tuner.h"
@@ -32,8 +33,9 @@ constexpr const char* kTuneHelp =
     "usage: stepfis tune --profile P [--trials DIR_OR_RECORDING...] [--model START] --out TUNED.json\n"
     "                    [--report R.md|R.json|R.csv] [--algorithm NAME] [--max-evals N] [--max-time S]\n"
     "                    [--seed S] [--free frequency,strength,length] [--fixed-feet] [--min-width F]\n"
-    "                    [--rules] [--monotone] [--huber DELTA] [--pull W] [--transient-weight W]\n"
-    "                    [--starts N] [--no-cv] [--update-profile] [--quiet]\n"
+    "                    [--recommended] [--rules] [--monotone] [--huber DELTA] [--pull W]\n"
+    "                    [--transient-weight W] [--smoothness W] [--starts N] [--no-cv]\n"
+    "                    [--update-profile] [--quiet]\n"
     "\n"
     "Tunes the subject's fuzzy step-length model on its trials: the step features are\n"
     "extracted once (with the profile's calibration and mounting), then NLopt moves the\n"
@@ -56,6 +58,9 @@ constexpr const char* kTuneHelp =
     "                     (default all three; 'none' tunes only the rules)\n"
     "  --fixed-feet       move only the peaks (terms stay a Ruspini partition)\n"
     "  --min-width F      minimum spacing of neighbouring peaks, fraction of the range (0.02)\n"
+    "  --recommended      the options recommended for design walks (docs/tuning.md):\n"
+    "                     --rules --monotone --pull 5;\n"
+    "                     options given beside it override its values\n"
     "  --rules            also search the rule consequents (alternating with NLopt)\n"
     "  --monotone         rule search keeps length non-decreasing in strength and\n"
     "                     non-increasing in frequency\n"
@@ -63,6 +68,9 @@ constexpr const char* kTuneHelp =
     "  --pull W           L2 pull of weight W (cm^2) towards the starting model\n"
     "  --transient-weight W  weight in [0, 1] of each trial's first 2 and last detected\n"
     "                     step (gait initiation and termination) in the per-step loss (1)\n"
+    "  --smoothness W     weight W of the surface's roughness: the mean squared second\n"
+    "                     difference of the step length on a 12 x 12 grid over the steps'\n"
+    "                     frequencies and (log-spaced) strengths, cm^2 (0)\n"
     "  --starts N         multi-start: tune N times (the start, then N-1 random moves of\n"
     "                     it, seeded by --seed), keep the lowest objective (1)\n"
     "  --no-cv            skip the leave-one-trial-out cross-validation (it tunes once per trial)\n"
@@ -158,8 +166,8 @@ std::vector<tuning::TrialData> loadTuningTrials(const io::SubjectProfile& profil
 int cmdTune(const std::vector<std::string>& argv) {
   const Args args(argv,
                   {"profile", "trials", "model", "out", "report", "algorithm", "max-evals", "max-time", "seed", "free",
-                   "min-width", "huber", "pull", "transient-weight", "starts"},
-                  {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet"});
+                   "min-width", "huber", "pull", "transient-weight", "smoothness", "starts"},
+                  {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended"});
   if (args.help()) {
     std::fputs(kTuneHelp, stdout);
     std::printf("\nalgorithms:\n");
@@ -176,7 +184,8 @@ int cmdTune(const std::vector<std::string>& argv) {
   const std::filesystem::path profileFile = args.require("profile");
   const std::filesystem::path out = args.require("out");
 
-  tuning::TuneOptions options;
+  const bool recommended = args.flag("recommended");
+  tuning::TuneOptions options = recommended ? tuning::recommendedOptions() : tuning::TuneOptions{};
   if (auto a = args.get("algorithm")) {
     try {
       options.algorithm = tuning::findAlgorithm(*a).name;
@@ -214,12 +223,16 @@ int cmdTune(const std::vector<std::string>& argv) {
     if (!(std::isfinite(*w) && *w >= 0 && *w <= 1)) throw UsageError("--transient-weight must be a number in [0, 1]");
     options.objective.transientWeight = *w;
   }
+  if (auto m = args.optionalNumber("smoothness")) {
+    if (!(std::isfinite(*m) && *m >= 0)) throw UsageError("--smoothness must be a number >= 0");
+    options.objective.smoothnessWeight = *m;
+  }
   if (auto n = args.optionalInteger("starts")) {
     if (*n < 1 || *n > 1000) throw UsageError("--starts must be an integer in [1, 1000]");
     options.starts = static_cast<int>(*n);
   }
-  options.searchRules = args.flag("rules");
-  options.monotone = args.flag("monotone");
+  options.searchRules = recommended || args.flag("rules");
+  options.monotone = recommended || args.flag("monotone");
   if (options.monotone && !options.searchRules) throw UsageError("--monotone constrains the rule search: give --rules too");
   const bool quiet = args.flag("quiet");
 
@@ -272,6 +285,10 @@ int cmdTune(const std::vector<std::string>& argv) {
          << (options.starts > 1 ? ", best of " + std::to_string(options.starts) + " starts" : "")
          << (options.objective.transientWeight != 1.0
                  ? ", transient-step weight " + std::to_string(options.objective.transientWeight).substr(0, 4)
+                 : "")
+         << (options.objective.pullWeight > 0.0 ? ", pull " + std::to_string(options.objective.pullWeight).substr(0, 4) : "")
+         << (options.objective.smoothnessWeight > 0.0
+                 ? ", smoothness " + std::to_string(options.objective.smoothnessWeight).substr(0, 4)
                  : "")
          << ", " << result.evaluations << " evaluations in " << result.seconds
          << " s (" << result.stopReason << "); objective " << result.startObjective << " -> " << result.finalObjective

@@ -1,5 +1,6 @@
 #include "tuning/objective.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace stepfis::tuning {
@@ -10,15 +11,68 @@ double robustLoss(double r, const std::optional<double>& delta) noexcept {
   return a <= *delta ? r * r : 2.0 * *delta * a - *delta * *delta;
 }
 
-std::vector<std::pair<double, double>> Objective::gather(const std::vector<TrialData>& trials) {
+namespace {
+
+// The p-quantile (0..1) of v (copied: nth_element reorders).
+double quantile(std::vector<double> v, double p) {
+  const auto k = static_cast<std::size_t>(std::lround(p * static_cast<double>(v.size() - 1)));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+std::vector<std::pair<double, double>> Objective::gather(const std::vector<TrialData>& trials, const ObjectiveOptions& options) {
   std::vector<std::pair<double, double>> in;
+  std::vector<double> f;
+  std::vector<double> g;
   for (const TrialData& t : trials)
-    for (const signal::StepFeatures& s : t.steps) in.emplace_back(s.frequencyHz, s.strengthG);
+    for (std::size_t i = 0; i < t.steps.size(); ++i) {
+      const signal::StepFeatures& s = t.steps[i];
+      in.emplace_back(s.frequencyHz, s.strengthG);
+      const bool hasTarget = i < t.targetCm.size() && !std::isnan(t.targetCm[i]);
+      if (hasTarget || t.truth == TruthKind::DistanceOnly) {
+        f.push_back(s.frequencyHz);
+        g.push_back(s.strengthG);
+      }
+    }
+  const int n = options.smoothnessGrid;
+  if (options.smoothnessWeight > 0.0 && n >= 3 && f.size() >= 2) {
+    const double f0 = quantile(f, 0.02), f1 = quantile(f, 0.98);
+    const double g0 = quantile(g, 0.02), g1 = quantile(g, 0.98);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        in.emplace_back(f0 + (f1 - f0) * i / (n - 1), g0 * std::pow(g1 / g0, static_cast<double>(j) / (n - 1)));
+  }
   return in;
 }
 
+double Objective::roughness(std::span<const double> grid) const noexcept {
+  const int n = options_.smoothnessGrid;
+  if (grid.size() != static_cast<std::size_t>(n) * static_cast<std::size_t>(n)) return 0.0;
+  const auto at = [&](int i, int j) { return grid[static_cast<std::size_t>(j * n + i)]; };
+  double sum = 0.0;
+  int count = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 1; i + 1 < n; ++i, ++count) {
+      const double d = at(i - 1, j) - 2.0 * at(i, j) + at(i + 1, j);
+      sum += d * d;
+    }
+  for (int j = 1; j + 1 < n; ++j)
+    for (int i = 0; i < n; ++i, ++count) {
+      const double d = at(i, j - 1) - 2.0 * at(i, j) + at(i, j + 1);
+      sum += d * d;
+    }
+  return count > 0 ? sum / count : 0.0;
+}
+
 Objective::Objective(const std::vector<TrialData>& trials, ObjectiveOptions options)
-    : options_(std::move(options)), predictor_(gather(trials), options_.threads) {
+    : options_(std::move(options)), predictor_(gather(trials, options_), options_.threads) {
+  for (const TrialData& t : trials) stepCount_ += t.steps.size();
+  if (!(options_.smoothnessWeight >= 0.0 && std::isfinite(options_.smoothnessWeight)))
+    throw TrainingDataError("the smoothness weight must be >= 0, got " + std::to_string(options_.smoothnessWeight));
+  if (options_.smoothnessWeight > 0.0 && (options_.smoothnessGrid < 3 || options_.smoothnessGrid > 200))
+    throw TrainingDataError("the smoothness grid must have 3 to 200 points a side, got " + std::to_string(options_.smoothnessGrid));
   if (options_.huberDeltaCm && !(*options_.huberDeltaCm > 0.0))
     throw TrainingDataError("the Huber delta must be > 0 cm, got " + std::to_string(*options_.huberDeltaCm));
   if (!(options_.transientWeight >= 0.0 && options_.transientWeight <= 1.0))
@@ -48,7 +102,8 @@ Objective::Objective(const std::vector<TrialData>& trials, ObjectiveOptions opti
 
 double Objective::dataLoss(const fis::Engine& candidate) {
   ++evaluations_;
-  const std::span<const double> pred = predictor_.predict(candidate);
+  const std::span<const double> all = predictor_.predict(candidate);
+  const std::span<const double> pred = all.first(stepCount_);
   double sum = 0.0;
   for (std::size_t i = 0; i < pred.size(); ++i)
     if (!std::isnan(target_[i])) sum += weight_[i] * robustLoss(pred[i] - target_[i], options_.huberDeltaCm);
@@ -58,7 +113,8 @@ double Objective::dataLoss(const fis::Engine& candidate) {
     const auto n = static_cast<double>(d.end - d.begin);
     sum += n * robustLoss((total - d.referenceCm) / n, options_.huberDeltaCm);
   }
-  return sum / terms_;
+  const double smooth = options_.smoothnessWeight > 0.0 ? options_.smoothnessWeight * roughness(all.subspan(stepCount_)) : 0.0;
+  return sum / terms_ + smooth;
 }
 
 double Objective::pull(std::span<const double> x, std::span<const double> x0, std::span<const double> lower,

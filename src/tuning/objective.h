@@ -38,6 +38,18 @@ struct ObjectiveOptions {
   double transientWeight = 1.0;
   int initiationSteps = 2;
   int terminationSteps = 1;
+  // Smoothness of the step-length surface: smoothnessWeight * the mean over a
+  // smoothnessGrid x smoothnessGrid grid spanning the steps' inputs (2nd to
+  // 98th percentile of frequency and strength) of the squared second
+  // differences along each input (cm^2; 0: off). Strength is spaced
+  // geometrically: step length grows about linearly with log strength
+  // (30 / 60 / 90 cm at about 3.6 / 10 / 25 g on the demo subject), so the
+  // surface's genuine bend is not penalised. Between the design walks'
+  // cadences the data do not say how the surface bends; this prefers the
+  // model that bends least there, so that walks between them are interpolated
+  // the same way whatever path the optimiser took.
+  double smoothnessWeight = 0.0;
+  int smoothnessGrid = 12;
 };
 
 // rho(r): r^2, or Huber's with the given delta (2*delta*|r| - delta^2 beyond it).
@@ -55,7 +67,7 @@ class Objective {
                             std::span<const double> upper) const noexcept;
   [[nodiscard]] long evaluations() const noexcept { return evaluations_; }
   [[nodiscard]] const ObjectiveOptions& options() const noexcept { return options_; }
-  [[nodiscard]] std::size_t stepCount() const noexcept { return predictor_.size(); }
+  [[nodiscard]] std::size_t stepCount() const noexcept { return stepCount_; }
 
  private:
   struct DistanceTrial {
@@ -63,13 +75,16 @@ class Objective {
     std::size_t end;
     double referenceCm;
   };
-  static std::vector<std::pair<double, double>> gather(const std::vector<TrialData>& trials);
+  // The steps' inputs, then the smoothness grid's points (row-major, frequency fastest).
+  static std::vector<std::pair<double, double>> gather(const std::vector<TrialData>& trials, const ObjectiveOptions& options);
+  [[nodiscard]] double roughness(std::span<const double> grid) const noexcept;
 
   ObjectiveOptions options_;
   StepPredictor predictor_;
   std::vector<double> target_;  // per step (all trials, concatenated); NaN: none
   std::vector<double> weight_;  // per step: 1, or transientWeight for initiation / termination steps
   std::vector<DistanceTrial> distanceTrials_;
+  std::size_t stepCount_ = 0;
   double terms_ = 0.0;
   long evaluations_ = 0;
 };

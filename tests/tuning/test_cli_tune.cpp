@@ -178,3 +178,26 @@ TEST_F(CliTune, TunesReportsAndUpdatesTheProfileOnlyWhenAsked) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2);
 }
+
+TEST_F(CliTune, RecommendedIsTheDocumentedOptionSetAndSmoothnessIsChecked) {
+  if (!fs::exists(kDemo)) GTEST_SKIP() << "no demo-subject recordings";
+  copyDemo("design-30cm-1.5hz", "a");
+  copyDemo("design-90cm-1.5hz", "b");
+  const std::string base = "tune --quiet --no-cv --profile " + (dir_ / "profile.json").string() + " --trials " +
+                           (dir_ / "a").string() + " " + (dir_ / "b").string() + " --max-evals 300 --out ";
+  CliRun r = run(base + (dir_ / "recommended.json").string() + " --recommended", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run(base + (dir_ / "explicit.json").string() + " --rules --monotone --pull 5", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(dir_ / "recommended.json"), slurp(dir_ / "explicit.json"));
+  // With smoothness the tuning takes another path; the option reaches the report's note.
+  r = run(base + (dir_ / "smooth.json").string() + " --recommended --smoothness 3 --report " + (dir_ / "smooth.md").string(), dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(slurp(dir_ / "smooth.json"), slurp(dir_ / "recommended.json"));
+  EXPECT_NE(slurp(dir_ / "smooth.md").find("smoothness 3"), std::string::npos);
+  const auto before = snapshot();
+  r = run(base + (dir_ / "bad.json").string() + " --smoothness -1", dir_);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--smoothness"), std::string::npos) << r.err;
+  EXPECT_EQ(snapshot(), before);
+}
