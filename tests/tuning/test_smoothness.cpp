@@ -2,23 +2,19 @@
 // and what it does to a tuning.
 #include <gtest/gtest.h>
 
+#include "synthetic_fixture.h"
+
 #include "fis/paper_model.h"
 #include "fis/rule_table.h"
 #include "fis/validation.h"
 #include "tuning/objective.h"
 #include "tuning/recommended_options.h"
-#include "tuning/synthetic_trials.h"
 #include "tuning/tuner.h"
 
 using namespace stepfis;
 using namespace stepfis::tuning;
 
 namespace {
-
-const std::vector<TrialData>& trials() {
-  static const std::vector<TrialData> t = syntheticTrials();
-  return t;
-}
 
 double loss(const fis::Engine& model, double smoothness) {
   ObjectiveOptions o;

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "synthetic_fixture.h"
+
 #include "fis/paper_model.h"
 #include "fis/rule_table.h"
 #include "fis/validation.h"
@@ -16,13 +18,6 @@
 
 using namespace stepfis;
 using namespace stepfis::tuning;
-
-namespace {
-const std::vector<TrialData>& trials() {
-  static const std::vector<TrialData> t = syntheticTrials();
-  return t;
-}
-}  // namespace
 
 TEST(Tuner, ImprovesOnThePaperModelAndStaysValid) {
   TuneOptions o;
