@@ -38,7 +38,7 @@ struct DemoResult {
 };
 
 // Tuned on the design walks, K fitted on the same walks, both evaluated on the validation walks.
-std::optional<DemoResult> runDemo() {
+std::optional<DemoResult> runDemo(const TuneOptions& tuneOptions = recommendedOptions()) {
   const fs::path profileFile = kRoot / "subject_profiles/demo-subject.json";
   if (!fs::exists(profileFile) || !fs::exists(kRoot / "recordings/demo-subject")) return std::nullopt;
   const io::SubjectProfile profile = io::loadProfile(profileFile);
@@ -49,7 +49,7 @@ std::optional<DemoResult> runDemo() {
   EXPECT_EQ(validation.size(), 9u);
   const fis::Engine start = io::loadModel(io::resolveProfilePath(profileFile, profile.model));
   NullProgress quiet;
-  const TuneResult tuned = tune(start, design, recommendedOptions(), quiet);
+  const TuneResult tuned = tune(start, design, tuneOptions, quiet);
   DemoResult r;
   r.report = buildReport(tuned.model, fitWeinberg(design).k, validation);
   r.table = toMarkdown(r.report);
@@ -77,6 +77,23 @@ TEST(DemoSubject, TunedFuzzyMeetsTheTable4TargetsAndBeatsWeinbergPerStep) {
   EXPECT_LE(r->report.fuzzy.maxMeanErrorCm, 1.73) << r->table;    // paper Table 4: worst mean error 1.73 cm
   EXPECT_LE(r->report.fuzzy.distanceErrorPct, 1.4) << r->table;   // paper Table 4: total distance error < 1.4 %
   EXPECT_LT(r->report.fuzzy.meanAbsTrialDistanceErrorPct, r->report.weinberg.meanAbsTrialDistanceErrorPct) << r->table;
+}
+
+// The surface-smoothness option (docs/tuning.md, "Surface smoothness"): the
+// validation figures no longer depend on the run. Measured over 20 runs (pull
+// 4.8-5.2 x four builds differing at rounding level): Table 4 met in 20,
+// against 6 with the recommended options. Three of those pulls here.
+TEST(DemoSubject, SmoothSurfaceMeetsTable4AtNearbyPulls) {
+  for (const double pull : {4.9, 5.0, 5.1}) {
+    TuneOptions o = recommendedOptions();
+    o.objective.pullWeight = pull;
+    o.objective.smoothnessWeight = 3.0;
+    o.objective.transientWeight = 0.0;
+    const auto r = runDemo(o);
+    if (!r) GTEST_SKIP() << "no demo-subject recordings";
+    EXPECT_LE(r->report.fuzzy.maxMeanErrorCm, 1.73) << "pull " << pull << "\n" << r->table;
+    EXPECT_LE(r->report.fuzzy.distanceErrorPct, 1.4) << "pull " << pull << "\n" << r->table;
+  }
 }
 
 // The issue also asks for the fuzzy model ahead of Weinberg on the TOTAL distance
