@@ -14,13 +14,17 @@ struct GapProbe {
   QElapsedTimer clock;
   qint64 last = -1;
   qint64 maxGap = 0;  // ms
+  qint64 maxGapEnd = 0;  // ms since start() when the largest gap ended
   long ticks = 0;
   GapProbe() {
     timer.setInterval(10);
     timer.setTimerType(Qt::PreciseTimer);
     QObject::connect(&timer, &QTimer::timeout, [this] {
       const qint64 now = clock.elapsed();
-      if (last >= 0) maxGap = std::max(maxGap, now - last);
+      if (last >= 0 && now - last > maxGap) {
+        maxGap = now - last;
+        maxGapEnd = now;
+      }
       last = now;
       ++ticks;
     });

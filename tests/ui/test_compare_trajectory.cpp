@@ -27,6 +27,7 @@
 #include "app/main_window.h"
 #include "app/message_sink.h"
 #include "scripted_sink.h"
+#include "workbench_fixture.h"
 #include "app/model_document.h"
 #include "app/subject_session.h"
 #include "fis/evaluator.h"
@@ -38,6 +39,7 @@
 #include "models/table4_model.h"
 #include "models/trajectory_model.h"
 #include "models/true_path.h"
+#include "signal/sensor_calibration.h"
 #include "tuning/table_report.h"
 #include "views/compare_difference_map.h"
 #include "views/compare_view.h"
@@ -53,8 +55,7 @@ using namespace stepfis::ui;
 
 namespace {
 
-const QString kSource = QStringLiteral(STEPFIS_SOURCE_DIR);
-QString demoProfile() { return kSource + QStringLiteral("/subject_profiles/demo-subject.json"); }
+QString demoProfile() { return test::demoProfilePath(); }
 
 // The paper model with output term `term` moved by `shiftCm` (all its vertices).
 fis::Engine shiftedOutputTerm(fis::Engine e, int term, double shiftCm) {
@@ -92,15 +93,10 @@ QJsonObject cliPdr(const QString& recording, const QString& model) {
 
 }  // namespace
 
-class TestCompareTrajectory : public QObject {
+class TestCompareTrajectory : public QObject, protected test::WorkbenchFixture {
   Q_OBJECT
 
  private:
-  QTemporaryDir dir_;
-  test::SinkLog log_;
-  std::unique_ptr<MainWindow> window_;
-
-  QString path(const QString& name) const { return dir_.filePath(name); }
   ModelDocument& doc() { return *window_->document(); }
   CompareView& compare() { return *window_->compareView(); }
   // Starts the compare tab's update and waits for its worker.
@@ -108,10 +104,7 @@ class TestCompareTrajectory : public QObject {
     compare().refresh();
     return QTest::qWaitFor([&] { return !compare().isBusy(); }, 60000);
   }
-  void openDemo() {
-    QVERIFY(window_->openSubject(demoProfile()));
-    QVERIFY(window_->openFile(window_->session()->modelPath()));
-  }
+  void openDemo() { QVERIFY(openSubjectAndModel()); }
   // Waits until the track is up to date with the document.
   bool waitForTrack() {
     TrajectoryModel* m = window_->trajectoryView()->model();
@@ -120,21 +113,9 @@ class TestCompareTrajectory : public QObject {
   }
 
  private slots:
-  void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QVERIFY(dir_.isValid());
-  }
-
-  void init() {
-    log_ = test::SinkLog{};
-    MainWindowOptions options;
-    options.autosaveDirectory = path(QStringLiteral("autosave"));
-    window_ = std::make_unique<MainWindow>(options);
-    window_->setMessageSink(std::make_unique<test::ScriptedSink>(log_));
-    window_->show();
-  }
-
-  void cleanup() { window_.reset(); }
+  void initTestCase() { QVERIFY(prepareFixture()); }
+  void init() { createWindow(); }
+  void cleanup() { destroyWindow(); }
 
   // ------------------------------------------------------------ compare
 
@@ -353,6 +334,28 @@ class TestCompareTrajectory : public QObject {
     view->colourBox()->setCurrentIndex(1);
     QCOMPARE(plot->colourBy(), TrackPlot::ColourBy::Time);
     QVERIFY(plot->colourRange().second > plot->colourRange().first + 30.0);
+  }
+
+  // A calibration written into the profile changes the track although no file changed.
+  void trajectoryFollowsACalibrationWrite() {
+    QVERIFY(openSubjectAndModel(demoProfileCopy(QStringLiteral("trajectory-calibration.json"))));
+    window_->showPanel(MainWindow::Panel::Trajectory);
+    TrajectoryModel* m = window_->trajectoryView()->model();
+    QVERIFY(waitForTrack());
+    const double distance = m->result()->pdr->distanceM;
+    const int runs = m->runCount();
+    signal::SensorCalibration c = window_->session()->profile().calibration;
+    for (double& k : c.accel.scale) k *= 1.05;  // other strengths, other step lengths
+    QSignalSpy finished(window_->session(), &SubjectSession::reprocessFinished);
+    QString error;
+    QVERIFY(window_->session()->startCalibrationWrite(c, &error));
+    QVERIFY(finished.wait(60000));
+    QVERIFY(waitForTrack());
+    QVERIFY(m->runCount() > runs);
+    QVERIFY(window_->session()->loadOptions().calibration == c);
+    const double after = m->result()->pdr->distanceM;
+    qInfo("trajectory distance %.3f -> %.3f m after the accelerometer scale grew by 5 %%", distance, after);
+    QVERIFY(std::abs(after - distance) > 0.01);
   }
 
   void trajectoryFollowsSelectionAndModelEdits() {

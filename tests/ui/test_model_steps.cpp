@@ -21,22 +21,27 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSignalSpy>
+#include <QStatusBar>
+#include <QProgressBar>
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "app/main_window.h"
 #include "app/message_sink.h"
 #include "gap_probe.h"
 #include "scripted_sink.h"
+#include "workbench_fixture.h"
 #include "app/model_document.h"
 #include "app/subject_session.h"
 #include "fis/evaluator.h"
 #include "io/model_file.h"
 #include "io/subject_profile.h"
+#include "tuning/trial_data.h"
 #include "models/step_points.h"
 #include "views/calibration_panel.h"
 #include "views/heat_map_view.h"
@@ -54,8 +59,7 @@ using namespace stepfis::ui;
 
 namespace {
 
-const QString kSource = QStringLiteral(STEPFIS_SOURCE_DIR);
-QString demoProfile() { return kSource + QStringLiteral("/subject_profiles/demo-subject.json"); }
+QString demoProfile() { return test::demoProfilePath(); }
 
 bool sameColour(const QColor& a, const QColor& b, int tolerance) {
   return std::abs(a.red() - b.red()) <= tolerance && std::abs(a.green() - b.green()) <= tolerance &&
@@ -73,22 +77,14 @@ QByteArray runCli(const QStringList& args, int* exitCode) {
 
 }  // namespace
 
-class TestModelSteps : public QObject {
+class TestModelSteps : public QObject, protected test::WorkbenchFixture {
   Q_OBJECT
 
  private:
-  QTemporaryDir dir_;
-  test::SinkLog log_;
-  std::unique_ptr<MainWindow> window_;
   QString profileCopy_;  // the demo profile with absolute paths, in dir_ (Write may change it)
 
-  // The live fit's table comes from a worker thread.
-  bool waitForLiveFit() {
-    return QTest::qWaitFor([this] { return !window_->liveFitPanel()->isBusy(); }, 60000);
-  }
   void openDemo(const QString& profile) {
-    QVERIFY(window_->openSubject(profile));
-    QVERIFY(window_->openFile(window_->session()->modelPath()));
+    QVERIFY(openSubjectAndModel(profile));
     QVERIFY(waitForLiveFit());
   }
 
@@ -119,28 +115,12 @@ class TestModelSteps : public QObject {
 
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QVERIFY(dir_.isValid());
-    // A copy of the demo profile whose paths are absolute, so the copy can be
-    // written (calibration) without touching the shipped one.
-    const std::filesystem::path src = demoProfile().toStdString();
-    io::SubjectProfile p = io::loadProfile(src);
-    p.model = io::resolveProfilePath(src, p.model).string();
-    for (std::string& t : p.trials) t = io::resolveProfilePath(src, t).string();
-    profileCopy_ = dir_.filePath(QStringLiteral("demo-subject.json"));
-    io::saveProfile(p, profileCopy_.toStdString());
+    QVERIFY(prepareFixture());
+    profileCopy_ = demoProfileCopy(QStringLiteral("demo-subject.json"));
   }
 
-  void init() {
-    log_ = test::SinkLog{};
-    MainWindowOptions options;
-    options.autosaveDirectory = dir_.filePath(QStringLiteral("autosave"));
-    window_ = std::make_unique<MainWindow>(options);
-    window_->setMessageSink(std::make_unique<test::ScriptedSink>(log_));
-    window_->show();
-  }
-
-  void cleanup() { window_.reset(); }
+  void init() { createWindow(); }
+  void cleanup() { destroyWindow(); }
 
   void noSubjectNoPoints() {
     SurfacePanel* s = window_->surfacePanel();
@@ -153,6 +133,7 @@ class TestModelSteps : public QObject {
 
   void stepsOnHeatMapAndSurface() {
     openDemo(demoProfile());
+    window_->showPanel(MainWindow::Panel::Surface);  // hidden, the panel waits with its points
     SurfacePanel* s = window_->surfacePanel();
     const int steps = walkSteps();
     QVERIFY(steps > 500);  // the demo subject: about 1000 detected steps
@@ -207,6 +188,7 @@ class TestModelSteps : public QObject {
 
   void pointsFollowModelEditsAndUndo() {
     openDemo(demoProfile());
+    window_->showPanel(MainWindow::Panel::Surface);
     const auto colours = [this] {
       std::vector<QRgb> c;
       for (const HeatMapPoint& p : window_->surfacePanel()->heatMap()->points()) c.push_back(p.color.rgb());
@@ -382,36 +364,70 @@ class TestModelSteps : public QObject {
     QVERIFY(std::abs(estimated.bias[0] - 0.0506) < 0.002);  // the simulator's accel x bias (recording sidecar)
     QSignalSpy trialData(window_->session(), &SubjectSession::trialDataChanged);
 
+    window_->showPanel(MainWindow::Panel::Subject);  // where the user clicks Write
+    QVERIFY(cal->writeButton()->isVisible());
     QVERIFY(cal->writeButton()->isEnabled());
     QSignalSpy writtenSpy(cal, &CalibrationPanel::profileWritten);
-    // Where the GUI thread's time goes once the session adopts the new data:
-    // these run after every other receiver of the same signal.
-    QElapsedTimer stage;
-    qint64 atCalibration = 0, afterRecordings = 0, afterTrialData = 0;
-    connect(window_->session(), &SubjectSession::calibrationChanged, this, [&] { stage.start(); atCalibration = 1; });
-    connect(window_->session(), &SubjectSession::recordingsChanged, this, [&] { afterRecordings = stage.elapsed(); });
-    connect(window_->session(), &SubjectSession::trialDataChanged, this, [&] { afterTrialData = stage.elapsed(); });
+    SubjectSession* session = window_->session();
+    const std::vector<tuning::TrialData> trialsBefore = session->walkTrials();
+    // The GUI thread's share of a write: the click (save, start the worker)
+    // and, once the worker is done, the adoption with every receiver of the
+    // session's signals (these connections run after all the others).
+    // (calibrationChanged's other receiver, the trajectory model, only starts its worker.)
     test::GapProbe probe;
+    QElapsedTimer stage;
+    qint64 afterRecordingsNs = 0, afterTrialDataNs = 0, adoptionNs = 0;
+    qint64 adoptedAt = 0;  // ms after the probe started
+    connect(session, &SubjectSession::calibrationChanged, this, [&] {
+      stage.start();
+      adoptedAt = probe.clock.elapsed();
+    });
+    connect(session, &SubjectSession::recordingsChanged, this, [&] { afterRecordingsNs = stage.nsecsElapsed(); });
+    connect(session, &SubjectSession::trialDataChanged, this, [&] { afterTrialDataNs = stage.nsecsElapsed(); });
+    connect(session, &SubjectSession::reprocessFinished, this, [&] { adoptionNs = stage.nsecsElapsed(); });
+    test::GapProbe idle;  // the machine's own scheduling noise, for comparison
+    idle.start();
+    QTest::qWait(300);
+    idle.timer.stop();
     probe.start();
     QElapsedTimer writing;
     writing.start();
     QTest::mouseClick(cal->writeButton(), Qt::LeftButton);
-    QVERIFY(cal->isRunning());  // the recordings are processed again on the worker
+    const qint64 clickNs = writing.nsecsElapsed();
+    // The file holds the new triad at once; the recordings are processed again on the worker.
+    QVERIFY(io::loadProfile(profileCopy_.toStdString()).calibration.accel == estimated);
+    QVERIFY(session->isReprocessing());
+    QVERIFY(cal->isWriting());
+    QVERIFY(!(session->profile().calibration.accel == estimated));  // not adopted yet
+    QCOMPARE(trialData.count(), 0);
+    QVERIFY(!cal->writeButton()->isEnabled());  // the profile holds it already
+    // The busy indicator.
+    QVERIFY(window_->reprocessIndicator()->isVisible());
+    QVERIFY2(window_->statusBar()->currentMessage().startsWith(QStringLiteral("Processing the recordings again")),
+             qPrintable(window_->statusBar()->currentMessage()));
     QVERIFY(writtenSpy.wait(60000));
     QTest::qWait(40);
     probe.timer.stop();
     QCOMPARE(writtenSpy.takeFirst().at(0).toBool(), false);
-    qInfo("Write into profile (save + reprocess %d recordings on the worker): %lld ms in all, longest panel handler "
-          "%.2f ms, largest GUI timer gap %lld ms",
-          static_cast<int>(window_->session()->entries().size()), writing.elapsed(), cal->longestGuiHandlerMs(),
-          probe.maxGap);
-    qInfo("after adopt: the recordingsChanged receivers took %lld ms, the trialDataChanged receivers %lld ms",
-          afterRecordings, afterTrialData - afterRecordings);
-    QVERIFY(atCalibration == 1);
-    // The panel's own share (save, hand-over, table): the rest is the other
-    // views reacting to the changed subject, as after F5 (not asserted here).
-    const double own = cal->longestGuiHandlerMs() - static_cast<double>(afterTrialData);
-    QVERIFY2(own < 50.0, qPrintable(QString::number(own)));
+    QVERIFY(!session->isReprocessing());
+    QVERIFY(!window_->reprocessIndicator()->isVisible());
+    QVERIFY2(window_->statusBar()->currentMessage().startsWith(QStringLiteral("Recordings processed again")),
+             qPrintable(window_->statusBar()->currentMessage()));
+    qInfo("Write into profile (%d recordings processed again on the worker): %lld ms in all; GUI thread: click "
+          "(save + start) %.2f ms, adoption %.2f ms (recordingsChanged receivers %.2f ms, trialDataChanged receivers "
+          "%.2f ms); longest panel handler %.2f ms; largest GUI timer gap %lld ms, ending %lld ms after the click (the "
+          "adoption began at %lld ms; idle just before: %lld ms)",
+          static_cast<int>(session->entries().size()), writing.elapsed(), static_cast<double>(clickNs) / 1e6,
+          static_cast<double>(adoptionNs) / 1e6, static_cast<double>(afterRecordingsNs) / 1e6,
+          static_cast<double>(afterTrialDataNs - afterRecordingsNs) / 1e6, cal->longestGuiHandlerMs(), probe.maxGap,
+          probe.maxGapEnd, adoptedAt, idle.maxGap);
+    // The adopted data is what the chain gives with the new calibration, computed here.
+    const std::vector<tuning::TrialData> adopted = session->walkTrials();
+    const QString differs = test::stepDifference(
+        adopted, test::walksOf(SubjectSession::reprocess(io::loadProfile(profileCopy_.toStdString()), test::entryPaths(*session))));
+    QVERIFY2(differs.isEmpty(), qPrintable(differs));
+    const bool changed = !test::stepDifference(adopted, trialsBefore).isEmpty();
+    QVERIFY(changed);  // the new accelerometer calibration changed the strengths
     QCOMPARE(trialData.count(), 1);  // the recordings were processed again
     const io::SubjectProfile written = io::loadProfile(profileCopy_.toStdString());
     QVERIFY(written.calibration.accel == estimated);
@@ -425,12 +441,65 @@ class TestModelSteps : public QObject {
 
     QVERIFY(cal->restoreButton()->isEnabled());
     QTest::mouseClick(cal->restoreButton(), Qt::LeftButton);
+    QVERIFY(cal->isWriting());
     QVERIFY(writtenSpy.wait(60000));
     QCOMPARE(writtenSpy.takeFirst().at(0).toBool(), true);
     const io::SubjectProfile restored = io::loadProfile(profileCopy_.toStdString());
     QVERIFY(restored.calibration == original.calibration);
     QVERIFY(window_->session()->profile().calibration == original.calibration);
     QVERIFY(!cal->restoreButton()->isEnabled());
+    QVERIFY(cal->writeButton()->isEnabled());  // the estimate differs from the profile again
+    QVERIFY(log_.errors.isEmpty());
+  }
+
+  // Accelerometer written, then the gyroscope fitted and written while the
+  // recordings may still be processed for the first: the file and the session
+  // end with both triads; Restore undoes only the newest write.
+  void writingBothTriadsQuicklyKeepsBoth() {
+    const QString profile = demoProfileCopy(QStringLiteral("both-triads.json"));
+    io::SubjectProfile original = io::loadProfile(profile.toStdString());
+    original.calibration = signal::SensorCalibration{};  // both uncalibrated
+    io::saveProfile(original, profile.toStdString());
+    openDemo(profile);
+    window_->showPanel(MainWindow::Panel::Subject);
+    CalibrationPanel* cal = window_->subjectPanel()->calibrationPanel();
+    SubjectSession* session = window_->session();
+    const auto fit = [&](const QString& prefix) -> std::optional<signal::TriadCalibration> {
+      QComboBox* box = cal->recordingBox();
+      for (int i = 0; i < box->count(); ++i)
+        if (box->itemText(i).startsWith(prefix)) box->setCurrentIndex(i);
+      QSignalSpy done(cal, &CalibrationPanel::calibrationFinished);
+      if (!cal->startCalibration() || !done.wait(60000) || !cal->outcome()->ok) return std::nullopt;
+      return cal->outcome()->fit.calibration;
+    };
+    const auto accel = fit(QStringLiteral("accel-calibration"));
+    QVERIFY(accel.has_value());
+    QSignalSpy adopted(session, &SubjectSession::calibrationChanged);
+    QSignalSpy written(cal, &CalibrationPanel::profileWritten);
+    QString error;
+    QVERIFY2(cal->writeToProfile(&error), qPrintable(error));
+    QVERIFY(cal->runButton()->isEnabled());  // the next fit need not wait for the reprocessing
+    const auto gyro = fit(QStringLiteral("gyro-calibration"));
+    QVERIFY(gyro.has_value());
+    const bool overlapped = session->isReprocessing();
+    QVERIFY2(cal->writeToProfile(&error), qPrintable(error));
+    QVERIFY(QTest::qWaitFor([&] { return !session->isReprocessing(); }, 60000));
+    QTest::qWait(50);
+    qInfo("second write %s the first one's reprocessing", overlapped ? "overlapped" : "came after");
+    QCOMPARE(adopted.count(), overlapped ? 1 : 2);
+    QCOMPARE(written.count(), overlapped ? 1 : 2);
+    const io::SubjectProfile both = io::loadProfile(profile.toStdString());
+    QVERIFY(both.calibration.accel == *accel);
+    QVERIFY(both.calibration.gyro == *gyro);
+    QVERIFY(session->profile().calibration == both.calibration);
+    QVERIFY(!cal->writeButton()->isEnabled());  // the profile holds the estimate
+    // Restore: the gyroscope as before, the accelerometer stays.
+    QVERIFY(cal->restorePrevious(&error));
+    QVERIFY(QTest::qWaitFor([&] { return !session->isReprocessing(); }, 60000));
+    const io::SubjectProfile restored = io::loadProfile(profile.toStdString());
+    QVERIFY(restored.calibration.accel == *accel);
+    QVERIFY(restored.calibration.gyro == original.calibration.gyro);
+    QVERIFY(session->profile().calibration == restored.calibration);
     QVERIFY(log_.errors.isEmpty());
   }
 };

@@ -9,6 +9,7 @@
 #include <QDropEvent>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
@@ -17,6 +18,8 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QStatusBar>
+#include <QProgressBar>
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -30,11 +33,13 @@
 #include "app/message_sink.h"
 #include "gap_probe.h"
 #include "scripted_sink.h"
+#include "workbench_fixture.h"
 #include "app/model_document.h"
 #include "app/subject_session.h"
 #include "io/model_file.h"
 #include "io/recording_reader.h"
 #include "io/subject_profile.h"
+#include "signal/sensor_calibration.h"
 #include "tuning/table_report.h"
 #include "tuning/trial_loader.h"
 #include "tuning/weinberg.h"
@@ -52,7 +57,7 @@ using namespace stepfis::ui;
 namespace {
 
 const QString kSource = QStringLiteral(STEPFIS_SOURCE_DIR);
-QString demoProfile() { return kSource + QStringLiteral("/subject_profiles/demo-subject.json"); }
+QString demoProfile() { return test::demoProfilePath(); }
 QString demoRecording(const QString& stem) { return kSource + QStringLiteral("/recordings/demo-subject/") + stem; }
 
 // The cells of the Markdown table rows `stepfis report` prints (toMarkdown).
@@ -86,42 +91,19 @@ QString modelJson(const ModelDocument* doc) { return QString::fromStdString(io::
 
 }  // namespace
 
-class TestSubject : public QObject {
+class TestSubject : public QObject, protected test::WorkbenchFixture {
   Q_OBJECT
 
  private:
-  QTemporaryDir dir_;
-  test::SinkLog log_;
-  std::unique_ptr<MainWindow> window_;
-
-  QString path(const QString& name) const { return dir_.filePath(name); }
-
-  // The live fit's table comes from a worker thread.
-  bool waitForLiveFit() {
-    return QTest::qWaitFor([this] { return !window_->liveFitPanel()->isBusy(); }, 60000);
-  }
   void openDemo() {
-    QVERIFY(window_->openSubject(demoProfile()));
-    QVERIFY(window_->openFile(window_->session()->modelPath()));
+    QVERIFY(openSubjectAndModel());
     QVERIFY(waitForLiveFit());
   }
 
  private slots:
-  void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QVERIFY(dir_.isValid());
-  }
-
-  void init() {
-    log_ = test::SinkLog{};
-    MainWindowOptions options;
-    options.autosaveDirectory = path(QStringLiteral("autosave"));
-    window_ = std::make_unique<MainWindow>(options);
-    window_->setMessageSink(std::make_unique<test::ScriptedSink>(log_));
-    window_->show();
-  }
-
-  void cleanup() { window_.reset(); }
+  void initTestCase() { QVERIFY(prepareFixture()); }
+  void init() { createWindow(); }
+  void cleanup() { destroyWindow(); }
 
   void subjectPanelListsTheProfile() {
     openDemo();
@@ -322,6 +304,146 @@ class TestSubject : public QObject {
     QCOMPARE(QString::fromStdString(window_->session()->entries()[1].info.notes), QStringLiteral("edited"));
     QCOMPARE(window_->subjectPanel()->selectedRecording(), 1);
     QVERIFY(log_.errors.isEmpty());
+  }
+
+  // ------------------------------------------- calibration write on the worker
+
+  // Two writes in a row: the file holds the newest at once, the recordings are
+  // processed on the worker and the newest is adopted exactly once.
+  void twoQuickCalibrationWritesAdoptTheNewestOnce() {
+    const QString profile = demoProfileCopy(QStringLiteral("twice.json"));
+    QVERIFY(openSubjectAndModel(profile));
+    QVERIFY(waitForLiveFit());
+    SubjectSession* s = window_->session();
+    const signal::SensorCalibration original = s->profile().calibration;
+    signal::SensorCalibration a = original, b = original;
+    a.accel.bias[2] += 0.02;
+    b.accel.bias[2] += 0.04;
+    b.gyro.bias[0] += 0.3;
+    QSignalSpy started(s, &SubjectSession::reprocessStarted);
+    QSignalSpy finished(s, &SubjectSession::reprocessFinished);
+    QSignalSpy adopted(s, &SubjectSession::calibrationChanged);
+    QSignalSpy trialData(s, &SubjectSession::trialDataChanged);
+    QString error;
+    QElapsedTimer gui;
+    gui.start();
+    QVERIFY(s->startCalibrationWrite(a, &error));
+    const qint64 firstNs = gui.nsecsElapsed();
+    QVERIFY(s->isReprocessing());
+    QVERIFY(s->writtenCalibration() == a);
+    QVERIFY(s->profile().calibration == original);  // the session's data follows later
+    QVERIFY(s->startCalibrationWrite(b, &error));   // while the first is being processed
+    QVERIFY(io::loadProfile(profile.toStdString()).calibration == b);
+    QVERIFY(s->writtenCalibration() == b);
+    QVERIFY(finished.wait(60000));
+    QTest::qWait(50);  // nothing else may follow
+    QCOMPARE(started.count(), 1);
+    QCOMPARE(finished.count(), 1);
+    QCOMPARE(finished.at(0).at(0).toBool(), true);
+    QCOMPARE(adopted.count(), 1);
+    QCOMPARE(trialData.count(), 1);
+    QVERIFY(!s->isReprocessing());
+    QVERIFY(s->profile().calibration == b);
+    qInfo("startCalibrationWrite on the GUI thread: %.2f ms (the reprocessing: %.0f ms on the worker)",
+          static_cast<double>(firstNs) / 1e6, finished.at(0).at(2).toDouble());
+
+    // The adopted steps are b's, computed here; a's differ.
+    const QStringList paths = test::entryPaths(*s);
+    io::SubjectProfile pa = io::loadProfile(profile.toStdString());
+    pa.calibration = a;
+    const QString fromB = test::stepDifference(
+        s->walkTrials(), test::walksOf(SubjectSession::reprocess(io::loadProfile(profile.toStdString()), paths)));
+    QVERIFY2(fromB.isEmpty(), qPrintable(fromB));
+    const bool differsFromA = !test::stepDifference(s->walkTrials(), test::walksOf(SubjectSession::reprocess(pa, paths))).isEmpty();
+    QVERIFY(differsFromA);
+    QVERIFY(waitForLiveFit());
+    // The hidden recording view refills its charts when shown, from the adopted data.
+    RecordingView* view = window_->recordingView();
+    QVERIFY(view->isStale());
+    window_->showPanel(MainWindow::Panel::Recording);
+    QVERIFY(!view->isStale());
+    QVERIFY(view->currentRecording() >= 0);
+    const RecordingEntry& shown = s->entries()[static_cast<std::size_t>(view->currentRecording())];
+    QVERIFY(shown.trial.has_value());  // a walk is shown first
+    QCOMPARE(view->chart(RecordingView::Velocity)->pointCount(0), static_cast<qsizetype>(shown.processed.traces.size()));
+    QCOMPARE(view->stepTable()->item(0, RecordingView::Strength)->text(),
+             QString::number(shown.trial->steps.front().strengthG, 'f', 2));
+    QVERIFY(log_.errors.isEmpty());
+  }
+
+  // Another subject opened while the recordings are processed: the run is
+  // dropped, the new subject is untouched (its file and its data).
+  void openingAnotherSubjectDropsTheRunningWrite() {
+    const QString first = demoProfileCopy(QStringLiteral("first.json"));
+    const QString second = demoProfileCopy(QStringLiteral("second.json"));
+    QVERIFY(openSubjectAndModel(first));
+    SubjectSession* s = window_->session();
+    const signal::SensorCalibration original = s->profile().calibration;
+    signal::SensorCalibration a = original;
+    a.accel.bias[2] += 0.02;
+    QSignalSpy finished(s, &SubjectSession::reprocessFinished);
+    QSignalSpy adopted(s, &SubjectSession::calibrationChanged);
+    QString error;
+    QVERIFY(s->startCalibrationWrite(a, &error));
+    QVERIFY(window_->openSubject(second));
+    QVERIFY(s->isReprocessing());  // the dropped run ends after its current recording
+    QVERIFY(finished.wait(60000));
+    QTest::qWait(50);
+    QCOMPARE(finished.count(), 1);
+    QCOMPARE(finished.at(0).at(0).toBool(), false);
+    QCOMPARE(adopted.count(), 0);
+    QCOMPARE(s->profilePath(), QFileInfo(second).absoluteFilePath());
+    QVERIFY(s->profile().calibration == original);
+    QVERIFY(io::loadProfile(second.toStdString()).calibration == original);
+    QVERIFY(io::loadProfile(first.toStdString()).calibration == a);  // the write itself stands
+    QVERIFY(window_->statusBar()->currentMessage().contains(QStringLiteral("closed before")));
+    QVERIFY(!window_->reprocessIndicator()->isVisible());
+  }
+
+  // A recording added while the recordings are processed is processed with
+  // the new calibration too before anything is adopted.
+  void recordingAddedDuringAWriteIsProcessedWithIt() {
+    const QString profile = demoProfileCopy(QStringLiteral("added.json"));
+    for (const QString& ext : {QStringLiteral(".csv"), QStringLiteral(".json")})
+      QVERIFY(QFile::copy(demoRecording(QStringLiteral("validation-61cm-2") + ext), path(QStringLiteral("during-61cm") + ext)));
+    QVERIFY(openSubjectAndModel(profile));
+    SubjectSession* s = window_->session();
+    signal::SensorCalibration a = s->profile().calibration;
+    a.accel.bias[2] += 0.03;
+    QSignalSpy finished(s, &SubjectSession::reprocessFinished);
+    QSignalSpy adopted(s, &SubjectSession::calibrationChanged);
+    QString error;
+    QVERIFY(s->startCalibrationWrite(a, &error));
+    QCOMPARE(window_->addRecordings({path(QStringLiteral("during-61cm.json"))}), 1);
+    QVERIFY(finished.wait(60000));
+    QTest::qWait(50);
+    QCOMPARE(finished.count(), 1);
+    QCOMPARE(adopted.count(), 1);
+    QVERIFY(s->profile().calibration == a);
+    const RecordingEntry& added = s->entries().back();
+    QVERIFY(!added.fromProfile);
+    QVERIFY(added.trial.has_value());
+    io::SubjectProfile pa = io::loadProfile(profile.toStdString());
+    QVERIFY(pa.calibration == a);
+    const std::vector<tuning::TrialData> want = test::walksOf(SubjectSession::reprocess(pa, {added.path}));
+    QCOMPARE(want.size(), std::size_t{1});
+    const QString differs = test::stepDifference({*added.trial}, want);
+    QVERIFY2(differs.isEmpty(), qPrintable(differs));
+  }
+
+  // Closing the window while the worker runs neither hangs nor crashes; the file holds the write.
+  void closingWhileAWriteRunsIsSafe() {
+    const QString profile = demoProfileCopy(QStringLiteral("closing.json"));
+    QVERIFY(openSubjectAndModel(profile));
+    signal::SensorCalibration a = window_->session()->profile().calibration;
+    a.gyro.bias[1] += 0.2;
+    QString error;
+    QVERIFY(window_->session()->startCalibrationWrite(a, &error));
+    QElapsedTimer closing;
+    closing.start();
+    destroyWindow();  // the worker stops after the recording it is processing
+    qInfo("window destroyed %lld ms after the write started its worker", closing.elapsed());
+    QVERIFY(io::loadProfile(profile.toStdString()).calibration == a);
   }
 
   void recordingViewPlotsTracesAndSteps() {

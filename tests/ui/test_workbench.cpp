@@ -3,11 +3,14 @@
 // unsupported feature, closing with unsaved changes, crash recovery.
 // Runs on the offscreen platform; questions go to a scripted MessageSink.
 
+#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "app/autosave.h"
 #include "app/main_window.h"
@@ -17,7 +20,9 @@
 #include "io/atomic_file.h"
 #include "io/model_file.h"
 #include "models/rule_table_model.h"
+#include "models/surface_grid.h"
 #include "views/heat_map_view.h"
+#include "views/live_fit_panel.h"
 #include "views/membership_chart.h"
 #include "views/membership_editor.h"
 #include "views/rule_table_view.h"
@@ -147,6 +152,7 @@ class TestWorkbench : public QObject {
   }
 
   void draggingAVertexChangesTheModelAndTheSurface() {
+    window_->showPanel(MainWindow::Panel::Surface);  // computes the surface
     window_->showPanel(MainWindow::Panel::Membership);
     MembershipChart* chart = window_->membershipEditor()->editor(0)->chart();
     QVERIFY(chart->isVisible());
@@ -157,6 +163,7 @@ class TestWorkbench : public QObject {
     const QPoint from = start->toPoint();
     // A probe between the old and the new peak, on the 41 x 41 surface grid.
     const SurfaceGrid& grid = window_->surfacePanel()->grid();
+    QVERIFY(grid.valid());
     const int pi = 23, pj = 20;  // f = 1.98 Hz, s = 13.5 g
     QCOMPARE(grid.x(pi), 0.6 + 2.4 * 23 / 40);
     const double probeBefore = grid.at(pi, pj);
@@ -175,6 +182,11 @@ class TestWorkbench : public QObject {
     QCOMPARE(after[2], before.inputs[0].terms[2].params[2]);
     QCOMPARE(doc().undoStack()->count(), 1);  // six moves, one undo step
     QVERIFY(window_->isWindowModified());
+    // The surface tab is hidden: it waits, and catches up when shown.
+    QVERIFY(window_->surfacePanel()->isStale());
+    QCOMPARE(window_->surfacePanel()->grid().at(pi, pj), probeBefore);
+    window_->showPanel(MainWindow::Panel::Surface);
+    QVERIFY(!window_->surfacePanel()->isStale());
     const double probeAfter = window_->surfacePanel()->grid().at(pi, pj);
     QVERIFY2(std::abs(probeAfter - probeBefore) > 0.1,
              qPrintable(QStringLiteral("%1 -> %2").arg(probeBefore).arg(probeAfter)));
@@ -189,6 +201,83 @@ class TestWorkbench : public QObject {
     doc().undoStack()->redo();
     QCOMPARE(doc().engine(), dragged);
     QCOMPARE(window_->surfacePanel()->grid().at(pi, pj), probeAfter);
+  }
+
+  // The surface is not recomputed while its tab is hidden; shown, it matches the model.
+  void hiddenSurfaceWaitsUntilShown() {
+    SurfacePanel* s = window_->surfacePanel();
+    window_->showPanel(MainWindow::Panel::Surface);
+    QVERIFY(!s->isStale());
+    const int shownOnce = s->recomputeCount();
+    QVERIFY(shownOnce >= 1);
+    QSignalSpy recomputed(s, &SurfacePanel::recomputed);
+    const auto start = doc().engine().inputs[0].terms[2].params;
+    int k = 0;
+    // 20 merged edits of frequency 'M' (as a drag): GUI-thread time per edit.
+    const auto edits = [&] {
+      QElapsedTimer t;
+      t.start();
+      for (int i = 0; i < 20; ++i) {
+        auto p = start;
+        p[1] += 0.001 * (++k % 100);
+        doc().setTermParams(0, 2, p, 1);
+      }
+      return static_cast<double>(t.nsecsElapsed()) / 1e6 / 20.0;
+    };
+    window_->showPanel(MainWindow::Panel::Membership);
+    QVERIFY(!s->isVisible());
+    edits();
+    QCOMPARE(s->recomputeCount(), shownOnce);  // hidden: none
+    QCOMPARE(recomputed.count(), 0);
+    QVERIFY(s->isStale());
+    window_->showPanel(MainWindow::Panel::Surface);
+    QCOMPARE(s->recomputeCount(), shownOnce + 1);  // shown: once, for all the edits
+    QCOMPARE(recomputed.count(), 1);
+    QVERIFY(!s->isStale());
+    const SurfaceGrid expected = computeSurface(doc().engine(), kSurfaceGridPoints);
+    QCOMPARE(s->grid().n, expected.n);
+    QCOMPARE(s->grid().z, expected.z);
+    for (int i = 0; i < s->grid().n; i += 8)
+      for (int j = 0; j < s->grid().n; j += 8) QCOMPARE(s->grid().at(i, j), doc().stepLength(s->grid().x(i), s->grid().y(j)));
+    // Shown, every edit recomputes at once.
+    edits();
+    QCOMPARE(s->recomputeCount(), shownOnce + 21);
+    QCOMPARE(s->grid().z, computeSurface(doc().engine(), kSurfaceGridPoints).z);
+
+    // What an edit costs the GUI thread with the surface tab hidden and shown (alternately, 5 rounds of 20).
+    std::vector<double> hidden, shown;
+    for (int round = 0; round < 5; ++round) {
+      window_->showPanel(MainWindow::Panel::Membership);
+      hidden.push_back(edits());
+      window_->showPanel(MainWindow::Panel::Surface);
+      shown.push_back(edits());
+    }
+    std::sort(hidden.begin(), hidden.end());
+    std::sort(shown.begin(), shown.end());
+    // (Not a before/after: the other tab shown differs too.)
+    qInfo("one edit on the GUI thread (median of 5 x 20), no subject: %.2f ms with the Membership tab shown (surface "
+          "hidden), %.2f ms with the Surface tab shown",
+          hidden[2], shown[2]);
+    doc().undoStack()->undo();
+    QCOMPARE(doc().engine(), fis::paperTargetSubjectModel());
+  }
+
+  // The other hidden surfaces (the rule viewer's picker, the live fit's heat map) wait the same way.
+  void hiddenPickerAndLiveFitMapWaitUntilShown() {
+    RuleViewer* viewer = window_->ruleViewer();
+    window_->showPanel(MainWindow::Panel::Viewer);
+    QVERIFY(!viewer->isPickerStale());
+    window_->showPanel(MainWindow::Panel::Membership);
+    auto p = doc().engine().output.terms[3].params;
+    for (double& v : p) v += 5.0;
+    doc().setTermParams(doc().variableCount() - 1, 3, p);
+    QVERIFY(viewer->isPickerStale());
+    QVERIFY(viewer->picker()->grid().z != computeSurface(doc().engine(), 31).z);
+    window_->showPanel(MainWindow::Panel::Viewer);
+    QVERIFY(!viewer->isPickerStale());
+    QCOMPARE(viewer->picker()->grid().z, computeSurface(doc().engine(), 31).z);
+    window_->showPanel(MainWindow::Panel::LiveFit);
+    QCOMPARE(window_->liveFitPanel()->heatMap()->grid().z, computeSurface(doc().engine(), kSurfaceGridPoints).z);
   }
 
   void dragIsLimitedByTheNeighbouringVertex() {
@@ -234,6 +323,7 @@ class TestWorkbench : public QObject {
     // Break the order on purpose: the validation panel says so and the surface goes blank.
     QVERIFY(m->setData(m->index(3, 2), 70.0));
     QVERIFY(!doc().validation().ok());
+    window_->showPanel(MainWindow::Panel::Surface);
     QVERIFY(!window_->surfacePanel()->grid().valid());
     QVERIFY(window_->validationPanel()->statusText().contains(QStringLiteral("error")));
     doc().undoStack()->undo();

@@ -12,10 +12,12 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QPainter>
+#include <QProgressBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <algorithm>
 
 #include "app/autosave.h"
 #include "app/message_sink.h"
@@ -161,11 +163,48 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
 
   createActions();
   updateTitle();
+  showReprocessing();
   statusBar()->showMessage(tr("Ready. F1 lists the shortcuts."));
   resize(1400, 900);
 }
 
 MainWindow::~MainWindow() = default;
+
+void MainWindow::showReprocessing() {
+  // After a calibration write the recordings are processed again on a worker;
+  // the window stays usable meanwhile (the views keep the previous data).
+  reprocessBar_ = new QProgressBar(this);
+  reprocessBar_->setObjectName(QStringLiteral("reprocessProgress"));
+  reprocessBar_->setMaximumWidth(180);
+  reprocessBar_->setFormat(tr("%v / %m recordings"));
+  reprocessBar_->setToolTip(tr("The recordings are processed again with the calibration just written (on a worker)"));
+  reprocessBar_->hide();
+  statusBar()->addPermanentWidget(reprocessBar_);
+  connect(session_, &SubjectSession::reprocessProgress, this, [this](int done, int total) {
+    reprocessBar_->setRange(0, std::max(total, 1));
+    reprocessBar_->setValue(done);
+    reprocessBar_->show();
+    statusBar()->showMessage(tr("Processing the recordings again with the new calibration (%1 of %2 done) ...")
+                                 .arg(done)
+                                 .arg(total));
+  });
+  connect(session_, &SubjectSession::reprocessFinished, this, [this](bool adopted, const QStringList& failed, double ms) {
+    reprocessBar_->hide();
+    if (!adopted) {
+      statusBar()->showMessage(tr("Calibration written; the subject was closed before its recordings were processed "
+                                  "again"),
+                               8000);
+    } else if (failed.isEmpty()) {
+      statusBar()->showMessage(tr("Recordings processed again with the new calibration (%1 ms on a worker)").arg(ms, 0, 'f', 0),
+                               5000);
+    } else {
+      statusBar()->showMessage(tr("Recordings processed again with the new calibration; %n no longer read and keep "
+                                  "their old data",
+                                  nullptr, static_cast<int>(failed.size())),
+                               8000);
+    }
+  });
+}
 
 void MainWindow::setMessageSink(std::unique_ptr<MessageSink> sink) { sink_ = std::move(sink); }
 

@@ -10,6 +10,7 @@
 class QAction;
 class QDockWidget;
 class QMenu;
+class QProgressBar;
 class QTabWidget;
 
 namespace stepfis::fis {
@@ -65,6 +66,9 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] ExportPanel* exportPanel() const noexcept { return export_; }
   [[nodiscard]] CompareView* compareView() const noexcept { return compare_; }
   [[nodiscard]] TrajectoryView* trajectoryView() const noexcept { return trajectory_; }
+  // In the status bar while the session processes the recordings again after
+  // a calibration write (hidden otherwise).
+  [[nodiscard]] QProgressBar* reprocessIndicator() const noexcept { return reprocessBar_; }
 
   void setMessageSink(std::unique_ptr<MessageSink> sink);
   [[nodiscard]] MessageSink& messages() const noexcept { return *sink_; }
@@ -105,6 +109,7 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
   void showShortcuts();
   void showAbout();
+  void showReprocessing();
   bool loadJson(const QString& path);
 
   ModelDocument* doc_;
@@ -126,6 +131,7 @@ class MainWindow : public QMainWindow {
   TrajectoryView* trajectory_ = nullptr;
   QDockWidget* validationDock_;
   QMenu* recentMenu_ = nullptr;
+  QProgressBar* reprocessBar_ = nullptr;
 };
 
 }  // namespace stepfis::ui

@@ -1,7 +1,9 @@
 #include "app/subject_session.h"
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFileInfo>
+#include <QThread>
 #include <filesystem>
 
 #include "io/io_error.h"
@@ -17,6 +19,13 @@ std::filesystem::path fsPath(const QString& p) { return std::filesystem::path(p.
 }  // namespace
 
 SubjectSession::SubjectSession(QObject* parent) : QObject(parent) {}
+
+SubjectSession::~SubjectSession() {
+  if (worker_ != nullptr) {
+    cancel_->store(true);  // stops after the recording it is processing
+    worker_->wait();
+  }
+}
 
 RecordingEntry SubjectSession::loadEntry(const QString& path, const tuning::LoadOptions& options) {
   const io::RecordingPaths rp = io::recordingPaths(fsPath(path));
@@ -83,6 +92,13 @@ bool SubjectSession::open(const QString& profilePath, QString* error) {
     options_ = options;
     entries_ = std::move(entries);
     open_ = true;
+    if (worker_ != nullptr) {
+      // A calibration write of the previous subject still runs: its file holds
+      // the write; its result must not land in this subject.
+      cancel_->store(true);
+      written_.reset();
+      rerun_ = false;
+    }
   } catch (const std::exception& e) {
     if (error) *error = qs(e.what());
     return false;
@@ -111,6 +127,10 @@ bool SubjectSession::addRecording(const QString& path, QString* error) {
   e.fromProfile = false;
   const bool walk = e.trial.has_value();
   entries_.push_back(std::move(e));
+  if (worker_ != nullptr) {
+    rerun_ = true;  // a running calibration write must process it too
+    cancel_->store(true);
+  }
   if (walk) updateWeinberg();
   emit recordingsChanged();
   if (walk) emit trialDataChanged();
@@ -134,6 +154,10 @@ int SubjectSession::reloadChanged(QStringList* errors) {
     }
   }
   if (reloaded > 0) {
+    if (worker_ != nullptr) {
+      rerun_ = true;  // a running calibration write must read them again
+      cancel_->store(true);
+    }
     updateWeinberg();
     emit recordingsChanged();
     emit trialDataChanged();
@@ -141,29 +165,29 @@ int SubjectSession::reloadChanged(QStringList* errors) {
   return reloaded;
 }
 
-bool SubjectSession::writeCalibration(const signal::SensorCalibration& calibration, QString* error) {
-  std::optional<io::SubjectProfile> saved = saveCalibration(calibration, error);
-  if (!saved) return false;
-  Reprocessed r = reprocess(std::move(*saved), entryPaths());
-  if (error) *error = r.failed.join(QLatin1Char('\n'));
-  return adopt(std::move(r));
-}
-
-std::optional<io::SubjectProfile> SubjectSession::saveCalibration(const signal::SensorCalibration& calibration,
-                                                                  QString* error) const {
+bool SubjectSession::startCalibrationWrite(const signal::SensorCalibration& calibration, QString* error) {
   if (!open_) {
     if (error) *error = tr("no subject is open");
-    return std::nullopt;
+    return false;
   }
-  io::SubjectProfile profile = profile_;
+  // On top of a write still being processed, so that nothing it wrote is lost.
+  io::SubjectProfile profile = written_ ? *written_ : profile_;
   profile.calibration = calibration;
   try {
     io::saveProfile(profile, fsPath(profilePath_));
   } catch (const std::exception& e) {
     if (error) *error = qs(e.what());
-    return std::nullopt;
+    return false;
   }
-  return profile;
+  written_ = std::move(profile);
+  if (worker_ != nullptr) {
+    rerun_ = true;  // the running result is out of date: drop it, process this one
+    cancel_->store(true);
+    return true;
+  }
+  emit reprocessStarted(static_cast<int>(entries_.size()));
+  launchReprocess();
+  return true;
 }
 
 QStringList SubjectSession::entryPaths() const {
@@ -172,24 +196,80 @@ QStringList SubjectSession::entryPaths() const {
   return paths;
 }
 
-SubjectSession::Reprocessed SubjectSession::reprocess(io::SubjectProfile profile, const QStringList& paths) {
+SubjectSession::Reprocessed SubjectSession::reprocess(io::SubjectProfile profile, const QStringList& paths,
+                                                      const std::atomic<bool>* cancel,
+                                                      const std::function<void(int)>& progress) {
+  QElapsedTimer clock;
+  clock.start();
   Reprocessed r;
   r.profile = std::move(profile);
   r.paths = paths;
   const tuning::LoadOptions options = tuning::loadOptionsFor(r.profile);
   for (const QString& path : paths) {
+    if (cancel != nullptr && cancel->load()) {
+      r.cancelled = true;
+      break;
+    }
     try {
       r.entries.emplace_back(loadEntry(path, options));
     } catch (const std::exception& ex) {
       r.entries.emplace_back(std::nullopt);
       r.failed << qs(ex.what());
     }
+    if (progress) progress(static_cast<int>(r.entries.size()));
   }
+  r.workMs = static_cast<double>(clock.nsecsElapsed()) / 1e6;
   return r;
 }
 
-bool SubjectSession::adopt(Reprocessed result) {
-  if (!open_ || result.paths != entryPaths() || result.entries.size() != entries_.size()) return false;
+void SubjectSession::launchReprocess() {
+  rerun_ = false;
+  running_ = std::make_shared<Reprocessed>();
+  cancel_ = std::make_shared<std::atomic<bool>>(false);
+  const QStringList paths = entryPaths();
+  const int total = static_cast<int>(paths.size());
+  // The worker owns copies of what it reads; it reports progress through
+  // queued calls (dropped if the session is gone by then).
+  worker_.reset(QThread::create([this, out = running_, cancel = cancel_, profile = *written_, paths, total]() mutable {
+    *out = reprocess(std::move(profile), paths, cancel.get(), [this, cancel, total](int done) {
+      QMetaObject::invokeMethod(
+          this, [this, cancel, done, total] {
+            if (cancel == cancel_) emit reprocessProgress(done, total);  // not from a dropped run
+          },
+          Qt::QueuedConnection);
+    });
+  }));
+  connect(worker_.get(), &QThread::finished, this, &SubjectSession::onReprocessDone, Qt::QueuedConnection);
+  worker_->start(QThread::LowPriority);
+  emit reprocessProgress(0, total);
+}
+
+void SubjectSession::onReprocessDone() {
+  if (worker_ == nullptr) return;
+  worker_->wait();
+  worker_.reset();
+  Reprocessed result = std::move(*running_);
+  running_.reset();
+  if (!written_) {
+    // Another subject was opened meanwhile: this one's file holds the write, the new subject is untouched.
+    cancel_.reset();
+    emit reprocessFinished(false, {}, result.workMs);
+    return;
+  }
+  // Out of date (a newer write, or the recordings changed): process the newest instead.
+  if (rerun_ || result.cancelled || result.paths != entryPaths()) {
+    launchReprocess();
+    return;
+  }
+  cancel_.reset();
+  written_.reset();
+  const QStringList failed = result.failed;
+  const double ms = result.workMs;
+  adopt(std::move(result));
+  emit reprocessFinished(true, failed, ms);
+}
+
+void SubjectSession::adopt(Reprocessed result) {
   profile_ = std::move(result.profile);
   options_ = tuning::loadOptionsFor(profile_);
   for (std::size_t i = 0; i < entries_.size(); ++i) {
@@ -202,7 +282,6 @@ bool SubjectSession::adopt(Reprocessed result) {
   emit calibrationChanged();
   emit recordingsChanged();
   emit trialDataChanged();
-  return true;
 }
 
 QString SubjectSession::modelPath() const {

@@ -11,6 +11,12 @@
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <QThread>
+#include <QtGlobal>
+
+#include <atomic>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -47,6 +53,7 @@ class SubjectSession : public QObject {
 
  public:
   explicit SubjectSession(QObject* parent = nullptr);
+  ~SubjectSession() override;  // stops a reprocessing run and waits for it
 
   // Loads a profile and every recording it lists. On failure returns false,
   // sets *error (file and field or line) and keeps the previous subject.
@@ -56,26 +63,43 @@ class SubjectSession : public QObject {
   // Re-reads files changed on disk since they were read; returns how many.
   // A changed file that no longer reads keeps its old entry and adds a line to *errors.
   int reloadChanged(QStringList* errors);
-  // Writes `calibration` into the profile file (atomically; every other field
-  // kept) and processes every recording again with it. False with *error if
-  // the file cannot be written: then nothing changed. A recording that no
-  // longer reads keeps its old entry (and is named in *error, returning true).
-  bool writeCalibration(const signal::SensorCalibration& calibration, QString* error);
-  // writeCalibration in three steps, so that the slow middle one can run on a
-  // worker: save (changes only the file), reprocess (thread-safe: touches no
-  // member), adopt (back on the GUI thread).
+  // Writes `calibration` into the profile file at once (atomically; every
+  // other field kept), then processes every recording again with it on a
+  // worker thread (reading + the signal chain: ~0.2 s for the demo subject);
+  // back on the GUI thread the session adopts the result (calibrationChanged,
+  // recordingsChanged, trialDataChanged, then reprocessFinished). False with
+  // *error if no subject is open or the file cannot be written: then nothing
+  // changed. A recording that no longer reads keeps its old entry (named in
+  // reprocessFinished's list).
+  //   A write while one runs is saved at once as well and supersedes it: the
+  // running result is dropped, the newest calibration is processed and
+  // adopted exactly once. Recordings added or reloaded meanwhile are processed
+  // again with it before it is adopted. Opening another subject drops the run
+  // (the new subject is never touched); the destructor stops it between two
+  // recordings and waits.
+  bool startCalibrationWrite(const signal::SensorCalibration& calibration, QString* error);
+  [[nodiscard]] bool isReprocessing() const noexcept { return worker_ != nullptr; }
+  // What the profile file holds: ahead of profile().calibration while the
+  // recordings are processed again with it.
+  [[nodiscard]] const signal::SensorCalibration& writtenCalibration() const noexcept {
+    return written_ ? written_->calibration : profile_.calibration;
+  }
+
+  // The slow part of a calibration write, thread-safe (touches no session):
+  // every recording in `paths` read and processed with `profile`'s options.
+  // `cancel` (may be null) stops it between two recordings; `progress` (may be
+  // empty) is called after each one with how many are done.
   struct Reprocessed {
     io::SubjectProfile profile;
     QStringList paths;  // the entries processed, in order
     std::vector<std::optional<RecordingEntry>> entries;  // nullopt: no longer reads (the old entry stays)
     QStringList failed;
+    bool cancelled = false;
+    double workMs = 0.0;
   };
-  [[nodiscard]] std::optional<io::SubjectProfile> saveCalibration(const signal::SensorCalibration& calibration,
-                                                                  QString* error) const;
-  [[nodiscard]] QStringList entryPaths() const;
-  [[nodiscard]] static Reprocessed reprocess(io::SubjectProfile profile, const QStringList& paths);
-  // False (nothing changed) if the list of recordings is no longer the one processed.
-  bool adopt(Reprocessed result);
+  [[nodiscard]] static Reprocessed reprocess(io::SubjectProfile profile, const QStringList& paths,
+                                             const std::atomic<bool>* cancel = nullptr,
+                                             const std::function<void(int done)>& progress = {});
 
   [[nodiscard]] bool isOpen() const noexcept { return open_; }
   [[nodiscard]] const io::SubjectProfile& profile() const noexcept { return profile_; }
@@ -99,11 +123,21 @@ class SubjectSession : public QObject {
   void recordingsChanged();          // entries added or reloaded
   void trialDataChanged();           // the walks' step data (live fit, tuning)
   void calibrationChanged();         // the profile's calibration was rewritten (then the two above follow)
+  // A calibration write's reprocessing on the worker (the busy indicator).
+  void reprocessStarted(int recordings);
+  void reprocessProgress(int done, int total);
+  // adopted: the session holds the new data (failed: recordings that no longer
+  // read); false: dropped (another subject was opened), nothing changed.
+  void reprocessFinished(bool adopted, const QStringList& failed, double workMs);
 
  private:
   // Throws io::IoError (unreadable) or std::exception.
   [[nodiscard]] static RecordingEntry loadEntry(const QString& path, const tuning::LoadOptions& options);
   void updateWeinberg();
+  [[nodiscard]] QStringList entryPaths() const;
+  void launchReprocess();
+  void onReprocessDone();
+  void adopt(Reprocessed result);
 
   bool open_ = false;
   io::SubjectProfile profile_;
@@ -112,6 +146,15 @@ class SubjectSession : public QObject {
   std::vector<RecordingEntry> entries_;
   double weinbergK_ = 0.0;
   QString weinbergKSource_;
+
+  // Calibration writes: the profile as last saved, while it is not adopted.
+  std::optional<io::SubjectProfile> written_;
+  std::unique_ptr<QThread> worker_;  // waited for before it is released
+  std::shared_ptr<Reprocessed> running_;         // the worker's result
+  std::shared_ptr<std::atomic<bool>> cancel_;    // set: the worker stops after its current recording
+  // The running result is out of date (a newer write, recordings added or
+  // reloaded): process again when it ends instead of adopting it.
+  bool rerun_ = false;
 };
 
 }  // namespace stepfis::ui

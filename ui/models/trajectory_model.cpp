@@ -24,6 +24,13 @@ TrajectoryModel::TrajectoryModel(ModelDocument* doc, SubjectSession* session, QO
   connect(doc_, &ModelDocument::modelChanged, this, &TrajectoryModel::onModelChanged);
   connect(session_, &SubjectSession::recordingsChanged, this, &TrajectoryModel::onRecordingsChanged);
   connect(session_, &SubjectSession::subjectChanged, this, &TrajectoryModel::onSubjectChanged);
+  // A new calibration changes the track although no file changed: run again
+  // (the recording's samples, cached, are still the file's).
+  connect(session_, &SubjectSession::calibrationChanged, this, [this] {
+    if (entry_ < 0) return;
+    debounce_.stop();
+    launch();
+  });
 }
 
 TrajectoryModel::~TrajectoryModel() {

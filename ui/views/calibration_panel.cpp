@@ -119,9 +119,10 @@ CalibrationPanel::CalibrationPanel(SubjectSession* session, QWidget* parent) : Q
   connect(session_, &SubjectSession::subjectChanged, this, [this] {
     outcome_.reset();
     beforeWrite_.reset();
-    restore_->setEnabled(false);
     fillTable();
+    updateButtons();
   });
+  connect(session_, &SubjectSession::reprocessFinished, this, &CalibrationPanel::finishWrite);
   refreshRecordings();
   fillTable();
 }
@@ -165,7 +166,9 @@ bool CalibrationPanel::startCalibration() {
   bool accel = true;
   for (const RecordingEntry& e : session_->entries())
     if (e.path == path) accel = e.info.kind == "accel-calibration";
-  const signal::TriadCalibration profile = accel ? session_->profile().calibration.accel : session_->profile().calibration.gyro;
+  // What the profile file holds (ahead of the session's data while a write is processed).
+  const signal::SensorCalibration& written = session_->writtenCalibration();
+  const signal::TriadCalibration profile = accel ? written.accel : written.gyro;
   pending_ = std::make_shared<CalibrationOutcome>();
   auto result = pending_;
   thread_ = QThread::create([result, path, accel, profile] { *result = runCalibration(path, accel, profile); });
@@ -190,8 +193,7 @@ bool CalibrationPanel::startCalibration() {
 
 void CalibrationPanel::finish(const CalibrationOutcome& outcome) {
   outcome_ = outcome;
-  run_->setEnabled(recordings_->count() > 0);
-  write_->setEnabled(outcome.ok);
+  updateButtons();
   fillTable();
   emit calibrationFinished(outcome.ok);
 }
@@ -203,8 +205,10 @@ void CalibrationPanel::fillTable() {
   const bool accel = !outcome_ || outcome_->accel;
   const signal::TriadCalibration profile =
       outcome_ ? outcome_->profileCalibration
-               : (session_->isOpen() ? session_->profile().calibration.accel : signal::TriadCalibration{});
+               : (session_->isOpen() ? session_->writtenCalibration().accel : signal::TriadCalibration{});
   const QString biasUnit = accel ? QStringLiteral(" (g)") : QStringLiteral(" (deg/s)");
+  // The column widths once, not after every setItem (ResizeToContents).
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
   for (int row = 0; row < 9; ++row) {
     const int axis = row % 3;
     const auto pick = [&](const signal::TriadCalibration& c) {
@@ -223,6 +227,7 @@ void CalibrationPanel::fillTable() {
     set(Estimated, have ? QString::number(pick(outcome_->fit.calibration), 'f', digits) : QStringLiteral("-"));
     set(Difference, have ? QString::number(pick(outcome_->fit.calibration) - pick(profile), 'f', digits) : QStringLiteral("-"));
   }
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   if (!outcome_) {
     bars_->clear();
     return;
@@ -270,7 +275,7 @@ bool CalibrationPanel::writeToProfile(QString* error) {
     if (error) *error = tr("there is no estimated calibration to write");
     return false;
   }
-  signal::SensorCalibration next = session_->profile().calibration;
+  signal::SensorCalibration next = session_->writtenCalibration();  // keeps a write still being processed
   (outcome_->accel ? next.accel : next.gyro) = outcome_->fit.calibration;
   return startWrite(next, false, error);
 }
@@ -287,62 +292,60 @@ bool CalibrationPanel::startWrite(const signal::SensorCalibration& next, bool re
   QElapsedTimer timer;
   timer.start();
   if (thread_ != nullptr) {
-    if (error) *error = tr("a calibration job is running");
+    if (error) *error = tr("a calibration fit is running");
     return false;
   }
-  const signal::SensorCalibration before = session_->profile().calibration;
-  std::optional<io::SubjectProfile> saved = session_->saveCalibration(next, error);
-  if (!saved) return false;
-  writeBefore_ = before;
-  pendingWrite_ = std::make_shared<SubjectSession::Reprocessed>();
-  auto result = pendingWrite_;
-  thread_ = QThread::create([result, profile = std::move(*saved), paths = session_->entryPaths()]() mutable {
-    *result = SubjectSession::reprocess(std::move(profile), paths);
-  });
-  connect(thread_, &QThread::finished, this, [this, next, restoring] {
-    QElapsedTimer t;
-    t.start();
-    QThread* done = thread_;
-    thread_ = nullptr;
-    done->deleteLater();
-    finishWrite(next, restoring);
-    noteHandler(t);
-  });
-  run_->setEnabled(false);
-  write_->setEnabled(false);
-  restore_->setEnabled(false);
-  summary_->setText(summary_->text() + tr("<br>Written into %1; processing the recordings again ...")
+  const signal::SensorCalibration before = session_->writtenCalibration();
+  if (next == before) {
+    if (error) *error = tr("the profile already holds this calibration");
+    return false;
+  }
+  if (!session_->startCalibrationWrite(next, error)) return false;  // the file is unchanged
+  // Restore undoes the newest write.
+  if (restoring) beforeWrite_.reset();
+  else beforeWrite_ = before;
+  writing_ = restoring;
+  if (outcome_) outcome_->profileCalibration = outcome_->accel ? next.accel : next.gyro;
+  fillTable();
+  summary_->setText(summary_->text() + tr("<br>Written into %1; processing the recordings again (on a worker) ...")
                                            .arg(QFileInfo(session_->profilePath()).fileName().toHtmlEscaped()));
-  thread_->start();
+  updateButtons();
   noteHandler(timer);
   return true;
 }
 
-void CalibrationPanel::finishWrite(const signal::SensorCalibration& next, bool restoring) {
-  SubjectSession::Reprocessed result = std::move(*pendingWrite_);
-  pendingWrite_.reset();
-  const std::optional<CalibrationOutcome> kept = outcome_;
-  const QStringList failed = result.failed;
-  if (!session_->adopt(std::move(result))) {
-    // The recording list changed meanwhile: process again, here (the file already holds `next`).
-    QString ignored;
-    session_->writeCalibration(next, &ignored);
+void CalibrationPanel::updateButtons() {
+  run_->setEnabled(recordings_->count() > 0 && thread_ == nullptr);
+  // Writing what the profile already holds would only process everything again.
+  const signal::SensorCalibration& written = session_->writtenCalibration();
+  write_->setEnabled(thread_ == nullptr && outcome_ && outcome_->ok &&
+                     !((outcome_->accel ? written.accel : written.gyro) == outcome_->fit.calibration));
+  restore_->setEnabled(thread_ == nullptr && beforeWrite_.has_value());
+}
+
+void CalibrationPanel::finishWrite(bool adopted, const QStringList& failed, double workMs) {
+  QElapsedTimer timer;
+  timer.start();
+  if (!writing_) return;  // not this panel's write
+  const bool restoring = *writing_;
+  writing_.reset();
+  QString note;
+  if (!adopted) {
+    note = tr("<br>The subject was closed before its recordings were processed again; its profile file holds the "
+              "calibration.");
+  } else {
+    note = restoring ? tr("<br><b>Restored</b> the previous calibration in %1; the recordings were processed again "
+                          "(%2 ms on the worker).")
+                     : tr("<br><b>Written</b> into %1; the recordings were processed again with it (%2 ms on the "
+                          "worker).");
+    note = note.arg(QFileInfo(session_->profilePath()).fileName().toHtmlEscaped()).arg(workMs, 0, 'f', 0);
+    if (!failed.isEmpty())
+      note += tr(" %n recording(s) no longer read and keep their old data.", nullptr, static_cast<int>(failed.size()));
   }
-  outcome_ = kept;
-  if (outcome_) outcome_->profileCalibration = outcome_->accel ? next.accel : next.gyro;
-  if (restoring) beforeWrite_.reset();
-  else beforeWrite_ = writeBefore_;
-  writeBefore_.reset();
-  run_->setEnabled(recordings_->count() > 0);
-  write_->setEnabled(outcome_ && outcome_->ok);
-  restore_->setEnabled(beforeWrite_.has_value());
-  fillTable();
-  QString note = restoring ? tr("<br><b>Restored</b> the previous calibration in %1; the recordings were processed again.")
-                           : tr("<br><b>Written</b> into %1; the recordings were processed again with it.");
-  note = note.arg(QFileInfo(session_->profilePath()).fileName().toHtmlEscaped());
-  if (!failed.isEmpty()) note += tr(" %n recording(s) no longer read and keep their old data.", nullptr, static_cast<int>(failed.size()));
+  updateButtons();
   summary_->setText(summary_->text() + note);
-  emit profileWritten(restoring);
+  if (adopted) emit profileWritten(restoring);
+  noteHandler(timer);
 }
 
 }  // namespace stepfis::ui

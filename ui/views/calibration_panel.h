@@ -65,16 +65,20 @@ class CalibrationPanel : public QWidget {
   [[nodiscard]] QLabel* summaryLabel() const noexcept { return summary_; }
   [[nodiscard]] ResidualBars* residualBars() const noexcept { return bars_; }
   [[nodiscard]] const std::optional<CalibrationOutcome>& outcome() const noexcept { return outcome_; }
+  // A fit is running (on the panel's worker).
   [[nodiscard]] bool isRunning() const noexcept { return thread_ != nullptr; }
+  // A write of this panel is being processed (on the session's worker); profileWritten follows.
+  [[nodiscard]] bool isWriting() const noexcept { return writing_.has_value(); }
   // The longest time one of the panel's handlers held the GUI thread (ms).
   [[nodiscard]] double longestGuiHandlerMs() const noexcept { return longestHandlerMs_; }
 
   // Starts the selected recording's fit; false if none is selected or one runs.
   bool startCalibration();
-  // Writes the estimated triad into the profile file, then processes the
-  // recordings again with it on the worker (profileWritten when the session
-  // has them). False with *error when there is nothing to write, a job runs,
-  // or the file cannot be written (it is then unchanged).
+  // Writes the estimated triad into the profile file, then the session
+  // processes the recordings again with it on a worker (profileWritten when
+  // it has adopted them). False with *error when there is nothing to write,
+  // the profile already holds it, or the file cannot be written (it is then
+  // unchanged). A write while the previous one is processed builds on it.
   bool writeToProfile(QString* error);
   // Writes back the triad that the last write replaced (the same way).
   bool restorePrevious(QString* error);
@@ -89,7 +93,8 @@ class CalibrationPanel : public QWidget {
   void fillTable();
   void noteHandler(const QElapsedTimer& timer);
   bool startWrite(const signal::SensorCalibration& next, bool restoring, QString* error);
-  void finishWrite(const signal::SensorCalibration& next, bool restoring);
+  void finishWrite(bool adopted, const QStringList& failed, double workMs);
+  void updateButtons();
 
   SubjectSession* session_;
   QComboBox* recordings_;
@@ -101,10 +106,10 @@ class CalibrationPanel : public QWidget {
   ResidualBars* bars_;
   QThread* thread_ = nullptr;
   std::shared_ptr<CalibrationOutcome> pending_;
-  std::shared_ptr<SubjectSession::Reprocessed> pendingWrite_;
-  std::optional<signal::SensorCalibration> writeBefore_;  // while a write runs: what it replaces
+  // While the session processes this panel's write: true if the newest was a Restore.
+  std::optional<bool> writing_;
   std::optional<CalibrationOutcome> outcome_;
-  std::optional<signal::SensorCalibration> beforeWrite_;
+  std::optional<signal::SensorCalibration> beforeWrite_;  // what Restore writes back
   double longestHandlerMs_ = 0.0;
 };
 

@@ -2,6 +2,7 @@
 
 #include <QHeaderView>
 #include <QLabel>
+#include <QShowEvent>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -97,10 +98,22 @@ void LiveFitPanel::reloadTrials() {
   recompute();
 }
 
-void LiveFitPanel::recompute() {
-  // The surface at once (41 x 41 evaluations, well under a millisecond); the table from the worker.
+void LiveFitPanel::refreshSurface() {
+  surfaceStale_ = false;
   const SurfaceGrid grid = computeSurface(doc_->engine(), kSurfaceGridPoints);
   heatMap_->setGrid(grid, tr("frequency (Hz)"), tr("strength (g)"), tr("step length (cm)"));
+}
+
+void LiveFitPanel::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  if (surfaceStale_) refreshSurface();
+}
+
+void LiveFitPanel::recompute() {
+  // The surface at once when shown (41 x 41 evaluations, a few ms), else when
+  // shown again; the table from the worker either way.
+  if (isVisible()) refreshSurface();
+  else surfaceStale_ = true;
   QString why;
   if (!session_->isOpen() || trials_->empty()) {
     why = session_->isOpen() ? tr("The subject has no usable walk recordings.")

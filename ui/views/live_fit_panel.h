@@ -5,7 +5,8 @@
 // features were extracted once per recording (SubjectSession); an edit only
 // re-runs the fuzzy evaluation, on a worker thread (tuning::buildReport takes
 // 25-45 ms on the demo subject: too long for the GUI thread while a term is
-// dragged); the surface behind the points is drawn at once. Beside the table,
+// dragged); the surface behind the points is drawn at once while the panel is
+// shown, else when it is shown again. Beside the table,
 // the subject's steps as points on the heat map, coloured by the fuzzy
 // model's error.
 
@@ -52,7 +53,11 @@ class LiveFitPanel : public QWidget {
  signals:
   void updated();
 
+ protected:
+  void showEvent(QShowEvent* event) override;
+
  private:
+  void refreshSurface();  // the heat map's grid from the current model
   void reloadTrials();
   void recompute();
   void showReport(const ComparisonResult& result);
@@ -70,6 +75,7 @@ class LiveFitPanel : public QWidget {
   std::optional<tuning::Table4Report> report_;
   int evaluations_ = 0;
   bool awaiting_ = false;  // a request is out and its result is still wanted
+  bool surfaceStale_ = false;  // the model changed while the panel was hidden
 };
 
 // Green (|error| small) .. red (|error| >= scaleCm); grey when there is no truth.

@@ -5,6 +5,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QShowEvent>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -98,16 +99,39 @@ RecordingView::RecordingView(ModelDocument* doc, SubjectSession* session, QWidge
   layout->addLayout(top);
   layout->addWidget(split, 1);
 
-  connect(session_, &SubjectSession::recordingsChanged, this, [this] {
-    rebuildList();
-    const int keep = current_;
-    const int n = static_cast<int>(session_->entries().size());
-    showRecording(keep >= 0 && keep < n ? keep : (n > 0 ? session_->walkEntryIndices().empty() ? 0 : session_->walkEntryIndices().front() : -1));
+  connect(session_, &SubjectSession::recordingsChanged, this, &RecordingView::onRecordingsChanged);
+  // K or the model may change: the model-dependent columns (while shown).
+  connect(session_, &SubjectSession::trialDataChanged, this, [this] {
+    if (!stale_) fillStepLengths();
   });
-  connect(session_, &SubjectSession::trialDataChanged, this, &RecordingView::fillStepLengths);  // K may change
-  connect(doc_, &ModelDocument::modelChanged, this, &RecordingView::fillStepLengths);
+  connect(doc_, &ModelDocument::modelChanged, this, [this] {
+    if (!stale_) fillStepLengths();
+  });
   rebuildList();
   showRecording(-1);
+}
+
+void RecordingView::onRecordingsChanged() {
+  rebuildList();
+  const int keep = current_;
+  const int n = static_cast<int>(session_->entries().size());
+  const int index = keep >= 0 && keep < n ? keep
+                    : n > 0               ? (session_->walkEntryIndices().empty() ? 0 : session_->walkEntryIndices().front())
+                                          : -1;
+  if (isVisible()) {
+    showRecording(index);
+    return;
+  }
+  // Hidden: keep the choice, fill the charts when shown.
+  current_ = index;
+  const int boxIndex = box_->findData(current_);
+  if (boxIndex >= 0) box_->setCurrentIndex(boxIndex);
+  stale_ = true;
+}
+
+void RecordingView::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  if (stale_) showRecording(current_);
 }
 
 void RecordingView::rebuildList() {
@@ -126,6 +150,7 @@ void RecordingView::resetZoom() {
 }
 
 void RecordingView::showRecording(int index) {
+  stale_ = false;
   current_ = index >= 0 && index < static_cast<int>(session_->entries().size()) ? index : -1;
   const int boxIndex = box_->findData(current_);
   if (boxIndex >= 0) box_->setCurrentIndex(boxIndex);

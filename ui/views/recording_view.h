@@ -4,7 +4,9 @@
 // detected steps marked; the charts zoom and pan together (rubber band,
 // wheel, middle-drag, Home / Reset). Beside them the per-step table:
 // frequency, strength, fuzzy length (the current model), Weinberg length and
-// the truth where the recording has it.
+// the truth where the recording has it. When the session's recordings change
+// (F5, a calibration write) while the view is hidden, the charts are only
+// refilled once it is shown again (they cost tens of ms on the GUI thread).
 
 #include <QWidget>
 #include <array>
@@ -28,14 +30,20 @@ class RecordingView : public QWidget {
 
   RecordingView(ModelDocument* doc, SubjectSession* session, QWidget* parent = nullptr);
 
-  void showRecording(int index);  // index into the session's entries; -1 clears
+  void showRecording(int index);  // index into the session's entries; -1 clears (at once, also when hidden)
   [[nodiscard]] int currentRecording() const noexcept { return current_; }
   [[nodiscard]] TimeSeriesChart* chart(Chart c) const noexcept { return charts_[static_cast<std::size_t>(c)]; }
   [[nodiscard]] QTableWidget* stepTable() const noexcept { return steps_; }
   [[nodiscard]] QComboBox* recordingBox() const noexcept { return box_; }
   void resetZoom();
+  // The charts wait to be shown (the session changed while the view was hidden).
+  [[nodiscard]] bool isStale() const noexcept { return stale_; }
+
+ protected:
+  void showEvent(QShowEvent* event) override;
 
  private:
+  void onRecordingsChanged();
   void rebuildList();
   void fillCharts();
   void fillStepLengths();  // the model-dependent columns only
@@ -48,6 +56,7 @@ class RecordingView : public QWidget {
   QTableWidget* steps_;
   int current_ = -1;
   bool syncing_ = false;
+  bool stale_ = false;
 };
 
 }  // namespace stepfis::ui

@@ -8,6 +8,7 @@
 #include <QPainter>
 #include <QPainterPath>
 #include <QScrollArea>
+#include <QShowEvent>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -239,9 +240,20 @@ void RuleViewer::refreshPicker() {
     frequency_->setSuffix(QStringLiteral(" ") + QString::fromStdString(e.inputs[0].unit));
     strength_->setSuffix(QStringLiteral(" ") + QString::fromStdString(e.inputs[1].unit));
   }
-  // The picker is a smaller heat map of the same surface (coarser: it only aims clicks).
+  // The picker is a smaller heat map of the same surface (coarser: it only
+  // aims clicks); hidden, it waits for showEvent (31 x 31 evaluations per edit).
+  if (!isVisible()) {
+    pickerStale_ = true;
+    return;
+  }
+  pickerStale_ = false;
   picker_->setGrid(computeSurface(e, 31), QString::fromStdString(e.inputs.empty() ? std::string() : e.inputs[0].name),
                    QString::fromStdString(e.inputs.size() < 2 ? std::string() : e.inputs[1].name), {});
+}
+
+void RuleViewer::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  if (pickerStale_) refreshPicker();
 }
 
 void RuleViewer::reevaluate() {

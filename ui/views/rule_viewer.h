@@ -49,10 +49,15 @@ class RuleViewer : public QWidget {
   // The evaluation shown (nullopt while the model is invalid).
   [[nodiscard]] const std::optional<fis::Evaluation>& evaluation() const noexcept { return eval_; }
   [[nodiscard]] HeatMapView* picker() const noexcept { return picker_; }
+  // The picker's surface waits to be shown (the model changed while hidden).
+  [[nodiscard]] bool isPickerStale() const noexcept { return pickerStale_; }
+
+ protected:
+  void showEvent(QShowEvent* event) override;
 
  private:
   void reevaluate();
-  void refreshPicker();
+  void refreshPicker();  // the spin boxes' ranges at once; the picker's grid when shown
 
   ModelDocument* doc_;
   QDoubleSpinBox* frequency_;
@@ -62,6 +67,7 @@ class RuleViewer : public QWidget {
   HeatMapView* picker_;
   RuleViewerCanvas* canvas_;
   std::optional<fis::Evaluation> eval_;
+  bool pickerStale_ = false;
 };
 
 }  // namespace stepfis::ui

@@ -117,6 +117,10 @@ void SubjectPanel::refreshRecordings() {
   const QString selected = selectedRecording() >= 0 ? table_->item(selectedRecording(), Name)->text() : QString();
   const int scroll = table_->verticalScrollBar() ? table_->verticalScrollBar()->value() : 0;
   const auto& entries = session_->entries();
+  // The column widths once for the whole fill: while ResizeToContents is on,
+  // every setItem measures its column again (~100 ms for 24 rows when shown).
+  QHeaderView* header = table_->horizontalHeader();
+  header->setSectionResizeMode(QHeaderView::Interactive);
   table_->setRowCount(static_cast<int>(entries.size()));
   int reselect = -1;
   for (int r = 0; r < static_cast<int>(entries.size()); ++r) {
@@ -148,6 +152,7 @@ void SubjectPanel::refreshRecordings() {
     if (!problems.isEmpty()) table_->item(r, Warnings)->setForeground(QColor(170, 90, 0));
     if (e.name == selected || e.name + tr(" (added)") == selected) reselect = r;
   }
+  header->setSectionResizeMode(QHeaderView::ResizeToContents);
   if (reselect >= 0) table_->selectRow(reselect);
   if (table_->verticalScrollBar()) table_->verticalScrollBar()->setValue(scroll);
 }

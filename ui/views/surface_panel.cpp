@@ -3,6 +3,7 @@
 #include <QCheckBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QShowEvent>
 #include <QSplitter>
 #include <QVBoxLayout>
 
@@ -59,8 +60,23 @@ SurfacePanel::SurfacePanel(ModelDocument* doc, QWidget* parent) : QWidget(parent
   connect(showSteps_, &QCheckBox::toggled, this, &SurfacePanel::updateSteps);
   connect(atTruth_, &QCheckBox::toggled, this, &SurfacePanel::updateSteps);
   connect(heatMap_, &HeatMapView::pointPicked, this, &SurfacePanel::pointPicked);
-  connect(doc_, &ModelDocument::modelChanged, this, &SurfacePanel::recompute);
+  connect(doc_, &ModelDocument::modelChanged, this, &SurfacePanel::onModelChanged);
+  updateSteps();  // none yet: the check boxes and legend as without a subject
+  onModelChanged();
+}
+
+void SurfacePanel::onModelChanged() {
+  if (!isVisible()) {
+    gridStale_ = true;  // showEvent recomputes
+    return;
+  }
   recompute();
+}
+
+void SurfacePanel::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  if (gridStale_) recompute();     // the steps with it
+  if (stepsStale_) updateSteps();  // (also when the model has no surface)
 }
 
 void SurfacePanel::setSession(SubjectSession* session) {
@@ -72,10 +88,15 @@ void SurfacePanel::setSession(SubjectSession* session) {
 
 void SurfacePanel::reloadTrials() {
   trials_ = session_ != nullptr && session_->isOpen() ? session_->walkTrials() : std::vector<tuning::TrialData>{};
+  if (!isVisible()) {
+    stepsStale_ = true;
+    return;
+  }
   updateSteps();
 }
 
 void SurfacePanel::updateSteps() {
+  stepsStale_ = false;
   steps_ = computeStepPoints(doc_->engine(), trials_);
   const bool show = showSteps_->isChecked() && !steps_.empty();
   std::vector<HeatMapPoint> flat;
@@ -119,6 +140,8 @@ void SurfacePanel::updateSteps() {
 }
 
 void SurfacePanel::recompute() {
+  gridStale_ = false;
+  ++recomputes_;
   const fis::Engine& e = doc_->engine();
   grid_ = computeSurface(e, kSurfaceGridPoints);
   if (!grid_.valid()) {
@@ -126,6 +149,7 @@ void SurfacePanel::recompute() {
     heatMap_->setMessage(e.inputCount() != 2 ? tr("The surface needs a model with two inputs.")
                                              : tr("No surface: the model is not valid (see the Validation panel)."));
     status_->setText({});
+    emit recomputed();
     return;
   }
   const QString x = axisLabel(e.inputs[0]);
@@ -148,6 +172,7 @@ void SurfacePanel::recompute() {
                        .arg(QString::fromStdString(e.output.unit))
                        .arg(none));
   updateSteps();
+  emit recomputed();
 }
 
 }  // namespace stepfis::ui

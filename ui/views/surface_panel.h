@@ -1,6 +1,9 @@
 #pragma once
 // The output surface: the rotatable 3-D view beside the 2-D heat map with
-// contours, both recomputed (41 x 41) whenever the model changes. With a
+// contours, both recomputed (41 x 41) whenever the model changes while the
+// panel is shown; while it is hidden (another tab) a change only marks it
+// stale and the recomputation waits until it is shown again (it costs ~15 ms,
+// most of an edit's GUI-thread time). With a
 // subject open, its detected steps are drawn on both (toggle "Steps"),
 // coloured by the model's error (diverging scale, legend below): on the heat
 // map at their (frequency, strength), in 3-D at their true length (or on the
@@ -34,20 +37,29 @@ class SurfacePanel : public QWidget {
 
   [[nodiscard]] HeatMapView* heatMap() const noexcept { return heatMap_; }
   [[nodiscard]] Surface3DView* surface3d() const noexcept { return surface3d_; }
+  // As last computed: out of date while isStale() (hidden since a change).
   [[nodiscard]] const SurfaceGrid& grid() const noexcept { return grid_; }
+  [[nodiscard]] bool isStale() const noexcept { return gridStale_ || stepsStale_; }
+  // How many times the surface (grid, 3-D view, heat map) was recomputed.
+  [[nodiscard]] int recomputeCount() const noexcept { return recomputes_; }
 
   // The subject whose steps are drawn (null: none); follows its changes.
   void setSession(SubjectSession* session);
   [[nodiscard]] QCheckBox* stepsCheck() const noexcept { return showSteps_; }
   [[nodiscard]] QCheckBox* truthHeightCheck() const noexcept { return atTruth_; }
   [[nodiscard]] ErrorLegend* legend() const noexcept { return legend_; }
-  // The steps as last computed (also while hidden), in the session's walk order.
+  // The steps as last computed, in the session's walk order (out of date while isStale()).
   [[nodiscard]] const std::vector<StepPoint>& stepPoints() const noexcept { return steps_; }
 
  signals:
   void pointPicked(double frequency, double strength);
+  void recomputed();  // the grid (and the steps on it) follow the model again
+
+ protected:
+  void showEvent(QShowEvent* event) override;
 
  private:
+  void onModelChanged();   // recompute, or mark stale while hidden
   void recompute();
   void reloadTrials();
   void updateSteps();  // the points from the current model and trials
@@ -64,6 +76,9 @@ class SurfacePanel : public QWidget {
   SurfaceGrid grid_;
   std::vector<tuning::TrialData> trials_;
   std::vector<StepPoint> steps_;
+  bool gridStale_ = false;   // the model changed while hidden
+  bool stepsStale_ = false;  // the subject's walks changed while hidden
+  int recomputes_ = 0;
 };
 
 }  // namespace stepfis::ui
