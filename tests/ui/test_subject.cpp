@@ -17,6 +17,7 @@
 #include <QPlainTextEdit>
 #include <QProcess>
 #include <QPushButton>
+#include <QDoubleSpinBox>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QProgressBar>
@@ -40,6 +41,7 @@
 #include "io/recording_reader.h"
 #include "io/subject_profile.h"
 #include "signal/sensor_calibration.h"
+#include "tuning/recommended_options.h"
 #include "tuning/table_report.h"
 #include "tuning/trial_loader.h"
 #include "tuning/weinberg.h"
@@ -518,6 +520,33 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(modelJson(window_->document()), start);
     window_->document()->undoStack()->redo();
     QVERIFY(modelJson(window_->document()) != start);
+  }
+
+  void tuningPanelOffersTheRecommendedOptionsAndTheSmoothnessTerm() {
+    TuningPanel* panel = window_->tuningPanel();
+    auto* smoothness = panel->findChild<QDoubleSpinBox*>(QStringLiteral("smoothness"));
+    auto* transient = panel->findChild<QDoubleSpinBox*>(QStringLiteral("transientWeight"));
+    auto* starts = panel->findChild<QSpinBox*>(QStringLiteral("starts"));
+    auto* recommended = panel->findChild<QPushButton*>(QStringLiteral("recommended"));
+    QVERIFY(smoothness && transient && starts && recommended);
+    smoothness->setValue(3.0);
+    transient->setValue(0.0);
+    starts->setValue(4);
+    tuning::TuneOptions o = panel->options();
+    QCOMPARE(o.objective.smoothnessWeight, 3.0);
+    QCOMPARE(o.objective.transientWeight, 0.0);
+    QCOMPARE(o.starts, 4);
+    QTest::mouseClick(recommended, Qt::LeftButton);
+    o = panel->options();
+    const tuning::TuneOptions r = tuning::recommendedOptions();
+    QCOMPARE(o.searchRules, r.searchRules);
+    QCOMPARE(o.monotone, r.monotone);
+    QCOMPARE(o.objective.pullWeight, r.objective.pullWeight);
+    QCOMPARE(o.objective.smoothnessWeight, r.objective.smoothnessWeight);
+    QCOMPARE(o.objective.transientWeight, r.objective.transientWeight);
+    QCOMPARE(o.objective.huberDeltaCm.has_value(), r.objective.huberDeltaCm.has_value());
+    QCOMPARE(o.starts, r.starts);
+    QCOMPARE(QString::fromStdString(o.algorithm), QString::fromStdString(r.algorithm));
   }
 
   void cancelledTuningLeavesTheModelUnchanged() {

@@ -21,6 +21,7 @@
 #include "app/subject_session.h"
 #include "app/tuning_run.h"
 #include "tuning/algorithms.h"
+#include "tuning/recommended_options.h"
 #include "views/time_series_chart.h"
 
 namespace stepfis::ui {
@@ -86,10 +87,41 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   pull_->setRange(0.0, 1e6);
   pull_->setDecimals(1);
   pull_->setValue(defaults.objective.pullWeight);
+  transientWeight_ = new QDoubleSpinBox(algoBox);
+  transientWeight_->setRange(0.0, 1.0);
+  transientWeight_->setSingleStep(0.1);
+  transientWeight_->setValue(defaults.objective.transientWeight);
+  transientWeight_->setToolTip(tr("Weight of each walk's first 2 and last detected step (gait initiation and "
+                                  "termination) in the per-step loss; 1: like any step"));
+  smoothness_ = new QDoubleSpinBox(algoBox);
+  smoothness_->setRange(0.0, 1000.0);
+  smoothness_->setDecimals(1);
+  smoothness_->setSpecialValueText(tr("off"));
+  smoothness_->setValue(defaults.objective.smoothnessWeight);
+  smoothness_->setToolTip(tr("Weight of the surface's roughness (mean squared second difference on a 12 x 12 grid "
+                             "over the steps' inputs). 3 with transient weight 0 steadies walks at the design lengths "
+                             "but over-estimates walks between them (docs/tuning.md)"));
+  starts_ = new QSpinBox(algoBox);
+  starts_->setRange(1, 100);
+  starts_->setValue(defaults.starts);
+  starts_->setToolTip(tr("Multi-start: the whole search from the start and from N-1 random moves of it; the lowest "
+                         "objective wins (limits are per start)"));
+  transientWeight_->setObjectName(QStringLiteral("transientWeight"));
+  smoothness_->setObjectName(QStringLiteral("smoothness"));
+  starts_->setObjectName(QStringLiteral("starts"));
+  recommended_ = new QPushButton(tr("Recommended"), algoBox);
+  recommended_->setObjectName(QStringLiteral("recommended"));
+  recommended_->setToolTip(tr("The options recommended for design walks: rule search, monotone, pull 5 "
+                              "(stepfis tune --recommended)"));
+  connect(recommended_, &QPushButton::clicked, this, &TuningPanel::setRecommended);
   auto* algoLayout = new QFormLayout(algoBox);
   algoLayout->addRow(tr("NLopt algorithm"), algorithm_);
   algoLayout->addRow(tr("Huber delta"), huber_);
   algoLayout->addRow(tr("pull to start (cm²)"), pull_);
+  algoLayout->addRow(tr("transient-step weight"), transientWeight_);
+  algoLayout->addRow(tr("surface smoothness"), smoothness_);
+  algoLayout->addRow(tr("starts"), starts_);
+  algoLayout->addRow(recommended_);
 
   auto* limitBox = new QGroupBox(tr("Limits"), this);
   maxEvals_ = new QSpinBox(limitBox);
@@ -178,10 +210,26 @@ tuning::TuneOptions TuningPanel::options() const {
   o.map.minWidth = minWidth_->value();
   if (huber_->value() > 0) o.objective.huberDeltaCm = huber_->value();
   o.objective.pullWeight = pull_->value();
+  o.objective.transientWeight = transientWeight_->value();
+  o.objective.smoothnessWeight = smoothness_->value();
+  o.starts = starts_->value();
   o.objective.threads = 1;  // the other core stays with the window (and the rest of the machine)
   o.searchRules = rules_->isChecked();
   o.monotone = monotone_->isChecked();
   return o;
+}
+
+void TuningPanel::setRecommended() {
+  const tuning::TuneOptions r = tuning::recommendedOptions();
+  algorithm_->setCurrentText(QString::fromStdString(r.algorithm));
+  huber_->setValue(r.objective.huberDeltaCm.value_or(0.0));
+  pull_->setValue(r.objective.pullWeight);
+  transientWeight_->setValue(r.objective.transientWeight);
+  smoothness_->setValue(r.objective.smoothnessWeight);
+  starts_->setValue(r.starts);
+  rules_->setChecked(r.searchRules);
+  monotone_->setChecked(r.monotone);
+  maxEvals_->setValue(static_cast<int>(r.maxEvaluations));
 }
 
 bool TuningPanel::isRunning() const { return runner_ != nullptr; }

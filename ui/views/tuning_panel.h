@@ -60,6 +60,7 @@ class TuningPanel : public QWidget {
   void cancelTuning();
   bool applyResult();  // one undo step
   void discardResult();
+  void setRecommended();  // the controls to tuning::recommendedOptions()
 
  signals:
   void progressReported(int count);
@@ -81,6 +82,10 @@ class TuningPanel : public QWidget {
   QComboBox* algorithm_;
   QDoubleSpinBox* huber_;
   QDoubleSpinBox* pull_;
+  QDoubleSpinBox* transientWeight_;
+  QDoubleSpinBox* smoothness_;
+  QSpinBox* starts_;
+  QPushButton* recommended_;
   QSpinBox* maxEvals_;
   QDoubleSpinBox* maxTime_;
   QSpinBox* seed_;
