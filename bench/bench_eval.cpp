@@ -9,6 +9,7 @@
 
 #include "fis/evaluator.h"
 #include "fis/paper_model.h"
+#include "fis/validation.h"
 
 namespace {
 
@@ -42,7 +43,14 @@ void BM_EvaluateSampledTrapz101(benchmark::State& state) {
 
 }  // namespace
 
+// validate() on every model edit in the workbench; most of it is the 101 x 101 no-rule scan.
+void BM_Validate(benchmark::State& state) {
+  const stepfis::fis::Engine model = stepfis::fis::paperTargetSubjectModel();
+  for (auto _ : state) benchmark::DoNotOptimize(stepfis::fis::validate(model).issues.size());
+}
+
 BENCHMARK(BM_EvaluateExact);
 BENCHMARK(BM_EvaluateSampled101);
 BENCHMARK(BM_EvaluateSampledTrapz101);
+BENCHMARK(BM_Validate)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

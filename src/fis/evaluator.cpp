@@ -1,6 +1,7 @@
 #include "fis/evaluator.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -223,32 +224,54 @@ Evaluation Evaluator::evaluateDetailed(std::span<const double> inputs) {
 std::vector<std::pair<double, double>> noRuleRegions(const Engine& engine, int n) {
   std::vector<std::pair<double, double>> points;
   if (engine.inputCount() != 2 || n < 2) return points;
-  // Only whether some rule fires matters here, so no Evaluator (and no validation) is needed.
-  const Variable& f = engine.inputs[0];
-  const Variable& s = engine.inputs[1];
-  for (int i = 0; i < n; ++i) {
-    const double x = f.min + (f.max - f.min) * i / (n - 1);
-    for (int j = 0; j < n; ++j) {
-      const double y = s.min + (s.max - s.min) * j / (n - 1);
-      bool fired = false;
-      for (const Rule& r : engine.rules) {
-        double w = r.connective == Connective::And ? 1.0 : 0.0;
-        const double xs[2] = {x, y};
-        for (std::size_t k = 0; k < 2; ++k) {
-          const Antecedent& a = r.antecedents[k];
-          if (a.term < 0) continue;
-          double mu = engine.inputs[k].terms[static_cast<std::size_t>(a.term)].membership(xs[k]);
-          if (a.negated) mu = 1.0 - mu;
-          w = r.connective == Connective::And ? std::min(w, mu) : std::max(w, mu);
-        }
-        if (w * r.weight > 0.0) {
-          fired = true;
-          break;
-        }
-      }
-      if (!fired) points.emplace_back(x, y);
+  // Only whether some rule fires matters here, so no Evaluator (and no
+  // validation) is needed. Each rule's firing degree is min (AND) or max (OR)
+  // of one value per input, times its weight; it is > 0 exactly where the
+  // per-input values times the weight are (multiplying by w > 0 is monotone,
+  // also after rounding). So every rule marks a product (AND) or a union (OR)
+  // of grid lines: n per term and rule instead of n^2 membership calls per
+  // rule, which had made validate() the slow part of an edit in the workbench.
+  const auto count = static_cast<std::size_t>(n);
+  std::array<std::vector<double>, 2> coord;
+  std::array<std::vector<std::vector<double>>, 2> mu;  // [input][term][grid index]
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Variable& v = engine.inputs[k];
+    coord[k].resize(count);
+    for (int i = 0; i < n; ++i) coord[k][static_cast<std::size_t>(i)] = v.min + (v.max - v.min) * i / (n - 1);
+    mu[k].resize(v.terms.size());
+    for (std::size_t t = 0; t < v.terms.size(); ++t) {
+      mu[k][t].resize(count);
+      for (std::size_t i = 0; i < count; ++i) mu[k][t][i] = v.terms[t].membership(coord[k][i]);
     }
   }
+  std::vector<char> fired(count * count, 0);  // [i * count + j]
+  std::array<std::vector<char>, 2> active{std::vector<char>(count), std::vector<char>(count)};
+  for (const Rule& r : engine.rules) {
+    const bool isAnd = r.connective == Connective::And;
+    std::array<bool, 2> present{};
+    for (std::size_t k = 0; k < 2; ++k) {
+      const Antecedent& a = r.antecedents[k];
+      present[k] = a.term >= 0;
+      for (std::size_t i = 0; i < count; ++i) {
+        if (!present[k]) {
+          active[k][i] = isAnd ? (1.0 * r.weight > 0.0) : 0;  // AND starts at 1, OR at 0
+          continue;
+        }
+        double m = mu[k][static_cast<std::size_t>(a.term)][i];
+        if (a.negated) m = 1.0 - m;
+        active[k][i] = m * r.weight > 0.0;
+      }
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+      if (isAnd && !active[0][i]) continue;  // AND: only the product of the active lines
+      char* row = &fired[i * count];
+      for (std::size_t j = 0; j < count; ++j)
+        if (isAnd ? active[1][j] : (active[0][i] || active[1][j])) row[j] = 1;
+    }
+  }
+  for (std::size_t i = 0; i < count; ++i)
+    for (std::size_t j = 0; j < count; ++j)
+      if (!fired[i * count + j]) points.emplace_back(coord[0][i], coord[1][j]);
   return points;
 }
 

@@ -121,6 +121,36 @@ TEST(Engine, NoRuleFiredGivesFlaggedFallback) {
   EXPECT_FALSE(validate(e).issues.empty());  // warns about the no-rule region
 }
 
+TEST(Validation, NoRuleRegionsAreWhereTheEvaluatorFiresNothing) {
+  // A sparse table: only some cells have rules, so most of the plane fires nothing.
+  Engine e = paperTargetSubjectModel();
+  RuleTable t(5, 7);
+  t.set(0, 0, 3);
+  t.set(2, 3, 4);
+  t.set(4, 6, 6);
+  t.set(1, 5, 2);
+  setRuleTable(e, t);
+  Evaluator ev(e);
+  constexpr int n = 41;
+  const auto gaps = noRuleRegions(e, n);
+  std::size_t expected = 0;
+  std::size_t k = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double in[2] = {e.inputs[0].min + (e.inputs[0].max - e.inputs[0].min) * i / (n - 1),
+                            e.inputs[1].min + (e.inputs[1].max - e.inputs[1].min) * j / (n - 1)};
+      if (!ev.evaluateDetailed(in).noRuleFired) continue;
+      ++expected;
+      ASSERT_LT(k, gaps.size());
+      EXPECT_EQ(gaps[k].first, in[0]);  // same points, same order (frequency outer)
+      EXPECT_EQ(gaps[k].second, in[1]);
+      ++k;
+    }
+  EXPECT_GT(expected, 0u);
+  EXPECT_EQ(gaps.size(), expected);
+  EXPECT_TRUE(noRuleRegions(paperTargetSubjectModel(), n).empty());
+}
+
 TEST(Validation, NamesTheProblem) {
   Engine e = paperTargetSubjectModel();
   e.inputs[1].terms[2].params = {10.0, 8.0, 12.0, 0.0};
