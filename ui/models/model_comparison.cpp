@@ -46,7 +46,6 @@ ModelComparison::ModelComparison(QObject* parent) : QObject(parent) {}
 ModelComparison::~ModelComparison() {
   if (worker_ != nullptr) {
     worker_->wait();
-    delete worker_;
   }
 }
 
@@ -63,16 +62,15 @@ void ModelComparison::request(ComparisonInput input) {
 void ModelComparison::start(ComparisonInput input) {
   out_ = std::make_shared<ComparisonResult>();
   // The worker owns its input: the document may change meanwhile.
-  worker_ = QThread::create([out = out_, in = std::move(input)] { *out = compareModels(in); });
-  connect(worker_, &QThread::finished, this, &ModelComparison::onWorkerFinished, Qt::QueuedConnection);
+  worker_.reset(QThread::create([out = out_, in = std::move(input)] { *out = compareModels(in); }));
+  connect(worker_.get(), &QThread::finished, this, &ModelComparison::onWorkerFinished, Qt::QueuedConnection);
   worker_->start(QThread::LowPriority);
 }
 
 void ModelComparison::onWorkerFinished() {
   if (worker_ == nullptr) return;
   worker_->wait();
-  delete worker_;
-  worker_ = nullptr;
+  worker_.reset();
   std::shared_ptr<ComparisonResult> done = std::move(out_);
   if (waiting_) {
     // Out of date already: run the newest request instead of showing this.

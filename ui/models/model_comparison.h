@@ -66,7 +66,7 @@ class ModelComparison : public QObject {
   void start(ComparisonInput input);
   void onWorkerFinished();
 
-  QThread* worker_ = nullptr;
+  std::unique_ptr<QThread> worker_;  // waited for before it is released
   std::shared_ptr<ComparisonResult> out_;
   std::optional<ComparisonInput> waiting_;
 };

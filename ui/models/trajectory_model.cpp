@@ -36,7 +36,6 @@ TrajectoryModel::TrajectoryModel(ModelDocument* doc, SubjectSession* session, QO
 TrajectoryModel::~TrajectoryModel() {
   if (worker_ != nullptr) {
     worker_->wait();  // the worker touches only its own copies: it just finishes
-    delete worker_;
   }
 }
 
@@ -115,7 +114,7 @@ void TrajectoryModel::launch() {
   running_ = out;
   ++runs_;
   // Everything the worker reads is a copy made here.
-  worker_ = QThread::create([out, loaded = loaded_, cached, engine = doc_->engine(), options = session_->loadOptions(),
+  worker_.reset(QThread::create([out, loaded = loaded_, cached, engine = doc_->engine(), options = session_->loadOptions(),
                              label = doc_->displayName().toStdString()]() mutable {
     QElapsedTimer clock;
     clock.start();
@@ -149,8 +148,8 @@ void TrajectoryModel::launch() {
       out->error = QString::fromStdString(e.what());
     }
     out->runMs = static_cast<double>(clock.nsecsElapsed()) / 1e6;
-  });
-  connect(worker_, &QThread::finished, this, &TrajectoryModel::onWorkerFinished, Qt::QueuedConnection);
+  }));
+  connect(worker_.get(), &QThread::finished, this, &TrajectoryModel::onWorkerFinished, Qt::QueuedConnection);
   worker_->start(QThread::LowPriority);
   emit busyChanged(true);
 }
@@ -158,8 +157,7 @@ void TrajectoryModel::launch() {
 void TrajectoryModel::onWorkerFinished() {
   if (worker_ == nullptr) return;
   worker_->wait();
-  delete worker_;
-  worker_ = nullptr;
+  worker_.reset();
   if (loaded_ && *loaded_) {
     cached_ = *loaded_;
     cachedKey_ = runningKey_;

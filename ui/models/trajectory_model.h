@@ -72,7 +72,7 @@ class TrajectoryModel : public QObject {
   SubjectSession* session_;
   int entry_ = -1;
   QTimer debounce_;
-  QThread* worker_ = nullptr;
+  std::unique_ptr<QThread> worker_;  // waited for before it is released
   bool pending_ = false;  // a change arrived while the worker ran
   std::shared_ptr<TrajectoryResult> running_;
   // Which file (and which version of it) a recording was read from.

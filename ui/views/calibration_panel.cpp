@@ -130,7 +130,6 @@ CalibrationPanel::CalibrationPanel(SubjectSession* session, QWidget* parent) : Q
 CalibrationPanel::~CalibrationPanel() {
   if (thread_ != nullptr) {
     thread_->wait();  // the fit cannot be interrupted; it takes well under a second
-    delete thread_;
   }
 }
 
@@ -171,13 +170,11 @@ bool CalibrationPanel::startCalibration() {
   const signal::TriadCalibration profile = accel ? written.accel : written.gyro;
   pending_ = std::make_shared<CalibrationOutcome>();
   auto result = pending_;
-  thread_ = QThread::create([result, path, accel, profile] { *result = runCalibration(path, accel, profile); });
-  connect(thread_, &QThread::finished, this, [this] {
+  thread_.reset(QThread::create([result, path, accel, profile] { *result = runCalibration(path, accel, profile); }));
+  connect(thread_.get(), &QThread::finished, this, [this] {
     QElapsedTimer t;
     t.start();
-    QThread* done = thread_;
-    thread_ = nullptr;
-    done->deleteLater();
+    thread_.release()->deleteLater();  // inside its own finished(): Qt deletes it later
     const CalibrationOutcome outcome = *pending_;
     pending_.reset();
     finish(outcome);

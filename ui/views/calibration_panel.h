@@ -104,7 +104,7 @@ class CalibrationPanel : public QWidget {
   QLabel* summary_;
   QTableWidget* table_;
   ResidualBars* bars_;
-  QThread* thread_ = nullptr;
+  std::unique_ptr<QThread> thread_;  // waited for before it is released
   std::shared_ptr<CalibrationOutcome> pending_;
   // While the session processes this panel's write: true if the newest was a Restore.
   std::optional<bool> writing_;
