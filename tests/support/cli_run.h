@@ -10,6 +10,7 @@
 #include <string>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace stepfis::testing {
 
@@ -36,10 +37,11 @@ inline CliRun runStepfis(const std::string& args) {
   return r;
 }
 
-// <temp>/<prefix><the running test's name>, created.
+// <temp>/<prefix><pid>-<the running test's name>, created. The pid keeps two
+// runs of the same test (two build trees on one machine) apart.
 inline std::filesystem::path testScratchDir(const std::string& prefix) {
   const auto dir = std::filesystem::temp_directory_path() /
-                   (prefix + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+                   (prefix + std::to_string(::getpid()) + "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::create_directories(dir);
   return dir;
 }
