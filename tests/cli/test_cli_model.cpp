@@ -9,33 +9,21 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 #include "fis/evaluator.h"
 #include "fis/paper_model.h"
 #include "io/atomic_file.h"
 #include "io/model_file.h"
+#include "support/cli_run.h"
 
 using namespace stepfis;
 
 namespace {
 
-const std::filesystem::path kBin = std::filesystem::path(STEPFIS_BIN_DIR) / "stepfis";
 const std::filesystem::path kModel = std::filesystem::path(STEPFIS_SOURCE_DIR) / "fis_models" / "paper-target-subject.json";
 const std::filesystem::path kData = std::filesystem::path(STEPFIS_SOURCE_DIR) / "tests" / "data";
 
-struct CommandRun {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::filesystem::path scratch() {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("stepfis-cli-model-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path scratch() { return stepfis::testing::testScratchDir("stepfis-cli-model-"); }
 
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -44,24 +32,9 @@ std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-CommandRun stepfisRun(const std::string& args) {
-  const auto dir = scratch();
-  const auto out = dir / "stdout.txt";
-  const auto err = dir / "stderr.txt";
-  const std::string cmd = quote(kBin.string()) + " " + args + " > " + quote(out.string()) + " 2> " + quote(err.string());
-  const int status = std::system(cmd.c_str());
-  CommandRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
+using stepfis::testing::CliRun;
+using stepfis::testing::runStepfis;
+constexpr auto quote = stepfis::testing::shellQuote;
 
 bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
@@ -70,13 +43,13 @@ bool has(const std::string& s, const std::string& part) { return s.find(part) !=
 class CliModel : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::filesystem::exists(kBin)) GTEST_SKIP() << "stepfis binary not built at " << kBin;
+    if (!std::filesystem::exists(stepfis::testing::stepfisBinary())) GTEST_SKIP() << "stepfis binary not built at " << stepfis::testing::stepfisBinary();
   }
   void TearDown() override { std::filesystem::remove_all(scratch()); }
 };
 
 TEST_F(CliModel, EvalPrintsThePlainStepLength) {
-  const CommandRun r = stepfisRun("eval " + quote(kModel.string()) + " --freq 1.8 --strength 12");
+  const CliRun r = runStepfis("eval " + quote(kModel.string()) + " --freq 1.8 --strength 12");
   ASSERT_EQ(r.code, 0) << r.err;
   fis::Evaluator ev(fis::paperTargetSubjectModel());
   const double want = ev.stepLength(1.8, 12.0);
@@ -87,7 +60,7 @@ TEST_F(CliModel, EvalPrintsThePlainStepLength) {
 }
 
 TEST_F(CliModel, EvalJsonHasFiringStrengthsAndFlags) {
-  const CommandRun r = stepfisRun("eval " + quote(kModel.string()) + " --freq 5 --strength 12 --json");
+  const CliRun r = runStepfis("eval " + quote(kModel.string()) + " --freq 5 --strength 12 --json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j.at("rules").size(), 35U);
@@ -105,12 +78,12 @@ TEST_F(CliModel, EvalJsonHasFiringStrengthsAndFlags) {
 
 TEST_F(CliModel, EvalRefusesNanAndInfinity) {
   for (const char* bad : {"nan", "inf", "-inf", "abc"}) {
-    const CommandRun r = stepfisRun("eval " + quote(kModel.string()) + " --freq " + bad + " --strength 12");
+    const CliRun r = runStepfis("eval " + quote(kModel.string()) + " --freq " + bad + " --strength 12");
     EXPECT_NE(r.code, 0) << bad;
     EXPECT_TRUE(r.out.empty()) << "printed a number for " << bad << ": " << r.out;
     EXPECT_TRUE(has(r.err, "--freq")) << r.err;
   }
-  const CommandRun s = stepfisRun("eval " + quote(kModel.string()) + " --freq 1.5 --strength nan --json");
+  const CliRun s = runStepfis("eval " + quote(kModel.string()) + " --freq 1.5 --strength nan --json");
   EXPECT_NE(s.code, 0);
   EXPECT_TRUE(has(s.err, "--strength")) << s.err;
 }
@@ -120,7 +93,7 @@ TEST_F(CliModel, EvalFlagsNoRuleFired) {
   e.rules.resize(1);  // only "VL frequency and VW strength"
   const auto dir = scratch();
   io::saveModel(e, dir / "one-rule.json");
-  const CommandRun r = stepfisRun("eval " + quote((dir / "one-rule.json").string()) + " --freq 2.5 --strength 20 --json");
+  const CliRun r = runStepfis("eval " + quote((dir / "one-rule.json").string()) + " --freq 2.5 --strength 20 --json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j.at("no_rule_fired").get<bool>());
@@ -141,7 +114,7 @@ TEST_F(CliModel, BadModelFilesGiveClearErrors) {
       {"no-such-model.json", "no such file"},
   };
   for (const Case& c : cases) {
-    const CommandRun r = stepfisRun("eval " + quote((kData / c.file).string()) + " --freq 1.5 --strength 10");
+    const CliRun r = runStepfis("eval " + quote((kData / c.file).string()) + " --freq 1.5 --strength 10");
     EXPECT_EQ(r.code, 1) << c.file << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << c.file << " printed " << r.out;
     EXPECT_TRUE(has(r.err, c.words)) << c.file << ": " << r.err;
@@ -152,7 +125,7 @@ TEST_F(CliModel, SurfaceWritesTheGrid) {
   const auto dir = scratch();
   const auto csv = dir / "surface.csv";
   std::filesystem::remove(csv);
-  const CommandRun r = stepfisRun("surface " + quote(kModel.string()) + " --grid 41x21 --out " + quote(csv.string()));
+  const CliRun r = runStepfis("surface " + quote(kModel.string()) + " --grid 41x21 --out " + quote(csv.string()));
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream in(csv);
   std::string line;
@@ -174,17 +147,17 @@ TEST_F(CliModel, SurfaceWritesTheGrid) {
 }
 
 TEST_F(CliModel, SurfaceRejectsBadGrid) {
-  const CommandRun r = stepfisRun("surface " + quote(kModel.string()) + " --grid 41 --out /tmp/x.csv");
+  const CliRun r = runStepfis("surface " + quote(kModel.string()) + " --grid 41 --out /tmp/x.csv");
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(has(r.err, "41x41")) << r.err;
 }
 
 TEST_F(CliModel, ConvertJsonToFisAndBack) {
   const auto dir = scratch();
-  const CommandRun a = stepfisRun("convert " + quote(kModel.string()) + " " + quote((dir / "p.fis").string()));
+  const CliRun a = runStepfis("convert " + quote(kModel.string()) + " " + quote((dir / "p.fis").string()));
   ASSERT_EQ(a.code, 0) << a.err;
   EXPECT_TRUE(has(a.err, "101-point plain sum")) << a.err;  // says the exact mode is not what MATLAB computes
-  const CommandRun b = stepfisRun("convert " + quote((dir / "p.fis").string()) + " " + quote((dir / "p.json").string()));
+  const CliRun b = runStepfis("convert " + quote((dir / "p.fis").string()) + " " + quote((dir / "p.json").string()));
   ASSERT_EQ(b.code, 0) << b.err;
   EXPECT_EQ(slurp(dir / "p.json"), slurp(kModel));
 }
@@ -192,7 +165,7 @@ TEST_F(CliModel, ConvertJsonToFisAndBack) {
 TEST_F(CliModel, ConvertRefusesUnsupportedFis) {
   const auto dir = scratch();
   std::filesystem::remove(dir / "x.json");
-  const CommandRun r = stepfisRun("convert " + quote((kData / "model-sugeno.fis").string()) + " " + quote((dir / "x.json").string()));
+  const CliRun r = runStepfis("convert " + quote((kData / "model-sugeno.fis").string()) + " " + quote((dir / "x.json").string()));
   EXPECT_EQ(r.code, 1);
   for (const char* w : {"sugeno", "prod", "bisector", "gbellmf", "NumOutputs=2"}) EXPECT_TRUE(has(r.err, w)) << w << ": " << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "x.json"));
@@ -200,11 +173,11 @@ TEST_F(CliModel, ConvertRefusesUnsupportedFis) {
 
 TEST_F(CliModel, EveryCommandHasHelp) {
   for (const char* cmd : {"eval", "surface", "convert"}) {
-    const CommandRun r = stepfisRun(std::string(cmd) + " --help");
+    const CliRun r = runStepfis(std::string(cmd) + " --help");
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_TRUE(has(r.out, std::string("usage: stepfis ") + cmd)) << r.out;
   }
-  const CommandRun r = stepfisRun("eval");
+  const CliRun r = runStepfis("eval");
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(has(r.err, "MODEL")) << r.err;
 }

@@ -2,7 +2,6 @@
 // options refused with exit code 2.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -11,17 +10,14 @@
 
 #include "io/atomic_file.h"
 #include "io/recording_reader.h"
+#include "support/cli_run.h"
 
 namespace stepfis {
 namespace {
 
-const std::filesystem::path kBin = std::filesystem::path(STEPFIS_BIN_DIR) / "stepfis";
+const std::filesystem::path& kBin = testing::stepfisBinary();
 
-int run(const std::string& args) {
-  const std::string cmd = "\"" + kBin.string() + "\" simulate " + args + " > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& args) { return testing::runStepfis("simulate " + args).code; }
 
 class SimulateCli : public ::testing::Test {
  protected:

@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <sys/wait.h>
@@ -19,24 +21,6 @@ inline const std::filesystem::path& stepfisBinary() {
   return bin;
 }
 
-struct CliRun {
-  int code = -1;    // exit code, -1 if it did not exit normally
-  std::string out;  // stdout (stderr is dropped)
-};
-
-inline CliRun runStepfis(const std::string& args) {
-  CliRun r;
-  const std::string cmd = stepfisBinary().string() + " " + args + " 2>/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
 // <temp>/<prefix><pid>-<the running test's name>, created. The pid keeps two
 // runs of the same test (two build trees on one machine) apart.
 inline std::filesystem::path testScratchDir(const std::string& prefix) {
@@ -44,6 +28,41 @@ inline std::filesystem::path testScratchDir(const std::string& prefix) {
                    (prefix + std::to_string(::getpid()) + "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// A path or argument for /bin/sh, single-quoted.
+inline std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+struct CliRun {
+  int code = -1;    // exit code, -1 if it did not exit normally
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+// `stepfis ARGS` (ARGS as the shell splits them), stdout and stderr captured.
+inline CliRun runStepfis(const std::string& args) {
+  const auto dir = testScratchDir("stepfis-run-");
+  const auto out = dir / "stdout.txt";
+  const auto err = dir / "stderr.txt";
+  const std::string cmd = shellQuote(stepfisBinary().string()) + " " + args + " >" + shellQuote(out.string()) + " 2>" +
+                          shellQuote(err.string());
+  const int status = std::system(cmd.c_str());
+  const auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  std::filesystem::remove_all(dir);
+  return r;
 }
 
 }  // namespace stepfis::testing

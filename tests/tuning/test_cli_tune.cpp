@@ -2,7 +2,6 @@
 // input is a clear error with a non-zero exit, and no input file changes.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,40 +16,29 @@
 #include "fis/paper_model.h"
 #include "io/atomic_file.h"
 #include "io/model_file.h"
+#include "support/cli_run.h"
 
 namespace fs = std::filesystem;
 using namespace stepfis;
 
 namespace {
 
-const fs::path kBin = fs::path(STEPFIS_BIN_DIR) / "stepfis";
 const fs::path kDemo = fs::path(STEPFIS_SOURCE_DIR) / "recordings/demo-subject";
 
-struct CliRun {
-  int code;
-  std::string err;
-  std::string out;
-};
-
-CliRun run(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt";
-  const fs::path err = dir / "stderr.txt";
-  const std::string cmd = kBin.string() + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  return {WEXITSTATUS(status), io::readTextFile(err), io::readTextFile(out)};
-}
+using stepfis::testing::CliRun;
+using stepfis::testing::runStepfis;
 
 std::string slurp(const fs::path& p) { return fs::exists(p) ? io::readTextFile(p) : std::string("<absent>"); }
 
 class CliTune : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!fs::exists(kBin)) GTEST_SKIP() << "stepfis binary not built: " << kBin;
+    if (!fs::exists(stepfis::testing::stepfisBinary())) GTEST_SKIP() << "stepfis binary not built: " << stepfis::testing::stepfisBinary();
     dir_ = fs::temp_directory_path() / ("stepfis-cli-tune-" + std::to_string(::getpid()) + "-" +
                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    ASSERT_EQ(run("profile new --id tester --out " + (dir_ / "profile.json").string(), dir_).code, 0);
+    ASSERT_EQ(runStepfis("profile new --id tester --out " + (dir_ / "profile.json").string()).code, 0);
   }
   void TearDown() override {
     if (!dir_.empty()) fs::remove_all(dir_);
@@ -73,7 +61,7 @@ class CliTune : public ::testing::Test {
 
 TEST_F(CliTune, ProfileWithNoTrials) {
   const auto before = snapshot();
-  const CliRun r = run("tune --quiet --profile " + (dir_ / "profile.json").string() + " --out " + (dir_ / "tuned.json").string(), dir_);
+  const CliRun r = runStepfis("tune --quiet --profile " + (dir_ / "profile.json").string() + " --out " + (dir_ / "tuned.json").string());
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("lists no trials"), std::string::npos) << r.err;
   EXPECT_EQ(snapshot(), before);
@@ -89,9 +77,8 @@ TEST_F(CliTune, TrialWithNoDetectedSteps) {
   io::writeFileAtomically(dir_ / "standing.json", R"({"format": "stepfis-trial/1", "subject": "tester", "kind": "marker",
     "sample_rate_hz": 100, "sensor_to_body": "+x,+y,+z", "marker_step_length_cm": 60})");
   const auto before = snapshot();
-  const CliRun r = run("tune --quiet --profile " + (dir_ / "profile.json").string() + " --trials " + (dir_ / "standing.json").string() +
-                        " --out " + (dir_ / "tuned.json").string(),
-                    dir_);
+  const CliRun r = runStepfis("tune --quiet --profile " + (dir_ / "profile.json").string() + " --trials " + (dir_ / "standing.json").string() +
+                        " --out " + (dir_ / "tuned.json").string());
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("'standing'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("detected no steps"), std::string::npos) << r.err;
@@ -105,9 +92,8 @@ TEST_F(CliTune, ContradictoryReferences) {
   side["reference_distance_m"] = 3.0 * side["reference_distance_m"].get<double>();
   io::writeFileAtomically(dir_ / "walk.json", side.dump(2));
   const auto before = snapshot();
-  const CliRun r = run("tune --quiet --profile " + (dir_ / "profile.json").string() + " --trials " + (dir_ / "walk").string() +
-                        " --out " + (dir_ / "tuned.json").string(),
-                    dir_);
+  const CliRun r = runStepfis("tune --quiet --profile " + (dir_ / "profile.json").string() + " --trials " + (dir_ / "walk").string() +
+                        " --out " + (dir_ / "tuned.json").string());
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("contradictory references"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("'walk'"), std::string::npos) << r.err;
@@ -127,15 +113,14 @@ TEST_F(CliTune, ModelWithADifferentStructure) {
   const auto before = snapshot();
   const std::string common = "tune --quiet --profile " + (dir_ / "profile.json").string() + " --trials " + (dir_ / "walk").string() +
                              " --out " + (dir_ / "tuned.json").string() + " --model ";
-  CliRun r = run(common + (dir_ / "one-input.json").string(), dir_);
+  CliRun r = runStepfis(common + (dir_ / "one-input.json").string());
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("two-input"), std::string::npos) << r.err;
-  r = run(common + (dir_ / "trapezoid.json").string(), dir_);
+  r = runStepfis(common + (dir_ / "trapezoid.json").string());
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("only triangular terms can be tuned"), std::string::npos) << r.err;
-  r = run("report --quiet --profile " + (dir_ / "profile.json").string() + " --model " + (dir_ / "one-input.json").string() + " " +
-              (dir_ / "walk").string(),
-          dir_);
+  r = runStepfis("report --quiet --profile " + (dir_ / "profile.json").string() + " --model " + (dir_ / "one-input.json").string() + " " +
+              (dir_ / "walk").string());
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("two-input"), std::string::npos) << r.err;
   EXPECT_EQ(snapshot(), before);
@@ -143,9 +128,8 @@ TEST_F(CliTune, ModelWithADifferentStructure) {
 
 TEST_F(CliTune, UnknownAlgorithmName) {
   const auto before = snapshot();
-  const CliRun r = run("tune --quiet --profile " + (dir_ / "profile.json").string() + " --out " + (dir_ / "tuned.json").string() +
-                        " --algorithm BFGS",
-                    dir_);
+  const CliRun r = runStepfis("tune --quiet --profile " + (dir_ / "profile.json").string() + " --out " + (dir_ / "tuned.json").string() +
+                        " --algorithm BFGS");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("unknown algorithm 'BFGS'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("LN_BOBYQA"), std::string::npos) << r.err;
@@ -163,18 +147,18 @@ TEST_F(CliTune, TunesReportsAndUpdatesTheProfileOnlyWhenAsked) {
                            " " + (dir_ / "c").string() + " --max-evals 400 --out " + (dir_ / "tuned.json").string() +
                            " --report " + (dir_ / "report.json").string();
   const std::string profileBefore = slurp(dir_ / "profile.json");
-  CliRun r = run(base, dir_);
+  CliRun r = runStepfis(base);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(slurp(dir_ / "profile.json"), profileBefore);  // no --update-profile: untouched
   EXPECT_NO_THROW((void)io::loadModel(dir_ / "tuned.json"));
   const auto rep = nlohmann::json::parse(io::readTextFile(dir_ / "report.json"));
   EXPECT_EQ(rep["trials"].size(), 3u);
   EXPECT_TRUE(rep.contains("cv_fuzzy"));
-  r = run(base + " --no-cv --update-profile", dir_);
+  r = runStepfis(base + " --no-cv --update-profile");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto prof = nlohmann::json::parse(io::readTextFile(dir_ / "profile.json"));
   EXPECT_NEAR(prof["weinberg_k"].get<double>(), rep["weinberg_k"].get<double>(), 1e-9);
-  r = run("report --quiet --csv --profile " + profile + " --model " + (dir_ / "tuned.json").string() + " " + (dir_ / "b").string(), dir_);
+  r = runStepfis("report --quiet --csv --profile " + profile + " --model " + (dir_ / "tuned.json").string() + " " + (dir_ / "b").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2);
 }
@@ -185,18 +169,18 @@ TEST_F(CliTune, RecommendedIsTheDocumentedOptionSetAndSmoothnessIsChecked) {
   copyDemo("design-90cm-1.5hz", "b");
   const std::string base = "tune --quiet --no-cv --profile " + (dir_ / "profile.json").string() + " --trials " +
                            (dir_ / "a").string() + " " + (dir_ / "b").string() + " --max-evals 300 --out ";
-  CliRun r = run(base + (dir_ / "recommended.json").string() + " --recommended", dir_);
+  CliRun r = runStepfis(base + (dir_ / "recommended.json").string() + " --recommended");
   ASSERT_EQ(r.code, 0) << r.err;
-  r = run(base + (dir_ / "explicit.json").string() + " --rules --monotone --pull 5", dir_);
+  r = runStepfis(base + (dir_ / "explicit.json").string() + " --rules --monotone --pull 5");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(slurp(dir_ / "recommended.json"), slurp(dir_ / "explicit.json"));
   // With smoothness the tuning takes another path; the option reaches the report's note.
-  r = run(base + (dir_ / "smooth.json").string() + " --recommended --smoothness 3 --report " + (dir_ / "smooth.md").string(), dir_);
+  r = runStepfis(base + (dir_ / "smooth.json").string() + " --recommended --smoothness 3 --report " + (dir_ / "smooth.md").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(slurp(dir_ / "smooth.json"), slurp(dir_ / "recommended.json"));
   EXPECT_NE(slurp(dir_ / "smooth.md").find("smoothness 3"), std::string::npos);
   const auto before = snapshot();
-  r = run(base + (dir_ / "bad.json").string() + " --smoothness -1", dir_);
+  r = runStepfis(base + (dir_ / "bad.json").string() + " --smoothness -1");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--smoothness"), std::string::npos) << r.err;
   EXPECT_EQ(snapshot(), before);
