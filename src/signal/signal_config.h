@@ -74,9 +74,9 @@ struct SignalConfig {
   //    step of a walk, until the second is known.
   //  - Within a walk: an interval lasting at least splitLongStepRatio times
   //    the previous one-step interval (a valley lost in a turn, a shuffle or
-  //    a slow step) is split into max(2, floor(T / previous + 0.3)) equal
-  //    steps, at most maxStepsPerInterval. Split pieces never become the
-  //    reference, so one wrong split cannot cascade.
+  //    a slow step) is split into max(2, floor(T / previous + 0.3)) steps,
+  //    at most maxStepsPerInterval (where they end: see below). Split pieces
+  //    never become the reference, so one wrong split cannot cascade.
   //  Counts round down from 0.7, not 0.5: the last interval of a walk runs on
   //  to the stop (half a step longer than the steps it holds) and a slow step
   //  is longer than the rhythm, so the count errs towards fewer steps.
@@ -84,8 +84,8 @@ struct SignalConfig {
   // step is more likely than a slow one.
   double splitLongStepRatio = 1.5;
   int maxStepsPerInterval = 4;
-  // Where the pieces of a split interval (within a walk) end. false (the
-  // default): equal pieces. true: every piece but the last is as long as the
+  // Where the pieces of a split interval (within a walk) end. true: always
+  // at the rhythm: every piece but the last is as long as the
   // previous one-step interval (the rhythm), counted from the opening valley,
   // and the last takes the rest (never less than the others): the interval
   // that ends a walk runs on to the stop (its valley comes late because the
@@ -95,8 +95,29 @@ struct SignalConfig {
   // but it moves one split boundary in the design trials (the end of the
   // 30 cm / 1 Hz walk), and the model tuned on those trials then misses the
   // Table 4 and PDR distance targets (PDR free walks 5.96 / 5.13 % instead of
-  // 1.87 / 1.05 %), so it is off by default.
+  // 1.87 / 1.05 %), so it is off; false: decided per interval by
+  // splitAtRhythmWithoutWeakValley.
   bool splitPiecesAtRhythm = false;
+  // The same rhythm pieces, decided per interval by the data (on by default;
+  // splitPiecesAtRhythm = true forces them everywhere). An interval is long
+  // for one of two reasons, and Vx inside it tells which:
+  //  - the step oscillation went on but a valley's swing stayed under
+  //    extremumMinDeltaMps (slow or weak steps): Vx still falls and rises
+  //    again inside the interval, by at least weakValleyMinSwingMps each way.
+  //    The steps share the interval: equal pieces.
+  //  - the oscillation stopped: Vx rises once and falls once over several
+  //    step times, with no dip between. That is a walk's stop (the body
+  //    decelerates after the last heel strike, its last valley comes late):
+  //    the steps before keep the rhythm and the last piece takes the
+  //    slow-down, as with splitPiecesAtRhythm.
+  // Measured (docs/signal-chain.md): mobgap test11 116 of 122 matched (114
+  // with equal pieces); on the demo subject the one interval where the two
+  // placements differ (the end of the 30 cm / 1 Hz design walk) holds a
+  // weak valley (Vx falls by 0.076 and rises by 0.049 m/s), so it keeps its
+  // equal pieces and all 1016 steps are unchanged. 0.02 m/s: the size of
+  // Vx's noise-level dips on mobgap.
+  bool splitAtRhythmWithoutWeakValley = true;
+  double weakValleyMinSwingMps = 0.02;
   // With splitting on, an interval longer than maxStepTimeS is still taken
   // (and split) up to this long: the first of a walk (slow walks start with a
   // long one), or one within maxStepsPerInterval previous steps; anything

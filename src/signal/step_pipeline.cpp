@@ -45,6 +45,8 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
   if (config.splitLongStepRatio < 0.0 || (config.splitLongStepRatio > 0.0 && config.splitLongStepRatio <= 1.0) ||
       config.maxStepsPerInterval < 1 || config.maxStepsPerInterval > 6)
     throw std::invalid_argument("signal config: splitLongStepRatio must be 0 (off) or above 1, maxStepsPerInterval 1..6");
+  if (!(config.weakValleyMinSwingMps >= 0.0) || !std::isfinite(config.weakValleyMinSwingMps))
+    throw std::invalid_argument("signal config: weakValleyMinSwingMps must not be negative");
   if (!(config.maxSplitIntervalS >= 0.0 && config.maxSplitIntervalS <= 60.0))
     throw std::invalid_argument("signal config: maxSplitIntervalS must be within 0..60 s");
   // The longest interval and one more step: the first interval of a walk is
@@ -53,6 +55,7 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
   const auto ringSize = std::bit_ceil(static_cast<std::uint64_t>(std::ceil((longest + config.maxStepTimeS) * sampleRateHz)) + 4U);
   ringDev_.assign(ringSize, 0.0);
   ringVert_.assign(ringSize, 0.0);
+  ringVx_.assign(ringSize, 0.0);
   ringMask_ = ringSize - 1U;
 }
 
@@ -130,15 +133,43 @@ std::optional<StepFeatures> StepPipeline::drain(bool* initiation) noexcept {
   return popReady(initiation);
 }
 
+// Whether Vx, between the interval's two valleys, falls by at least
+// weakValleyMinSwingMps from a high and then rises by as much again: a
+// valley whose swing stayed under extremumMinDeltaMps (the step oscillation
+// went on). Only run on an interval being split.
+bool StepPipeline::hasWeakValley(const Interval& iv) const noexcept {
+  const double delta = config_.weakValleyMinSwingMps;
+  double high = ringVx_[iv.iStart & ringMask_], low = high;
+  bool falling = false;
+  for (std::uint64_t k = iv.iStart + 1; k < iv.iEnd; ++k) {
+    const double v = ringVx_[k & ringMask_];
+    if (!falling) {
+      high = std::max(high, v);
+      if (high - v >= delta) {
+        falling = true;
+        low = v;
+      }
+    } else {
+      low = std::min(low, v);
+      if (v - low >= delta) return true;
+    }
+  }
+  return false;
+}
+
 void StepPipeline::emitSplit(const Interval& iv, int pieces) noexcept {
   splitSteps_ += pieces - 1;
-  // Equal pieces, or (splitPiecesAtRhythm) pieces as long as the rhythm from
-  // the opening valley and the rest, never less, in the last one: an
-  // interval that ends a walk runs on to the stop, and that slow-down belongs
-  // to its last step.
+  // Equal pieces, or pieces as long as the rhythm from the opening valley
+  // and the rest, never less, in the last one: an interval that ends a walk
+  // runs on to the stop, and that slow-down belongs to its last step. The
+  // rhythm when forced (splitPiecesAtRhythm), or when Vx shows no weak
+  // valley inside the interval (the oscillation stopped rather than faded).
+  const bool atRhythm = config_.splitPiecesAtRhythm ||
+                        (config_.splitAtRhythmWithoutWeakValley && previousStepS_ * pieces < iv.duration() &&
+                         !hasWeakValley(iv));
   const double rhythm = std::min(previousStepS_ / iv.duration(), 1.0 / pieces);
   for (int k = 0; k < pieces; ++k) {
-    if (config_.splitPiecesAtRhythm)
+    if (atRhythm)
       emitPart(iv, k * rhythm, k + 1 == pieces ? 1.0 : (k + 1) * rhythm);
     else
       emitPart(iv, static_cast<double>(k) / pieces, static_cast<double>(k + 1) / pieces);
@@ -269,6 +300,7 @@ ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
 
   ringDev_[index_ & ringMask_] = std::abs(s.svmG - 1.0);
   ringVert_[index_ & ringMask_] = s.verticalAccelG;
+  ringVx_[index_ & ringMask_] = vx_;
 
   if (!hold && !s.isStatic) {
     if (!extrema_.active()) {

@@ -100,6 +100,7 @@ class StepPipeline {
   void emitPart(const Interval& iv, double fromFrac, double toFrac, bool initiation = false) noexcept;
   std::optional<StepFeatures> popReady(bool* initiation) noexcept;
   [[nodiscard]] StepFeatures features(const Interval& iv) const noexcept;
+  [[nodiscard]] bool hasWeakValley(const Interval& iv) const noexcept;
 
   SignalConfig config_;
   double rate_;
@@ -113,7 +114,7 @@ class StepPipeline {
 
   // Per-sample |SVM - 1| and vertical acceleration for the features of the
   // step in progress; a power-of-two ring longer than the longest step.
-  std::vector<double> ringDev_, ringVert_;
+  std::vector<double> ringDev_, ringVert_, ringVx_;
   std::uint64_t ringMask_ = 0;
 
   std::uint64_t index_ = 0;

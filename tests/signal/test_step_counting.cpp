@@ -107,35 +107,46 @@ TEST(StepCountingMobgap, Test11ReferencedStepsMatched) {
   ASSERT_GT(total, 0);
   std::printf("  test11 total: %d of %d true steps matched (%.1f %%), %d detected inside the bouts\n", matched,
               total, 100.0 * matched / total, inBouts);
-  // The target is 95 % (116 of 122): MISSED by 2 steps. Splitting long
-  // intervals (SignalConfig::splitLongStepRatio) raised the paper's chain
-  // from 95 to 114 of 122 (93.4 %). The 8 left: short steps turned on the
+  // Target 95 % (116 of 122): met, 116 (95.1 %). Splitting long intervals
+  // (SignalConfig::splitLongStepRatio) raised the paper's chain from 95 to
+  // 114; placing the pieces of a split interval at the rhythm when Vx shows
+  // no weak valley inside it (splitAtRhythmWithoutWeakValley: the interval
+  // ends a walk, it did not lose a valley) recovers the last steps of two
+  // bouts (ms001 137.0 and 221.3 s). The 6 left: short steps turned on the
   // spot or shuffled (4-18 cm; Vx swings once per two steps, or its valley
   // falls 0.01 s before the step), the first step out of a slow turn on the
-  // spot, and the last steps of three bouts whose valley comes after the
-  // last heel strike. This floor guards the measured level; the second check
-  // that it was not bought by counting steps that are not there (measured:
-  // 126 detected inside the bouts for 122 true steps).
-  EXPECT_GE(matched, 114);
+  // spot, and the last step of a bout whose valley comes after the last heel
+  // strike. The second check: not bought by counting steps that are not
+  // there (measured: 129 detected inside the bouts for 122 true steps).
+  EXPECT_GE(matched, 116);
+  EXPECT_GE(100.0 * matched / total, 95.0);
   EXPECT_LE(inBouts, total + total / 10);
 }
 
-TEST(StepCountingMobgap, Test11SplitPiecesAtRhythm) {
-  // SignalConfig::splitPiecesAtRhythm (off by default, see signal_config.h):
-  // the pieces of a split interval keep the previous step's length and the
-  // last one takes the walk's slow-down. Measured 116 of 122 (95.1 %), 129
-  // inside the bouts: the last steps of two bouts that equal pieces close
-  // 0.06-0.1 s too late.
+TEST(StepCountingMobgap, Test11SplitPieces) {
+  // The two fixed placements of a split interval's pieces, beside the
+  // default's choice by the data: equal pieces everywhere
+  // (splitAtRhythmWithoutWeakValley = false) measured 114 of 122, 126 inside
+  // the bouts; the rhythm everywhere (splitPiecesAtRhythm) 116, 129 - the
+  // same count as the default, but the latter also moves the one demo-subject
+  // boundary the default leaves (docs/signal-chain.md).
   const auto files = trials("test11");
   if (files.empty()) GTEST_SKIP() << "no mobgap-lab test11 trials under " << mobgapDir();
+  signal::SignalConfig equal;
+  equal.splitAtRhythmWithoutWeakValley = false;
+  const auto e = tallyTest11(files, equal, false);
   signal::SignalConfig atRhythm;
   atRhythm.splitPiecesAtRhythm = true;
-  const auto [total, matched, inBouts] = tallyTest11(files, atRhythm, false);
-  ASSERT_GT(total, 0);
+  const auto r = tallyTest11(files, atRhythm, false);
+  ASSERT_GT(e.total, 0);
+  std::printf("  test11, equal split pieces: %d of %d true steps matched (%.1f %%), %d detected inside the bouts\n",
+              e.matched, e.total, 100.0 * e.matched / e.total, e.inBouts);
   std::printf("  test11, split pieces at the rhythm: %d of %d true steps matched (%.1f %%), %d detected inside the bouts\n",
-              matched, total, 100.0 * matched / total, inBouts);
-  EXPECT_GE(matched, 116);
-  EXPECT_LE(inBouts, total + total / 10);
+              r.matched, r.total, 100.0 * r.matched / r.total, r.inBouts);
+  EXPECT_GE(e.matched, 114);
+  EXPECT_GE(r.matched, 116);
+  EXPECT_LE(e.inBouts, e.total + e.total / 10);
+  EXPECT_LE(r.inBouts, r.total + r.total / 10);
 }
 
 TEST(StepCountingMobgap, Test11PaperChainWithoutSplitting) {

@@ -224,7 +224,7 @@ namespace {
 // of `leadS` before the oscillation in which the wearer moves (vertical
 // acceleration) and speeds up without a valley.
 std::vector<ImuSample> walkWithGaps(double fs, int steps, double cadence, double muteAt, double muteWidth,
-                                    double leadS = 0.0) {
+                                    double leadS = 0.0, double muteDipMps = 0.0) {
   const double quietS = 3.0, dv = 0.15, av = 0.3, w = 2 * kPi * cadence;
   const double walkS = steps / cadence;
   std::vector<ImuSample> out;
@@ -238,8 +238,17 @@ std::vector<ImuSample> walkWithGaps(double fs, int steps, double cadence, double
     // jump in velocity or acceleration), so that valley-to-valley interval
     // lasts one step plus muteWidth.
     double phaseT = tw;
-    if (muteWidth > 0.0 && tw > muteAt) phaseT = tw < muteAt + muteWidth ? muteAt : tw - muteWidth;
-    return ramp + dv * std::sin(w * phaseT);
+    // muteDipMps: a smooth dip of the velocity while it holds (a weak valley).
+    double dip = 0.0;
+    if (muteWidth > 0.0 && tw > muteAt) {
+      if (tw < muteAt + muteWidth) {
+        phaseT = muteAt;
+        dip = muteDipMps * 0.5 * (1.0 - std::cos(2.0 * kPi * (tw - muteAt) / muteWidth));
+      } else {
+        phaseT = tw - muteWidth;
+      }
+    }
+    return ramp + dv * std::sin(w * phaseT) - dip;
   };
   const double total = 2 * quietS + leadS + walkS;
   for (int k = 0; k < static_cast<int>(total * fs); ++k) {
@@ -284,17 +293,27 @@ TEST(StepPipeline, ALongIntervalKeepsTheRhythmAndItsLastPieceTakesTheRest) {
   // Vx holds at its peak for 1.2 steps: an interval of 2.2 steps, split into
   // floor(2.2 + 0.3) = 2. With SignalConfig::splitPiecesAtRhythm the first
   // piece is one step and the second 1.2 steps (where a walk's end would put
-  // its slow-down); equal pieces (the default) give 1.1 and 1.1.
+  // its slow-down); equal pieces give 1.1 and 1.1. The default
+  // (splitAtRhythmWithoutWeakValley) finds no dip of Vx inside the interval
+  // and keeps the rhythm too.
   const auto s = walkWithGaps(100.0, 30, 1.5, 9.5, 1.2 / 1.5);
   SignalConfig paper;
   paper.splitLongStepRatio = 0.0;
   SignalConfig atRhythm;
   atRhythm.splitPiecesAtRhythm = true;
+  SignalConfig equal;
+  equal.splitAtRhythmWithoutWeakValley = false;
   const auto plain = run(s, 100.0, paper);
   const auto split = run(s, 100.0, atRhythm);
-  const auto halves = run(s, 100.0);
+  const auto halves = run(s, 100.0, equal);
+  const auto byDefault = run(s, 100.0);
   ASSERT_EQ(split.size(), plain.size() + 1);
   ASSERT_EQ(halves.size(), split.size());
+  ASSERT_EQ(byDefault.size(), split.size());
+  for (std::size_t i = 0; i < split.size(); ++i) {
+    EXPECT_EQ(byDefault[i].tEnd, split[i].tEnd) << i;
+    EXPECT_EQ(byDefault[i].strengthG, split[i].strengthG) << i;
+  }
   std::size_t longest = 0;
   for (std::size_t i = 0; i < plain.size(); ++i)
     if (plain[i].tEnd - plain[i].tStart > plain[longest].tEnd - plain[longest].tStart) longest = i;
@@ -322,6 +341,39 @@ TEST(StepPipeline, ALongIntervalKeepsTheRhythmAndItsLastPieceTakesTheRest) {
   for (std::size_t i = l16; i < l16 + 2; ++i) EXPECT_NEAR(split16[i].tEnd - split16[i].tStart, t16 / 2.0, 1e-9) << i;
 }
 
+TEST(StepPipeline, ALongIntervalWithAWeakValleyIsSplitEqually) {
+  // The same 2.2-step interval, but Vx dips while it holds: the true velocity
+  // falls by 0.07 m/s and rises again, which leaves a dip of Vx too small for
+  // the extremum detector (0.05 m/s each way; no extra valley: the paper's
+  // chain still sees one long interval) but above weakValleyMinSwingMps. The
+  // oscillation went on, so the default splits it into equal pieces.
+  const auto s = walkWithGaps(100.0, 30, 1.5, 9.5, 1.2 / 1.5, 0.0, 0.07);
+  SignalConfig paper;
+  paper.splitLongStepRatio = 0.0;
+  SignalConfig atRhythm;
+  atRhythm.splitPiecesAtRhythm = true;
+  const auto plain = run(s, 100.0, paper);
+  const auto split = run(s, 100.0);
+  const auto forced = run(s, 100.0, atRhythm);
+  ASSERT_EQ(split.size(), plain.size() + 1);
+  ASSERT_EQ(forced.size(), split.size());
+  std::size_t longest = 0;
+  for (std::size_t i = 0; i < plain.size(); ++i)
+    if (plain[i].tEnd - plain[i].tStart > plain[longest].tEnd - plain[longest].tStart) longest = i;
+  const double t = plain[longest].tEnd - plain[longest].tStart;
+  EXPECT_NEAR(t, 2.2 / 1.5, 0.05);
+  for (std::size_t i = longest; i < longest + 2; ++i) EXPECT_NEAR(split[i].tEnd - split[i].tStart, t / 2.0, 1e-9) << i;
+  // Forced rhythm pieces differ here: the weak valley is what decided.
+  EXPECT_LT(forced[longest].tEnd - forced[longest].tStart, t / 2.0 - 0.03);
+
+  // A threshold above the dip's size: no weak valley, the rhythm again.
+  SignalConfig coarse;
+  coarse.weakValleyMinSwingMps = 0.2;
+  const auto rhythmAgain = run(s, 100.0, coarse);
+  ASSERT_EQ(rhythmAgain.size(), forced.size());
+  EXPECT_EQ(rhythmAgain[longest].tEnd, forced[longest].tEnd);
+}
+
 TEST(StepPipeline, CountsTheInitiationStepOfAWalkFromStanding) {
   // 1 s of initiation (moving, speeding up, no valley) before 20 steps at
   // 1.5 Hz: the first interval lasts 1 s + 3/4 step, about 2.4 steps of the
@@ -346,6 +398,9 @@ TEST(StepPipeline, RefusesABadSplitConfiguration) {
   EXPECT_THROW(StepPipeline(100.0, {}, Rotation::identity(), c), std::invalid_argument);
   c.splitLongStepRatio = 1.5;
   c.maxStepsPerInterval = 0;
+  EXPECT_THROW(StepPipeline(100.0, {}, Rotation::identity(), c), std::invalid_argument);
+  c.maxStepsPerInterval = 4;
+  c.weakValleyMinSwingMps = -0.01;
   EXPECT_THROW(StepPipeline(100.0, {}, Rotation::identity(), c), std::invalid_argument);
 }
 
