@@ -197,6 +197,94 @@ CentroidResult exactCentroid(std::span<const CentroidTerm> terms, std::span<cons
   return result;
 }
 
+bool orderedForMergedCentroid(std::span<const CentroidTerm> terms) noexcept {
+  if (terms.size() > kMaxTerms) return false;
+  // Written so that NaN fails too.
+  return std::all_of(terms.begin(), terms.end(),
+                     [](const CentroidTerm& k) { return k.a <= k.b && k.b <= k.c && k.c <= k.d; });
+}
+
+CentroidResult exactCentroidMerged(std::span<const CentroidTerm> terms, std::span<const double> clip, Mask fired, double lo,
+                                   double hi) noexcept {
+  assert(terms.size() == clip.size() && terms.size() <= kMaxTerms);
+  // The sweep above with its bookkeeping trimmed; the arithmetic and its
+  // order are untouched. What the sweep integrates over an interval depends
+  // only on which piece each term is on there, i.e. on the events at or
+  // before it, and a term's own events are in x order (a <= xr <= xf <= d):
+  // so every term gets all four events (a missing rise, a == b, or fall,
+  // c == d, then sits where the next event is, xr == a or xf == d, and is
+  // never the piece between two intervals), ties between terms may fall
+  // either way, and the events are kept as two flat arrays. Slots are the
+  // sweep's active indices (fired terms in index order), so its envelope
+  // helpers see the same lines in the same order.
+  std::array<double, 4 * kMaxTerms> ex;         // event x, sorted below; uninitialised, as in the sweep
+  std::array<unsigned char, 4 * kMaxTerms> et;  // event: slot * 4 + piece (0 rise, 1 flat, 2 fall, 3 zero)
+  std::array<Line, 4 * kMaxTerms> pieceLine;    // by event code: the line that starts there
+  std::array<Line, kMaxTerms> lines;            // per slot: its current line
+  std::size_t nEvents = 0;
+  unsigned slot = 0;
+  for (Mask m = fired; m; m &= m - 1) {
+    const auto i = static_cast<std::size_t>(std::countr_zero(m));
+    const double h = clip[i] > 1.0 ? 1.0 : clip[i];
+    if (!(h > 0.0)) continue;
+    const CentroidTerm& k = terms[i];
+    // As in the sweep.
+    const double xr = std::min(k.a + h * (k.b - k.a), k.b);
+    const double xf = std::max(k.d - h * (k.d - k.c), k.c);
+    const unsigned code = 4 * slot;
+    pieceLine[code] = {k.riseC0, k.riseC1};
+    pieceLine[code + 1] = {h, 0.0};
+    pieceLine[code + 2] = {k.fallC0, k.fallC1};
+    pieceLine[code + 3] = {0.0, 0.0};  // not read: the slot is not live then
+    // Insertion sort as the events come: a term's own come in order, and
+    // the terms of a model listed left to right move few places.
+    const double xs[4] = {k.a, xr, xf, k.d};
+    for (unsigned e = 0; e < 4; ++e) {
+      const double x = xs[e];
+      std::size_t j = nEvents++;
+      for (; j > 0 && ex[j - 1] > x; --j) {
+        ex[j] = ex[j - 1];
+        et[j] = et[j - 1];
+      }
+      ex[j] = x;
+      et[j] = static_cast<unsigned char>(code + e);
+    }
+    ++slot;
+  }
+  CentroidResult result;
+  if (slot == 0) return result;
+  double area = 0.0;
+  double moment = 0.0;
+  Mask live = 0;  // slots on their rise, flat or fall piece
+  double x0 = lo;
+  for (std::size_t q = 0; q < nEvents; ++q) {
+    const double x = ex[q];
+    if (x > x0) {
+      // Every event <= x0 is applied: the sweep's interval [x0, min(x, hi)].
+      if (!(x0 < hi)) break;
+      const double x1 = x < hi ? x : hi;
+      if (live) {
+        const Mask rest = live & (live - 1);
+        if (!rest) integrate(lines[static_cast<std::size_t>(std::countr_zero(live))], x0, x1, area, moment);
+        else if (!(rest & (rest - 1)))
+          integrateUpperOfTwo(lines[static_cast<std::size_t>(std::countr_zero(live))],
+                              lines[static_cast<std::size_t>(std::countr_zero(rest))], x0, x1, area, moment);
+        else integrateEnvelope(lines.data(), live, x0, x1, area, moment);
+      }
+      x0 = x1;
+      if (x > x0) break;  // x0 == hi: the rest lies beyond
+    }
+    const unsigned code = et[q];
+    const unsigned s = code >> 2;
+    const Mask bit = Mask{1} << s;
+    lines[s] = pieceLine[code];
+    live = (code & 3U) == 3U ? live & ~bit : live | bit;
+  }
+  result.area = area;
+  result.centroid = area > 0.0 ? moment / area : 0.0;
+  return result;
+}
+
 double aggregateMembership(std::span<const Term> terms, std::span<const double> clip, double y) noexcept {
   double mu = 0.0;
   for (std::size_t i = 0; i < terms.size(); ++i) {

@@ -2,6 +2,7 @@
 // Centroid defuzzification of the Mamdani aggregate
 //   mu(y) = max_i min(clip_i, mu_i(y)),  y in [lo, hi].
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -32,6 +33,17 @@ struct CentroidTerm {
 [[nodiscard]] CentroidResult exactCentroid(std::span<const CentroidTerm> terms, std::span<const double> clip, double lo,
                                            double hi);
 [[nodiscard]] CentroidResult exactCentroid(std::span<const Term> terms, std::span<const double> clip, double lo, double hi);
+
+// exactCentroid() without its event sort, for evaluators' hot path: the same
+// pieces integrated in the same order with the same arithmetic, so the same
+// bits (tests/fis/test_fast_eval.cpp checks it). Each fired term's own
+// breakpoints a <= xr <= xf <= d are already in order, so the sweep merges
+// them as it goes. `fired`: bit i for term i, set where clip[i] > 0 (the other
+// clip levels are not read). Needs at most 32 terms, each with a <= b <= c <= d
+// (orderedForMergedCentroid).
+[[nodiscard]] CentroidResult exactCentroidMerged(std::span<const CentroidTerm> terms, std::span<const double> clip,
+                                                 std::uint32_t fired, double lo, double hi) noexcept;
+[[nodiscard]] bool orderedForMergedCentroid(std::span<const CentroidTerm> terms) noexcept;
 
 // Sampled: sum(y_k mu(y_k)) / sum(mu(y_k)) over n evenly spaced y_k from lo to
 // hi inclusive -- MATLAB's discrete centroid (defuzz.m). area = the sum.

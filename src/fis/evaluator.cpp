@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -73,6 +74,72 @@ void Evaluator::prepareTerms() {
       inputTerms_.push_back(t.shape == TermShape::Triangle ? Trapezoid{p[0], p[1], p[1], p[2]}
                                                            : Trapezoid{p[0], p[1], p[2], p[3]});
     }
+  prepareTableFastPath();
+}
+
+void Evaluator::prepareTableFastPath() {
+  tableFast_ = false;
+  mergedCentroid_ = false;
+  if (tableCells_.empty() || inputTerms_.empty() || engine_.inputs.size() != 2 || engine_.output.terms.size() > 32) return;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Variable& v = engine_.inputs[k];
+    InputCells& cells = cells_[k];
+    const Trapezoid* t = inputTerms_.data() + termOffset_[k];
+    const auto n = static_cast<std::size_t>(v.termCount());
+    std::vector<double>& vx = vertices_;
+    vx.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Trapezoid& z = t[i];
+      if (!(std::isfinite(z.a) && std::isfinite(z.b) && std::isfinite(z.c) && std::isfinite(z.d) && z.a <= z.b &&
+            z.b <= z.c && z.c <= z.d))
+        return;  // validate() refuses such terms; the general path copes as it can
+      vx.insert(vx.end(), {z.a, z.b, z.c, z.d});
+      // A vertical fall is 1 at d and 0 just after: x == d gets a cell of its own.
+      if (z.c == z.d) vx.push_back(std::nextafter(z.d, inf));
+    }
+    std::sort(vx.begin(), vx.end());
+    vx.erase(std::unique(vx.begin(), vx.end()), vx.end());
+    // For a cell [lo, hi) between neighbouring vertices, the branch that
+    // trapezoidMembership() takes is the same for every x in it. At x == c the
+    // falling branch gives (c - d) / (c - d) == 1, the value of the flat one.
+    cells.start.clear();
+    cells.terms.clear();
+    for (std::size_t c = 0; c <= vx.size(); ++c) {
+      const double lo = c == 0 ? -inf : vx[c - 1];
+      const double hi = c == vx.size() ? inf : vx[c];
+      cells.start.push_back(static_cast<int>(cells.terms.size()));
+      for (std::size_t i = 0; i < n; ++i) {
+        const Trapezoid& z = t[i];
+        const auto term = static_cast<int>(i);
+        if (hi <= z.a) continue;                                            // x < a: 0
+        if (lo >= z.d) {                                                    // x >= d
+          if (z.c == z.d && lo == z.d) cells.terms.push_back({term, true, 0.0, 1.0});  // the point d of a vertical fall
+          continue;                                                         // else 0 (x > d, or the fall's end)
+        }
+        if (hi <= z.b) cells.terms.push_back({term, false, z.a, z.b - z.a});       // a <= x < b: rising
+        else if (hi <= z.c) cells.terms.push_back({term, true, 0.0, 1.0});         // b <= x < c: 1
+        else cells.terms.push_back({term, false, z.d, z.c - z.d});                  // c <= x < d: falling
+      }
+    }
+    cells.start.push_back(static_cast<int>(cells.terms.size()));
+    // Inputs are clamped to [min, max]: vertices <= min are always passed,
+    // those > max never; only the ones between are compared.
+    const auto from = std::upper_bound(vx.begin(), vx.end(), v.min);
+    const auto to = std::upper_bound(from, vx.end(), v.max);
+    const auto inside = static_cast<std::size_t>(to - from);
+    if (inside > InputCells::kLanes) return;
+    cells.below = static_cast<std::size_t>(from - vx.begin());
+    cells.ends.fill(inf);
+    std::copy(from, to, cells.ends.begin());
+    cells.lanes = inside <= 8 ? 8 : inside <= 16 ? 16 : 32;
+  }
+  firedRows_.resize(static_cast<std::size_t>(engine_.inputs[0].termCount()));
+  firedMu0_.resize(firedRows_.size());
+  firedCols_.resize(static_cast<std::size_t>(engine_.inputs[1].termCount()));
+  firedMu1_.resize(firedCols_.size());
+  tableFast_ = true;
+  mergedCentroid_ = engine_.defuzzifier.mode == DefuzzMode::CentroidExact && orderedForMergedCentroid(outputTerms_);
 }
 
 namespace {
@@ -117,10 +184,92 @@ void Evaluator::compile() {
   prepareTerms();
 }
 
+namespace {
+// How many of the first N values are <= x (a fixed count, so it vectorises).
+template <std::size_t N>
+std::size_t countAtOrBelow(const double* v, double x) noexcept {
+  std::size_t c = 0;
+  for (std::size_t i = 0; i < N; ++i) c += x >= v[i] ? 1 : 0;
+  return c;
+}
+}  // namespace
+
+std::size_t Evaluator::firedTerms(std::size_t input, double x, int* terms, double* mu) const noexcept {
+  const InputCells& cells = cells_[input];
+  const double* e = cells.ends.data();
+  const std::size_t c = cells.below + (cells.lanes == 8    ? countAtOrBelow<8>(e, x)
+                                       : cells.lanes == 16 ? countAtOrBelow<16>(e, x)
+                                                           : countAtOrBelow<32>(e, x));
+  std::size_t n = 0;
+  const CellTerm* t = cells.terms.data() + cells.start[c];
+  for (const CellTerm* end = cells.terms.data() + cells.start[c + 1]; t < end; ++t) {
+    // trapezoidMembership()'s branch for this cell: the same operations on the same numbers.
+    const double m = t->flat ? 1.0 : (x - t->p) / t->q;
+    terms[n] = t->term;  // kept only if m > 0
+    mu[n] = m;
+    n += m > 0.0 ? 1 : 0;
+  }
+  return n;
+}
+
+double Evaluator::runTable(double x0, double x1, Flags& flags) {
+  const std::size_t n0 = firedTerms(0, x0, firedRows_.data(), firedMu0_.data());
+  const std::size_t n1 = firedTerms(1, x1, firedCols_.data(), firedMu1_.data());
+  std::fill(clip_.begin(), clip_.end(), 0.0);
+  std::uint32_t fired = 0;  // bit t: output term t has clip_[t] > 0
+  const auto cols = static_cast<std::size_t>(tableCols_);
+  for (std::size_t r = 0; r < n0; ++r) {
+    const int* row = tableCells_.data() + static_cast<std::size_t>(firedRows_[r]) * cols;
+    const double m0 = firedMu0_[r];
+    for (std::size_t c = 0; c < n1; ++c) {
+      const int out = row[firedCols_[c]];
+      if (out == kNoRule) continue;
+      const double w = std::min(m0, firedMu1_[c]);
+      double& h = clip_[static_cast<std::size_t>(out)];
+      if (w > h) h = w;
+      fired |= std::uint32_t{1} << out;
+    }
+  }
+  const Variable& out = engine_.output;
+  CentroidResult cr;
+  if (fired) {
+    const int n = engine_.defuzzifier.samples;
+    switch (engine_.defuzzifier.mode) {
+      case DefuzzMode::CentroidExact:
+        cr = mergedCentroid_ ? exactCentroidMerged(outputTerms_, clip_, fired, out.min, out.max)
+                             : exactCentroid(outputTerms_, clip_, out.min, out.max);
+        break;
+      case DefuzzMode::CentroidSampled: cr = sampledCentroid(out.terms, clip_, out.min, out.max, n); break;
+      case DefuzzMode::CentroidSampledTrapz: cr = sampledTrapzCentroid(out.terms, clip_, out.min, out.max, n); break;
+    }
+  }
+  if (!(cr.area > 0.0)) {
+    flags.noRule = true;
+    return fallbackValue(engine_);
+  }
+  return cr.centroid;
+}
+
 double Evaluator::run(std::span<const double> inputs, Flags& flags, bool wantFiring) {
   const std::size_t nIn = engine_.inputs.size();
   if (inputs.size() != nIn) throw std::invalid_argument("evaluate: expected " + std::to_string(nIn) + " inputs, got " +
                                                         std::to_string(inputs.size()));
+  if (tableFast_ && !wantFiring) {
+    double x[2];
+    for (std::size_t k = 0; k < 2; ++k) {
+      const Variable& v = engine_.inputs[k];
+      x[k] = inputs[k];
+      if (std::isnan(x[k])) {
+        flags.invalid = true;
+        return std::numeric_limits<double>::quiet_NaN();
+      }
+      if (x[k] < v.min || x[k] > v.max) {
+        flags.clamped |= 1U << k;
+        x[k] = v.clamp(x[k]);
+      }
+    }
+    return runTable(x[0], x[1], flags);
+  }
   for (std::size_t k = 0; k < nIn; ++k) {
     const Variable& v = engine_.inputs[k];
     double x = inputs[k];

@@ -6,6 +6,7 @@
 // An Evaluator keeps scratch buffers, so one instance must not be shared
 // between threads; make one per thread (construction is cheap).
 
+#include <array>
 #include <span>
 #include <utility>
 #include <vector>
@@ -55,6 +56,10 @@ class Evaluator {
     const double in[2] = {frequencyHz, strengthG};
     return evaluate(in);
   }
+  // Whether evaluate() takes the rule-table fast path (see below), and
+  // exactCentroidMerged() there; for tests and benchmarks.
+  [[nodiscard]] bool usesTableFastPath() const noexcept { return tableFast_; }
+  [[nodiscard]] bool usesMergedCentroid() const noexcept { return tableFast_ && mergedCentroid_; }
   // Everything the rule viewer needs.
   [[nodiscard]] Evaluation evaluateDetailed(std::span<const double> inputs);
 
@@ -65,6 +70,7 @@ class Evaluator {
     unsigned clamped = 0;
   };
   double run(std::span<const double> inputs, Flags& flags, bool wantFiring);
+  double runTable(double x0, double x1, Flags& flags);  // the rule-table fast path, inputs clamped
   void compile();
   void prepareTerms();  // the per-term geometry below, after any parameter change
 
@@ -82,6 +88,37 @@ class Evaluator {
   };
   std::vector<Trapezoid> inputTerms_;  // as mu_; empty if an input has a gaussian term
   std::vector<int> firedCols_;         // rule-table path: the strength terms with mu > 0
+  // Rule-table fast path: evaluate() of a two-input rule table with
+  // piecewise-linear input terms. It computes what the general path below
+  // computes, operation for operation, and skips only work whose result is
+  // known, so its values are the same bits (tests/fis/test_fast_eval.cpp).
+  // Per input, the cells between the sorted term vertices: inside a cell each
+  // term takes one branch of the membership formula for every x (0, rising,
+  // 1 or falling), so a cell lists the terms that can be non-zero there and
+  // their branch, and only those are computed. The clip levels are the same
+  // maxima; exactCentroidMerged() integrates the same pieces as exactCentroid().
+  struct CellTerm {
+    int term;
+    bool flat;     // membership 1
+    double p, q;   // else (x - p) / q: (x - a) / (b - a) rising, (x - d) / (c - d) falling
+  };
+  struct InputCells {
+    static constexpr std::size_t kLanes = 32;
+    std::array<double, kLanes> ends{};  // the vertices in (min, max], sorted, distinct, then +inf
+    std::size_t lanes = 0;              // 8, 16 or 32: how many of `ends` are compared
+    std::size_t below = 0;              // vertices <= min (below every clamped input)
+    std::vector<int> start;             // cell c's terms: terms[start[c] .. start[c + 1])
+    std::vector<CellTerm> terms;
+  };
+  void prepareTableFastPath();
+  std::size_t firedTerms(std::size_t input, double x, int* terms, double* mu) const noexcept;
+  InputCells cells_[2];
+  std::vector<int> firedRows_;    // fast path: the frequency terms with mu > 0 ...
+  std::vector<double> firedMu0_;  // ... and their memberships
+  std::vector<double> firedMu1_;  // the strength terms' (with firedCols_)
+  std::vector<double> vertices_;  // scratch for prepareTableFastPath
+  bool tableFast_ = false;
+  bool mergedCentroid_ = false;   // exact mode with exactCentroidMerged()
   // Two-input rule-table models (the paper's shape): cell -> output term or
   // kNoRule. Only the few cells whose two terms are both non-zero are visited.
   std::vector<int> tableCells_;
