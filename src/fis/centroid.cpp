@@ -5,6 +5,7 @@
 #include <bit>
 #include <cassert>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace stepfis::fis {
@@ -214,13 +215,18 @@ CentroidResult exactCentroidMerged(std::span<const CentroidTerm> terms, std::spa
   // so every term gets all four events (a missing rise, a == b, or fall,
   // c == d, then sits where the next event is, xr == a or xf == d, and is
   // never the piece between two intervals), ties between terms may fall
-  // either way, and the events are kept as two flat arrays. Slots are the
+  // either way, and the events are kept as flat arrays. Slots are the
   // sweep's active indices (fired terms in index order), so its envelope
   // helpers see the same lines in the same order.
-  std::array<double, 4 * kMaxTerms> ex;         // event x, sorted below; uninitialised, as in the sweep
-  std::array<unsigned char, 4 * kMaxTerms> et;  // event: slot * 4 + piece (0 rise, 1 flat, 2 fall, 3 zero)
-  std::array<Line, 4 * kMaxTerms> pieceLine;    // by event code: the line that starts there
-  std::array<Line, kMaxTerms> lines;            // per slot: its current line
+  constexpr std::size_t kMaxEvents = 4 * kMaxTerms;
+  // Uninitialised on purpose, as in the sweep. ex[0] is a sentinel below
+  // every event, so the insertion sort needs no bounds test.
+  std::array<double, kMaxEvents + 1> ex;
+  std::array<unsigned char, kMaxEvents + 1> et;  // event code: slot * 4 + piece (0 rise, 1 flat, 2 fall, 3 zero)
+  std::array<Line, kMaxEvents> pieceLine;        // by event code: the line that starts there
+  std::array<Mask, kMaxEvents> toggle;           // by event code: the slot's bit at its rise and its zero
+  std::array<const Line*, kMaxTerms> line;       // per slot: its current line
+  ex[0] = -std::numeric_limits<double>::infinity();
   std::size_t nEvents = 0;
   unsigned slot = 0;
   for (Mask m = fired; m; m &= m - 1) {
@@ -235,14 +241,18 @@ CentroidResult exactCentroidMerged(std::span<const CentroidTerm> terms, std::spa
     pieceLine[code] = {k.riseC0, k.riseC1};
     pieceLine[code + 1] = {h, 0.0};
     pieceLine[code + 2] = {k.fallC0, k.fallC1};
-    pieceLine[code + 3] = {0.0, 0.0};  // not read: the slot is not live then
+    const Mask bit = Mask{1} << slot;
+    toggle[code] = bit;
+    toggle[code + 1] = 0;
+    toggle[code + 2] = 0;
+    toggle[code + 3] = bit;
     // Insertion sort as the events come: a term's own come in order, and
     // the terms of a model listed left to right move few places.
     const double xs[4] = {k.a, xr, xf, k.d};
     for (unsigned e = 0; e < 4; ++e) {
       const double x = xs[e];
-      std::size_t j = nEvents++;
-      for (; j > 0 && ex[j - 1] > x; --j) {
+      std::size_t j = ++nEvents;
+      for (; ex[j - 1] > x; --j) {
         ex[j] = ex[j - 1];
         et[j] = et[j - 1];
       }
@@ -257,7 +267,7 @@ CentroidResult exactCentroidMerged(std::span<const CentroidTerm> terms, std::spa
   double moment = 0.0;
   Mask live = 0;  // slots on their rise, flat or fall piece
   double x0 = lo;
-  for (std::size_t q = 0; q < nEvents; ++q) {
+  for (std::size_t q = 1; q <= nEvents; ++q) {
     const double x = ex[q];
     if (x > x0) {
       // Every event <= x0 is applied: the sweep's interval [x0, min(x, hi)].
@@ -265,20 +275,28 @@ CentroidResult exactCentroidMerged(std::span<const CentroidTerm> terms, std::spa
       const double x1 = x < hi ? x : hi;
       if (live) {
         const Mask rest = live & (live - 1);
-        if (!rest) integrate(lines[static_cast<std::size_t>(std::countr_zero(live))], x0, x1, area, moment);
+        if (!rest) integrate(*line[static_cast<std::size_t>(std::countr_zero(live))], x0, x1, area, moment);
         else if (!(rest & (rest - 1)))
-          integrateUpperOfTwo(lines[static_cast<std::size_t>(std::countr_zero(live))],
-                              lines[static_cast<std::size_t>(std::countr_zero(rest))], x0, x1, area, moment);
-        else integrateEnvelope(lines.data(), live, x0, x1, area, moment);
+          integrateUpperOfTwo(*line[static_cast<std::size_t>(std::countr_zero(live))],
+                              *line[static_cast<std::size_t>(std::countr_zero(rest))], x0, x1, area, moment);
+        else {
+          std::array<Line, kMaxTerms> lines;  // the envelope helper wants them by slot
+          for (Mask r = live; r; r &= r - 1) {
+            const auto s = static_cast<std::size_t>(std::countr_zero(r));
+            lines[s] = *line[s];
+          }
+          double a = area, mo = moment;  // copies: area and moment stay in registers elsewhere
+          integrateEnvelope(lines.data(), live, x0, x1, a, mo);
+          area = a;
+          moment = mo;
+        }
       }
       x0 = x1;
       if (x > x0) break;  // x0 == hi: the rest lies beyond
     }
     const unsigned code = et[q];
-    const unsigned s = code >> 2;
-    const Mask bit = Mask{1} << s;
-    lines[s] = pieceLine[code];
-    live = (code & 3U) == 3U ? live & ~bit : live | bit;
+    line[code >> 2] = &pieceLine[code];
+    live ^= toggle[code];
   }
   result.area = area;
   result.centroid = area > 0.0 ? moment / area : 0.0;
