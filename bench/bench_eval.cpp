@@ -1,6 +1,7 @@
 // Evaluator::evaluate on the paper model: exact, sampled-101 (MATLAB) and
 // sampled-trapz-101 (Octave) centroid, over a fixed set of random in-range
-// inputs (one evaluation per iteration).
+// inputs (one evaluation per iteration); and the cost of reload() (what the
+// tuner does per candidate), which rebuilds the fast path's cells.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -41,7 +42,22 @@ void BM_EvaluateSampledTrapz101(benchmark::State& state) {
   run(state, stepfis::fis::DefuzzMode::CentroidSampledTrapz, 101);
 }
 
-}  // namespace
+// Evaluator::reload between two models of the same shape, whose vertices
+// are no longer shared between neighbouring terms (as after tuning), then one
+// evaluation.
+void BM_ReloadSameShape(benchmark::State& state) {
+  const auto a = stepfis::fis::paperTargetSubjectModel();
+  auto b = a;
+  for (auto* v : {&b.inputs[0], &b.inputs[1], &b.output})
+    for (std::size_t i = 1; i + 1 < v->terms.size(); ++i) v->terms[i].params[1] += 0.01 * (v->max - v->min);
+  stepfis::fis::Evaluator ev(a);
+  bool flip = false;
+  for (auto _ : state) {
+    ev.reload(flip ? a : b, stepfis::fis::AssumeValid{});
+    flip = !flip;
+    benchmark::DoNotOptimize(ev.stepLength(1.5, 12.0));
+  }
+}
 
 // validate() on every model edit in the workbench; most of it is the 101 x 101 no-rule scan.
 void BM_Validate(benchmark::State& state) {
@@ -49,8 +65,11 @@ void BM_Validate(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(stepfis::fis::validate(model).issues.size());
 }
 
+}  // namespace
+
 BENCHMARK(BM_EvaluateExact);
 BENCHMARK(BM_EvaluateSampled101);
 BENCHMARK(BM_EvaluateSampledTrapz101);
+BENCHMARK(BM_ReloadSameShape);
 BENCHMARK(BM_Validate)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
