@@ -215,8 +215,10 @@ std::size_t Evaluator::firedTerms(std::size_t input, double x, int* terms, doubl
 double Evaluator::runTable(double x0, double x1, Flags& flags) {
   const std::size_t n0 = firedTerms(0, x0, firedRows_.data(), firedMu0_.data());
   const std::size_t n1 = firedTerms(1, x1, firedCols_.data(), firedMu1_.data());
-  std::fill(clip_.begin(), clip_.end(), 0.0);
-  std::uint32_t fired = 0;  // bit t: output term t has clip_[t] > 0
+  // clip_[t] is written only where bit t of `fired` is set: the first rule
+  // for t writes its w, later ones keep the maximum (all w > 0 here, so these
+  // are the general path's maxima from 0); the other entries are stale.
+  std::uint32_t fired = 0;
   const auto cols = static_cast<std::size_t>(tableCols_);
   for (std::size_t r = 0; r < n0; ++r) {
     const int* row = tableCells_.data() + static_cast<std::size_t>(firedRows_[r]) * cols;
@@ -225,14 +227,18 @@ double Evaluator::runTable(double x0, double x1, Flags& flags) {
       const int out = row[firedCols_[c]];
       if (out == kNoRule) continue;
       const double w = std::min(m0, firedMu1_[c]);
+      const std::uint32_t bit = std::uint32_t{1} << out;
       double& h = clip_[static_cast<std::size_t>(out)];
-      if (w > h) h = w;
-      fired |= std::uint32_t{1} << out;
+      if (!(fired & bit) || w > h) h = w;
+      fired |= bit;
     }
   }
   const Variable& out = engine_.output;
   CentroidResult cr;
   if (fired) {
+    if (!mergedCentroid_)  // the other centroids read every clip level
+      for (std::size_t t = 0; t < clip_.size(); ++t)
+        if (!((fired >> t) & 1U)) clip_[t] = 0.0;
     const int n = engine_.defuzzifier.samples;
     switch (engine_.defuzzifier.mode) {
       case DefuzzMode::CentroidExact:
