@@ -229,7 +229,8 @@ double Evaluator::runTable(double x0, double x1, Flags& flags) {
       const double w = std::min(m0, firedMu1_[c]);
       const std::uint32_t bit = std::uint32_t{1} << out;
       double& h = clip_[static_cast<std::size_t>(out)];
-      if (!(fired & bit) || w > h) h = w;
+      const double prev = (fired & bit) ? h : 0.0;
+      h = w > prev ? w : prev;  // the general path's `if (w > c) c = w`, from 0
       fired |= bit;
     }
   }
