@@ -123,6 +123,21 @@ void Evaluator::prepareTableFastPath() {
       }
     }
     cells.start.push_back(static_cast<int>(cells.terms.size()));
+    // Every cell padded to the same length, so that the loop over a cell's
+    // terms runs the same number of times wherever x is (no mispredicted
+    // exit): a pad's "membership" (x - inf) / 1 is -inf, never kept.
+    std::size_t longest = 0;
+    for (std::size_t c = 0; c + 1 < cells.start.size(); ++c)
+      longest = std::max(longest, static_cast<std::size_t>(cells.start[c + 1] - cells.start[c]));
+    padded_.clear();
+    for (std::size_t c = 0; c + 1 < cells.start.size(); ++c) {
+      const auto first = cells.terms.begin() + cells.start[c];
+      const auto last = cells.terms.begin() + cells.start[c + 1];
+      padded_.insert(padded_.end(), first, last);
+      padded_.insert(padded_.end(), longest - static_cast<std::size_t>(last - first), CellTerm{0, false, inf, 1.0});
+    }
+    cells.terms.swap(padded_);
+    cells.width = longest;
     // Inputs are clamped to [min, max]: vertices <= min are always passed,
     // those > max never; only the ones between are compared.
     const auto from = std::upper_bound(vx.begin(), vx.end(), v.min);
@@ -134,9 +149,10 @@ void Evaluator::prepareTableFastPath() {
     std::copy(from, to, cells.ends.begin());
     cells.lanes = inside <= 8 ? 8 : inside <= 16 ? 16 : 32;
   }
-  firedRows_.resize(static_cast<std::size_t>(engine_.inputs[0].termCount()));
+  // firedTerms() writes one past the terms kept so far, pads included.
+  firedRows_.resize(static_cast<std::size_t>(engine_.inputs[0].termCount()) + cells_[0].width);
   firedMu0_.resize(firedRows_.size());
-  firedCols_.resize(static_cast<std::size_t>(engine_.inputs[1].termCount()));
+  firedCols_.resize(static_cast<std::size_t>(engine_.inputs[1].termCount()) + cells_[1].width);
   firedMu1_.resize(firedCols_.size());
   tableFast_ = true;
   mergedCentroid_ = engine_.defuzzifier.mode == DefuzzMode::CentroidExact && orderedForMergedCentroid(outputTerms_);
@@ -201,8 +217,8 @@ std::size_t Evaluator::firedTerms(std::size_t input, double x, int* terms, doubl
                                        : cells.lanes == 16 ? countAtOrBelow<16>(e, x)
                                                            : countAtOrBelow<32>(e, x));
   std::size_t n = 0;
-  const CellTerm* t = cells.terms.data() + cells.start[c];
-  for (const CellTerm* end = cells.terms.data() + cells.start[c + 1]; t < end; ++t) {
+  const CellTerm* t = cells.terms.data() + c * cells.width;
+  for (const CellTerm* end = t + cells.width; t < end; ++t) {
     // trapezoidMembership()'s branch for this cell: the same operations on the same numbers.
     const double m = t->flat ? 1.0 : (x - t->p) / t->q;
     terms[n] = t->term;  // kept only if m > 0

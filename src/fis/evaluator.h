@@ -107,8 +107,9 @@ class Evaluator {
     std::array<double, kLanes> ends{};  // the vertices in (min, max], sorted, distinct, then +inf
     std::size_t lanes = 0;              // 8, 16 or 32: how many of `ends` are compared
     std::size_t below = 0;              // vertices <= min (below every clamped input)
-    std::vector<int> start;             // cell c's terms: terms[start[c] .. start[c + 1])
-    std::vector<CellTerm> terms;
+    std::vector<int> start;             // while building: cell c's terms are terms[start[c] .. start[c + 1])
+    std::vector<CellTerm> terms;        // then: cell c's are terms[c * width .. (c + 1) * width), padded
+    std::size_t width = 0;
   };
   void prepareTableFastPath();
   std::size_t firedTerms(std::size_t input, double x, int* terms, double* mu) const noexcept;
@@ -117,6 +118,7 @@ class Evaluator {
   std::vector<double> firedMu0_;  // ... and their memberships
   std::vector<double> firedMu1_;  // the strength terms' (with firedCols_)
   std::vector<double> vertices_;  // scratch for prepareTableFastPath
+  std::vector<CellTerm> padded_;  // scratch for prepareTableFastPath
   bool tableFast_ = false;
   bool mergedCentroid_ = false;   // exact mode with exactCentroidMerged()
   // Two-input rule-table models (the paper's shape): cell -> output term or
