@@ -5,8 +5,9 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
-#include <random>
 #include <vector>
+
+#include "fixed_inputs.h"
 
 #include "fis/evaluator.h"
 #include "fis/paper_model.h"
@@ -14,14 +15,7 @@
 
 namespace {
 
-std::vector<std::array<double, 2>> fixedInputs() {
-  std::mt19937 rng(42);
-  std::uniform_real_distribution<double> f(0.6, 3.0);
-  std::uniform_real_distribution<double> s(2.0, 25.0);
-  std::vector<std::array<double, 2>> in(4096);
-  for (auto& x : in) x = {f(rng), s(rng)};
-  return in;
-}
+using stepfis::bench::fixedInputs;
 
 void run(benchmark::State& state, stepfis::fis::DefuzzMode mode, int samples) {
   auto model = stepfis::fis::paperTargetSubjectModel();

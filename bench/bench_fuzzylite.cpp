@@ -11,23 +11,17 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
+
+#include "fixed_inputs.h"
 
 #include "fis/evaluator.h"
 #include "fis/paper_model.h"
 
 namespace {
 
-std::vector<std::array<double, 2>> fixedInputs() {
-  std::mt19937 rng(42);
-  std::uniform_real_distribution<double> f(0.6, 3.0);
-  std::uniform_real_distribution<double> s(2.0, 25.0);
-  std::vector<std::array<double, 2>> in(4096);
-  for (auto& x : in) x = {f(rng), s(rng)};
-  return in;
-}
+using stepfis::bench::fixedInputs;
 
 // The same Mamdani system in fuzzylite: min AND, min implication, max
 // aggregation, centroid over `resolution` points. fl::Engine owns what is

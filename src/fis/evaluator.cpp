@@ -250,17 +250,22 @@ double Evaluator::runTable(double x0, double x1, Flags& flags) {
       fired |= bit;
     }
   }
+  if (fired && !mergedCentroid_)  // the other centroids read every clip level
+    for (std::size_t t = 0; t < clip_.size(); ++t)
+      if (!((fired >> t) & 1U)) clip_[t] = 0.0;
+  return defuzzify(fired != 0, fired, flags);
+}
+
+double Evaluator::defuzzify(bool anyFired, std::uint32_t fired, Flags& flags) {
   const Variable& out = engine_.output;
   CentroidResult cr;
-  if (fired) {
-    if (!mergedCentroid_)  // the other centroids read every clip level
-      for (std::size_t t = 0; t < clip_.size(); ++t)
-        if (!((fired >> t) & 1U)) clip_[t] = 0.0;
+  if (anyFired) {
     const int n = engine_.defuzzifier.samples;
     switch (engine_.defuzzifier.mode) {
       case DefuzzMode::CentroidExact:
-        cr = mergedCentroid_ ? exactCentroidMerged(outputTerms_, clip_, fired, out.min, out.max)
-                             : exactCentroid(outputTerms_, clip_, out.min, out.max);
+        // The merged sweep reads only the clip levels of `fired` (the fast path's).
+        cr = fired != 0 && mergedCentroid_ ? exactCentroidMerged(outputTerms_, clip_, fired, out.min, out.max)
+                                           : exactCentroid(outputTerms_, clip_, out.min, out.max);
         break;
       case DefuzzMode::CentroidSampled: cr = sampledCentroid(out.terms, clip_, out.min, out.max, n); break;
       case DefuzzMode::CentroidSampledTrapz: cr = sampledTrapzCentroid(out.terms, clip_, out.min, out.max, n); break;
@@ -356,21 +361,7 @@ double Evaluator::run(std::span<const double> inputs, Flags& flags, bool wantFir
       anyFired = anyFired || w > 0.0;
     }
   }
-  const Variable& out = engine_.output;
-  CentroidResult cr;
-  if (anyFired) {
-    const int n = engine_.defuzzifier.samples;
-    switch (engine_.defuzzifier.mode) {
-      case DefuzzMode::CentroidExact: cr = exactCentroid(outputTerms_, clip_, out.min, out.max); break;
-      case DefuzzMode::CentroidSampled: cr = sampledCentroid(out.terms, clip_, out.min, out.max, n); break;
-      case DefuzzMode::CentroidSampledTrapz: cr = sampledTrapzCentroid(out.terms, clip_, out.min, out.max, n); break;
-    }
-  }
-  if (!(cr.area > 0.0)) {
-    flags.noRule = true;
-    return fallbackValue(engine_);
-  }
-  return cr.centroid;
+  return defuzzify(anyFired, 0, flags);
 }
 
 double Evaluator::evaluate(std::span<const double> inputs) {

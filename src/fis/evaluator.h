@@ -7,6 +7,7 @@
 // between threads; make one per thread (construction is cheap).
 
 #include <array>
+#include <cstdint>
 #include <span>
 #include <utility>
 #include <vector>
@@ -71,6 +72,9 @@ class Evaluator {
   };
   double run(std::span<const double> inputs, Flags& flags, bool wantFiring);
   double runTable(double x0, double x1, Flags& flags);  // the rule-table fast path, inputs clamped
+  // The centroid of the clip levels (the fallback when nothing fired); fired:
+  // the fast path's bit set of fired output terms, 0 from the general path.
+  double defuzzify(bool anyFired, std::uint32_t fired, Flags& flags);
   void compile();
   void prepareTerms();  // the per-term geometry below, after any parameter change
 
