@@ -60,6 +60,14 @@ std::vector<ImuSample> walk(double fs, int steps, double cadence, double dv = 0.
   return out;
 }
 
+// The index of the longest step (the first of equal ones).
+std::size_t longestStep(const std::vector<StepFeatures>& steps) {
+  std::size_t longest = 0;
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    if (steps[i].tEnd - steps[i].tStart > steps[longest].tEnd - steps[longest].tStart) longest = i;
+  return longest;
+}
+
 std::vector<StepFeatures> run(const std::vector<ImuSample>& samples, double fs, const SignalConfig& cfg = {}) {
   StepPipeline p(fs, {}, Rotation::identity(), cfg);
   std::vector<StepFeatures> steps;
@@ -273,9 +281,7 @@ TEST(StepPipeline, SplitsAnIntervalThatLostAValley) {
   const auto split = run(s, 100.0);
   ASSERT_GT(plain.size(), 20U);
   EXPECT_EQ(split.size(), plain.size() + 1) << "the paper's chain: " << plain.size();
-  std::size_t longest = 0;
-  for (std::size_t i = 0; i < plain.size(); ++i)
-    if (plain[i].tEnd - plain[i].tStart > plain[longest].tEnd - plain[longest].tStart) longest = i;
+  const std::size_t longest = longestStep(plain);
   const double t = plain[longest].tEnd - plain[longest].tStart;
   EXPECT_NEAR(t, 2.0 / 1.5, 0.1);
   // In time order and contiguous: two equal halves tile the long interval,
@@ -314,9 +320,7 @@ TEST(StepPipeline, ALongIntervalKeepsTheRhythmAndItsLastPieceTakesTheRest) {
     EXPECT_EQ(byDefault[i].tEnd, split[i].tEnd) << i;
     EXPECT_EQ(byDefault[i].strengthG, split[i].strengthG) << i;
   }
-  std::size_t longest = 0;
-  for (std::size_t i = 0; i < plain.size(); ++i)
-    if (plain[i].tEnd - plain[i].tStart > plain[longest].tEnd - plain[longest].tStart) longest = i;
+  const std::size_t longest = longestStep(plain);
   ASSERT_GT(longest, 0U);
   const double t = plain[longest].tEnd - plain[longest].tStart;
   EXPECT_NEAR(t, 2.2 / 1.5, 0.05);
@@ -333,9 +337,7 @@ TEST(StepPipeline, ALongIntervalKeepsTheRhythmAndItsLastPieceTakesTheRest) {
   const auto plain16 = run(s16, 100.0, paper);
   const auto split16 = run(s16, 100.0, atRhythm);
   ASSERT_EQ(split16.size(), plain16.size() + 1);
-  std::size_t l16 = 0;
-  for (std::size_t i = 0; i < plain16.size(); ++i)
-    if (plain16[i].tEnd - plain16[i].tStart > plain16[l16].tEnd - plain16[l16].tStart) l16 = i;
+  const std::size_t l16 = longestStep(plain16);
   const double t16 = plain16[l16].tEnd - plain16[l16].tStart;
   EXPECT_NEAR(t16, 1.6 / 1.5, 0.05);
   for (std::size_t i = l16; i < l16 + 2; ++i) EXPECT_NEAR(split16[i].tEnd - split16[i].tStart, t16 / 2.0, 1e-9) << i;
@@ -357,9 +359,7 @@ TEST(StepPipeline, ALongIntervalWithAWeakValleyIsSplitEqually) {
   const auto forced = run(s, 100.0, atRhythm);
   ASSERT_EQ(split.size(), plain.size() + 1);
   ASSERT_EQ(forced.size(), split.size());
-  std::size_t longest = 0;
-  for (std::size_t i = 0; i < plain.size(); ++i)
-    if (plain[i].tEnd - plain[i].tStart > plain[longest].tEnd - plain[longest].tStart) longest = i;
+  const std::size_t longest = longestStep(plain);
   const double t = plain[longest].tEnd - plain[longest].tStart;
   EXPECT_NEAR(t, 2.2 / 1.5, 0.05);
   for (std::size_t i = longest; i < longest + 2; ++i) EXPECT_NEAR(split[i].tEnd - split[i].tStart, t / 2.0, 1e-9) << i;
