@@ -1,6 +1,8 @@
 // Model files: the stepfis JSON format and MATLAB .fis import/export.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -28,7 +30,7 @@ const std::filesystem::path kToolkit = "/usr/share/octave/packages/fuzzy-logic-t
 
 std::filesystem::path tempDir() {
   const auto dir = std::filesystem::temp_directory_path() /
-                   ("stepfis-model-io-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
+                   ("stepfis-model-io-" + std::to_string(::getpid()) + "-" +
                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);

@@ -22,6 +22,7 @@
 #include "signal/calibration_fit.h"
 #include "signal/process_recording.h"
 #include "sim/simulate.h"
+#include "support/temp_dir.h"
 #include "tuning/trial_loader.h"
 #include "tuning/tuner.h"
 
@@ -160,8 +161,8 @@ TEST(BadInput, GyroSaturationDuringATurnIsFlagged) {
   o.sensor.gyroRangeDps = 60.0;
   const auto simulated = sim::simulate(o);
   ASSERT_GT(simulated.saturatedSamples, 0U) << "the turn should clip the gyro";
-  const fs::path dir = fs::temp_directory_path() / "stepfis-test-pdr";
-  fs::create_directories(dir);
+  const stepfis::testing::TempDir tmp("stepfis-test-pdr-");
+  const fs::path& dir = tmp.path();
   io::writeRecording(simulated.recording, dir / "saturated");
   const io::Recording rec = io::readRecording(dir / "saturated");
   const pdr::PdrResult r = pdr::runPdr(rec, fuzzyDefault());
@@ -180,7 +181,6 @@ TEST(BadInput, GyroSaturationDuringATurnIsFlagged) {
   known.pdr.flatRunSamples = 1000;
   const pdr::PdrResult r2 = pdr::runPdr(simulated.recording, fuzzyDefault(), known);
   EXPECT_GT(r2.saturatedSteps, 0);
-  fs::remove_all(dir);
 }
 
 // Streaming: the tracker's track is in the final frame once the first steps
