@@ -37,9 +37,12 @@ std::vector<std::pair<double, double>> Objective::gather(const std::vector<Trial
       }
     }
   const int n = options.smoothnessGrid;
-  if (options.smoothnessWeight > 0.0 && n >= 3 && f.size() >= 2) {
+  if (options.smoothnessWeight > 0.0 && (n < 3 || n > 200))  // checked before the grid is allocated
+    throw TrainingDataError("the smoothness grid must have 3 to 200 points a side, got " + std::to_string(n));
+  if (options.smoothnessWeight > 0.0 && f.size() >= 2) {
     const double f0 = quantile(f, 0.02), f1 = quantile(f, 0.98);
-    const double g0 = quantile(g, 0.02), g1 = quantile(g, 0.98);
+    const double g1 = quantile(g, 0.98);
+    const double g0 = std::max(quantile(g, 0.02), 1e-3 * g1);  // geometric spacing needs g0 > 0
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i)
         in.emplace_back(f0 + (f1 - f0) * i / (n - 1), g0 * std::pow(g1 / g0, static_cast<double>(j) / (n - 1)));
@@ -71,8 +74,6 @@ Objective::Objective(const std::vector<TrialData>& trials, ObjectiveOptions opti
   for (const TrialData& t : trials) stepCount_ += t.steps.size();
   if (!(options_.smoothnessWeight >= 0.0 && std::isfinite(options_.smoothnessWeight)))
     throw TrainingDataError("the smoothness weight must be >= 0, got " + std::to_string(options_.smoothnessWeight));
-  if (options_.smoothnessWeight > 0.0 && (options_.smoothnessGrid < 3 || options_.smoothnessGrid > 200))
-    throw TrainingDataError("the smoothness grid must have 3 to 200 points a side, got " + std::to_string(options_.smoothnessGrid));
   if (options_.huberDeltaCm && !(*options_.huberDeltaCm > 0.0))
     throw TrainingDataError("the Huber delta must be > 0 cm, got " + std::to_string(*options_.huberDeltaCm));
   if (!(options_.transientWeight >= 0.0 && options_.transientWeight <= 1.0))

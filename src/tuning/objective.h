@@ -47,7 +47,9 @@ struct ObjectiveOptions {
   // surface's genuine bend is not penalised. Between the design walks'
   // cadences the data do not say how the surface bends; this prefers the
   // model that bends least there, so that walks between them are interpolated
-  // the same way whatever path the optimiser took.
+  // the same way whatever path the optimiser took (and the same way is not
+  // always right: between the 60 and 90 cm design walks the demo subject's
+  // surface comes out ~4 cm high, docs/tuning.md).
   double smoothnessWeight = 0.0;
   int smoothnessGrid = 12;
 };
