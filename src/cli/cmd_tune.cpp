@@ -231,8 +231,8 @@ int cmdTune(const std::vector<std::string>& argv) {
     if (*n < 1 || *n > 1000) throw UsageError("--starts must be an integer in [1, 1000]");
     options.starts = static_cast<int>(*n);
   }
-  options.searchRules = recommended || args.flag("rules");
-  options.monotone = recommended || args.flag("monotone");
+  if (args.flag("rules")) options.searchRules = true;
+  if (args.flag("monotone")) options.monotone = true;
   if (options.monotone && !options.searchRules) throw UsageError("--monotone constrains the rule search: give --rules too");
   const bool quiet = args.flag("quiet");
 

@@ -536,6 +536,7 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(o.objective.smoothnessWeight, 3.0);
     QCOMPARE(o.objective.transientWeight, 0.0);
     QCOMPARE(o.starts, 4);
+    panel->maxEvaluationsBox()->setValue(123);
     QTest::mouseClick(recommended, Qt::LeftButton);
     o = panel->options();
     const tuning::TuneOptions r = tuning::recommendedOptions();
@@ -547,6 +548,11 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(o.objective.huberDeltaCm.has_value(), r.objective.huberDeltaCm.has_value());
     QCOMPARE(o.starts, r.starts);
     QCOMPARE(QString::fromStdString(o.algorithm), QString::fromStdString(r.algorithm));
+    QCOMPARE(o.maxEvaluations, r.maxEvaluations);
+    QCOMPARE(o.map.freeFeet, r.map.freeFeet);
+    QCOMPARE(o.map.freeOutput, r.map.freeOutput);
+    QCOMPARE(o.map.minWidth, r.map.minWidth);
+    QCOMPARE(o.seed, r.seed);
   }
 
   void cancelledTuningLeavesTheModelUnchanged() {

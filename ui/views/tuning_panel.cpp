@@ -221,6 +221,11 @@ tuning::TuneOptions TuningPanel::options() const {
 
 void TuningPanel::setRecommended() {
   const tuning::TuneOptions r = tuning::recommendedOptions();
+  freeFrequency_->setChecked(r.map.freeInputs[0]);
+  freeStrength_->setChecked(r.map.freeInputs[1]);
+  freeOutput_->setChecked(r.map.freeOutput);
+  freeFeet_->setChecked(r.map.freeFeet);
+  minWidth_->setValue(r.map.minWidth);
   algorithm_->setCurrentText(QString::fromStdString(r.algorithm));
   huber_->setValue(r.objective.huberDeltaCm.value_or(0.0));
   pull_->setValue(r.objective.pullWeight);
@@ -230,6 +235,8 @@ void TuningPanel::setRecommended() {
   rules_->setChecked(r.searchRules);
   monotone_->setChecked(r.monotone);
   maxEvals_->setValue(static_cast<int>(r.maxEvaluations));
+  maxTime_->setValue(r.maxTimeS);
+  seed_->setValue(static_cast<int>(r.seed));
 }
 
 bool TuningPanel::isRunning() const { return runner_ != nullptr; }
