@@ -67,21 +67,21 @@ void run(benchmark::State& state, const TuneOptions& options) {
 
 void BM_TuneDefault(benchmark::State& state) { run(state, TuneOptions{}); }
 
-// docs/tuning.md's recommendation for design walks (stepfis tune --recommended).
+// docs/tuning.md's recommendation for design walks (stepfis tune --recommended):
+// eight members and the fit to their median.
 void BM_TuneRecommended(benchmark::State& state) { run(state, recommendedOptions()); }
 
-// With the surface-smoothness term (--smoothness 3 --transient-weight 0): 144 grid points
-// evaluated beside the 220 steps.
-void BM_TuneRecommendedSmooth(benchmark::State& state) {
+// One member of it (--recommended --ensemble 1): the baseline of the ensemble's cost.
+void BM_TuneRecommendedOneMember(benchmark::State& state) {
   TuneOptions o = recommendedOptions();
-  o.objective.smoothnessWeight = 3.0;
-  o.objective.transientWeight = 0.0;
+  o.ensemble = 1;
   run(state, o);
 }
 
-// The recommended options with four starts (--starts 4).
+// Four starts instead of the ensemble (--recommended --starts 4), best J kept.
 void BM_TuneRecommendedFourStarts(benchmark::State& state) {
   TuneOptions o = recommendedOptions();
+  o.ensemble = 1;
   o.starts = 4;
   run(state, o);
 }
@@ -100,7 +100,7 @@ void BM_ObjectiveEvaluation(benchmark::State& state) {
 
 BENCHMARK(BM_TuneDefault)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_TuneRecommended)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_TuneRecommendedSmooth)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_TuneRecommendedOneMember)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_TuneRecommendedFourStarts)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_ObjectiveEvaluation)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 

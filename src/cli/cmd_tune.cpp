@@ -34,7 +34,8 @@ constexpr const char* kTuneHelp =
     "                    [--report R.md|R.json|R.csv] [--algorithm NAME] [--max-evals N] [--max-time S]\n"
     "                    [--seed S] [--free frequency,strength,length] [--fixed-feet] [--min-width F]\n"
     "                    [--recommended] [--rules] [--monotone] [--huber DELTA] [--pull W]\n"
-    "                    [--transient-weight W] [--smoothness W] [--starts N] [--no-cv]\n"
+    "                    [--transient-weight W] [--smoothness W] [--starts N] [--ensemble N]\n"
+    "                    [--no-cv]\n"
     "                    [--update-profile] [--quiet]\n"
     "\n"
     "Tunes the subject's fuzzy step-length model on its trials: the step features are\n"
@@ -73,6 +74,9 @@ constexpr const char* kTuneHelp =
     "                     frequencies and (log-spaced) strengths, cm^2 (0)\n"
     "  --starts N         multi-start: tune N times (the start, then N-1 random moves of\n"
     "                     it, seeded by --seed), keep the lowest objective (1)\n"
+    "  --ensemble N       tune N members from the starts --starts would use, average their\n"
+    "                     surfaces and fit one model to the average (1: off); the result\n"
+    "                     moves much less with small changes than one run does\n"
     "  --no-cv            skip the leave-one-trial-out cross-validation (it tunes once per trial)\n"
     "  --update-profile   store the fitted Weinberg K in the profile (atomic rewrite)\n"
     "  --quiet            no progress bar\n"
@@ -166,7 +170,7 @@ std::vector<tuning::TrialData> loadTuningTrials(const io::SubjectProfile& profil
 int cmdTune(const std::vector<std::string>& argv) {
   const Args args(argv,
                   {"profile", "trials", "model", "out", "report", "algorithm", "max-evals", "max-time", "seed", "free",
-                   "min-width", "huber", "pull", "transient-weight", "smoothness", "starts"},
+                   "min-width", "huber", "pull", "transient-weight", "smoothness", "starts", "ensemble"},
                   {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended"});
   if (args.help()) {
     std::fputs(kTuneHelp, stdout);
@@ -230,7 +234,13 @@ int cmdTune(const std::vector<std::string>& argv) {
   if (auto n = args.optionalInteger("starts")) {
     if (*n < 1 || *n > 1000) throw UsageError("--starts must be an integer in [1, 1000]");
     options.starts = static_cast<int>(*n);
+    if (options.starts > 1) options.ensemble = 1;  // replaces --recommended's ensemble (an explicit --ensemble is checked below)
   }
+  if (auto n = args.optionalInteger("ensemble")) {
+    if (*n < 1 || *n > 100) throw UsageError("--ensemble must be an integer in [1, 100]");
+    options.ensemble = static_cast<int>(*n);
+  }
+  if (options.ensemble > 1 && options.starts > 1) throw UsageError("--ensemble and --starts do not combine: give one");
   if (args.flag("rules")) options.searchRules = true;
   if (args.flag("monotone")) options.monotone = true;
   if (options.monotone && !options.searchRules) throw UsageError("--monotone constrains the rule search: give --rules too");
@@ -283,6 +293,7 @@ int cmdTune(const std::vector<std::string>& argv) {
     note << "Tuned with " << options.algorithm << (options.searchRules ? " + rule search" : "")
          << (options.monotone ? " (monotone)" : "")
          << (options.starts > 1 ? ", best of " + std::to_string(options.starts) + " starts" : "")
+         << (options.ensemble > 1 ? ", ensemble of " + std::to_string(options.ensemble) + " members" : "")
          << (options.objective.transientWeight != 1.0
                  ? ", transient-step weight " + std::to_string(options.objective.transientWeight).substr(0, 4)
                  : "")
@@ -297,6 +308,14 @@ int cmdTune(const std::vector<std::string>& argv) {
     if (result.projectionError > 1e-9)
       report.notes.push_back("The starting model's terms were projected onto the tuner's parametrisation (largest change " +
                              std::to_string(result.projectionError * 100.0) + " % of a range).");
+    if (options.ensemble > 1) {
+      std::ostringstream e;
+      e.precision(3);
+      e << "Ensemble of " << options.ensemble << ": the members' surfaces differ from their median by "
+        << result.ensembleSpreadCm << " cm RMS; the returned model differs from it by " << result.distillationErrorCm
+        << " cm RMS.";
+      report.notes.push_back(e.str());
+    }
     if (!folds.empty())
       report.notes.push_back("CV: leave-one-trial-out, each fold tuned with the same options on the other trials.");
   }

@@ -71,14 +71,18 @@ class Objective {
   [[nodiscard]] const ObjectiveOptions& options() const noexcept { return options_; }
   [[nodiscard]] std::size_t stepCount() const noexcept { return stepCount_; }
 
+  // The (frequency, strength) points J evaluates the model at: every step of
+  // the trials, then, with smoothnessWeight > 0, the smoothness grid's points
+  // (row-major, frequency fastest). Also the ensemble's distillation points.
+  [[nodiscard]] static std::vector<std::pair<double, double>> gather(const std::vector<TrialData>& trials,
+                                                                     const ObjectiveOptions& options);
+
  private:
   struct DistanceTrial {
     std::size_t begin;
     std::size_t end;
     double referenceCm;
   };
-  // The steps' inputs, then the smoothness grid's points (row-major, frequency fastest).
-  static std::vector<std::pair<double, double>> gather(const std::vector<TrialData>& trials, const ObjectiveOptions& options);
   [[nodiscard]] double roughness(std::span<const double> grid) const noexcept;
 
   ObjectiveOptions options_;

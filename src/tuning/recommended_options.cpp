@@ -6,11 +6,15 @@ TuneOptions recommendedOptions() {
   TuneOptions o;
   o.searchRules = true;
   o.monotone = true;
-  // Squared error: chosen over Huber 4 / 8 cm and pulls 1 / 20 by the CV.
-  // Surface smoothness (ObjectiveOptions::smoothnessWeight) is not in it: it
-  // steadies the 50-step validation walks but over-estimates the free walks
-  // between the 60 and 90 cm design walks by 5-6 % (docs/tuning.md).
-  o.objective.pullWeight = 5.0;
+  o.objective.pullWeight = 5.0;  // squared error: chosen over Huber 4 / 8 cm and pulls 1 / 20 by the CV
+  // The surface bends least where no design walk says how it bends.
+  o.objective.smoothnessWeight = 3.0;
+  // Gait initiation and termination (3 of a 20-step design walk) weighted so
+  // that they count as much as in a 50-step walk: 3w / (17 + 3w) = 3 / 50.
+  o.objective.transientWeight = 0.36;
+  // One run's result moves with rounding-level changes; the median of eight
+  // hardly does (docs/tuning.md, "Ensemble").
+  o.ensemble = 8;
   return o;
 }
 

@@ -14,6 +14,7 @@
 
 #include <nlopt.hpp>
 
+#include "fis/evaluator.h"
 #include "fis/rule_table.h"
 #include "fis/validation.h"
 #include "tuning/algorithms.h"
@@ -67,14 +68,34 @@ class Search {
         work_(map_.apply(x_)),
         began_(Clock::now()) {
     best_ = value(x_, work_);
+    bestX_ = x_;  // a global algorithm's first point may be worse than the start
+    startObjective_ = best_;
+  }
+
+  // A search from a given point (the ensemble's fit, its scoring): `model`
+  // has the starting model's structure (its rule table may differ) and `x` is
+  // its vector in this map.
+  Search(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options, ProgressSink& progress,
+         std::vector<double> x, fis::Engine model)
+      : options_(options),
+        progress_(progress),
+        map_(start, options.map),
+        objective_(trials, options.objective),
+        x_(std::move(x)),
+        work_(std::move(model)),
+        began_(Clock::now()) {
+    map_.applyTo(x_, work_);
+    best_ = value(x_, work_);
+    bestX_ = x_;  // a global algorithm's first point may be worse than the start
     startObjective_ = best_;
   }
 
   static std::vector<double> perturbed(const ParameterMap& map, const TuneOptions& options, int startIndex) {
     std::vector<double> x = map.initial();
     if (startIndex == 0) return x;
+    const double spread = options.ensemble > 1 ? options.memberSpread : options.startSpread;
     std::mt19937_64 rng(static_cast<std::uint64_t>(options.seed) * 7919u + static_cast<std::uint64_t>(startIndex));
-    std::uniform_real_distribution<double> u(-options.startSpread, options.startSpread);
+    std::uniform_real_distribution<double> u(-spread, spread);
     for (std::size_t i = 0; i < x.size(); ++i) {
       const double lo = map.lowerBounds()[i];
       const double hi = map.upperBounds()[i];
@@ -203,7 +224,7 @@ class Search {
     const std::span<const double> xs(x, n);
     self->map_.applyTo(xs, self->work_);
     const double f = self->value(xs, self->work_);
-    if (f < self->best_ || self->bestX_.empty()) {
+    if (f < self->best_) {
       self->best_ = std::min(f, self->best_);
       self->bestX_.assign(xs.begin(), xs.end());
     }
@@ -243,6 +264,99 @@ int runRounds(Search& search, const TuneOptions& options, ProgressSink& progress
   return changes;
 }
 
+// One finished run of the search (a start, or an ensemble member).
+struct Run {
+  fis::Engine model;
+  std::vector<double> x;
+  double objective = 0.0;
+  int ruleChanges = 0;
+  std::string stopReason;
+  long evaluations = 0;
+};
+
+// Each model's step length at each point (models x points).
+std::vector<std::vector<double>> predictAll(const std::vector<Run>& runs, const std::vector<std::pair<double, double>>& points) {
+  std::vector<std::vector<double>> out;
+  out.reserve(runs.size());
+  for (const Run& r : runs) {
+    fis::Evaluator ev(r.model, fis::AssumeValid{});
+    auto& row = out.emplace_back();
+    row.reserve(points.size());
+    for (const auto& [f, g] : points) row.push_back(ev.stepLength(f, g));
+  }
+  return out;
+}
+
+double rms(std::span<const double> a, std::span<const double> b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
+  return a.empty() ? 0.0 : std::sqrt(s / static_cast<double>(a.size()));
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The ensemble's surface at the trials' steps and on a grid over them, as one
+// trial with a per-step target at each point: the members' median there (an
+// occasional member from a worse optimum does not drag it; with 8 members the
+// mean was 0.68 % long on the demo validation walks where one member was
+// 3.5 % long, the median 0.08 %).
+TrialData medianSurfaceTrial(const std::vector<Run>& members, const std::vector<std::pair<double, double>>& points,
+                           const std::vector<std::vector<double>>& predicted) {
+  TrialData mean;
+  mean.name = "ensemble median";
+  mean.truth = TruthKind::TrueSteps;
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    signal::StepFeatures f;
+    f.frequencyHz = points[p].first;
+    f.strengthG = points[p].second;
+    mean.steps.push_back(f);
+    std::vector<double> at(members.size());
+    for (std::size_t m = 0; m < members.size(); ++m) at[m] = predicted[m][p];
+    mean.targetCm.push_back(median(at));
+  }
+  mean.matchedSteps = mean.stepCount();
+  return mean;
+}
+
+// Fits one model to the members' median surface (TuneOptions::ensemble): a
+// continuous search on the squared difference, from the member closest to it,
+// that member's rules kept. Fills `spread` and `error` (RMS, cm).
+Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, const std::vector<Run>& members,
+            const TuneOptions& options, ProgressSink& progress, double& spread, double& error) {
+  ObjectiveOptions at;
+  at.smoothnessWeight = 1.0;  // only to have gather() add its grid
+  at.smoothnessGrid = options.distillGrid;
+  const auto points = Objective::gather(trials, at);
+  const auto predicted = predictAll(members, points);
+  const TrialData mean = medianSurfaceTrial(members, points, predicted);
+  std::size_t closest = 0;
+  double spreadSum = 0.0;
+  for (std::size_t m = 0; m < members.size(); ++m) {
+    const double d = rms(predicted[m], mean.targetCm);
+    spreadSum += d * d;
+    if (d < rms(predicted[closest], mean.targetCm)) closest = m;
+  }
+  spread = std::sqrt(spreadSum / static_cast<double>(members.size()));
+
+  TuneOptions fit = options;
+  fit.objective = ObjectiveOptions{};
+  fit.objective.threads = options.objective.threads;
+  fit.searchRules = false;
+  fit.starts = 1;
+  fit.ensemble = 1;
+  Search search(start, {mean}, fit, progress, members[closest].x, members[closest].model);
+  search.report("fit to the members' median", true);
+  (void)runRounds(search, fit, progress);
+  Run out{search.model(), search.x(), 0.0, members[closest].ruleChanges, search.stopReason(), search.objective().evaluations()};
+  const auto fitted = predictAll({out}, points);
+  error = rms(fitted.front(), mean.targetCm);
+  return out;
+}
+
 }  // namespace
 
 TuneResult tune(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
@@ -253,6 +367,12 @@ TuneResult tune(const fis::Engine& start, const std::vector<TrialData>& trials, 
   if (options.rounds < 1) throw std::invalid_argument("rounds must be >= 1");
   if (options.starts < 1) throw std::invalid_argument("starts must be >= 1");
   if (!(options.startSpread >= 0.0 && options.startSpread <= 1.0)) throw std::invalid_argument("the start spread must be in [0, 1]");
+  if (options.ensemble < 1) throw std::invalid_argument("the ensemble size must be >= 1");
+  if (options.ensemble > 1 && options.starts > 1)
+    throw std::invalid_argument("an ensemble and multi-start do not combine: choose ensemble > 1 or starts > 1");
+  if (!(options.memberSpread >= 0.0 && options.memberSpread <= 1.0)) throw std::invalid_argument("the member spread must be in [0, 1]");
+  if (options.ensemble > 1 && (options.distillGrid < 3 || options.distillGrid > 200))
+    throw std::invalid_argument("the ensemble's grid must have 3 to 200 points a side, got " + std::to_string(options.distillGrid));
   if (trials.empty()) throw TrainingDataError("no trials to tune on");
   const fis::ValidationReport report = fis::validate(start);
   if (!report.ok()) throw std::invalid_argument("the starting model is invalid:\n" + report.summary());
@@ -266,39 +386,57 @@ TuneResult tune(const fis::Engine& start, const std::vector<TrialData>& trials, 
   TuneResult result;
   const auto began = Clock::now();
   std::deque<SubProgress> sinks;  // outlive the searches that report to them
-  std::unique_ptr<Search> winner;
+  const bool isEnsemble = options.ensemble > 1;
+  const int runs = isEnsemble ? options.ensemble : options.starts;
+  const int slots = runs + (isEnsemble ? 1 : 0);  // progress: the ensemble's fit takes one more
+  const auto subSink = [&](int s, const std::string& prefix) -> ProgressSink& {
+    if (slots == 1) return progress;
+    return sinks.emplace_back(progress, static_cast<double>(s) / slots, static_cast<double>(s + 1) / slots, prefix);
+  };
+  std::vector<Run> done;
   long evaluations = 0;
   double startObjective = 0.0;
-  for (int s = 0; s < options.starts; ++s) {
+  for (int s = 0; s < runs; ++s) {
     if (s > 0 && progress.cancelled()) break;
-    ProgressSink* sink = &progress;
-    if (options.starts > 1)
-      sink = &sinks.emplace_back(progress, static_cast<double>(s) / options.starts, static_cast<double>(s + 1) / options.starts,
-                                 "start " + std::to_string(s + 1) + "/" + std::to_string(options.starts) + ": ");
-    auto search = std::make_unique<Search>(start, trials, options, *sink, s);
-    if (s == 0) startObjective = search->startObjective();
-    search->report("start", true);
-    const int changes = runRounds(*search, options, *sink);
-    evaluations += search->objective().evaluations();
-    if (!winner || search->best() < winner->best()) {
-      result.ruleChanges = changes;
-      winner = std::move(search);
-    }
+    ProgressSink& sink =
+        subSink(s, (isEnsemble ? "member " : "start ") + std::to_string(s + 1) + "/" + std::to_string(runs) + ": ");
+    Search search(start, trials, options, sink, s);
+    if (s == 0) startObjective = search.startObjective();
+    search.report("start", true);
+    const int changes = runRounds(search, options, sink);
+    evaluations += search.objective().evaluations();
+    fis::Engine model = search.model();
+    search.map().applyTo(search.x(), model);
+    Run run{std::move(model), search.x(), search.best(), changes, search.stopReason(), search.objective().evaluations()};
+    if (isEnsemble)
+      done.push_back(std::move(run));
+    else if (done.empty() || run.objective < done.front().objective)
+      done.assign(1, std::move(run));
   }
-  Search& search = *winner;
+  // Multi-start (and a cancelled ensemble) keeps the lowest J found.
+  Run best = *std::min_element(done.begin(), done.end(), [](const Run& a, const Run& b) { return a.objective < b.objective; });
+  if (isEnsemble && done.size() > 1 && !progress.cancelled()) {
+    ProgressSink& sink = subSink(runs, "");
+    best = distill(start, trials, done, options, sink, result.ensembleSpreadCm, result.distillationErrorCm);
+    NullProgress quiet;
+    Search scorer(start, trials, options, quiet, best.x, best.model);  // J of the fit on the subject's own trials
+    best.objective = scorer.startObjective();
+    evaluations += best.evaluations;
+  }
   result.cancelled = progress.cancelled();
-  if (result.cancelled) search.setStopReason("cancelled");
+  if (result.cancelled) best.stopReason = "cancelled";
 
-  result.model = search.model();
-  search.map().applyTo(search.x(), result.model);
-  result.parameters = search.x();
-  result.parameterNames = search.map().names();
+  const ParameterMap map(start, options.map);
+  result.model = std::move(best.model);
+  result.ruleChanges = best.ruleChanges;
+  result.parameters = best.x;
+  result.parameterNames = map.names();
   result.startObjective = startObjective;
-  result.finalObjective = search.best();
+  result.finalObjective = best.objective;
   result.evaluations = evaluations;
-  result.stopReason = search.stopReason();
+  result.stopReason = best.stopReason;
   result.seconds = std::chrono::duration<double>(Clock::now() - began).count();
-  result.projectionError = search.map().projectionError();
+  result.projectionError = map.projectionError();
   const fis::ValidationReport check = fis::validate(result.model);
   if (!check.ok()) throw std::logic_error("tuning produced an invalid model (a bug in the parameter map):\n" + check.summary());
   std::ostringstream note;
@@ -308,7 +446,7 @@ TuneResult tune(const fis::Engine& start, const std::vector<TrialData>& trials, 
        << " cm^2) on " << trials.size() << " trial(s)";
   result.model.metadata.provenance =
       start.metadata.provenance.empty() ? note.str() : start.metadata.provenance + "; " + note.str();
-  search.report("done", true);
+  progress.report(1.0, "done: " + std::to_string(result.evaluations) + " evaluations", result.finalObjective);
   return result;
 }
 

@@ -31,6 +31,17 @@ struct TuneOptions {
   // start. The pull always pulls towards the starting model.
   int starts = 1;
   double startSpread = 0.1;
+  // Ensemble: the whole search runs `ensemble` times, the first from the
+  // starting model, the others from it with every parameter moved by up to
+  // +-memberSpread of its box; the members' step-length surfaces are combined
+  // (their median at the trials' steps and on a distillGrid x distillGrid grid
+  // over them) and one model is fitted to that, from the member closest to it.
+  // One run's figures move with rounding-level changes (docs/tuning.md,
+  // "Ensemble"); the combined surface moves much less. maxEvaluations and
+  // maxTimeS are per member and for the fit. Not combined with starts > 1.
+  int ensemble = 1;
+  double memberSpread = 0.01;
+  int distillGrid = 16;
 };
 
 struct TuneResult {
@@ -45,6 +56,11 @@ struct TuneResult {
   std::string stopReason;          // NLopt's last reason, or "cancelled"
   double seconds = 0.0;
   double projectionError = 0.0;    // see ParameterMap::projectionError
+  // With an ensemble: the RMS over the fit's points of the members' deviation
+  // from their median (how much the runs disagree), and of the returned
+  // model's deviation from it (how well one model holds it), cm.
+  double ensembleSpreadCm = 0.0;
+  double distillationErrorCm = 0.0;
 };
 
 // Throws std::invalid_argument for an invalid starting model, a model that is

@@ -171,14 +171,28 @@ TEST_F(CliTune, RecommendedIsTheDocumentedOptionSetAndSmoothnessIsChecked) {
                            (dir_ / "a").string() + " " + (dir_ / "b").string() + " --max-evals 300 --out ";
   CliRun r = runStepfis(base + (dir_ / "recommended.json").string() + " --recommended");
   ASSERT_EQ(r.code, 0) << r.err;
-  r = runStepfis(base + (dir_ / "explicit.json").string() + " --rules --monotone --pull 5");
+  r = runStepfis(base + (dir_ / "explicit.json").string() +
+                 " --rules --monotone --pull 5 --smoothness 3 --transient-weight 0.36 --ensemble 8");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(slurp(dir_ / "recommended.json"), slurp(dir_ / "explicit.json"));
-  // With smoothness the tuning takes another path; the option reaches the report's note.
-  r = runStepfis(base + (dir_ / "smooth.json").string() + " --recommended --smoothness 3 --report " + (dir_ / "smooth.md").string());
+  // Another smoothness takes another path; the options reach the report's note.
+  r = runStepfis(base + (dir_ / "smooth.json").string() + " --recommended --smoothness 1 --report " + (dir_ / "smooth.md").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(slurp(dir_ / "smooth.json"), slurp(dir_ / "recommended.json"));
-  EXPECT_NE(slurp(dir_ / "smooth.md").find("smoothness 3"), std::string::npos);
+  const std::string note = slurp(dir_ / "smooth.md");
+  EXPECT_NE(note.find("smoothness 1"), std::string::npos) << note;
+  EXPECT_NE(note.find("ensemble of 8 members"), std::string::npos) << note;
+  EXPECT_NE(note.find("differ from their median by"), std::string::npos) << note;
+  // --starts beside --recommended replaces its ensemble; both given is an error.
+  r = runStepfis(base + (dir_ / "starts.json").string() + " --recommended --starts 2 --max-evals 100");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = runStepfis(base + (dir_ / "both.json").string() + " --recommended --starts 2 --ensemble 3");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--ensemble and --starts"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "both.json"));
+  r = runStepfis(base + (dir_ / "zero.json").string() + " --ensemble 0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--ensemble"), std::string::npos) << r.err;
   const auto before = snapshot();
   r = runStepfis(base + (dir_ / "bad.json").string() + " --smoothness -1");
   EXPECT_EQ(r.code, 2);

@@ -68,10 +68,16 @@ std::optional<DemoResult> runDemo(const TuneOptions& tuneOptions = recommendedOp
   return r;
 }
 
+// The recommended options' run, shared by the tests that read it.
+const std::optional<DemoResult>& recommendedDemo() {
+  static const std::optional<DemoResult> r = runDemo();
+  return r;
+}
+
 }  // namespace
 
 TEST(DemoSubject, TunedFuzzyMeetsTheTable4TargetsAndBeatsWeinbergPerStep) {
-  const auto r = runDemo();
+  const auto& r = recommendedDemo();
   if (!r) GTEST_SKIP() << "no demo-subject recordings";
   EXPECT_LT(r->report.fuzzy.perStepRmseCm, r->report.weinberg.perStepRmseCm) << r->table;
   EXPECT_LE(r->report.fuzzy.maxMeanErrorCm, 1.73) << r->table;    // paper Table 4: worst mean error 1.73 cm
@@ -79,34 +85,26 @@ TEST(DemoSubject, TunedFuzzyMeetsTheTable4TargetsAndBeatsWeinbergPerStep) {
   EXPECT_LT(r->report.fuzzy.meanAbsTrialDistanceErrorPct, r->report.weinberg.meanAbsTrialDistanceErrorPct) << r->table;
 }
 
-// The surface-smoothness option (docs/tuning.md, "Surface smoothness"): the
-// validation figures no longer depend on the run. Measured over 20 runs (pull
-// 4.8-5.2 x four builds differing at rounding level): Table 4 met in 20,
-// against 6 with the recommended options. Three of those pulls here.
-TEST(DemoSubject, SmoothSurfaceMeetsTable4AtNearbyPulls) {
-  for (const double pull : {4.9, 5.0, 5.1}) {
+// The issue's "fuzzy ahead of Weinberg on the total distance error". Weinberg's
+// 0.53 % is cancellation (its 30 cm walks ~15 cm a step long, its 90 cm walks
+// ~15 cm short); one tuning run's total moved between 0.1 and 3.6 % with
+// rounding-level changes, the 8-member ensemble's between -0.32 and +0.39 % over
+// 27 nearby runs (docs/tuning.md, "Ensemble").
+TEST(DemoSubject, FuzzyAheadOfWeinbergOnTotalDistance) {
+  const auto& r = recommendedDemo();
+  if (!r) GTEST_SKIP() << "no demo-subject recordings";
+  EXPECT_LT(r->report.fuzzy.distanceErrorPct, r->report.weinberg.distanceErrorPct) << r->table;
+}
+
+// Not one lucky run: the same at two nearby pulls (27 of 27 in the study).
+TEST(DemoSubject, RecommendedHoldsAtNearbyPulls) {
+  for (const double pull : {4.9, 5.1}) {
     TuneOptions o = recommendedOptions();
     o.objective.pullWeight = pull;
-    o.objective.smoothnessWeight = 3.0;
-    o.objective.transientWeight = 0.0;
     const auto r = runDemo(o);
     if (!r) GTEST_SKIP() << "no demo-subject recordings";
     EXPECT_LE(r->report.fuzzy.maxMeanErrorCm, 1.73) << "pull " << pull << "\n" << r->table;
     EXPECT_LE(r->report.fuzzy.distanceErrorPct, 1.4) << "pull " << pull << "\n" << r->table;
+    EXPECT_LT(r->report.fuzzy.distanceErrorPct, r->report.weinberg.distanceErrorPct) << "pull " << pull << "\n" << r->table;
   }
-}
-
-// The issue also asks for the fuzzy model ahead of Weinberg on the TOTAL distance
-// error. NOT MET at the time of writing: fuzzy 0.88 %, Weinberg 0.53 % -- Weinberg
-// only by cancellation (its 30 cm walks are over-estimated by ~15 cm a step and
-// its 90 cm walks under-estimated by ~15 cm; mean per-trial distance error 22.6 % against the
-// fuzzy model's 1.3 %). Still not met in session 3: over about 70 tunings the fuzzy
-// total came out 0.03-4 % short in 62 (steady steps of the validation walks inherit the
-// misfit of the neighbouring design walks; gait initiation pulls the 30 cm cells down);
-// see docs/tuning.md, "Why the validation total is low". Run with
-// --gtest_also_run_disabled_tests.
-TEST(DemoSubject, DISABLED_FuzzyAheadOfWeinbergOnTotalDistance) {
-  const auto r = runDemo();
-  if (!r) GTEST_SKIP() << "no demo-subject recordings";
-  EXPECT_LT(r->report.fuzzy.distanceErrorPct, r->report.weinberg.distanceErrorPct) << r->table;
 }

@@ -82,6 +82,8 @@ TEST(Smoothness, RecommendedOptionsAreTheDocumentedOnes) {
   EXPECT_TRUE(o.monotone);
   EXPECT_DOUBLE_EQ(o.objective.pullWeight, 5.0);
   EXPECT_FALSE(o.objective.huberDeltaCm.has_value());
-  EXPECT_DOUBLE_EQ(o.objective.smoothnessWeight, 0.0);
-  EXPECT_DOUBLE_EQ(o.objective.transientWeight, 1.0);
+  EXPECT_DOUBLE_EQ(o.objective.smoothnessWeight, 3.0);
+  EXPECT_DOUBLE_EQ(o.objective.transientWeight, 0.36);
+  EXPECT_EQ(o.ensemble, 8);
+  EXPECT_EQ(o.starts, 1);
 }
