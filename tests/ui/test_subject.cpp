@@ -536,6 +536,10 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(o.objective.smoothnessWeight, 3.0);
     QCOMPARE(o.objective.transientWeight, 0.0);
     QCOMPARE(o.starts, 4);
+    auto* ensemble = panel->findChild<QSpinBox*>(QStringLiteral("ensemble"));
+    QVERIFY(ensemble);
+    QVERIFY(!ensemble->isEnabled());  // multi-start keeps the best run, the ensemble their median: one or the other
+    QCOMPARE(o.ensemble, 1);
     panel->maxEvaluationsBox()->setValue(123);
     QTest::mouseClick(recommended, Qt::LeftButton);
     o = panel->options();
@@ -547,6 +551,9 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(o.objective.transientWeight, r.objective.transientWeight);
     QCOMPARE(o.objective.huberDeltaCm.has_value(), r.objective.huberDeltaCm.has_value());
     QCOMPARE(o.starts, r.starts);
+    QCOMPARE(o.ensemble, r.ensemble);
+    QVERIFY(ensemble->isEnabled());
+    QCOMPARE(starts->isEnabled(), r.ensemble == 1);
     QCOMPARE(QString::fromStdString(o.algorithm), QString::fromStdString(r.algorithm));
     QCOMPARE(o.maxEvaluations, r.maxEvaluations);
     QCOMPARE(o.map.freeFeet, r.map.freeFeet);

@@ -99,20 +99,31 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   smoothness_->setSpecialValueText(tr("off"));
   smoothness_->setValue(defaults.objective.smoothnessWeight);
   smoothness_->setToolTip(tr("Weight of the surface's roughness (mean squared second difference on a 12 x 12 grid "
-                             "over the steps' inputs). 3 with transient weight 0 steadies walks at the design lengths "
-                             "but over-estimates walks between them (docs/tuning.md)"));
+                             "over the steps' inputs): between the design walks the surface bends least "
+                             "(docs/tuning.md)"));
   starts_ = new QSpinBox(algoBox);
   starts_->setRange(1, 100);
   starts_->setValue(defaults.starts);
   starts_->setToolTip(tr("Multi-start: the whole search from the start and from N-1 random moves of it; the lowest "
                          "objective wins (limits are per start)"));
+  ensemble_ = new QSpinBox(algoBox);
+  ensemble_->setRange(1, 100);
+  ensemble_->setSpecialValueText(tr("off"));
+  ensemble_->setValue(defaults.ensemble);
+  ensemble_->setToolTip(tr("Ensemble: tune N members from the start and from small random moves of it, take their "
+                           "median surface and fit one model to it; one run's result moves with tiny changes, the "
+                           "median hardly does (limits are per member)"));
+  ensemble_->setObjectName(QStringLiteral("ensemble"));
+  // Multi-start keeps the best member, the ensemble their median: one or the other.
+  connect(ensemble_, &QSpinBox::valueChanged, this, [this](int n) { starts_->setEnabled(n == 1); });
+  connect(starts_, &QSpinBox::valueChanged, this, [this](int n) { ensemble_->setEnabled(n == 1); });
   transientWeight_->setObjectName(QStringLiteral("transientWeight"));
   smoothness_->setObjectName(QStringLiteral("smoothness"));
   starts_->setObjectName(QStringLiteral("starts"));
   recommended_ = new QPushButton(tr("Recommended"), algoBox);
   recommended_->setObjectName(QStringLiteral("recommended"));
-  recommended_->setToolTip(tr("The options recommended for design walks: rule search, monotone, pull 5 "
-                              "(stepfis tune --recommended)"));
+  recommended_->setToolTip(tr("The options recommended for design walks: rule search, monotone, pull 5, "
+                              "smoothness 3, transient weight 0.36, ensemble of 8 (stepfis tune --recommended)"));
   connect(recommended_, &QPushButton::clicked, this, &TuningPanel::setRecommended);
   auto* algoLayout = new QFormLayout(algoBox);
   algoLayout->addRow(tr("NLopt algorithm"), algorithm_);
@@ -121,6 +132,7 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   algoLayout->addRow(tr("transient-step weight"), transientWeight_);
   algoLayout->addRow(tr("surface smoothness"), smoothness_);
   algoLayout->addRow(tr("starts"), starts_);
+  algoLayout->addRow(tr("ensemble members"), ensemble_);
   algoLayout->addRow(recommended_);
 
   auto* limitBox = new QGroupBox(tr("Limits"), this);
@@ -213,6 +225,7 @@ tuning::TuneOptions TuningPanel::options() const {
   o.objective.transientWeight = transientWeight_->value();
   o.objective.smoothnessWeight = smoothness_->value();
   o.starts = starts_->value();
+  o.ensemble = o.starts > 1 ? 1 : ensemble_->value();
   o.objective.threads = 1;  // the other core stays with the window (and the rest of the machine)
   o.searchRules = rules_->isChecked();
   o.monotone = monotone_->isChecked();
@@ -232,6 +245,7 @@ void TuningPanel::setRecommended() {
   transientWeight_->setValue(r.objective.transientWeight);
   smoothness_->setValue(r.objective.smoothnessWeight);
   starts_->setValue(r.starts);
+  ensemble_->setValue(r.ensemble);
   rules_->setChecked(r.searchRules);
   monotone_->setChecked(r.monotone);
   maxEvals_->setValue(static_cast<int>(r.maxEvaluations));
@@ -310,11 +324,16 @@ void TuningPanel::onFinished() {
   } else {
     completed = true;
     progress_->setValue(1000);
-    status_->setText(tr("Done: J %1 -> %2 cm² in %3 evaluations, %4 s (%5). Apply or Discard.")
-                         .arg(fixed(out.result->startObjective, 3), fixed(out.result->finalObjective, 3))
-                         .arg(out.result->evaluations)
-                         .arg(out.result->seconds, 0, 'f', 1)
-                         .arg(QString::fromStdString(out.result->stopReason)));
+    const tuning::TuneResult& r = *out.result;
+    const QString ensemble = r.ensembleSpreadCm > 0.0
+                                 ? tr(" Members differ from their median by %1 cm RMS, the model by %2 cm.")
+                                       .arg(fixed(r.ensembleSpreadCm, 2), fixed(r.distillationErrorCm, 2))
+                                 : QString();
+    status_->setText(tr("Done: J %1 -> %2 cm² in %3 evaluations, %4 s (%5).%6 Apply or Discard.")
+                         .arg(fixed(r.startObjective, 3), fixed(r.finalObjective, 3))
+                         .arg(r.evaluations)
+                         .arg(r.seconds, 0, 'f', 1)
+                         .arg(QString::fromStdString(r.stopReason), ensemble));
     result_ = std::move(run);
   }
   fillComparison();

@@ -85,6 +85,7 @@ class TuningPanel : public QWidget {
   QDoubleSpinBox* transientWeight_;
   QDoubleSpinBox* smoothness_;
   QSpinBox* starts_;
+  QSpinBox* ensemble_;
   QPushButton* recommended_;
   QSpinBox* maxEvals_;
   QDoubleSpinBox* maxTime_;
