@@ -562,6 +562,26 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(o.seed, r.seed);
   }
 
+  void ensembleRunShowsItsMembersAndTheirMedian() {
+    openDemo();
+    TuningPanel* panel = window_->tuningPanel();
+    auto* ensemble = panel->findChild<QSpinBox*>(QStringLiteral("ensemble"));
+    QVERIFY(ensemble);
+    ensemble->setValue(3);
+    panel->maxEvaluationsBox()->setValue(200);
+    QCOMPARE(panel->options().ensemble, 3);
+    QStringList seen;
+    connect(panel, &TuningPanel::progressReported, this, [&] { seen.append(panel->statusLabel()->text()); });
+    QSignalSpy finished(panel, &TuningPanel::tuningFinished);
+    QVERIFY(panel->startTuning());
+    QVERIFY(finished.wait(120000));
+    QCOMPARE(finished.front().front().toBool(), true);
+    QVERIFY2(!seen.filter(QStringLiteral("member 3/3")).isEmpty(), qPrintable(seen.join(QLatin1Char('\n'))));
+    const QString done = panel->statusLabel()->text();
+    QVERIFY2(done.contains(QStringLiteral("from their median")), qPrintable(done));
+    QVERIFY(panel->hasResult());
+  }
+
   void cancelledTuningLeavesTheModelUnchanged() {
     openDemo();
     TuningPanel* panel = window_->tuningPanel();
