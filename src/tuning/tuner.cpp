@@ -306,20 +306,20 @@ double median(std::vector<double> v) {
 // 3.5 % long, the median 0.08 %).
 TrialData medianSurfaceTrial(const std::vector<Run>& members, const std::vector<std::pair<double, double>>& points,
                            const std::vector<std::vector<double>>& predicted) {
-  TrialData mean;
-  mean.name = "ensemble median";
-  mean.truth = TruthKind::TrueSteps;
+  TrialData target;
+  target.name = "ensemble median";
+  target.truth = TruthKind::TrueSteps;
   for (std::size_t p = 0; p < points.size(); ++p) {
     signal::StepFeatures f;
     f.frequencyHz = points[p].first;
     f.strengthG = points[p].second;
-    mean.steps.push_back(f);
+    target.steps.push_back(f);
     std::vector<double> at(members.size());
     for (std::size_t m = 0; m < members.size(); ++m) at[m] = predicted[m][p];
-    mean.targetCm.push_back(median(at));
+    target.targetCm.push_back(median(at));
   }
-  mean.matchedSteps = mean.stepCount();
-  return mean;
+  target.matchedSteps = target.stepCount();
+  return target;
 }
 
 // Fits one model to the members' median surface (TuneOptions::ensemble): a
@@ -332,13 +332,13 @@ Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, cons
   at.smoothnessGrid = options.distillGrid;
   const auto points = Objective::gather(trials, at);
   const auto predicted = predictAll(members, points);
-  const TrialData mean = medianSurfaceTrial(members, points, predicted);
+  const TrialData target = medianSurfaceTrial(members, points, predicted);
   std::size_t closest = 0;
   double spreadSum = 0.0;
   for (std::size_t m = 0; m < members.size(); ++m) {
-    const double d = rms(predicted[m], mean.targetCm);
+    const double d = rms(predicted[m], target.targetCm);
     spreadSum += d * d;
-    if (d < rms(predicted[closest], mean.targetCm)) closest = m;
+    if (d < rms(predicted[closest], target.targetCm)) closest = m;
   }
   spread = std::sqrt(spreadSum / static_cast<double>(members.size()));
 
@@ -348,12 +348,12 @@ Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, cons
   fit.searchRules = false;
   fit.starts = 1;
   fit.ensemble = 1;
-  Search search(start, {mean}, fit, progress, members[closest].x, members[closest].model);
+  Search search(start, {target}, fit, progress, members[closest].x, members[closest].model);
   search.report("fit to the members' median", true);
   (void)runRounds(search, fit, progress);
   Run out{search.model(), search.x(), 0.0, members[closest].ruleChanges, search.stopReason(), search.objective().evaluations()};
   const auto fitted = predictAll({out}, points);
-  error = rms(fitted.front(), mean.targetCm);
+  error = rms(fitted.front(), target.targetCm);
   return out;
 }
 
@@ -441,7 +441,8 @@ TuneResult tune(const fis::Engine& start, const std::vector<TrialData>& trials, 
   if (!check.ok()) throw std::logic_error("tuning produced an invalid model (a bug in the parameter map):\n" + check.summary());
   std::ostringstream note;
   note.precision(4);
-  note << "tuned by stepfis (" << options.algorithm << (options.searchRules ? " + rule search" : "") << ", "
+  note << "tuned by stepfis (" << options.algorithm << (options.searchRules ? " + rule search" : "")
+       << (isEnsemble ? ", fitted to the median of " + std::to_string(options.ensemble) + " members" : "") << ", "
        << result.evaluations << " evaluations, J " << result.startObjective << " -> " << result.finalObjective
        << " cm^2) on " << trials.size() << " trial(s)";
   result.model.metadata.provenance =
