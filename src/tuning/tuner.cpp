@@ -333,14 +333,14 @@ Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, cons
   const auto points = Objective::gather(trials, at);
   const auto predicted = predictAll(members, points);
   const TrialData target = medianSurfaceTrial(members, points, predicted);
-  std::size_t closest = 0;
+  std::vector<double> distance(members.size());
   double spreadSum = 0.0;
   for (std::size_t m = 0; m < members.size(); ++m) {
-    const double d = rms(predicted[m], target.targetCm);
-    spreadSum += d * d;
-    if (d < rms(predicted[closest], target.targetCm)) closest = m;
+    distance[m] = rms(predicted[m], target.targetCm);
+    spreadSum += distance[m] * distance[m];
   }
   spread = std::sqrt(spreadSum / static_cast<double>(members.size()));
+  const auto closest = static_cast<std::size_t>(std::min_element(distance.begin(), distance.end()) - distance.begin());
 
   TuneOptions fit = options;
   fit.objective = ObjectiveOptions{};
