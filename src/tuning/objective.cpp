@@ -24,30 +24,38 @@ double quantile(std::vector<double> v, double p) {
 
 std::vector<std::pair<double, double>> Objective::gather(const std::vector<TrialData>& trials, const ObjectiveOptions& options) {
   std::vector<std::pair<double, double>> in;
+  for (const TrialData& t : trials)
+    for (const signal::StepFeatures& s : t.steps) in.emplace_back(s.frequencyHz, s.strengthG);
+  if (options.smoothnessWeight > 0.0) {
+    const auto grid = inputGrid(trials, options.smoothnessGrid);
+    in.insert(in.end(), grid.begin(), grid.end());
+  }
+  return in;
+}
+
+std::vector<std::pair<double, double>> Objective::inputGrid(const std::vector<TrialData>& trials, int n) {
+  if (n < 3 || n > 200)  // checked before the grid is allocated
+    throw TrainingDataError("the smoothness grid must have 3 to 200 points a side, got " + std::to_string(n));
   std::vector<double> f;
   std::vector<double> g;
   for (const TrialData& t : trials)
     for (std::size_t i = 0; i < t.steps.size(); ++i) {
-      const signal::StepFeatures& s = t.steps[i];
-      in.emplace_back(s.frequencyHz, s.strengthG);
       const bool hasTarget = i < t.targetCm.size() && !std::isnan(t.targetCm[i]);
       if (hasTarget || t.truth == TruthKind::DistanceOnly) {
-        f.push_back(s.frequencyHz);
-        g.push_back(s.strengthG);
+        f.push_back(t.steps[i].frequencyHz);
+        g.push_back(t.steps[i].strengthG);
       }
     }
-  const int n = options.smoothnessGrid;
-  if (options.smoothnessWeight > 0.0 && (n < 3 || n > 200))  // checked before the grid is allocated
-    throw TrainingDataError("the smoothness grid must have 3 to 200 points a side, got " + std::to_string(n));
-  if (options.smoothnessWeight > 0.0 && f.size() >= 2) {
-    const double f0 = quantile(f, 0.02), f1 = quantile(f, 0.98);
-    const double g1 = quantile(g, 0.98);
-    const double g0 = std::max(quantile(g, 0.02), 1e-3 * g1);  // geometric spacing needs g0 > 0
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        in.emplace_back(f0 + (f1 - f0) * i / (n - 1), g0 * std::pow(g1 / g0, static_cast<double>(j) / (n - 1)));
-  }
-  return in;
+  std::vector<std::pair<double, double>> grid;
+  if (f.size() < 2) return grid;
+  const double f0 = quantile(f, 0.02), f1 = quantile(f, 0.98);
+  const double g1 = quantile(g, 0.98);
+  const double g0 = std::max(quantile(g, 0.02), 1e-3 * g1);  // geometric spacing needs g0 > 0
+  grid.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      grid.emplace_back(f0 + (f1 - f0) * i / (n - 1), g0 * std::pow(g1 / g0, static_cast<double>(j) / (n - 1)));
+  return grid;
 }
 
 double Objective::roughness(std::span<const double> grid) const noexcept {

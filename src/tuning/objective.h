@@ -72,10 +72,15 @@ class Objective {
   [[nodiscard]] std::size_t stepCount() const noexcept { return stepCount_; }
 
   // The (frequency, strength) points J evaluates the model at: every step of
-  // the trials, then, with smoothnessWeight > 0, the smoothness grid's points
-  // (row-major, frequency fastest). Also the ensemble's distillation points.
+  // the trials, then, with smoothnessWeight > 0, inputGrid(trials, smoothnessGrid).
   [[nodiscard]] static std::vector<std::pair<double, double>> gather(const std::vector<TrialData>& trials,
                                                                      const ObjectiveOptions& options);
+  // An n x n grid over the inputs of the steps with a target (or of
+  // distance-only trials): frequency linearly, strength geometrically, each
+  // from its 2nd to its 98th percentile; row-major, frequency fastest. Empty
+  // with fewer than 2 such steps. Throws TrainingDataError unless 3 <= n <= 200.
+  // The smoothness term's grid, and the ensemble's fit (TuneOptions::ensemble).
+  [[nodiscard]] static std::vector<std::pair<double, double>> inputGrid(const std::vector<TrialData>& trials, int n);
 
  private:
   struct DistanceTrial {

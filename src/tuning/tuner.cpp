@@ -72,7 +72,7 @@ class Search {
     startObjective_ = best_;
   }
 
-  // A search from a given point (the ensemble's fit, its scoring): `model`
+  // A search from a given point (the ensemble's fit): `model`
   // has the starting model's structure (its rule table may differ) and `x` is
   // its vector in this map.
   Search(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options, ProgressSink& progress,
@@ -274,16 +274,12 @@ struct Run {
   long evaluations = 0;
 };
 
-// Each model's step length at each point (models x points).
-std::vector<std::vector<double>> predictAll(const std::vector<Run>& runs, const std::vector<std::pair<double, double>>& points) {
-  std::vector<std::vector<double>> out;
-  out.reserve(runs.size());
-  for (const Run& r : runs) {
-    fis::Evaluator ev(r.model, fis::AssumeValid{});
-    auto& row = out.emplace_back();
-    row.reserve(points.size());
-    for (const auto& [f, g] : points) row.push_back(ev.stepLength(f, g));
-  }
+// A model's step length at each point.
+std::vector<double> predict(const fis::Engine& model, const std::vector<std::pair<double, double>>& points) {
+  fis::Evaluator ev(model, fis::AssumeValid{});
+  std::vector<double> out;
+  out.reserve(points.size());
+  for (const auto& [f, g] : points) out.push_back(ev.stepLength(f, g));
   return out;
 }
 
@@ -327,11 +323,11 @@ TrialData medianSurfaceTrial(const std::vector<Run>& members, const std::vector<
 // that member's rules kept. Fills `spread` and `error` (RMS, cm).
 Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, const std::vector<Run>& members,
             const TuneOptions& options, ProgressSink& progress, double& spread, double& error) {
-  ObjectiveOptions at;
-  at.smoothnessWeight = 1.0;  // only to have gather() add its grid
-  at.smoothnessGrid = options.distillGrid;
-  const auto points = Objective::gather(trials, at);
-  const auto predicted = predictAll(members, points);
+  auto points = Objective::gather(trials, ObjectiveOptions{});  // the steps
+  const auto grid = Objective::inputGrid(trials, options.distillGrid);
+  points.insert(points.end(), grid.begin(), grid.end());
+  std::vector<std::vector<double>> predicted;  // members x points
+  for (const Run& m : members) predicted.push_back(predict(m.model, points));
   const TrialData target = medianSurfaceTrial(members, points, predicted);
   std::vector<double> distance(members.size());
   double spreadSum = 0.0;
@@ -352,8 +348,7 @@ Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, cons
   search.report("fit to the members' median", true);
   (void)runRounds(search, fit, progress);
   Run out{search.model(), search.x(), 0.0, members[closest].ruleChanges, search.stopReason(), search.objective().evaluations()};
-  const auto fitted = predictAll({out}, points);
-  error = rms(fitted.front(), target.targetCm);
+  error = rms(predict(out.model, points), target.targetCm);
   return out;
 }
 
@@ -415,18 +410,17 @@ TuneResult tune(const fis::Engine& start, const std::vector<TrialData>& trials, 
   }
   // Multi-start (and a cancelled ensemble) keeps the lowest J found.
   Run best = *std::min_element(done.begin(), done.end(), [](const Run& a, const Run& b) { return a.objective < b.objective; });
+  const ParameterMap map(start, options.map);
   if (isEnsemble && done.size() > 1 && !progress.cancelled()) {
     ProgressSink& sink = subSink(runs, "");
     best = distill(start, trials, done, options, sink, result.ensembleSpreadCm, result.distillationErrorCm);
-    NullProgress quiet;
-    Search scorer(start, trials, options, quiet, best.x, best.model);  // J of the fit on the subject's own trials
-    best.objective = scorer.startObjective();
+    Objective j(trials, options.objective);  // J of the fit on the subject's own trials
+    best.objective = j.dataLoss(best.model) + j.pull(best.x, map.initial(), map.lowerBounds(), map.upperBounds());
     evaluations += best.evaluations;
   }
   result.cancelled = progress.cancelled();
   if (result.cancelled) best.stopReason = "cancelled";
 
-  const ParameterMap map(start, options.map);
   result.model = std::move(best.model);
   result.ruleChanges = best.ruleChanges;
   result.parameters = best.x;
