@@ -3,6 +3,8 @@ add_executable(stepfis
   main.cpp
   cli_args.cpp
   commands.cpp
+  subject_args.cpp
+  tuning_trials.cpp
   cmd_eval.cpp
   cmd_surface.cpp
   cmd_convert.cpp
@@ -16,4 +18,6 @@ add_executable(stepfis
   cmd_calibrate.cpp
   cmd_pdr.cpp
 )
-target_link_libraries(stepfis PRIVATE stepfis_core stepfis_warnings stepfis_sanitizers)
+target_link_libraries(stepfis PRIVATE
+  stepfis_fis stepfis_signal stepfis_io stepfis_subject stepfis_pdr stepfis_tuning stepfis_export stepfis_sim
+  stepfis_warnings stepfis_sanitizers)

@@ -12,7 +12,7 @@
 #include "cli/commands.h"
 #include "io/recording_reader.h"
 #include "io/subject_profile.h"
-#include "signal/calibrate_recording.h"
+#include "subject/calibrate_recording.h"
 #include "signal/calibration_fit.h"
 
 namespace stepfis::cli {
@@ -61,10 +61,8 @@ int cmdCalibrate(const std::vector<std::string>& argv) {
   const bool dryRun = args.flag("dry-run");
 
   const io::Recording rec = io::readRecording(args.positionals()[1]);
-  const std::string wantKind = triad == "accel" ? "accel-calibration" : "gyro-calibration";
-  if (rec.info.kind != wantKind)
-    throw std::runtime_error(rec.jsonPath.string() + ": kind is '" + rec.info.kind + "', but 'calibrate " + triad +
-                             "' needs a recording of kind '" + wantKind + "'");
+  const subject::CalibrationTriad which = triad == "accel" ? subject::CalibrationTriad::Accel : subject::CalibrationTriad::Gyro;
+  subject::checkCalibrationKind(rec, which);
 
   // Read the profile before the (slower) fit so a broken profile fails first.
   const bool exists = std::filesystem::exists(profilePath);
@@ -79,8 +77,7 @@ int cmdCalibrate(const std::vector<std::string>& argv) {
                  rec.info.subject.c_str(), profile.id.c_str());
   for (const auto& w : rec.warnings) std::fprintf(stderr, "stepfis calibrate: warning: %s: %s\n", w.where.c_str(), w.message.c_str());
 
-  const signal::RecordingCalibration result =
-      signal::calibrateRecording(rec, triad == "accel" ? signal::CalibrationTriad::Accel : signal::CalibrationTriad::Gyro);
+  const subject::RecordingCalibration result = subject::calibrateRecording(rec, which);
   const signal::CalibrationFit& fit = result.fit;
   const double rate = result.sampleRateHz;
   const double reference = result.reference;

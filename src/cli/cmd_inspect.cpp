@@ -8,23 +8,33 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/subject_args.h"
 #include "io/recording_reader.h"
 #include "signal/mounting.h"
+#include "signal/sample_rate.h"
+#include "subject/resolve.h"
 
 namespace stepfis::cli {
 
 namespace {
 
 constexpr const char* kInspectHelp =
-    "usage: stepfis inspect RECORDING [--json]\n"
+    "usage: stepfis inspect RECORDING [--profile P] [--sensor-to-body AXES] [--json]\n"
     "\n"
     "Reads a stepfis-trial/1 recording (RECORDING is the .csv, the .json or the\n"
     "stem) and prints the sidecar summary, sample count, duration, sample rate\n"
-    "(nominal and measured from t), the mounting (the sidecar's sensor_to_body, or\n"
-    "the estimate with its quality when the sidecar has none) and every warning the\n"
-    "reader found (gaps, saturation, a rate off nominal, ...). A recording that\n"
+    "(nominal, and measured from t as 1 / the median time step), the mounting as\n"
+    "steps/pdr/tune resolve it (--sensor-to-body, else the sidecar's, else the\n"
+    "profile's, else estimated with its quality) and every warning the reader and\n"
+    "the mounting found (gaps, saturation, a rate off nominal, ...). A recording that\n"
     "breaks the format is refused with the file, line or field and what is wrong\n"
     "(exit 1). --json prints the same as one JSON object.\n";
+
+std::string fmtRate(double hz) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", hz);
+  return buf;
+}
 
 std::string vec(const signal::Vec3& v) {
   char buf[96];
@@ -34,70 +44,85 @@ std::string vec(const signal::Vec3& v) {
 
 }  // namespace
 
+namespace {
+
+nlohmann::json estimateJson(const signal::MountingEstimate& e) {
+  // The two cues forward is decided from; far apart = an unreliable forward (forward_quality says so too).
+  const double cuesApartDeg = signal::angleBetweenDeg(e.accelForwardInSensor, e.gyroForwardInSensor);
+  return {{"source", "estimated"},
+          {"nearest_axis_aligned", e.nearest.text},
+          {"nearest_axis_aligned_deg", e.nearest.angleDeg},
+          {"residual_euler_deg", {{"roll", e.nearest.residualEulerDeg[0]}, {"pitch", e.nearest.residualEulerDeg[1]}, {"yaw", e.nearest.residualEulerDeg[2]}}},
+          {"up_in_sensor", e.upInSensor},
+          {"forward_in_sensor", e.forwardInSensor},
+          {"forward_cues", {{"accelerometer", e.accelForwardInSensor}, {"gyroscope", e.gyroForwardInSensor}, {"apart_deg", cuesApartDeg}}},
+          {"euler_zyx_deg", {{"roll", e.eulerDeg[0]}, {"pitch", e.eulerDeg[1]}, {"yaw", e.eulerDeg[2]}}},
+          {"gravity_source", e.gravitySource},
+          {"walking_s", e.walkingSeconds},
+          {"quiet_s", e.quietSeconds},
+          {"step_frequency_hz", e.stepFrequencyHz},
+          {"gravity_quality", e.gravityQuality},
+          {"forward_quality", e.forwardQuality},
+          {"sign_quality", e.signQuality},
+          {"confidence", e.confidence},
+          {"notes", e.notes}};
+}
+
+std::string estimateText(const signal::MountingEstimate& e) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "estimated (no sensor_to_body given): nearest axis-aligned %s, %.1f deg from the estimate\n"
+                "  the estimate from %s: roll %.1f, pitch %.1f, yaw %.1f deg\n"
+                "  up in sensor axes %s, forward %s (cues: accelerometer %s, gyroscope %s)\n"
+                "  gravity from %s; %.0f s of walking at %.2f steps/s\n"
+                "  quality: gravity %.2f, forward %.2f, sign %.2f; confidence %.2f",
+                e.nearest.text.c_str(), e.nearest.angleDeg, e.nearest.text.c_str(), e.nearest.residualEulerDeg[0],
+                e.nearest.residualEulerDeg[1], e.nearest.residualEulerDeg[2], vec(e.upInSensor).c_str(),
+                vec(e.forwardInSensor).c_str(), vec(e.accelForwardInSensor).c_str(), vec(e.gyroForwardInSensor).c_str(),
+                e.gravitySource.c_str(), e.walkingSeconds, e.stepFrequencyHz, e.gravityQuality, e.forwardQuality,
+                e.signQuality, e.confidence);
+  std::string text = buf;
+  for (const auto& note : e.notes) text += "\n  note: " + note;
+  return text;
+}
+
+}  // namespace
+
 int cmdInspect(const std::vector<std::string>& argv) {
-  const Args args(argv, {}, {"json"});
+  const Args args(argv, {"profile", "sensor-to-body"}, {"json"});
   if (args.help()) {
     std::fputs(kInspectHelp, stdout);
     return 0;
   }
   args.expectPositionals({"RECORDING"});
+  const subject::Subject who = subjectFromArgs(args);
   const io::Recording rec = io::readRecording(args.positionals()[0]);
   const auto& info = rec.info;
   const std::size_t n = rec.samples.size();
   const double duration = n > 1 ? rec.samples.back().t - rec.samples.front().t : 0.0;
-  const double measuredRate = n > 1 && duration > 0.0 ? static_cast<double>(n - 1) / duration : 0.0;
-  const double rate = info.sampleRateHz.value_or(measuredRate);
+  const std::optional<double> measuredRate = signal::rateFromTimestamps(rec.samples);
 
+  // The mounting exactly as `steps`, `pdr` and `tune` resolve it.
   nlohmann::json mounting;
   std::string mountingText;
-  const bool calibrationKind = info.kind == "accel-calibration" || info.kind == "gyro-calibration";
-  if (calibrationKind && !info.sensorToBody) {
+  std::vector<std::string> setupWarnings;
+  if (io::isCalibration(info.kind) && !info.sensorToBody && !who.overrides.sensorToBody) {
     mounting = {{"source", "none"}, {"reason", "calibration recording"}};
-    mountingText = "not given, not estimated (a " + info.kind + " recording: poses and rotations, no gait)";
+    mountingText = "not given, not estimated (a " + std::string(io::recordingKindName(info.kind)) +
+                   " recording: poses and rotations, no gait)";
   } else {
     try {
-      const signal::MountingChoice m = signal::chooseMounting(info.sensorToBody, rec.samples, rate);
-      if (!m.estimated) {
-        mounting = {{"source", "sidecar"}, {"sensor_to_body", *info.sensorToBody}};
-        mountingText = *info.sensorToBody + " (from the sidecar)";
+      const subject::RecordingSetup setup = subject::resolveRecording(rec, who);
+      const signal::Mounting& m = setup.mounting;
+      const std::string source(signal::mountingSourceName(m.source));
+      if (m.estimate) {
+        mounting = estimateJson(*m.estimate);
+        mountingText = estimateText(*m.estimate);
       } else {
-        const auto& e = *m.estimate;
-        // The two cues forward is the mean of; far apart = an unreliable forward (forward_quality says so too).
-        const double cuesApartDeg = signal::angleBetweenDeg(e.accelForwardInSensor, e.gyroForwardInSensor);
-        mounting = {{"source", "estimated"},
-                    {"nearest_axis_aligned", e.nearest.text},
-                    {"nearest_axis_aligned_deg", e.nearest.angleDeg},
-                    {"residual_euler_deg", {{"roll", e.nearest.residualEulerDeg[0]}, {"pitch", e.nearest.residualEulerDeg[1]}, {"yaw", e.nearest.residualEulerDeg[2]}}},
-                    {"up_in_sensor", e.upInSensor},
-                    {"forward_in_sensor", e.forwardInSensor},
-                    {"forward_cues", {{"accelerometer", e.accelForwardInSensor},
-                                      {"gyroscope", e.gyroForwardInSensor},
-                                      {"apart_deg", cuesApartDeg}}},
-                    {"euler_zyx_deg", {{"roll", e.eulerDeg[0]}, {"pitch", e.eulerDeg[1]}, {"yaw", e.eulerDeg[2]}}},
-                    {"gravity_source", e.gravitySource},
-                    {"walking_s", e.walkingSeconds},
-                    {"quiet_s", e.quietSeconds},
-                    {"step_frequency_hz", e.stepFrequencyHz},
-                    {"gravity_quality", e.gravityQuality},
-                    {"forward_quality", e.forwardQuality},
-                    {"sign_quality", e.signQuality},
-                    {"confidence", e.confidence},
-                    {"notes", e.notes}};
-        char buf[512];
-        std::snprintf(buf, sizeof buf,
-                      "estimated (no sensor_to_body in the sidecar): nearest axis-aligned %s, %.1f deg from the estimate\n"
-                      "  the estimate from %s: roll %.1f, pitch %.1f, yaw %.1f deg\n"
-                      "  up in sensor axes %s, forward %s (cues: accelerometer %s, gyroscope %s)\n"
-                      "  gravity from %s; %.0f s of walking at %.2f steps/s\n"
-                      "  quality: gravity %.2f, forward %.2f, sign %.2f; confidence %.2f",
-                      e.nearest.text.c_str(), e.nearest.angleDeg, e.nearest.text.c_str(), e.nearest.residualEulerDeg[0],
-                      e.nearest.residualEulerDeg[1], e.nearest.residualEulerDeg[2], vec(e.upInSensor).c_str(),
-                      vec(e.forwardInSensor).c_str(), vec(e.accelForwardInSensor).c_str(),
-                      vec(e.gyroForwardInSensor).c_str(), e.gravitySource.c_str(), e.walkingSeconds,
-                      e.stepFrequencyHz, e.gravityQuality, e.forwardQuality, e.signQuality, e.confidence);
-        mountingText = buf;
-        for (const auto& note : e.notes) mountingText += "\n  note: " + note;
+        mounting = {{"source", source}, {"sensor_to_body", m.text()}};
+        mountingText = m.text() + " (from the " + source + ")";
       }
+      setupWarnings.assign(setup.warnings.begin() + static_cast<std::ptrdiff_t>(rec.warnings.size()), setup.warnings.end());
     } catch (const std::invalid_argument& e) {
       mounting = {{"source", "unknown"}, {"error", e.what()}};
       mountingText = std::string("unknown: ") + e.what();
@@ -112,18 +137,19 @@ int cmdInspect(const std::vector<std::string>& argv) {
     j["samples"] = n;
     j["duration_s"] = duration;
     j["nominal_rate_hz"] = info.sampleRateHz ? nlohmann::json(*info.sampleRateHz) : nlohmann::json(nullptr);
-    j["measured_rate_hz"] = measuredRate;
+    j["measured_rate_hz"] = measuredRate ? nlohmann::json(*measuredRate) : nlohmann::json(nullptr);
     j["has_magnetometer"] = rec.hasMagnetometer;
     j["mounting"] = mounting;
     nlohmann::json w = nlohmann::json::array();
     for (const auto& x : rec.warnings) w.push_back({{"where", x.where}, {"message", x.message}});
+    for (const auto& x : setupWarnings) w.push_back({{"where", rec.stem()}, {"message", x}});
     j["warnings"] = w;
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
   std::printf("recording %s (+ %s)\n", rec.csvPath.string().c_str(), rec.jsonPath.filename().string().c_str());
   std::printf("subject:   %s\n", info.subject.c_str());
-  std::printf("kind:      %s\n", info.kind.c_str());
+  std::printf("kind:      %s\n", std::string(io::recordingKindName(info.kind)).c_str());
   if (info.markerStepLengthCm) std::printf("markers:   %.1f cm steps\n", *info.markerStepLengthCm);
   if (info.cadenceHz) std::printf("cadence:   %.3g Hz (imposed)\n", *info.cadenceHz);
   if (info.referenceStepCount) std::printf("reference: %d steps\n", *info.referenceStepCount);
@@ -140,13 +166,15 @@ int cmdInspect(const std::vector<std::string>& argv) {
   if (!info.notes.empty()) std::printf("notes:     %s\n", info.notes.c_str());
   std::printf("samples:   %zu%s\n", n, rec.hasMagnetometer ? " (with magnetometer)" : "");
   std::printf("duration:  %.3f s\n", duration);
+  const std::string measuredText = measuredRate ? fmtRate(*measuredRate) + " Hz measured from t" : "not measurable from t";
   if (info.sampleRateHz)
-    std::printf("rate:      %.6g Hz nominal, %.6g Hz measured from t\n", *info.sampleRateHz, measuredRate);
+    std::printf("rate:      %s Hz nominal, %s\n", fmtRate(*info.sampleRateHz).c_str(), measuredText.c_str());
   else
-    std::printf("rate:      %.6g Hz measured from t (no sample_rate_hz in the sidecar)\n", measuredRate);
+    std::printf("rate:      %s (no sample_rate_hz in the sidecar)\n", measuredText.c_str());
   std::printf("mounting:  %s\n", mountingText.c_str());
-  std::printf("warnings:  %zu\n", rec.warnings.size());
+  std::printf("warnings:  %zu\n", rec.warnings.size() + setupWarnings.size());
   for (const auto& w : rec.warnings) std::printf("  %s: %s\n", w.where.c_str(), w.message.c_str());
+  for (const auto& w : setupWarnings) std::printf("  %s\n", w.c_str());
   return 0;
 }
 

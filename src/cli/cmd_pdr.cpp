@@ -11,20 +11,20 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
-#include "fis/paper_model.h"
+#include "cli/subject_args.h"
 #include "io/atomic_file.h"
-#include "io/model_file.h"
 #include "io/recording_reader.h"
-#include "io/subject_profile.h"
 #include "pdr/run_pdr.h"
 #include "signal/mounting.h"
+#include "subject/subject.h"
 
 namespace stepfis::cli {
 
 namespace {
 
 constexpr const char* kPdrHelp = R"(usage: stepfis pdr RECORDING [--profile P] [--model M] [--length fuzzy|weinberg|truth]
-                   [--weinberg-k K] [--gyro-range-dps R] [--out TRACK.csv] [--json] [--bouts]
+                   [--weinberg-k K] [--sensor-to-body AXES] [--gyro-range-dps R]
+                   [--out TRACK.csv] [--json] [--bouts]
 
 Runs the paper's pedestrian dead reckoning over a recording (RECORDING is the
 .csv, the .json or the stem): the step-detection chain, the gyro bias from the
@@ -45,10 +45,11 @@ per step), a start that is not straight, gaps, steps outside the model.
                      the sidecar has no sensor_to_body), model, Weinberg K
   --model M          step-length model (.json or .fis); default: the profile's,
                      else the built-in paper-target-subject model
-  --length SRC       fuzzy (default) | weinberg (K from --weinberg-k or the
-                     profile) | truth (the sidecar's true_steps: checks heading
-                     apart from step length)
+  --length SRC       fuzzy (default) | weinberg (K from --weinberg-k, else the
+                     profile's, else 69) | truth (the sidecar's true_steps:
+                     checks heading apart from step length)
   --weinberg-k K     Weinberg's K, cm per g^(1/4)
+  --sensor-to-body S mounting, e.g. +z,-y,+x (overrides sidecar and profile)
   --gyro-range-dps R the gyro's full-scale range: samples at it are saturated
                      (identical raw values >= 30 deg/s for 3 samples always are)
   --out TRACK.csv    write the track (one row per step) atomically
@@ -72,7 +73,8 @@ nlohmann::json optionalJson(const std::optional<double>& v) { return v ? nlohman
 }  // namespace
 
 int cmdPdr(const std::vector<std::string>& argv) {
-  const Args args(argv, {"profile", "model", "length", "weinberg-k", "gyro-range-dps", "out"}, {"json", "bouts"});
+  const Args args(argv, {"profile", "model", "length", "weinberg-k", "sensor-to-body", "gyro-range-dps", "out"},
+                  {"json", "bouts"});
   if (args.help()) {
     std::fputs(kPdrHelp, stdout);
     return 0;
@@ -83,27 +85,13 @@ int cmdPdr(const std::vector<std::string>& argv) {
     throw UsageError("--length must be fuzzy, weinberg or truth, not '" + lengthSource + "'");
   const auto gyroRange = args.optionalNumber("gyro-range-dps");
   if (gyroRange && !(*gyroRange > 0.0)) throw UsageError("--gyro-range-dps must be positive");
-  const auto kArg = args.optionalNumber("weinberg-k");
 
-  std::optional<io::SubjectProfile> profile;
-  std::filesystem::path profilePath;
-  if (auto p = args.get("profile")) {
-    profilePath = *p;
-    profile = io::loadProfile(profilePath);
-  }
+  const subject::Subject who = subjectFromArgs(args);
   const io::Recording rec = io::readRecording(args.positionals()[0]);
 
   pdr::PdrOptions options;
   std::vector<std::string> notes;
-  if (profile) {
-    options.calibration = profile->calibration;
-    if (!rec.info.sensorToBody && profile->sensorToBody) {
-      options.mounting = signal::parseSensorToBody(*profile->sensorToBody);
-      options.mountingLabel = "profile";
-    }
-  } else {
-    notes.push_back("no --profile: identity sensor calibration");
-  }
+  if (!who.profile) notes.push_back("no --profile: identity sensor calibration");
   options.pdr.gyroRangeDps = gyroRange;
 
   std::optional<pdr::StepLengthModel> model;
@@ -114,24 +102,19 @@ int cmdPdr(const std::vector<std::string>& argv) {
       throw UsageError(std::string("--length truth: ") + e.what());
     }
   } else if (lengthSource == "weinberg") {
-    const std::optional<double> k = kArg ? kArg : (profile ? profile->weinbergK : std::nullopt);
-    if (!k) throw UsageError("--length weinberg needs --weinberg-k or a profile with weinberg_k");
+    const subject::Sourced<double> k = subject::resolveWeinbergK(who);
     char buf[64];
-    std::snprintf(buf, sizeof buf, "Weinberg K = %.4g cm", *k);
-    model = pdr::StepLengthModel::weinberg(*k, buf);
+    std::snprintf(buf, sizeof buf, "Weinberg K = %.4g cm", k.value);
+    std::string label = buf;
+    if (k.source == subject::ValueSource::Default) label += " (the default: no --weinberg-k, no weinberg_k in a profile)";
+    model = pdr::StepLengthModel::weinberg(k.value, label);
   } else {
-    std::filesystem::path modelPath;
-    if (auto m = args.get("model"))
-      modelPath = *m;
-    else if (profile && !profile->model.empty())
-      modelPath = io::resolveProfilePath(profilePath, profile->model);
-    if (modelPath.empty())
-      model = pdr::StepLengthModel::fuzzy(fis::paperTargetSubjectModel(), "fuzzy: built-in paper-target-subject model");
-    else
-      model = pdr::StepLengthModel::fuzzy(io::loadModel(modelPath), "fuzzy: " + modelPath.string());
+    subject::ModelChoice m = subject::resolveModel(who);
+    const std::string label = m.file.empty() ? "fuzzy: built-in paper-target-subject model" : "fuzzy: " + m.file.string();
+    model = pdr::StepLengthModel::fuzzy(std::move(m.engine), label);
   }
 
-  const pdr::PdrResult r = pdr::runPdr(rec, std::move(*model), options);
+  const pdr::PdrResult r = pdr::runPdr(rec, who, std::move(*model), options);
   std::vector<pdr::BoutHeading> bouts;
   if (args.flag("bouts")) {
     if (rec.info.trueSteps.empty()) throw UsageError("--bouts: the recording has no true_steps");
@@ -144,7 +127,7 @@ int cmdPdr(const std::vector<std::string>& argv) {
     j["recording"] = rec.csvPath.string();
     j["length_model"] = r.lengthModel;
     j["sample_rate_hz"] = r.sampleRateHz;
-    j["mounting_source"] = r.mountingSource;
+    j["mounting_source"] = std::string(signal::mountingSourceName(r.mounting.source));
     j["gyro_bias"] = {{"source", biasText(r.biasSource)}, {"bias_dps", r.bias.biasDps}, {"static_s", r.bias.staticSeconds}};
     j["step_count"] = r.steps.size();
     j["reference_step_count"] = r.referenceStepCount ? nlohmann::json(*r.referenceStepCount) : nlohmann::json(nullptr);
@@ -185,7 +168,7 @@ int cmdPdr(const std::vector<std::string>& argv) {
 
   std::printf("recording:  %s\n", rec.csvPath.string().c_str());
   std::printf("length:     %s\n", r.lengthModel.c_str());
-  std::printf("mounting:   %s; %.6g Hz\n", r.mountingSource.c_str(), r.sampleRateHz);
+  std::printf("mounting:   %s; %.6g Hz\n", std::string(signal::mountingSourceName(r.mounting.source)).c_str(), r.sampleRateHz);
   if (r.biasSource == pdr::BiasSource::StaticStart)
     std::printf("gyro bias:  [%+.4f %+.4f %+.4f] deg/s from %.2f s of quiet standing before the walk\n", r.bias.biasDps[0],
                 r.bias.biasDps[1], r.bias.biasDps[2], r.bias.staticSeconds);

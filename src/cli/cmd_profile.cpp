@@ -7,6 +7,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "signal/mounting.h"
 #include "io/io_error.h"
 #include "io/subject_profile.h"
 
@@ -59,7 +60,13 @@ int profileNew(const std::vector<std::string>& argv) {
   p.massKg = positive("mass-kg");
   p.legLengthCm = positive("leg-length-cm");
   if (auto m = args.get("model")) p.model = *m;
-  if (auto s = args.get("sensor-to-body")) p.sensorToBody = *s;  // validated by saveProfile
+  if (auto s = args.get("sensor-to-body")) {
+    try {
+      p.sensorToBody = signal::parseSensorToBody(*s);
+    } catch (const signal::MountingError& e) {
+      throw UsageError(std::string("--sensor-to-body: ") + e.what());
+    }
+  }
   std::error_code ec;
   if (std::filesystem::exists(out, ec) && !args.flag("force"))
     throw UsageError(out.string() + " exists; use --force to overwrite it");
@@ -97,7 +104,7 @@ int profileShow(const std::vector<std::string>& argv) {
   std::printf("mass:           %s\n", opt(p.massKg, "kg").c_str());
   std::printf("leg length:     %s\n", opt(p.legLengthCm, "cm").c_str());
   std::printf("sample rate:    %s\n", opt(p.sampleRateHz, "Hz").c_str());
-  std::printf("sensor_to_body: %s\n", p.sensorToBody ? p.sensorToBody->c_str() : "- (per recording, or estimated)");
+  std::printf("sensor_to_body: %s\n", p.sensorToBody ? signal::formatSensorToBody(*p.sensorToBody).value_or("?").c_str() : "- (per recording, or estimated)");
   std::printf("weinberg K:     %s\n", opt(p.weinbergK, "").c_str());
   if (p.model.empty()) {
     std::printf("model:          -\n");

@@ -8,6 +8,8 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/subject_args.h"
+#include "cli/tuning_trials.h"
 #include "fis/validation.h"
 #include "io/atomic_file.h"
 #include "io/model_file.h"
@@ -18,8 +20,7 @@
 
 namespace stepfis::cli {
 
-std::vector<tuning::TrialData> loadTuningTrials(const io::SubjectProfile& profile, const std::filesystem::path& profileFile,
-                                                const std::vector<std::string>& explicitTrials, bool verbose);
+
 
 namespace {
 
@@ -42,10 +43,22 @@ constexpr const char* kReportHelp =
     "                   fitted on these same trials and the report says so)\n"
     "  --quiet          no warnings from the signal chain on stderr\n";
 
+// What the report says of its K, by where it came from.
+std::string weinbergKNote(subject::ValueSource source) {
+  switch (source) {
+    case subject::ValueSource::Option: return "Weinberg K given on the command line.";
+    case subject::ValueSource::Profile: return "Weinberg K from the profile.";
+    case subject::ValueSource::Fitted:
+      return "The profile has no weinberg_k: K was fitted on these same trials (in-sample, so Weinberg is favoured).";
+    default: break;
+  }
+  return "The profile has no weinberg_k and K could not be fitted on these trials: the default K.";
+}
+
 }  // namespace
 
 int cmdReport(const std::vector<std::string>& argv) {
-  const Args args(argv, {"profile", "model", "out", "weinberg-k"}, {"json", "csv", "quiet"});
+  const Args args(argv, {"profile", "sensor-to-body", "model", "out", "weinberg-k"}, {"json", "csv", "quiet"});
   if (args.help()) {
     std::fputs(kReportHelp, stdout);
     return 0;
@@ -53,7 +66,8 @@ int cmdReport(const std::vector<std::string>& argv) {
   if (args.flag("json") && args.flag("csv")) throw UsageError("give --json or --csv, not both");
   const std::filesystem::path profileFile = args.require("profile");
   const std::string modelPath = args.require("model");
-  const io::SubjectProfile profile = io::loadProfile(profileFile);
+  const subject::Subject who = subjectFromArgs(args);
+  const io::SubjectProfile& profile = *who.profile;
   fis::Engine model = io::loadModel(modelPath);
   if (model.inputCount() != 2)
     throw std::invalid_argument(modelPath + ": the report needs a two-input (frequency, strength) model; this one has " +
@@ -62,20 +76,17 @@ int cmdReport(const std::vector<std::string>& argv) {
   if (!check.ok()) throw std::invalid_argument(modelPath + ": the model is invalid:\n" + check.summary());
   if (model.metadata.name.empty()) model.metadata.name = std::filesystem::path(modelPath).filename().string();
 
-  const std::vector<tuning::TrialData> trials = loadTuningTrials(profile, profileFile, args.positionals(), !args.flag("quiet"));
-  std::string kNote;
-  double k = 0.0;
-  if (auto given = args.optionalNumber("weinberg-k")) {
-    if (!(std::isfinite(*given) && *given > 0)) throw UsageError("--weinberg-k must be a number > 0");
-    k = *given;
-    kNote = "Weinberg K given on the command line.";
-  } else if (profile.weinbergK) {
-    k = *profile.weinbergK;
-    kNote = "Weinberg K from the profile.";
-  } else {
-    k = tuning::fitWeinberg(trials).k;
-    kNote = "The profile has no weinberg_k: K was fitted on these same trials (in-sample, so Weinberg is favoured).";
-  }
+  const std::vector<tuning::TrialData> trials = loadTuningTrials(who, args.positionals(), !args.flag("quiet"));
+  const subject::Sourced<double> weinberg =
+      subject::resolveWeinbergK(who, [&]() -> std::optional<double> {
+        try {
+          return tuning::fitWeinberg(trials).k;
+        } catch (const std::exception&) {
+          return std::nullopt;  // no referenced steps: the default K, and the note says so
+        }
+      });
+  const double k = weinberg.value;
+  const std::string kNote = weinbergKNote(weinberg.source);
   tuning::Table4Report report = tuning::buildReport(model, k, trials);
   report.title = "Step length estimation, " + (profile.id.empty() ? profileFile.stem().string() : profile.id);
   report.notes.push_back(kNote);

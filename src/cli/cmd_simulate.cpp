@@ -8,6 +8,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "signal/mounting.h"
 #include "io/recording_writer.h"
 #include "io/subject_profile.h"
 #include "sim/simulate.h"
@@ -150,7 +151,10 @@ int cmdSimulate(const std::vector<std::string>& argv) {
   const std::filesystem::path stem = a.require("out");
 
   sim::SimulationOptions o;
-  o.kind = a.get("kind").value_or("marker");
+  const std::string kindText = a.get("kind").value_or("marker");
+  const std::optional<io::RecordingKind> kind = io::parseRecordingKind(kindText);
+  if (!kind) throw UsageError("--kind '" + kindText + "' is not one of " + std::string(io::recordingKindList()));
+  o.kind = *kind;
   o.subject = a.get("subject").value_or("sim");
   o.stepLengthCm = a.optionalNumber("step-length-cm");
   o.cadenceHz = a.optionalNumber("cadence-hz");
@@ -168,7 +172,13 @@ int cmdSimulate(const std::vector<std::string>& argv) {
   o.body.massKg = positiveNumber(a, "mass-kg", 65.0);
   o.body.legLengthM = positiveNumber(a, "leg-length-cm", 0.0) / 100.0;
   o.rateHz = positiveNumber(a, "rate", 100.0);
-  o.mounting = a.get("mounting").value_or("+x,+y,+z");
+  if (auto m = a.get("mounting")) {
+    try {
+      o.mounting = signal::parseSensorToBody(*m);
+    } catch (const signal::MountingError& e) {
+      throw UsageError(std::string("--mounting: ") + e.what());
+    }
+  }
   if (o.stepLengthCm && !std::isfinite(*o.stepLengthCm)) throw UsageError("--step-length-cm must be finite");
   if (o.cadenceHz && !std::isfinite(*o.cadenceHz)) throw UsageError("--cadence-hz must be finite");
 
@@ -197,7 +207,7 @@ int cmdSimulate(const std::vector<std::string>& argv) {
   io::writeRecording(result.recording, stem);
   const auto& info = result.recording.info;
   std::printf("wrote %s.csv, %s.json: %s, %zu samples at %g Hz", stem.string().c_str(), stem.string().c_str(),
-              info.kind.c_str(), result.recording.samples.size(), o.rateHz);
+              std::string(io::recordingKindName(info.kind)).c_str(), result.recording.samples.size(), o.rateHz);
   if (info.referenceStepCount && *info.referenceStepCount > 0)
     std::printf(", %d steps, %.2f m", *info.referenceStepCount, info.referenceDistanceM.value_or(0.0));
   std::printf("\n");

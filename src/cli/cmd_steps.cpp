@@ -13,26 +13,16 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/subject_args.h"
 #include "fis/evaluator.h"
-#include "io/model_file.h"
 #include "io/recording_reader.h"
-#include "io/subject_profile.h"
 #include "signal/mounting.h"
-#include "signal/process_recording.h"
+#include "subject/process.h"
+#include "subject/subject.h"
 
 namespace stepfis::cli {
 
 namespace {
-
-namespace fs = std::filesystem;
-
-// Weinberg's K when neither --weinberg-k nor the profile gives one, in cm per
-// g^(1/4): the least-squares K over the mobgap-lab test5 walks (3 adults,
-// lower-back sensor, motion-capture step lengths) through this chain, on the
-// 37 detected steps matched to a true step: K = sum(L f) / sum(f^2) = 69.2
-// with f = (a_max - a_min)^(1/4). A subject's own K (from `stepfis tune`) is
-// always better; this is only a sensible start.
-constexpr double kDefaultWeinbergKCm = 69.0;
 
 constexpr const char* kStepsHelp =
     "usage: stepfis steps RECORDING [--profile PROFILE] [--model MODEL] [--weinberg-k K]\n"
@@ -49,26 +39,12 @@ constexpr const char* kStepsHelp =
     "  --profile P        subject profile: sensor calibration, mounting (when the\n"
     "                     recording has no sensor_to_body), model and Weinberg K\n"
     "  --model M          fuzzy model (.json or .fis); default: the profile's, else\n"
-    "                     fis_models/paper-target-subject.json beside the program\n"
+    "                     the built-in paper-target-subject model\n"
     "  --weinberg-k K     Weinberg's K in cm per g^(1/4); default: the profile's,\n"
     "                     else 69 (fitted on the mobgap-lab test5 walks)\n"
     "  --sensor-to-body S mounting, e.g. +z,-y,+x (overrides sidecar and profile)\n"
     "  --json             one JSON object: step_count, distance_m,\n"
     "                     weinberg_distance_m, mounting, warnings, steps[...]\n";
-
-// fis_models/ beside the program: <prefix>/bin/stepfis -> <prefix>/../fis_models
-// (the build tree: build/bin/../../fis_models) or an installed share folder.
-std::optional<fs::path> defaultModelPath() {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return std::nullopt;
-  const fs::path bin = exe.parent_path();
-  for (const fs::path& candidate : {bin / ".." / ".." / "fis_models" / "paper-target-subject.json",
-                                    bin / ".." / "share" / "stepfis" / "fis_models" / "paper-target-subject.json"}) {
-    if (fs::exists(candidate, ec)) return fs::weakly_canonical(candidate, ec);
-  }
-  return std::nullopt;
-}
 
 }  // namespace
 
@@ -80,58 +56,19 @@ int cmdSteps(const std::vector<std::string>& argv) {
   }
   args.expectPositionals({"RECORDING"});
 
-  std::optional<io::SubjectProfile> profile;
-  fs::path profilePath;
-  if (auto p = args.get("profile")) {
-    profilePath = *p;
-    profile = io::loadProfile(profilePath);
-  }
+  const subject::Subject who = subjectFromArgs(args);
   const io::Recording rec = io::readRecording(args.positionals()[0]);
+  const subject::ModelChoice model = subject::resolveModel(who);
+  fis::Evaluator fuzzy(model.engine);
+  const subject::Sourced<double> weinberg = subject::resolveWeinbergK(who);
+  const double weinbergK = weinberg.value;
+  const std::string weinbergSource(subject::valueSourceName(weinberg.source));
 
-  // Model: --model, else the profile's, else the shipped paper model.
-  fs::path modelPath;
-  if (auto m = args.get("model")) {
-    modelPath = *m;
-  } else if (profile && !profile->model.empty()) {
-    modelPath = io::resolveProfilePath(profilePath, profile->model);
-  } else if (auto d = defaultModelPath()) {
-    modelPath = *d;
-  } else {
-    throw std::runtime_error("no model given and fis_models/paper-target-subject.json not found beside the program; use --model");
-  }
-  fis::Evaluator fuzzy(io::loadModel(modelPath));
-
-  double weinbergK = kDefaultWeinbergKCm;
-  std::string weinbergSource = "default";
-  if (auto k = args.optionalNumber("weinberg-k")) {
-    if (!(*k > 0.0) || !std::isfinite(*k)) throw UsageError("--weinberg-k must be a positive number");
-    weinbergK = *k;
-    weinbergSource = "option";
-  } else if (profile && profile->weinbergK) {
-    weinbergK = *profile->weinbergK;
-    weinbergSource = "profile";
-  }
-
-  // Mounting: --sensor-to-body, else the sidecar's, else the profile's, else estimated.
-  std::optional<signal::Rotation> mounting;
-  std::string mountingText;
-  try {
-    if (auto s = args.get("sensor-to-body")) {
-      mounting = signal::parseSensorToBody(*s);
-      mountingText = *s;
-    } else if (!rec.info.sensorToBody && profile && profile->sensorToBody) {
-      mounting = signal::parseSensorToBody(*profile->sensorToBody);
-      mountingText = *profile->sensorToBody;
-    }
-  } catch (const signal::MountingError& e) {
-    throw UsageError(std::string("sensor_to_body: ") + e.what());
-  }
-  const signal::SensorCalibration calibration = profile ? profile->calibration : signal::SensorCalibration{};
-  const signal::ProcessResult result = signal::processRecording(rec, calibration, mounting, {});
-  std::string mountingSource = result.mountingSource;
-  if (result.mountingSource == "sidecar") mountingText = *rec.info.sensorToBody;
-  if (result.mountingSource == "caller") mountingSource = args.get("sensor-to-body") ? "option" : "profile";
-  if (result.mountingEstimate) mountingText = result.mountingEstimate->nearest.text;
+  const subject::ProcessedRecording result = subject::processRecording(rec, who);
+  const signal::Mounting& mounting = result.mounting();
+  const std::string mountingText = mounting.text();
+  const std::string mountingSource(signal::mountingSourceName(mounting.source));
+  const signal::SensorCalibration& calibration = result.setup.calibration.value;
 
   struct Row {
     signal::StepFeatures f;
@@ -159,13 +96,13 @@ int cmdSteps(const std::vector<std::string>& argv) {
                        {"length_cm", r.lengthCm},
                        {"weinberg_length_cm", r.weinbergCm}});
     nlohmann::json mount = {{"source", mountingSource}, {"sensor_to_body", mountingText}};
-    if (result.mountingEstimate) {
-      mount["confidence"] = result.mountingEstimate->confidence;
-      mount["nearest_axis_aligned_deg"] = result.mountingEstimate->nearest.angleDeg;
+    if (mounting.estimate) {
+      mount["confidence"] = mounting.estimate->confidence;
+      mount["nearest_axis_aligned_deg"] = mounting.estimate->nearest.angleDeg;
     }
     nlohmann::json j = {{"recording", rec.csvPath.string()},
-                        {"model", modelPath.string()},
-                        {"sample_rate_hz", result.sampleRateHz},
+                        {"model", model.file.empty() ? model.label() : model.file.string()},
+                        {"sample_rate_hz", result.sampleRateHz()},
                         {"step_count", rows.size()},
                         {"distance_m", distance},
                         {"weinberg_distance_m", weinbergDistance},
@@ -183,7 +120,7 @@ int cmdSteps(const std::vector<std::string>& argv) {
 
   for (const auto& w : result.warnings) std::fprintf(stderr, "stepfis steps: warning: %s\n", w.c_str());
   std::printf("%s: %.1f Hz, mounting %s (%s), model %s, Weinberg K %.2f cm (%s)%s\n", rec.stem().c_str(),
-              result.sampleRateHz, mountingText.c_str(), mountingSource.c_str(), modelPath.filename().string().c_str(),
+              result.sampleRateHz(), mountingText.c_str(), mountingSource.c_str(), model.label().c_str(),
               weinbergK, weinbergSource.c_str(),
               calibration.accel.isIdentity() && calibration.gyro.isIdentity() ? ", uncalibrated" : "");
   std::printf("%5s %8s %8s %8s %10s %9s %10s %10s\n", "step", "t_start", "t_end", "freq_Hz", "strength_g", "weinberg",

@@ -14,6 +14,8 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/subject_args.h"
+#include "cli/tuning_trials.h"
 #include "fis/paper_model.h"
 #include "io/model_file.h"
 #include "io/subject_profile.h"
@@ -31,6 +33,7 @@ namespace {
 
 constexpr const char* kTuneHelp =
     "usage: stepfis tune --profile P [--trials DIR_OR_RECORDING...] [--model START] --out TUNED.json\n"
+    "                    [--sensor-to-body AXES]\n"
     "                    [--report R.md|R.json|R.csv] [--algorithm NAME] [--max-evals N] [--max-time S]\n"
     "                    [--seed S] [--free frequency,strength,length] [--fixed-feet] [--min-width F]\n"
     "                    [--recommended] [--rules] [--monotone] [--huber DELTA] [--pull W]\n"
@@ -45,6 +48,7 @@ constexpr const char* kTuneHelp =
     "trials that only have reference_distance_m. Weinberg's K is fitted on the same trials.\n"
     "\n"
     "  --profile P        the subject profile (its trials, calibration, mounting, model)\n"
+    "  --sensor-to-body S mounting for every trial, e.g. +z,-y,+x (overrides sidecars and profile)\n"
     "  --trials X         recordings or folders of recordings to tune on instead of the\n"
     "                     profile's list (repeatable)\n"
     "  --model START      the starting model (default: the profile's model, else the\n"
@@ -150,28 +154,9 @@ void parseFree(const std::string& text, tuning::ParameterMapOptions& map) {
 
 }  // namespace
 
-// Shared with cmd_report.cpp: the trials of a profile or of explicit paths.
-std::vector<tuning::TrialData> loadTuningTrials(const io::SubjectProfile& profile, const std::filesystem::path& profileFile,
-                                                const std::vector<std::string>& explicitTrials, bool verbose);
-
-std::vector<tuning::TrialData> loadTuningTrials(const io::SubjectProfile& profile, const std::filesystem::path& profileFile,
-                                                const std::vector<std::string>& explicitTrials, bool verbose) {
-  const std::vector<std::filesystem::path> paths =
-      explicitTrials.empty() ? tuning::profileTrials(profile, profileFile) : tuning::expandTrialPaths(explicitTrials);
-  const tuning::LoadOptions options = tuning::loadOptionsFor(profile);
-  std::vector<tuning::TrialData> trials;
-  for (const auto& p : paths) {
-    std::vector<std::string> warnings;
-    trials.push_back(tuning::loadTrial(p, options, &warnings));
-    if (verbose)
-      for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  }
-  return trials;
-}
-
 int cmdTune(const std::vector<std::string>& argv) {
   const Args args(argv,
-                  {"profile", "trials", "model", "out", "report", "algorithm", "max-evals", "max-time", "seed", "free",
+                  {"profile", "sensor-to-body", "trials", "model", "out", "report", "algorithm", "max-evals", "max-time", "seed", "free",
                    "min-width", "huber", "pull", "transient-weight", "smoothness", "starts", "ensemble"},
                   {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended"});
   if (args.help()) {
@@ -248,25 +233,17 @@ int cmdTune(const std::vector<std::string>& argv) {
   if (options.monotone && !options.searchRules) throw UsageError("--monotone constrains the rule search: give --rules too");
   const bool quiet = args.flag("quiet");
 
-  io::SubjectProfile profile = io::loadProfile(profileFile);
-  fis::Engine start;
-  std::string startName;
-  if (auto m = args.get("model")) {
-    start = io::loadModel(*m);
-    startName = *m;
-  } else if (!profile.model.empty()) {
-    const auto path = io::resolveProfilePath(profileFile, profile.model);
-    start = io::loadModel(path);
-    startName = path.string();
-  } else {
-    start = fis::paperTargetSubjectModel();
-    startName = "built-in paper-structure model";
-  }
+  const subject::Subject who = subjectFromArgs(args);
+  io::SubjectProfile profile = *who.profile;
+  subject::ModelChoice startChoice = subject::resolveModel(who);
+  fis::Engine start = std::move(startChoice.engine);
+  const std::string startName =
+      startChoice.file.empty() ? std::string("built-in paper-structure model") : startChoice.file.string();
   if (start.inputCount() != 2)
     throw std::invalid_argument(startName + ": tuning needs a two-input (frequency, strength) model; this one has " +
                                 std::to_string(start.inputCount()) + " inputs");
 
-  const std::vector<tuning::TrialData> trials = loadTuningTrials(profile, profileFile, trialArgs, !quiet);
+  const std::vector<tuning::TrialData> trials = loadTuningTrials(who, trialArgs, !quiet);
   int steps = 0;
   for (const auto& t : trials) steps += t.stepCount();
   if (!quiet) std::fprintf(stderr, "tuning %s on %zu trial(s), %d detected steps\n", startName.c_str(), trials.size(), steps);

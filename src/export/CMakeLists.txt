@@ -1,5 +1,5 @@
 # export: a model as a self-contained C99 header for firmware (stepfis export-c).
-target_sources(stepfis_core PRIVATE
+stepfis_add_library(stepfis_export SOURCES
   fnv1a.cpp
   c_text.cpp
   c_ranges.cpp
@@ -9,4 +9,6 @@ target_sources(stepfis_core PRIVATE
   lut_variant.cpp
   q15_variant.cpp
   c_export.cpp
+  PUBLIC stepfis_fis
+  PRIVATE stepfis_io
 )

@@ -1,4 +1,5 @@
-target_sources(stepfis_core PRIVATE
+# fis: terms, variables, the rule table, Mamdani inference and the centroid.
+stepfis_add_library(stepfis_fis SOURCES
   term.cpp
   variable.cpp
   rule_table.cpp

@@ -70,4 +70,22 @@ std::optional<signal::Vec3> JsonFields::vec3(const std::string& field) const {
   return out;
 }
 
+void setMountingOrErase(nlohmann::json& j, const char* key, const std::optional<signal::Rotation>& r,
+                        const std::string& file) {
+  if (!r) {
+    j.erase(key);
+    return;
+  }
+  if (const auto it = j.find(key); it != j.end() && it->is_string()) {
+    try {
+      if (signal::parseSensorToBody(it->get<std::string>()) == *r) return;
+    } catch (const signal::MountingError&) {
+      // replaced below
+    }
+  }
+  const std::optional<std::string> text = signal::formatSensorToBody(*r);
+  if (!text) throw IoError(file, 0, key, "is not an axis-aligned mounting (three signed axes such as \"+z,-y,+x\")");
+  j[key] = *text;
+}
+
 }  // namespace stepfis::io

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "signal/mounting.h"
+
 #include "signal/imu_sample.h"
 
 namespace stepfis::io {
@@ -48,5 +50,11 @@ void setOrErase(nlohmann::json& j, const char* key, const std::optional<T>& v) {
   else
     j.erase(key);
 }
+
+// A mounting as the formats spell it ("+z,-y,+x"). A text already in j that
+// names the same rotation is kept as written (spacing, case); a rotation that
+// is not axis-aligned cannot be written (IoError naming file and key).
+void setMountingOrErase(nlohmann::json& j, const char* key, const std::optional<signal::Rotation>& r,
+                        const std::string& file);
 
 }  // namespace stepfis::io

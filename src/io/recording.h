@@ -11,17 +11,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/recording_kind.h"
 #include "signal/imu_sample.h"
+#include "signal/mounting.h"
+#include "signal/true_step.h"
 
 namespace stepfis::io {
 
 inline constexpr std::string_view kTrialFormat = "stepfis-trial/1";
 
-struct TrueStep {
-  double tStart = 0.0;  // s
-  double tEnd = 0.0;    // s
-  double lengthCm = 0.0;
-};
+using TrueStep = signal::TrueStep;
 
 // What the reader found and did not "fix": gaps, saturation, rate off nominal...
 struct RecordingWarning {
@@ -33,11 +32,11 @@ struct RecordingWarning {
 // unknown fields survive a rewrite.
 struct TrialInfo {
   std::string subject;
-  std::string kind;  // marker | free | static | accel-calibration | gyro-calibration
+  RecordingKind kind = RecordingKind::Free;
   std::optional<double> sampleRateHz;
   std::string accelUnit = "g";      // g | m/s^2 (samples are converted to g on read)
   std::string gyroUnit = "deg/s";   // deg/s | rad/s (converted to deg/s on read)
-  std::optional<std::string> sensorToBody;  // e.g. "+z,-y,+x"
+  std::optional<signal::Rotation> sensorToBody;  // parsed from e.g. "+z,-y,+x"; nullopt: not given
   std::optional<double> markerStepLengthCm;
   std::optional<double> cadenceHz;
   std::optional<int> referenceStepCount;

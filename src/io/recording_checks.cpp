@@ -1,5 +1,7 @@
 #include "io/recording_checks.h"
 
+#include "signal/sample_rate.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -25,26 +27,15 @@ struct Locator {
   }
 };
 
-double medianStep(std::span<const signal::ImuSample> s) {
-  std::vector<double> dt;
-  dt.reserve(s.size());
-  for (std::size_t k = 1; k < s.size(); ++k) dt.push_back(s[k].t - s[k - 1].t);
-  if (dt.empty()) return 0.0;
-  auto mid = dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2);
-  std::nth_element(dt.begin(), mid, dt.end());
-  return *mid;
-}
-
 void checkGapsAndRate(std::span<const signal::ImuSample> s, std::optional<double> nominalRateHz, const Locator& loc,
                       const CheckLimits& limits, std::vector<RecordingWarning>& out) {
   if (s.size() < 2) return;
-  const double period = nominalRateHz ? 1.0 / *nominalRateHz : medianStep(s);
+  const std::optional<double> measured = signal::rateFromTimestamps(s);
+  const double period = nominalRateHz ? 1.0 / *nominalRateHz : measured ? 1.0 / *measured : 0.0;
   if (!(period > 0.0)) return;
   const double gapLimit = limits.gapPeriods * period;
   int gaps = 0;
   double gapTotal = 0.0;
-  double regularSum = 0.0;
-  std::size_t regularCount = 0;
   for (std::size_t k = 1; k < s.size(); ++k) {
     const double dt = s[k].t - s[k - 1].t;
     if (dt > gapLimit) {
@@ -56,20 +47,16 @@ void checkGapsAndRate(std::span<const signal::ImuSample> s, std::optional<double
                                       " missing samples) between t = " + fmt("%.4f", s[k - 1].t) + " s and t = " +
                                       fmt("%.4f", s[k].t) + " s"});
       }
-    } else {
-      regularSum += dt;
-      ++regularCount;
     }
   }
   if (gaps > limits.maxReportsPerKind)
     out.push_back({loc.csvName, std::to_string(gaps) + " gaps in all (" + std::to_string(gaps - limits.maxReportsPerKind) +
                                     " more than listed), " + fmt("%.4g", gapTotal) + " s of the recording"});
-  // The rate from t, over the regular steps only, so that gaps (reported above) do not count twice.
-  if (nominalRateHz && regularCount > 0) {
-    const double measured = static_cast<double>(regularCount) / regularSum;
-    const double off = measured / *nominalRateHz - 1.0;
+  // The one measured rate (signal::rateFromTimestamps: the median step, so gaps do not count).
+  if (nominalRateHz && measured) {
+    const double off = *measured / *nominalRateHz - 1.0;
     if (std::abs(off) > limits.rateTolerance)
-      out.push_back({loc.csvName, "sample rate measured from t is " + fmt("%.5g", measured) + " Hz, " +
+      out.push_back({loc.csvName, "sample rate measured from t is " + fmt("%.5g", *measured) + " Hz, " +
                                       fmt("%+.2f", off * 100.0) + "% off the nominal sample_rate_hz " +
                                       fmt("%.6g", *nominalRateHz) + " Hz"});
   }

@@ -9,12 +9,13 @@
 #include <vector>
 
 #include "io/recording.h"
+#include "signal/sample_rate.h"
 
 namespace stepfis::io {
 
 struct CheckLimits {
   double gapPeriods = 1.5;       // a step in t longer than this many sample periods is a gap
-  double rateTolerance = 0.01;   // measured rate off nominal by more than this fraction
+  double rateTolerance = signal::kRateTolerance;  // measured rate off nominal by more than this fraction
   int saturationRunSamples = 3;  // a run this long at the axis' max |value| is saturation, provided more
                                  // samples sit at that value than within 2% below it (a rail, not a flat top)
   int maxReportsPerKind = 10;    // further gaps/saturation runs are counted in one summary warning

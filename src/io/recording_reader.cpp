@@ -133,11 +133,10 @@ TrialInfo parseTrialInfo(const nlohmann::json& j, const std::string& file) {
   if (subject->empty()) sc.fail("subject", "must not be empty");
   info.subject = *subject;
 
-  static const std::set<std::string> kKinds = {"marker", "free", "static", "accel-calibration", "gyro-calibration"};
-  const auto kind = sc.string("kind");
-  if (!kind) sc.fail("kind", "missing required field (marker, free, static, accel-calibration or gyro-calibration)");
-  if (!kKinds.count(*kind))
-    sc.fail("kind", "is \"" + *kind + "\"; expected marker, free, static, accel-calibration or gyro-calibration");
+  const auto kindText = sc.string("kind");
+  if (!kindText) sc.fail("kind", "missing required field (" + std::string(recordingKindList()) + ")");
+  const std::optional<RecordingKind> kind = parseRecordingKind(*kindText);
+  if (!kind) sc.fail("kind", "is \"" + *kindText + "\"; expected " + std::string(recordingKindList()));
   info.kind = *kind;
 
   info.sampleRateHz = sc.number("sample_rate_hz", true);
@@ -151,14 +150,13 @@ TrialInfo parseTrialInfo(const nlohmann::json& j, const std::string& file) {
   }
   if (auto m = sc.string("sensor_to_body")) {
     try {
-      (void)signal::parseSensorToBody(*m);
+      info.sensorToBody = signal::parseSensorToBody(*m);
     } catch (const signal::MountingError& e) {
       sc.fail("sensor_to_body", e.what());
     }
-    info.sensorToBody = *m;
   }
   info.markerStepLengthCm = sc.number("marker_step_length_cm", true);
-  if (info.kind == "marker" && !info.markerStepLengthCm)
+  if (info.kind == RecordingKind::Marker && !info.markerStepLengthCm)
     sc.fail("marker_step_length_cm", "missing: required for kind \"marker\" (the step length the floor markers impose)");
   info.cadenceHz = sc.number("cadence_hz", true);
   if (const auto* v = sc.find("reference_step_count")) {
@@ -195,7 +193,7 @@ TrialInfo parseTrialInfo(const nlohmann::json& j, const std::string& file) {
   }
   info.trueStepsComplete = sc.boolean("true_steps_complete");
   info.turntableRateDps = sc.number("turntable_rate_dps");
-  if (info.kind == "gyro-calibration" && !info.turntableRateDps)
+  if (info.kind == RecordingKind::GyroCalibration && !info.turntableRateDps)
     sc.fail("turntable_rate_dps", "missing: required for kind \"gyro-calibration\" (the known rotation rate)");
   info.subjectHeightCm = sc.number("subject_height_cm", true);
   info.subjectMassKg = sc.number("subject_mass_kg", true);

@@ -24,12 +24,12 @@ nlohmann::json trialInfoToJson(const TrialInfo& info) {
   nlohmann::json j = info.raw.is_object() ? info.raw : nlohmann::json::object();
   j["format"] = kTrialFormat;
   j["subject"] = info.subject;
-  j["kind"] = info.kind;
+  j["kind"] = std::string(recordingKindName(info.kind));
   setOrErase(j, "sample_rate_hz", info.sampleRateHz);
   // The samples are held (and written) in g and deg/s.
   j["accel_unit"] = "g";
   j["gyro_unit"] = "deg/s";
-  setOrErase(j, "sensor_to_body", info.sensorToBody);
+  setMountingOrErase(j, "sensor_to_body", info.sensorToBody, "sidecar");
   setOrErase(j, "marker_step_length_cm", info.markerStepLengthCm);
   setOrErase(j, "cadence_hz", info.cadenceHz);
   setOrErase(j, "reference_step_count", info.referenceStepCount);
@@ -81,7 +81,6 @@ void writeRecording(const Recording& rec, const std::filesystem::path& stemIn) {
   csv += ".csv";
   json += ".json";
   if (rec.info.subject.empty()) throw IoError(json.string(), 0, "subject", "cannot write a recording without a subject");
-  if (rec.info.kind.empty()) throw IoError(json.string(), 0, "kind", "cannot write a recording without a kind");
   for (std::size_t k = 0; k < rec.samples.size(); ++k) {
     const auto& s = rec.samples[k];
     bool finite = std::isfinite(s.t);

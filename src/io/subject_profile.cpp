@@ -66,11 +66,10 @@ SubjectProfile parseProfile(const nlohmann::json& j, const std::string& file) {
   }
   if (auto m = f.string("sensor_to_body")) {
     try {
-      (void)signal::parseSensorToBody(*m);
+      p.sensorToBody = signal::parseSensorToBody(*m);
     } catch (const signal::MountingError& e) {
       f.fail("sensor_to_body", e.what());
     }
-    p.sensorToBody = *m;
   }
   p.sampleRateHz = f.number("sample_rate_hz", true);
   p.model = f.string("model").value_or("");
@@ -97,7 +96,7 @@ nlohmann::json profileToJson(const SubjectProfile& p) {
   cal["accel"] = triadToJson(p.calibration.accel, cal.value("accel", nlohmann::json::object()));
   cal["gyro"] = triadToJson(p.calibration.gyro, cal.value("gyro", nlohmann::json::object()));
   j["calibration"] = std::move(cal);
-  setOrErase(j, "sensor_to_body", p.sensorToBody);
+  setMountingOrErase(j, "sensor_to_body", p.sensorToBody, "profile");
   setOrErase(j, "sample_rate_hz", p.sampleRateHz);
   if (!p.model.empty()) j["model"] = p.model; else j.erase("model");
   setOrErase(j, "weinberg_k", p.weinbergK);
@@ -123,13 +122,8 @@ SubjectProfile loadProfile(const std::filesystem::path& path) {
 
 void saveProfile(const SubjectProfile& profile, const std::filesystem::path& path) {
   if (profile.id.empty()) throw IoError(path.string(), 0, "id", "cannot save a profile without an id");
-  if (profile.sensorToBody) {
-    try {
-      (void)signal::parseSensorToBody(*profile.sensorToBody);
-    } catch (const signal::MountingError& e) {
-      throw IoError(path.string(), 0, "sensor_to_body", e.what());
-    }
-  }
+  if (profile.sensorToBody && !signal::formatSensorToBody(*profile.sensorToBody))
+    throw IoError(path.string(), 0, "sensor_to_body", "is not an axis-aligned mounting (three signed axes such as \"+z,-y,+x\")");
   writeFileAtomically(path, profileToJson(profile).dump(2) + "\n");
 }
 

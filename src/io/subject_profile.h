@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "signal/mounting.h"
 #include "signal/sensor_calibration.h"
 
 namespace stepfis::io {
@@ -21,7 +22,7 @@ struct SubjectProfile {
   std::optional<double> massKg;
   std::optional<double> legLengthCm;
   signal::SensorCalibration calibration;  // identity until calibrated
-  std::optional<std::string> sensorToBody;  // mounting, e.g. "+z,-y,+x"; empty: per recording or estimated
+  std::optional<signal::Rotation> sensorToBody;  // mounting, parsed from e.g. "+z,-y,+x"; nullopt: per recording or estimated
   std::optional<double> sampleRateHz;
   std::string model;             // model file, relative to the profile's folder
   std::optional<double> weinbergK;

@@ -1,5 +1,7 @@
 #include "pdr/run_pdr.h"
 
+#include "subject/process.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -7,7 +9,6 @@
 #include <utility>
 
 #include "signal/calibration_model.h"
-#include "signal/process_recording.h"
 
 namespace stepfis::pdr {
 
@@ -44,19 +45,23 @@ double headingAt(const std::vector<HeadingSample>& trace, double t) {
 
 }  // namespace
 
-PdrResult runPdr(const io::Recording& recording, StepLengthModel model, const PdrOptions& options) {
+PdrResult runPdr(const io::Recording& recording, const subject::Subject& subject, StepLengthModel model,
+                 const PdrOptions& options) {
+  return runPdr(recording, subject::resolveRecording(recording, subject), std::move(model), options);
+}
+
+PdrResult runPdr(const io::Recording& recording, subject::RecordingSetup setup, StepLengthModel model,
+                 const PdrOptions& options) {
   PdrResult r;
   for (const auto& w : recording.warnings)
     if (isGyroSaturationWarning(w)) r.readerReportedGyroSaturation = true;
-  signal::RecordingSetup setup =
-      signal::prepareRecording(recording, options.calibration, options.mounting, options.mountingLabel);
-  r.sampleRateHz = setup.sampleRateHz;
-  r.mountingSource = std::move(setup.mountingSource);
+  r.sampleRateHz = setup.sampleRateHz.value;
+  r.mounting = std::move(setup.mounting);
   r.warnings = std::move(setup.warnings);
-  const signal::Rotation mounting = setup.sensorToBody;
 
   r.lengthModel = model.description();
-  PdrTracker tracker(r.sampleRateHz, std::move(model), options.calibration, mounting, options.signal, options.pdr);
+  PdrTracker tracker(r.sampleRateHz, std::move(model), setup.calibration.value, r.mounting.sensorToBody, options.signal,
+                     options.pdr);
   if (options.keepHeadingTrace) r.headingTrace.reserve(recording.samples.size());
   for (const auto& s : recording.samples) {
     const double h0 = tracker.initialHeadingDeg();
@@ -79,17 +84,11 @@ PdrResult runPdr(const io::Recording& recording, StepLengthModel model, const Pd
   r.saturatedSteps = tracker.saturatedSteps();
 
   const auto& pipe = tracker.pipeline();
-  if (pipe.gapCount() > 0)
-    r.warnings.push_back(recording.stem() + format(": %.0f time gap(s) longer than %.1f sample periods; the velocity and step "
-                                                   "search restarted after each",
-                                                   pipe.gapCount(), options.signal.gapPeriods));
-  if (pipe.rejectedLongSteps() > 0)
-    r.warnings.push_back(recording.stem() + format(": %.0f valley-to-valley interval(s) longer than %.2f s were not counted as steps",
-                                                   pipe.rejectedLongSteps(), options.signal.maxStepTimeS));
+  for (std::string& w : subject::chainWarnings(recording.stem(), pipe, options.signal)) r.warnings.push_back(std::move(w));
   for (auto& w : tracker.warnings()) {
     if (r.biasSource == BiasSource::Assumed && w.rfind("no quiet standing", 0) == 0) {
-      const auto& b = options.calibration.gyro.bias;
-      w += options.calibration.gyro.isIdentity()
+      const auto& b = setup.calibration.value.gyro.bias;
+      w += setup.calibration.value.gyro.isIdentity()
                ? " (the calibration is the identity: the gyro is assumed to have no bias at all)"
                : format(" (the calibration's gyro bias, assumed right: [%.4f %.4f", b[0], b[1]) + format(" %.4f] deg/s)", b[2]);
     }

@@ -1,7 +1,7 @@
 #pragma once
 // The PDR over a recording: PdrTracker run over its samples, with the
-// mounting from the caller, the sidecar or estimated (as signal's
-// processRecording chooses it), and the figures of the paper's Tables 6 and
+// calibration, mounting and rate the subject layer resolves (the same as
+// subject::processRecording uses), and the figures of the paper's Tables 6 and
 // 7: step count, distance and its error, and the loop-closure (start-end)
 // error of a closed course.
 
@@ -13,16 +13,13 @@
 #include "pdr/pdr_config.h"
 #include "pdr/pdr_tracker.h"
 #include "pdr/step_length.h"
-#include "signal/mounting.h"
-#include "signal/sensor_calibration.h"
 #include "signal/signal_config.h"
+#include "subject/resolve.h"
+#include "subject/subject.h"
 
 namespace stepfis::pdr {
 
 struct PdrOptions {
-  signal::SensorCalibration calibration;     // the profile's
-  std::optional<signal::Rotation> mounting;  // else the sidecar's sensor_to_body, else estimated
-  std::string mountingLabel = "caller";      // how to name a given mounting in the result ("profile", ...)
   signal::SignalConfig signal;
   PdrConfig pdr;
   bool keepHeadingTrace = true;  // per-sample heading (bouts, plots): 24 bytes a sample
@@ -39,7 +36,7 @@ struct PdrResult {
   std::vector<HeadingSample> headingTrace;  // when keepHeadingTrace; in the final frame
   std::string lengthModel;                  // StepLengthModel::description()
   double sampleRateHz = 0.0;
-  std::string mountingSource;               // caller label, "sidecar" or "estimated"
+  signal::Mounting mounting;                // the mounting used and its source
   BiasSource biasSource = BiasSource::None;
   GyroBias bias;
   double initialHeadingDeg = 0.0;           // in the frame of the start of the walk
@@ -60,9 +57,12 @@ struct PdrResult {
   std::vector<std::string> warnings;         // the reader's, the mounting's, the chain's and the tracker's
 };
 
-// Throws std::invalid_argument (too few samples, no rate) or
-// signal::MountingError (bad sensor_to_body).
-[[nodiscard]] PdrResult runPdr(const io::Recording& recording, StepLengthModel model, const PdrOptions& options = {});
+// With a setup already resolved (subject::resolveRecording).
+[[nodiscard]] PdrResult runPdr(const io::Recording& recording, subject::RecordingSetup setup, StepLengthModel model,
+                               const PdrOptions& options = {});
+// Resolves, then runs. Throws subject::SubjectError (too few samples, no rate).
+[[nodiscard]] PdrResult runPdr(const io::Recording& recording, const subject::Subject& subject, StepLengthModel model,
+                               const PdrOptions& options = {});
 
 // Step lengths from the sidecar's true_steps, for checking heading apart from
 // length: a detected step gets the true length of the ground each true step

@@ -1,17 +1,15 @@
-# Mounting (sensor_to_body parsing, applying, estimating).
-target_sources(stepfis_core PRIVATE
+# signal: mounting (sensor_to_body parsing, applying, estimating), the sensor
+# calibration and the step-detection chain. No files, no fuzzy logic.
+stepfis_add_library(stepfis_signal SOURCES
   mounting.cpp
   mounting_estimate.cpp
-)
-# The step-detection chain and the sensor calibration (helper C).
-target_sources(stepfis_core PRIVATE
   calibration_model.cpp
   calibration_fit.cpp
-  calibrate_recording.cpp
   steady_segments.cpp
   butterworth.cpp
   attitude_filter.cpp
   step_pipeline.cpp
-  process_recording.cpp
   step_matching.cpp
+  sample_rate.cpp
+  PUBLIC Eigen3::Eigen
 )

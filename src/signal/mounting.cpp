@@ -160,4 +160,19 @@ std::vector<ImuSample> applyMounting(std::span<const ImuSample> samples, const R
   return out;
 }
 
+std::string_view mountingSourceName(MountingSource source) noexcept {
+  switch (source) {
+    case MountingSource::Option: return "option";
+    case MountingSource::Sidecar: return "sidecar";
+    case MountingSource::Profile: return "profile";
+    case MountingSource::Estimated: return "estimated";
+  }
+  return "sidecar";
+}
+
+std::string Mounting::text() const {
+  if (estimate) return estimate->nearest.text;
+  return formatSensorToBody(sensorToBody).value_or(nearestAxisAligned(sensorToBody).text);
+}
+
 }  // namespace stepfis::signal

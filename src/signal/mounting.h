@@ -102,14 +102,28 @@ struct MountingEstimate {
 // samples (< 2 s) or no usable gravity.
 [[nodiscard]] MountingEstimate estimateMounting(std::span<const ImuSample> samples, double sampleRateHz);
 
-// The mounting to use for a recording: the sidecar's sensor_to_body when
-// given (parsed; throws MountingError), otherwise the estimate.
-struct MountingChoice {
-  Rotation sensorToBody;
-  bool estimated = false;
-  std::optional<MountingEstimate> estimate;  // set when estimated
+// Where a recording's mounting came from. The order of precedence is
+// subject::resolveMounting's: option, sidecar, profile, estimated.
+enum class MountingSource {
+  Option,     // typed by the user (--sensor-to-body)
+  Sidecar,    // the recording's sensor_to_body
+  Profile,    // the subject profile's sensor_to_body
+  Estimated,  // estimateMounting() on the recording's own samples
 };
-[[nodiscard]] MountingChoice chooseMounting(const std::optional<std::string>& sensorToBody,
-                                            std::span<const ImuSample> samples, double sampleRateHz);
+// "option", "sidecar", "profile", "estimated".
+[[nodiscard]] std::string_view mountingSourceName(MountingSource source) noexcept;
+
+// The mounting a recording is processed with: the rotation, where it came
+// from, and for an estimate how far to trust it.
+struct Mounting {
+  Rotation sensorToBody;
+  MountingSource source = MountingSource::Sidecar;
+  std::optional<MountingEstimate> estimate;  // set when source is Estimated
+
+  // 1 for a mounting someone gave; the estimate's confidence otherwise.
+  [[nodiscard]] double confidence() const noexcept { return estimate ? estimate->confidence : 1.0; }
+  // "+z,-y,+x": the rotation's axes, or for an estimate its nearest axis-aligned mounting.
+  [[nodiscard]] std::string text() const;
+};
 
 }  // namespace stepfis::signal

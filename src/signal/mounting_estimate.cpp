@@ -302,17 +302,4 @@ MountingEstimate estimateMounting(std::span<const ImuSample> samples, double rat
   return est;
 }
 
-MountingChoice chooseMounting(const std::optional<std::string>& sensorToBody, std::span<const ImuSample> samples,
-                              double sampleRateHz) {
-  MountingChoice choice;
-  if (sensorToBody) {
-    choice.sensorToBody = parseSensorToBody(*sensorToBody);
-    return choice;
-  }
-  choice.estimate = estimateMounting(samples, sampleRateHz);
-  choice.sensorToBody = choice.estimate->sensorToBody;
-  choice.estimated = true;
-  return choice;
-}
-
 }  // namespace stepfis::signal

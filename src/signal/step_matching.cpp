@@ -5,7 +5,7 @@
 
 namespace stepfis::signal {
 
-std::vector<int> matchStepsToTruth(const std::vector<StepFeatures>& detected, const std::vector<io::TrueStep>& truth) {
+std::vector<int> matchStepsToTruth(const std::vector<StepFeatures>& detected, const std::vector<TrueStep>& truth) {
   std::vector<int> match(detected.size(), -1);
   std::vector<bool> used(truth.size(), false);
   for (std::size_t d = 0; d < detected.size(); ++d) {
@@ -20,14 +20,14 @@ std::vector<int> matchStepsToTruth(const std::vector<StepFeatures>& detected, co
   return match;
 }
 
-std::vector<double> coveredTrueLengthCm(const std::vector<StepFeatures>& detected, const std::vector<io::TrueStep>& truth) {
+std::vector<double> coveredTrueLengthCm(const std::vector<StepFeatures>& detected, const std::vector<TrueStep>& truth) {
   std::vector<double> out(detected.size(), std::numeric_limits<double>::quiet_NaN());
   for (std::size_t d = 0; d < detected.size(); ++d) {
     const double ds = detected[d].tStart;
     const double de = detected[d].tEnd;
     double covered = 0.0;
     double length = 0.0;
-    for (const io::TrueStep& t : truth) {
+    for (const TrueStep& t : truth) {
       const double overlap = std::min(de, t.tEnd) - std::max(ds, t.tStart);
       if (overlap <= 0.0 || !(t.tEnd > t.tStart)) continue;
       covered += overlap;

@@ -11,14 +11,14 @@
 
 #include <vector>
 
-#include "io/recording.h"
+#include "signal/true_step.h"
 #include "signal/step_features.h"
 
 namespace stepfis::signal {
 
 // For each detected step, the index of its true step, or -1.
 [[nodiscard]] std::vector<int> matchStepsToTruth(const std::vector<StepFeatures>& detected,
-                                                 const std::vector<io::TrueStep>& truth);
+                                                 const std::vector<TrueStep>& truth);
 
 // The reference distance a detected step covers: the sum over true steps of
 // length x (the fraction of that true step's time inside the detected step).
@@ -26,6 +26,6 @@ namespace stepfis::signal {
 // step's length, is what the pelvis travelled. NaN where less than half of the
 // detected step lies inside true steps (no reference there).
 [[nodiscard]] std::vector<double> coveredTrueLengthCm(const std::vector<StepFeatures>& detected,
-                                                      const std::vector<io::TrueStep>& truth);
+                                                      const std::vector<TrueStep>& truth);
 
 }  // namespace stepfis::signal

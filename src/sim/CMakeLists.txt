@@ -1,5 +1,5 @@
-# The gait and sensor simulator (docs/simulator.md).
-target_sources(stepfis_core PRIVATE
+# sim: the gait and sensor simulator (docs/simulator.md).
+stepfis_add_library(stepfis_sim SOURCES
   random.cpp
   course.cpp
   gait_plan.cpp
@@ -8,4 +8,5 @@ target_sources(stepfis_core PRIVATE
   sensor_model.cpp
   calibration_motion.cpp
   simulate.cpp
+  PUBLIC stepfis_io stepfis_signal
 )

@@ -72,11 +72,7 @@ std::size_t sampleCount(double durationS, double rateHz) {
 // The sensor model with the mounting the options name.
 SensorErrorModel mountedSensor(const SimulationOptions& o) {
   SensorErrorModel sensor = o.sensor;
-  try {
-    sensor.sensorToBody = signal::parseSensorToBody(o.mounting);
-  } catch (const signal::MountingError& e) {
-    throw std::invalid_argument(std::string("--mounting: ") + e.what());
-  }
+  sensor.sensorToBody = o.mounting;
   return sensor;
 }
 
@@ -93,7 +89,7 @@ SimulationResult finish(const std::vector<signal::ImuSample>& body, const Sensor
 }
 
 SimulationResult simulateWalk(const SimulationOptions& o) {
-  const bool marker = o.kind == "marker";
+  const bool marker = o.kind == io::RecordingKind::Marker;
   const Course course = Course::parse(o.course, o.laps, o.turnRadiusM);
   GaitSpec spec;
   const double lengthCm = o.stepLengthCm.value_or(marker ? 60.0 : 100.0 * naturalStepLengthM(o.body));
@@ -174,7 +170,7 @@ SimulationResult simulateStatic(const SimulationOptions& o) {
 }
 
 SimulationResult simulateCalibration(const SimulationOptions& o) {
-  const bool gyro = o.kind == "gyro-calibration";
+  const bool gyro = o.kind == io::RecordingKind::GyroCalibration;
   if (gyro && !(o.turntableRateDps > 0.0 && o.turntableRateDps <= 2000.0))
     throw std::invalid_argument("--turntable-rate-dps must be within 0..2000");
   const CalibrationTiming timing;
@@ -211,10 +207,9 @@ SimulationResult simulateCalibration(const SimulationOptions& o) {
 
 SimulationResult simulate(const SimulationOptions& o) {
   checkOptions(o);
-  if (o.kind == "marker" || o.kind == "free") return simulateWalk(o);
-  if (o.kind == "static") return simulateStatic(o);
-  if (o.kind == "accel-calibration" || o.kind == "gyro-calibration") return simulateCalibration(o);
-  throw std::invalid_argument("--kind '" + o.kind + "' is not one of marker, free, static, accel-calibration, gyro-calibration");
+  if (io::isWalk(o.kind)) return simulateWalk(o);
+  if (o.kind == io::RecordingKind::Static) return simulateStatic(o);
+  return simulateCalibration(o);
 }
 
 }  // namespace stepfis::sim

@@ -16,7 +16,7 @@ namespace stepfis::sim {
 inline constexpr int kSimulatorVersion = 1;
 
 struct SimulationOptions {
-  std::string kind = "marker";  // marker | free | static | accel-calibration | gyro-calibration
+  io::RecordingKind kind = io::RecordingKind::Marker;
   std::string subject = "sim";
   SubjectBody body;
   std::optional<double> stepLengthCm;  // default: marker 60, free 0.41 x height
@@ -31,7 +31,7 @@ struct SimulationOptions {
   double staticDurationS = 60.0;  // kind static
   double variability = 1.0;       // scales the step-to-step variability (0: none)
   SensorErrorModel sensor;        // errors default to identity; see SensorErrorModel::paperModuleErrors()
-  std::string mounting = "+x,+y,+z";  // sensor_to_body written to the sidecar (walks and static)
+  signal::Rotation mounting;  // sensor_to_body written to the sidecar (walks and static); identity: "+x,+y,+z"
   double turntableRateDps = 300.0;
   std::string notes;
 };

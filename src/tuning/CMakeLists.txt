@@ -1,5 +1,6 @@
-# Sources of src/tuning are added here with target_sources(stepfis_core PRIVATE ...).
-target_sources(stepfis_core PRIVATE
+# tuning: parameter map, objectives, NLopt, rule search, Weinberg fit,
+# cross-validation and the Table-4 report.
+stepfis_add_library(stepfis_tuning SOURCES
   algorithms.cpp
   cross_validation.cpp
   objective.cpp
@@ -13,4 +14,6 @@ target_sources(stepfis_core PRIVATE
   trial_loader.cpp
   tuner.cpp
   weinberg.cpp
+  PUBLIC stepfis_subject
+  PRIVATE NLopt::nlopt Threads::Threads
 )

@@ -18,7 +18,7 @@ std::vector<TrialData> syntheticTrials(const SyntheticOptions& o) {
   for (double length : o.lengthsCm) {
     for (double freq : o.frequenciesHz) {
       io::TrialInfo info;
-      info.kind = "marker";
+      info.kind = io::RecordingKind::Marker;
       info.markerStepLengthCm = length;
       info.referenceStepCount = o.stepsPerTrial;
       info.referenceDistanceM = length * o.stepsPerTrial / 100.0;

@@ -5,42 +5,39 @@
 #include "io/atomic_file.h"
 #include "io/io_error.h"
 #include "io/recording_reader.h"
-#include "signal/mounting.h"
-#include "signal/process_recording.h"
 
 namespace stepfis::tuning {
 
-LoadOptions loadOptionsFor(const io::SubjectProfile& profile) {
+LoadOptions loadOptionsFor(const io::SubjectProfile& profile, const std::filesystem::path& profileFile) {
   LoadOptions o;
-  o.calibration = profile.calibration;
-  o.sensorToBody = profile.sensorToBody;
+  o.subject = subject::subjectFromProfile(profile, profileFile);
   return o;
+}
+
+TrialData trialFromProcessed(const io::Recording& recording, const subject::ProcessedRecording& processed,
+                             double referenceTolerance) {
+  try {
+    return makeTrialData(recording.stem(), recording.info, subject::stepsInWalkWindow(processed.steps, recording.info),
+                         referenceTolerance);
+  } catch (const TrainingDataError& e) {
+    throw TrainingDataError(std::string(e.what()) + " [" + recording.jsonPath.string() + "]");
+  }
 }
 
 TrialData loadTrial(const std::filesystem::path& recording, const LoadOptions& options, std::vector<std::string>* warnings) {
   const io::Recording rec = io::readRecording(recording);
   const std::string name = rec.stem();
-  std::optional<signal::Rotation> mounting;
-  if (!rec.info.sensorToBody && options.sensorToBody) mounting = signal::parseSensorToBody(*options.sensorToBody);
-  signal::ProcessResult processed;
+  subject::ProcessedRecording processed;
   try {
-    processed = signal::processRecording(rec, options.calibration, mounting, options.signal);
+    subject::ProcessOptions po;
+    po.signal = options.signal;
+    processed = subject::processRecording(rec, options.subject, po);
   } catch (const std::invalid_argument& e) {
     throw TrainingDataError("trial '" + name + "' (" + rec.csvPath.string() + "): " + e.what());
   }
   if (warnings)
     for (const std::string& w : processed.warnings) warnings->push_back(name + ": " + w);
-  std::vector<signal::StepFeatures> steps;
-  for (const signal::StepFeatures& s : processed.steps) {
-    const double mid = 0.5 * (s.tStart + s.tEnd);
-    if (rec.info.walkWindowS && (mid < (*rec.info.walkWindowS)[0] || mid > (*rec.info.walkWindowS)[1])) continue;
-    steps.push_back(s);
-  }
-  try {
-    return makeTrialData(name, rec.info, std::move(steps), options.referenceTolerance);
-  } catch (const TrainingDataError& e) {
-    throw TrainingDataError(std::string(e.what()) + " [" + rec.jsonPath.string() + "]");
-  }
+  return trialFromProcessed(rec, processed, options.referenceTolerance);
 }
 
 std::vector<std::filesystem::path> walkRecordingsIn(const std::filesystem::path& folder) {
@@ -59,7 +56,7 @@ std::vector<std::filesystem::path> walkRecordingsIn(const std::filesystem::path&
     } catch (const io::IoError&) {
       continue;  // not a trial sidecar (or a broken one: reading it directly reports why)
     }
-    if (info.kind == "marker" || info.kind == "free") out.push_back(entry.path());
+    if (io::isWalk(info.kind)) out.push_back(entry.path());
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -92,7 +89,7 @@ std::vector<std::filesystem::path> profileTrials(const io::SubjectProfile& profi
     const io::RecordingPaths rp = io::recordingPaths(io::resolveProfilePath(profileFile, t));
     // Calibration and static recordings are listed too; only walks train a step-length model.
     const io::TrialInfo info = io::parseTrialInfoText(io::readTextFile(rp.json), rp.json.string());
-    if (info.kind == "marker" || info.kind == "free") out.push_back(rp.json);
+    if (io::isWalk(info.kind)) out.push_back(rp.json);
   }
   if (out.empty())
     throw TrainingDataError("profile '" + profileFile.string() + "' lists no walk trials (kind marker or free) to tune on");

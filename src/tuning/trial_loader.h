@@ -1,6 +1,6 @@
 #pragma once
 // From recordings to training data: each recording is read (io), run once
-// through the signal chain (signal::processRecording) and turned into a
+// through the signal chain (subject::processRecording) and turned into a
 // TrialData. The step features are then reused for every objective
 // evaluation.
 
@@ -9,22 +9,28 @@
 #include <string>
 #include <vector>
 
+#include "io/recording.h"
 #include "io/subject_profile.h"
-#include "signal/sensor_calibration.h"
 #include "signal/signal_config.h"
+#include "subject/process.h"
+#include "subject/subject.h"
 #include "tuning/trial_data.h"
 
 namespace stepfis::tuning {
 
 struct LoadOptions {
-  signal::SensorCalibration calibration;      // the subject's sensor module
-  std::optional<std::string> sensorToBody;    // used when a sidecar gives none; else estimated
+  subject::Subject subject;          // calibration and mounting, by subject::resolveRecording's rules
   signal::SignalConfig signal;
-  double referenceTolerance = 0.10;           // see makeTrialData
+  double referenceTolerance = 0.10;  // see makeTrialData
 };
 
-// Options from a profile: its calibration and mounting.
-[[nodiscard]] LoadOptions loadOptionsFor(const io::SubjectProfile& profile);
+// Options for a profile (read from profileFile, against which its paths resolve).
+[[nodiscard]] LoadOptions loadOptionsFor(const io::SubjectProfile& profile, const std::filesystem::path& profileFile = {});
+
+// The training data of a recording already processed: its steps inside the
+// walk window. Throws TrainingDataError naming the sidecar.
+[[nodiscard]] TrialData trialFromProcessed(const io::Recording& recording, const subject::ProcessedRecording& processed,
+                                           double referenceTolerance);
 
 // One recording (stem, .csv or .json). Steps whose middle lies outside the
 // sidecar's walk_window_s are dropped. Throws io::IoError for an unreadable

@@ -25,10 +25,10 @@ fs::path scratch() { return stepfis::testing::testScratchDir("stepfis-cli-inspec
 // A 40-step walk in the mounting "+z,-y,+x" (the mobgap-lab sensor's).
 sim::SimulationResult walk() {
   sim::SimulationOptions o;
-  o.kind = "free";
+  o.kind = io::RecordingKind::Free;
   o.steps = 40;
   o.seed = 5;
-  o.mounting = "+z,-y,+x";
+  o.mounting = signal::parseSensorToBody("+z,-y,+x");
   return sim::simulate(o);
 }
 

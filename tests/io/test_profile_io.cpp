@@ -1,3 +1,4 @@
+#include <cmath>
 // Subject profiles (stepfis-profile/1): load/save, errors naming fields,
 // unknown fields kept, paths relative to the profile's folder.
 #include <gtest/gtest.h>
@@ -109,7 +110,9 @@ TEST(ProfileIo, FailedSaveLeavesTheOldFile) {
   p.id = "a";
   stepfis::io::saveProfile(p, file);
   const std::string before = stepfis::io::readTextFile(file);
-  p.sensorToBody = "+x,+y,-z";  // a reflection: refused before anything is written
+  // A 10 deg tilt: the format spells only axis-aligned mountings, so it is refused before anything is written.
+  const double c = std::cos(10.0 * 3.14159265358979 / 180.0), s = std::sin(10.0 * 3.14159265358979 / 180.0);
+  p.sensorToBody = stepfis::signal::Rotation{{c, 0, s, 0, 1, 0, -s, 0, c}};
   EXPECT_THROW(stepfis::io::saveProfile(p, file), IoError);
   EXPECT_EQ(stepfis::io::readTextFile(file), before);
 }

@@ -89,7 +89,7 @@ TEST(RecordingReader, BomCrlfCommentsColumnOrderUnknownColumnsAndSiUnits) {
   EXPECT_NEAR(r.samples[0].gyro[1], -0.2 * 180.0 / std::numbers::pi, 1e-9);
   EXPECT_NEAR(r.samples[2].t, 0.02, 1e-12);
   EXPECT_EQ(r.info.accelUnit, "m/s^2");
-  EXPECT_EQ(r.info.kind, "static");
+  EXPECT_EQ(r.info.kind, stepfis::io::RecordingKind::Static);
   EXPECT_EQ(r.info.raw.at("lab_temperature_c"), 21.5);
   // gz is 0.1 rad/s in every row: reported, not hidden.
   EXPECT_TRUE(anyWarningContains(r, "column gz is constant")) << r.warnings.size();
@@ -290,7 +290,7 @@ TEST(RecordingWriter, RoundTripKeepsSamplesAndEverySidecarField) {
 TEST(RecordingWriter, CompactNumbersAndRefusesBadSamplesWithoutWriting) {
   Recording r;
   r.info.subject = "s";
-  r.info.kind = "free";
+  r.info.kind = stepfis::io::RecordingKind::Free;
   r.info.sampleRateHz = 100.0;
   for (int k = 0; k < 3; ++k) {
     stepfis::signal::ImuSample s;
@@ -322,7 +322,8 @@ TEST(RecordingReaderRealData, MobgapLabRecordingsLoadCleanly) {
                 r.samples.back().t - r.samples.front().t, r.warnings.size());
     for (const auto& w : r.warnings) std::printf("    %s: %s\n", w.where.c_str(), w.message.c_str());
     EXPECT_TRUE(r.warnings.empty()) << r.stem();
-    EXPECT_EQ(r.info.sensorToBody.value_or(""), "+z,-y,+x");
+    ASSERT_TRUE(r.info.sensorToBody);
+    EXPECT_EQ(stepfis::signal::formatSensorToBody(*r.info.sensorToBody), "+z,-y,+x");
     EXPECT_GT(r.samples.size(), 700u);
     EXPECT_FALSE(r.info.trueSteps.empty());
   }

@@ -37,7 +37,7 @@ std::string slurp(const fs::path& p) {
 TEST(CliPdr, JsonKeysTrackCsvAndLoopClosure) {
   if (!fs::exists(stepfisBinary())) GTEST_SKIP() << stepfisBinary() << " not built";
   sim::SimulationOptions o;
-  o.kind = "free";
+  o.kind = io::RecordingKind::Free;
   o.course = "loop:40";
   o.seed = 21;
   o.standingS = 5.0;
@@ -64,7 +64,7 @@ TEST(CliPdr, JsonKeysTrackCsvAndLoopClosure) {
 TEST(CliPdr, NoStaticStartIsAWarningInTheOutput) {
   if (!fs::exists(stepfisBinary())) GTEST_SKIP() << stepfisBinary() << " not built";
   sim::SimulationOptions o;
-  o.kind = "free";
+  o.kind = io::RecordingKind::Free;
   o.course = "path:10,L90,10";
   o.standingS = 0.5;
   const fs::path dir = scratch();

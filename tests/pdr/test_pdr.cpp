@@ -20,7 +20,7 @@
 #include "pdr/pdr_tracker.h"
 #include "pdr/run_pdr.h"
 #include "signal/calibration_fit.h"
-#include "signal/process_recording.h"
+#include "subject/process.h"
 #include "sim/simulate.h"
 #include "support/temp_dir.h"
 #include "tuning/trial_loader.h"
@@ -30,6 +30,13 @@ namespace fs = std::filesystem;
 using namespace stepfis;
 
 namespace {
+
+// A subject whose sensor module has this calibration (no profile file).
+subject::Subject calibratedWith(const signal::SensorCalibration& calibration) {
+  subject::Subject s;
+  s.overrides.calibration = calibration;
+  return s;
+}
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
@@ -55,7 +62,7 @@ pdr::StepLengthModel fuzzyDefault() { return pdr::StepLengthModel::fuzzy(default
 // The paper's target subject (170 cm, 65 kg) walking freely on a course.
 sim::SimulationOptions walk(const std::string& course, int laps, std::uint64_t seed) {
   sim::SimulationOptions o;
-  o.kind = "free";
+  o.kind = io::RecordingKind::Free;
   o.course = course;
   o.laps = laps;
   o.seed = seed;
@@ -111,7 +118,7 @@ TEST(Heading, SimulatedTurnsHaveTheRightSignAndSize) {
   for (const auto& [course, expect] : std::vector<std::pair<std::string, double>>{{"path:6,L90,6", 90.0}, {"path:6,R90,6", -90.0},
                                                                                      {"path:6,L180,6", 180.0}}) {
     const auto sim = sim::simulate(walk(course, 1, 3)).recording;
-    const pdr::PdrResult r = pdr::runPdr(sim, fuzzyDefault());
+    const pdr::PdrResult r = pdr::runPdr(sim, subject::Subject{}, fuzzyDefault());
     ASSERT_GT(r.steps.size(), 10U) << course;
     EXPECT_EQ(r.biasSource, pdr::BiasSource::StaticStart);
     EXPECT_NEAR(r.headingChangeDeg, expect, 3.0) << course;
@@ -125,7 +132,7 @@ TEST(GyroBias, EstimatedFromQuietStandingBeforeTheWalk) {
   o.standingS = 15.0;  // the standing sway (0.1-0.15 deg) limits a 5 s average to about +-0.03 deg/s
   o.sensor.errors.gyro.bias = {0.40, -0.25, 0.60};  // deg/s, a turn-on bias the (identity) calibration does not know
   const auto sim = sim::simulate(o).recording;
-  const pdr::PdrResult r = pdr::runPdr(sim, fuzzyDefault());
+  const pdr::PdrResult r = pdr::runPdr(sim, subject::Subject{}, fuzzyDefault());
   ASSERT_EQ(r.biasSource, pdr::BiasSource::StaticStart);
   EXPECT_GE(r.bias.staticSeconds, 14.0);
   EXPECT_NEAR(r.bias.biasDps[0], 0.40, 0.02);
@@ -143,14 +150,14 @@ TEST(BadInput, NoStaticStartIsReportedWithTheAssumption) {
   // Cut the quiet standing: the recording starts 0.3 s before the first step.
   const double cut = rec.info.trueSteps.front().tStart - 0.3;
   std::erase_if(rec.samples, [cut](const signal::ImuSample& s) { return s.t < cut; });
-  const pdr::PdrResult r = pdr::runPdr(rec, fuzzyDefault());
+  const pdr::PdrResult r = pdr::runPdr(rec, subject::Subject{}, fuzzyDefault());
   EXPECT_EQ(r.biasSource, pdr::BiasSource::Assumed);
   EXPECT_TRUE(anyContains(r.warnings, "the gyro bias could not be estimated")) << joined(r.warnings);
   EXPECT_TRUE(anyContains(r.warnings, "assumed to have no bias")) << joined(r.warnings);
   // With the profile's calibration the warning names the bias assumed.
-  pdr::PdrOptions withCal;
-  withCal.calibration.gyro.bias = {0.0, 0.0, 0.5};
-  const pdr::PdrResult r2 = pdr::runPdr(rec, fuzzyDefault(), withCal);
+  signal::SensorCalibration withBias;
+  withBias.gyro.bias = {0.0, 0.0, 0.5};
+  const pdr::PdrResult r2 = pdr::runPdr(rec, calibratedWith(withBias), fuzzyDefault());
   EXPECT_TRUE(anyContains(r2.warnings, "calibration's gyro bias, assumed right: [0.0000 0.0000 0.5000]")) << joined(r2.warnings);
   EXPECT_NEAR(r2.headingChangeDeg, 90.0, 3.0);
 }
@@ -165,7 +172,7 @@ TEST(BadInput, GyroSaturationDuringATurnIsFlagged) {
   const fs::path& dir = tmp.path();
   io::writeRecording(simulated.recording, dir / "saturated");
   const io::Recording rec = io::readRecording(dir / "saturated");
-  const pdr::PdrResult r = pdr::runPdr(rec, fuzzyDefault());
+  const pdr::PdrResult r = pdr::runPdr(rec, subject::Subject{}, fuzzyDefault());
   EXPECT_GT(r.saturatedSamples, 0U);
   EXPECT_GT(r.saturatedSteps, 0);
   EXPECT_TRUE(r.readerReportedGyroSaturation);
@@ -179,7 +186,7 @@ TEST(BadInput, GyroSaturationDuringATurnIsFlagged) {
   pdr::PdrOptions known;
   known.pdr.gyroRangeDps = 60.0;
   known.pdr.flatRunSamples = 1000;
-  const pdr::PdrResult r2 = pdr::runPdr(simulated.recording, fuzzyDefault(), known);
+  const pdr::PdrResult r2 = pdr::runPdr(simulated.recording, subject::Subject{}, fuzzyDefault(), known);
   EXPECT_GT(r2.saturatedSteps, 0);
 }
 
@@ -187,7 +194,7 @@ TEST(BadInput, GyroSaturationDuringATurnIsFlagged) {
 // fixed the initial heading, and it agrees with the batch run.
 TEST(PdrTracker, StreamingMatchesBatchAndRealignsOnce) {
   const auto rec = sim::simulate(walk("path:10,L90,5", 1, 8)).recording;
-  pdr::PdrTracker t(100.0, fuzzyDefault(), {}, signal::parseSensorToBody(*rec.info.sensorToBody));
+  pdr::PdrTracker t(100.0, fuzzyDefault(), {}, *rec.info.sensorToBody);
   int realigned = 0, steps = 0;
   for (const auto& s : rec.samples) {
     const auto o = t.push(s);
@@ -196,7 +203,7 @@ TEST(PdrTracker, StreamingMatchesBatchAndRealignsOnce) {
   }
   t.finish();
   EXPECT_EQ(realigned, 1);
-  const pdr::PdrResult b = pdr::runPdr(rec, fuzzyDefault());
+  const pdr::PdrResult b = pdr::runPdr(rec, subject::Subject{}, fuzzyDefault());
   ASSERT_EQ(t.track().size(), b.steps.size());
   EXPECT_EQ(steps, static_cast<int>(b.steps.size()));
   EXPECT_NEAR(t.x(), b.endX, 1e-9);  // the batch runs at the rate measured from t
@@ -210,12 +217,14 @@ TEST(PdrTracker, StreamingMatchesBatchAndRealignsOnce) {
 // (a first step waiting for its second) reach the track, as in the batch chain.
 TEST(PdrTracker, RecordingCutMidWalkKeepsTheStepsTheChainHeld) {
   auto rec = sim::simulate(walk("path:10,L90,5", 1, 8)).recording;
-  const signal::Rotation mount = signal::parseSensorToBody(*rec.info.sensorToBody);
+  const signal::Rotation mount = *rec.info.sensorToBody;
   for (double cutS : {1.2, 2.0, 6.0}) {  // inside the first steps, and later
     const double walkStart = rec.info.trueSteps.empty() ? 5.0 : rec.info.trueSteps.front().tStart;
     io::Recording cut = rec;
     std::erase_if(cut.samples, [&](const signal::ImuSample& s) { return s.t > walkStart + cutS; });
-    const auto batch = signal::processRecording(cut, {}, mount, {});
+    subject::Subject given;
+    given.overrides.sensorToBody = mount;
+    const auto batch = subject::processRecording(cut, given);
     pdr::PdrTracker t(100.0, fuzzyDefault(), {}, mount);
     for (const auto& s : cut.samples) (void)t.push(s);
     t.finish();
@@ -235,8 +244,8 @@ struct CourseRow {
   double seTruthLenM = 0.0;  // loop closure with the true step lengths: heading alone
 };
 
-CourseRow courseRow(const std::string& name, const io::Recording& rec, pdr::StepLengthModel model, const pdr::PdrOptions& opt = {}) {
-  const pdr::PdrResult r = pdr::runPdr(rec, std::move(model), opt);
+CourseRow courseRow(const std::string& name, const io::Recording& rec, pdr::StepLengthModel model, const subject::Subject& who = {}) {
+  const pdr::PdrResult r = pdr::runPdr(rec, who, std::move(model));
   CourseRow row;
   row.name = name;
   row.refSteps = rec.info.referenceStepCount.value_or(0);
@@ -256,7 +265,7 @@ CourseRow courseRow(const std::string& name, const io::Recording& rec, pdr::Step
   row.sePct = r.loopClosurePercent.value_or(NAN);
   // Heading error at the end: laps of 360 deg are the truth on a closed course.
   row.headingErrDeg = r.headingChangeDeg - 360.0 * std::round(r.headingChangeDeg / 360.0);
-  const pdr::PdrResult t = pdr::runPdr(rec, pdr::trueStepLengths(rec.info), opt);
+  const pdr::PdrResult t = pdr::runPdr(rec, who, pdr::trueStepLengths(rec.info));
   row.seTruthLenM = t.loopClosureM.value_or(NAN);
   return row;
 }
@@ -292,11 +301,11 @@ const DemoSubject& demoSubject() {
       return d;
     const io::Recording acc = io::readRecording(dir / "accel-calibration");
     const io::Recording gyr = io::readRecording(dir / "gyro-calibration");
-    d.calibration.accel = signal::calibrateAccelerometer(acc.samples, signal::measuredSampleRate(acc)).calibration;
+    d.calibration.accel = signal::calibrateAccelerometer(acc.samples, subject::resolveSampleRate(acc).value).calibration;
     d.calibration.gyro =
-        signal::calibrateGyroscope(gyr.samples, signal::measuredSampleRate(gyr), gyr.info.turntableRateDps.value_or(300.0)).calibration;
+        signal::calibrateGyroscope(gyr.samples, subject::resolveSampleRate(gyr).value, gyr.info.turntableRateDps.value_or(300.0)).calibration;
     tuning::LoadOptions load;
-    load.calibration = d.calibration;
+    load.subject = calibratedWith(d.calibration);
     std::vector<tuning::TrialData> trials;
     for (const auto& e : fs::directory_iterator(dir)) {
       const std::string name = e.path().filename().string();
@@ -343,8 +352,7 @@ TEST(ClosedCourse, GeneratedCoursesWithBiasDriftAndTurnsBothWays) {
     const auto rec = sim::simulate(o).recording;
     ASSERT_TRUE(rec.info.closedLoop);
     ASSERT_GE(*rec.info.referenceDistanceM, 300.0);
-    pdr::PdrOptions opt;
-    opt.calibration = profileCal;
+    const subject::Subject opt = calibratedWith(profileCal);
     const CourseRow row = courseRow(c.name, rec, fuzzyDefault(), opt);
     untuned.push_back(row);
     // Heading apart from length: the loop closes with the true step lengths.
@@ -376,8 +384,7 @@ TEST(ClosedCourse, ShippedDemoSubjectFreeWalks) {
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().extension() == ".json" && e.path().filename().string().rfind("free-", 0) == 0) courses.push_back(e.path());
   std::sort(courses.begin(), courses.end());
-  pdr::PdrOptions opt;
-  opt.calibration = demo.calibration;
+  const subject::Subject opt = calibratedWith(demo.calibration);
   for (const auto& path : courses) {
     const io::Recording rec = io::readRecording(path);
     if (!rec.info.closedLoop) continue;
@@ -408,7 +415,7 @@ TEST(MobgapTest11, HeadingOverReferencedBouts) {
   for (const char* stem : {"ha001-test11-trial1", "ha002-test11-trial1", "ms001-test11-trial1"}) {
     if (!fs::exists(dir / (std::string(stem) + ".json"))) continue;
     const io::Recording rec = io::readRecording(dir / stem);
-    const pdr::PdrResult r = pdr::runPdr(rec, fuzzyDefault());
+    const pdr::PdrResult r = pdr::runPdr(rec, subject::Subject{}, fuzzyDefault());
     const auto bouts = pdr::referencedBouts(rec.info, r);
     ++recordings;
     std::printf("\n%s: %zu steps detected, bias %s (%.1f s static), heading change %.1f deg over the recording\n", stem, r.steps.size(),

@@ -270,11 +270,11 @@ TEST(MountingEstimate, DemoSubjectRecordings) {
     if (!rec.info.sensorToBody) continue;
     const auto est = stepfis::signal::estimateMounting(rec.samples, rec.info.sampleRateHz.value_or(100.0));
     if (est.walkingSeconds < 10.0) continue;  // calibration poses, the 1 Hz design walks at 30 cm
-    const Rotation truth = stepfis::signal::parseSensorToBody(*rec.info.sensorToBody);
+    const Rotation truth = *rec.info.sensorToBody;
     const double heading = headingErrorDeg(est.forwardInSensor, truth.row(0), est.upInSensor);
     ++checked;
     worst = std::max(worst, std::abs(heading));
-    EXPECT_EQ(est.nearest.text, *rec.info.sensorToBody) << rec.stem();
+    EXPECT_EQ(est.nearest.text, stepfis::signal::formatSensorToBody(truth)) << rec.stem();
     EXPECT_LT(std::abs(heading), 10.0) << rec.stem();
   }
   std::printf("  %d demo recordings with walking; worst forward heading error %.2f deg\n", checked, worst);

@@ -13,7 +13,7 @@
 
 #include "io/recording_reader.h"
 #include "signal/calibration_fit.h"
-#include "signal/process_recording.h"
+#include "subject/process.h"
 #include "signal/step_scoring.h"  // tests/signal/step_scoring.h
 
 namespace fs = std::filesystem;
@@ -44,7 +44,7 @@ TEST(StepCountingMobgap, Test5StraightWalksWithinOneStep) {
   for (const auto& f : files) {
     const io::Recording rec = io::readRecording(f);
     ASSERT_TRUE(rec.info.referenceStepCount && rec.info.walkWindowS) << f;
-    const auto result = signal::processRecording(rec, {});
+    const auto result = subject::processRecording(rec, subject::Subject{});
     const int n = countInWindow(result.steps, *rec.info.walkWindowS);
     std::printf("  %-24s reference %3d  detected in window %3d  (all %3zu)\n", rec.stem().c_str(),
                 *rec.info.referenceStepCount, n, result.steps.size());
@@ -85,7 +85,7 @@ Test11Tally tallyTest11(const std::vector<std::filesystem::path>& files, const s
   Test11Tally t;
   for (const auto& f : files) {
     const io::Recording rec = io::readRecording(f);
-    const auto steps = signal::processRecording(rec, {}, std::nullopt, config).steps;
+    const auto steps = subject::processRecording(rec, subject::Subject{}, subject::ProcessOptions{config}).steps;
     const int m = matchedTrueSteps(steps, rec.info.trueSteps);
     const int b = detectedInBouts(steps, rec.info.trueSteps);
     if (perRecording)
@@ -175,9 +175,9 @@ TEST(StepCountingDemoSubject, SimulatedTrialsWithinOneStep) {
   signal::SensorCalibration cal;
   {
     const auto a = io::readRecording(dir / "accel-calibration");
-    cal.accel = signal::calibrateAccelerometer(a.samples, signal::measuredSampleRate(a)).calibration;
+    cal.accel = signal::calibrateAccelerometer(a.samples, subject::resolveSampleRate(a).value).calibration;
     const auto g = io::readRecording(dir / "gyro-calibration");
-    cal.gyro = signal::calibrateGyroscope(g.samples, signal::measuredSampleRate(g), *g.info.turntableRateDps).calibration;
+    cal.gyro = signal::calibrateGyroscope(g.samples, subject::resolveSampleRate(g).value, *g.info.turntableRateDps).calibration;
   }
   int reference = 0, miscounted = 0, trialsCounted = 0;
   std::vector<fs::path> files;
@@ -186,8 +186,10 @@ TEST(StepCountingDemoSubject, SimulatedTrialsWithinOneStep) {
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
     const io::Recording rec = io::readRecording(f);
-    if (!rec.info.referenceStepCount || rec.info.kind == "accel-calibration" || rec.info.kind == "gyro-calibration") continue;
-    const auto result = signal::processRecording(rec, cal);
+    if (!rec.info.referenceStepCount || rec.info.kind == io::RecordingKind::AccelCalibration || rec.info.kind == io::RecordingKind::GyroCalibration) continue;
+    subject::Subject calibrated;
+    calibrated.overrides.calibration = cal;
+    const auto result = subject::processRecording(rec, calibrated);
     const int n = static_cast<int>(result.steps.size());
     const int off = n - *rec.info.referenceStepCount;
     std::printf("  %-24s reference %3d  detected %3d  off %+d\n", rec.stem().c_str(), *rec.info.referenceStepCount, n,

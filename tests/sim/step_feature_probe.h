@@ -23,7 +23,7 @@ struct ProbedStep {
 };
 
 inline std::vector<ProbedStep> probeSteps(const io::Recording& rec) {
-  const auto mounting = rec.info.sensorToBody ? signal::parseSensorToBody(*rec.info.sensorToBody)
+  const auto mounting = rec.info.sensorToBody ? *rec.info.sensorToBody
                                               : signal::Rotation::identity();
   const double rate = rec.info.sampleRateHz.value_or(100.0);
   std::vector<signal::Vec3> raw, filtered;

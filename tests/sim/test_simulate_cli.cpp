@@ -40,9 +40,9 @@ TEST_F(SimulateCli, WritesAReadableDeterministicRecording) {
   EXPECT_EQ(io::readTextFile(a.string() + ".csv"), io::readTextFile(b.string() + ".csv"));
   EXPECT_EQ(io::readTextFile(a.string() + ".json"), io::readTextFile(b.string() + ".json"));
   const auto rec = io::readRecording(a);
-  EXPECT_EQ(rec.info.kind, "marker");
+  EXPECT_EQ(rec.info.kind, io::RecordingKind::Marker);
   EXPECT_EQ(rec.info.trueSteps.size(), 12u);
-  EXPECT_EQ(*rec.info.sensorToBody, "+z,-y,+x");
+  EXPECT_EQ(signal::formatSensorToBody(*rec.info.sensorToBody), "+z,-y,+x");
   EXPECT_EQ(*rec.info.markerStepLengthCm, 45.0);
   EXPECT_EQ(rec.info.source, "stepfis simulator v1, seed 9");
 }

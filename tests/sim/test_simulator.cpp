@@ -23,12 +23,12 @@ namespace {
 
 sim::SimulationOptions markerTrial(double lengthCm, double cadenceHz, std::uint64_t seed) {
   sim::SimulationOptions o;
-  o.kind = "marker";
+  o.kind = io::RecordingKind::Marker;
   o.stepLengthCm = lengthCm;
   o.cadenceHz = cadenceHz;
   o.seed = seed;
   o.sensor.errors = sim::SensorErrorModel::paperModuleErrors();
-  o.mounting = "-z,+y,+x";
+  o.mounting = signal::parseSensorToBody("-z,+y,+x");
   return o;
 }
 
@@ -85,7 +85,7 @@ TEST(Simulator, TrueStepsAddUpAndTile) {
 
 TEST(Simulator, LoopCourseCloses) {
   sim::SimulationOptions o;
-  o.kind = "free";
+  o.kind = io::RecordingKind::Free;
   o.course = "loop:58.255";
   o.laps = 2;
   o.seed = 3;
@@ -157,7 +157,7 @@ TEST(SensorModel, StaticUprightMeanIsKTuPlusB) {
 
 TEST(SimulatorStatic, MeanAccelIsModuleErrorsOfGravity) {
   sim::SimulationOptions o;
-  o.kind = "static";
+  o.kind = io::RecordingKind::Static;
   o.staticDurationS = 60.0;
   o.sensor.errors = sim::SensorErrorModel::paperModuleErrors();
   const auto rec = sim::simulate(o).recording;
@@ -186,19 +186,19 @@ TEST(SensorModel, SaturatesAtFullScale) {
 TEST(SimulatorMounting, SamplesAreInSensorAxes) {
   auto o = markerTrial(60, 1.5, 4);
   o.sensor = sim::SensorErrorModel::ideal();
-  o.mounting = "+z,-y,+x";
+  o.mounting = signal::parseSensorToBody("+z,-y,+x");
   const auto rec = sim::simulate(o).recording;
-  EXPECT_EQ(*rec.info.sensorToBody, "+z,-y,+x");
+  EXPECT_EQ(signal::formatSensorToBody(*rec.info.sensorToBody), "+z,-y,+x");
   // Standing at the start: gravity along sensor x (= body z).
   EXPECT_NEAR(rec.samples[50].accel[0], 1.0, 0.01);
   EXPECT_NEAR(rec.samples[50].accel[2], 0.0, 0.01);
-  const auto body = signal::parseSensorToBody(*rec.info.sensorToBody).apply(rec.samples[50].accel);
+  const auto body = rec.info.sensorToBody->apply(rec.samples[50].accel);
   EXPECT_NEAR(body[2], 1.0, 0.01);
 }
 
 TEST(SimulatorCalibration, AccelPosesAreOneGAfterUndoingTheErrors) {
   sim::SimulationOptions o;
-  o.kind = "accel-calibration";
+  o.kind = io::RecordingKind::AccelCalibration;
   o.sensor.errors = sim::SensorErrorModel::paperModuleErrors();
   const auto rec = sim::simulate(o).recording;
   const auto& poses = rec.info.raw["simulator"]["poses"];
@@ -219,12 +219,12 @@ TEST(SimulatorCalibration, AccelPosesAreOneGAfterUndoingTheErrors) {
     const auto expect = sim::applyTriadErrors(e, {up[0].get<double>(), up[1].get<double>(), up[2].get<double>()});
     for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(mean[k], expect[k], 0.001);
   }
-  EXPECT_EQ(rec.info.kind, "accel-calibration");
+  EXPECT_EQ(rec.info.kind, io::RecordingKind::AccelCalibration);
 }
 
 TEST(SimulatorCalibration, GyroRotationsAtTheTurntableRateWithoutSaturation) {
   sim::SimulationOptions o;
-  o.kind = "gyro-calibration";
+  o.kind = io::RecordingKind::GyroCalibration;
   o.sensor.errors = sim::SensorErrorModel::paperModuleErrors();
   const auto result = sim::simulate(o);
   const auto& rec = result.recording;
@@ -256,13 +256,10 @@ TEST(SimulatorCalibration, GyroRotationsAtTheTurntableRateWithoutSaturation) {
 
 TEST(Simulator, RejectsNonsense) {
   auto o = markerTrial(60, 1.5, 1);
-  o.kind = "jog";
-  EXPECT_THROW((void)sim::simulate(o), std::invalid_argument);
+  EXPECT_FALSE(io::parseRecordingKind("jog"));  // `stepfis simulate --kind jog` is refused there
   o = markerTrial(0.0, 1.5, 1);
   EXPECT_THROW((void)sim::simulate(o), std::invalid_argument);
-  o = markerTrial(60, 1.5, 1);
-  o.mounting = "+x,+y,-z";
-  EXPECT_THROW((void)sim::simulate(o), std::invalid_argument);
+  EXPECT_THROW((void)signal::parseSensorToBody("+x,+y,-z"), signal::MountingError);  // a reflection
 }
 
 TEST(GaitPlan, NaturalCadenceGrowsWithStepLength) {
@@ -311,13 +308,13 @@ TEST(SimulatorRealism, StepFeaturesMatchRealRecordings) {
     }
     if (len.size() < 5) continue;
     sim::SimulationOptions o;
-    o.kind = "free";
+    o.kind = io::RecordingKind::Free;
     o.stepLengthCm = median(len);
     o.cadenceHz = median(freq);
     o.steps = 30;
     o.body.heightCm = median(h);
     o.seed = 11;
-    o.mounting = "+z,-y,+x";  // like the real sensor; the probe rotates back
+    o.mounting = signal::parseSensorToBody("+z,-y,+x");  // like the real sensor; the probe rotates back
     const auto rec = sim::simulate(o).recording;  // noise, no module errors: the real data are factory calibrated
     auto steps = test::probeSteps(rec);
     steps.erase(steps.begin(), steps.begin() + 3);  // initiation
@@ -355,12 +352,12 @@ TEST(DemoSubject, ShippedTrialIsReproducible) {
                                      "design-60cm-1.5hz";
   if (!std::filesystem::exists(stem.string() + ".csv")) GTEST_SKIP() << "no demo subject at " << stem;
   sim::SimulationOptions o;  // as in scripts/make-demo-subject
-  o.kind = "marker";
+  o.kind = io::RecordingKind::Marker;
   o.subject = "demo-subject";
   o.body.heightCm = 170;
   o.body.massKg = 65;
   o.sensor.errors = sim::SensorErrorModel::paperModuleErrors();
-  o.mounting = "-z,+y,+x";
+  o.mounting = signal::parseSensorToBody("-z,+y,+x");
   o.stepLengthCm = 60;
   o.cadenceHz = 1.5;
   o.steps = 20;
@@ -375,7 +372,7 @@ TEST(DemoSubject, ShippedTrialIsReproducible) {
     if (entry.path().extension() != ".json") continue;
     const auto r = io::readRecording(entry.path());
     for (const auto& w : r.warnings) EXPECT_NE(w.message.find("saturated"), std::string::npos) << w.where << ": " << w.message;
-    if (r.info.kind == "marker" || r.info.kind == "free") {
+    if (r.info.kind == io::RecordingKind::Marker || r.info.kind == io::RecordingKind::Free) {
       EXPECT_TRUE(r.info.trueStepsComplete.value_or(false)) << entry.path();
       EXPECT_FALSE(r.info.trueSteps.empty()) << entry.path();
     }

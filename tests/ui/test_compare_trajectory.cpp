@@ -352,7 +352,7 @@ class TestCompareTrajectory : public QObject, protected test::WorkbenchFixture {
     QVERIFY(finished.wait(60000));
     QVERIFY(waitForTrack());
     QVERIFY(m->runCount() > runs);
-    QVERIFY(window_->session()->loadOptions().calibration == c);
+    QVERIFY(subject::resolveCalibration(window_->session()->loadOptions().subject).value == c);
     const double after = m->result()->pdr->distanceM;
     qInfo("trajectory distance %.3f -> %.3f m after the accelerometer scale grew by 5 %%", distance, after);
     QVERIFY(std::abs(after - distance) > 0.01);
@@ -367,7 +367,7 @@ class TestCompareTrajectory : public QObject, protected test::WorkbenchFixture {
     const auto& entries = window_->session()->entries();
     int marker = -1;
     for (std::size_t k = 0; k < entries.size(); ++k)
-      if (entries[k].info.kind == "marker") marker = static_cast<int>(k);
+      if (entries[k].info.kind == io::RecordingKind::Marker) marker = static_cast<int>(k);
     QVERIFY(marker >= 0);
     window_->subjectPanel()->selectRecording(marker);
     QVERIFY(waitForTrack());

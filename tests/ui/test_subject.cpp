@@ -116,7 +116,7 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
       const io::Recording rec = io::readRecording(
           io::resolveProfilePath(demoProfile().toStdString(), profile.trials[static_cast<std::size_t>(r)]));
       QCOMPARE(t->item(r, SubjectPanel::Name)->text(), QString::fromStdString(rec.stem()));
-      QCOMPARE(t->item(r, SubjectPanel::Kind)->text(), QString::fromStdString(rec.info.kind));
+      QCOMPARE(t->item(r, SubjectPanel::Kind)->text(), QString::fromStdString(std::string(io::recordingKindName(rec.info.kind))));
       if (rec.info.markerStepLengthCm)
         QCOMPARE(t->item(r, SubjectPanel::Marker)->text(), QString::number(*rec.info.markerStepLengthCm, 'f', 1));
     }

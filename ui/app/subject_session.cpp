@@ -8,7 +8,6 @@
 
 #include "io/io_error.h"
 #include "io/recording_reader.h"
-#include "signal/mounting.h"
 #include "tuning/weinberg.h"
 
 namespace stepfis::ui {
@@ -41,14 +40,12 @@ RecordingEntry SubjectSession::loadEntry(const QString& path, const tuning::Load
   for (const io::RecordingWarning& w : rec.warnings) e.warnings << qs(w.where + ": " + w.message);
 
   // The chain once, with traces; the same steps tuning::loadTrial would give.
-  const bool calibrationRun = rec.info.kind == "accel-calibration" || rec.info.kind == "gyro-calibration";
-  if (!calibrationRun) {
+  if (!io::isCalibration(rec.info.kind)) {
     try {
-      std::optional<signal::Rotation> mounting;
-      if (!rec.info.sensorToBody && options.sensorToBody) mounting = signal::parseSensorToBody(*options.sensorToBody);
-      signal::ProcessOptions po;
+      subject::ProcessOptions po;
+      po.signal = options.signal;
       po.keepTraces = true;
-      e.processed = signal::processRecording(rec, options.calibration, mounting, options.signal, po);
+      e.processed = subject::processRecording(rec, options.subject, po);
       e.processedOk = true;
       e.warnings.clear();  // processed.warnings holds the reader's too
       for (const std::string& w : e.processed.warnings) e.warnings << qs(w);
@@ -60,14 +57,8 @@ RecordingEntry SubjectSession::loadEntry(const QString& path, const tuning::Load
     if (!e.processedOk) {
       e.trialError = e.processError;
     } else {
-      std::vector<signal::StepFeatures> steps;
-      for (const signal::StepFeatures& s : e.processed.steps) {
-        const double mid = 0.5 * (s.tStart + s.tEnd);
-        if (rec.info.walkWindowS && (mid < (*rec.info.walkWindowS)[0] || mid > (*rec.info.walkWindowS)[1])) continue;
-        steps.push_back(s);
-      }
       try {
-        e.trial = tuning::makeTrialData(rec.stem(), rec.info, std::move(steps), options.referenceTolerance);
+        e.trial = tuning::trialFromProcessed(rec, e.processed, options.referenceTolerance);
       } catch (const std::exception& ex) {
         e.trialError = qs(ex.what());
       }
@@ -80,7 +71,7 @@ bool SubjectSession::open(const QString& profilePath, QString* error) {
   try {
     const std::filesystem::path file = fsPath(profilePath);
     io::SubjectProfile profile = io::loadProfile(file);
-    const tuning::LoadOptions options = tuning::loadOptionsFor(profile);
+    const tuning::LoadOptions options = tuning::loadOptionsFor(profile, file);
     std::vector<RecordingEntry> entries;
     for (const std::string& t : profile.trials) {
       const std::filesystem::path p = io::resolveProfilePath(file, t);
@@ -204,6 +195,8 @@ SubjectSession::Reprocessed SubjectSession::reprocess(io::SubjectProfile profile
   Reprocessed r;
   r.profile = std::move(profile);
   r.paths = paths;
+  // Only the recordings are processed: the profile's calibration and mounting
+  // matter, its relative paths (model, trials) do not.
   const tuning::LoadOptions options = tuning::loadOptionsFor(r.profile);
   for (const QString& path : paths) {
     if (cancel != nullptr && cancel->load()) {
@@ -271,7 +264,7 @@ void SubjectSession::onReprocessDone() {
 
 void SubjectSession::adopt(Reprocessed result) {
   profile_ = std::move(result.profile);
-  options_ = tuning::loadOptionsFor(profile_);
+  options_ = tuning::loadOptionsFor(profile_, fsPath(profilePath_));
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     if (!result.entries[i]) continue;  // no longer reads: the old entry stays
     RecordingEntry fresh = std::move(*result.entries[i]);
@@ -310,17 +303,25 @@ std::vector<int> SubjectSession::walkEntryIndices() const {
 }
 
 void SubjectSession::updateWeinberg() {
-  if (profile_.weinbergK) {
-    weinbergK_ = *profile_.weinbergK;
-    weinbergKSource_ = tr("from the profile");
-    return;
-  }
-  try {
-    weinbergK_ = tuning::fitWeinberg(walkTrials()).k;
-    weinbergKSource_ = tr("fitted on these trials (the profile has no weinberg_k)");
-  } catch (const std::exception& e) {
-    weinbergK_ = 0.0;
-    weinbergKSource_ = tr("none: %1").arg(qs(e.what()));
+  QString fitProblem;
+  const subject::Sourced<double> k =
+      subject::resolveWeinbergK(options_.subject, [&]() -> std::optional<double> {
+        try {
+          return tuning::fitWeinberg(walkTrials()).k;
+        } catch (const std::exception& e) {
+          fitProblem = qs(e.what());
+          return std::nullopt;
+        }
+      });
+  weinbergK_ = k.value;
+  switch (k.source) {
+    case subject::ValueSource::Profile: weinbergKSource_ = tr("from the profile"); break;
+    case subject::ValueSource::Fitted: weinbergKSource_ = tr("fitted on these trials (the profile has no weinberg_k)"); break;
+    default:
+      weinbergKSource_ = tr("the default %1 (the profile has no weinberg_k and it could not be fitted: %2)")
+                             .arg(subject::kDefaultWeinbergKCm)
+                             .arg(fitProblem.isEmpty() ? tr("no walks") : fitProblem);
+      break;
   }
 }
 

@@ -22,7 +22,7 @@
 
 #include "io/recording.h"
 #include "io/subject_profile.h"
-#include "signal/process_recording.h"
+#include "subject/process.h"
 #include "tuning/trial_data.h"
 #include "tuning/trial_loader.h"
 
@@ -35,7 +35,7 @@ struct RecordingEntry {
   std::size_t sampleCount = 0;
   double durationS = 0.0;
   QStringList warnings;  // the reader's and the chain's
-  signal::ProcessResult processed;  // with per-sample traces (recording view)
+  subject::ProcessedRecording processed;  // with per-sample traces (recording view)
   bool processedOk = false;         // false: the chain refused (processError says why)
   QString processError;
   // Walks (kind marker or free): what the tuner and the report use, built
@@ -45,7 +45,7 @@ struct RecordingEntry {
   bool fromProfile = true;
   QDateTime csvModified, jsonModified;
 
-  [[nodiscard]] bool isWalk() const { return info.kind == "marker" || info.kind == "free"; }
+  [[nodiscard]] bool isWalk() const { return io::isWalk(info.kind); }
 };
 
 class SubjectSession : public QObject {
@@ -114,7 +114,8 @@ class SubjectSession : public QObject {
   [[nodiscard]] bool hasWalkTrials() const noexcept;
   // Index into entries() of each walkTrials() element.
   [[nodiscard]] std::vector<int> walkEntryIndices() const;
-  // The profile's weinberg_k, else fitted on walkTrials() (as `stepfis report` does).
+  // Weinberg's K by subject::resolveWeinbergK: the profile's, else fitted on
+  // walkTrials() (as `stepfis report` does), else the default.
   [[nodiscard]] double weinbergK() const noexcept { return weinbergK_; }
   [[nodiscard]] const QString& weinbergKSource() const noexcept { return weinbergKSource_; }
 

@@ -123,14 +123,9 @@ void TrajectoryModel::launch() {
           cached ? cached : std::make_shared<const io::Recording>(io::readRecording(out->path.toStdString()));
       *loaded = rec;
       pdr::PdrOptions po;
-      po.calibration = options.calibration;
       po.signal = options.signal;
-      // The sidecar's mounting, else the profile's (as `stepfis pdr --profile` does).
-      if (!rec->info.sensorToBody && options.sensorToBody) {
-        po.mounting = signal::parseSensorToBody(*options.sensorToBody);
-        po.mountingLabel = "profile";
-      }
-      out->pdr = pdr::runPdr(*rec, pdr::StepLengthModel::fuzzy(std::move(engine), "fuzzy: " + label), po);
+      // The subject layer's setup, as `stepfis pdr --profile` resolves it.
+      out->pdr = pdr::runPdr(*rec, options.subject, pdr::StepLengthModel::fuzzy(std::move(engine), "fuzzy: " + label), po);
       try {
         out->truth = simulatedTruePath(rec->info);
         if (out->truth)

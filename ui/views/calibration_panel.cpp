@@ -15,7 +15,7 @@
 
 #include "app/subject_session.h"
 #include "io/recording_reader.h"
-#include "signal/calibrate_recording.h"
+#include "subject/calibrate_recording.h"
 #include "signal/calibration_model.h"
 #include "views/residual_bars.h"
 
@@ -36,8 +36,8 @@ CalibrationOutcome runCalibration(const QString& recordingJson, bool accel, cons
   try {
     // What `stepfis calibrate` runs.
     const io::Recording rec = io::readRecording(recordingJson.toStdString());
-    signal::RecordingCalibration result =
-        signal::calibrateRecording(rec, accel ? signal::CalibrationTriad::Accel : signal::CalibrationTriad::Gyro);
+    subject::RecordingCalibration result =
+        subject::calibrateRecording(rec, accel ? subject::CalibrationTriad::Accel : subject::CalibrationTriad::Gyro);
     out.sampleRateHz = result.sampleRateHz;
     out.reference = result.reference;
     out.fit = std::move(result.fit);
@@ -141,8 +141,8 @@ void CalibrationPanel::refreshRecordings() {
   const QString current = recordings_->currentData().toString();
   recordings_->clear();
   for (const RecordingEntry& e : session_->entries()) {
-    const bool accel = e.info.kind == "accel-calibration";
-    if (!accel && e.info.kind != "gyro-calibration") continue;
+    const bool accel = e.info.kind == io::RecordingKind::AccelCalibration;
+    if (!io::isCalibration(e.info.kind)) continue;
     recordings_->addItem(QStringLiteral("%1 (%2)").arg(e.name, accel ? tr("accelerometer") : tr("gyroscope")), e.path);
   }
   const int keep = recordings_->findData(current);
@@ -164,7 +164,7 @@ bool CalibrationPanel::startCalibration() {
   const QString path = recordings_->currentData().toString();
   bool accel = true;
   for (const RecordingEntry& e : session_->entries())
-    if (e.path == path) accel = e.info.kind == "accel-calibration";
+    if (e.path == path) accel = e.info.kind == io::RecordingKind::AccelCalibration;
   // What the profile file holds (ahead of the session's data while a write is processed).
   const signal::SensorCalibration& written = session_->writtenCalibration();
   const signal::TriadCalibration profile = accel ? written.accel : written.gyro;

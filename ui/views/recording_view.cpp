@@ -139,7 +139,7 @@ void RecordingView::rebuildList() {
   const auto& entries = session_->entries();
   for (int i = 0; i < static_cast<int>(entries.size()); ++i)
     box_->addItem(entries[static_cast<std::size_t>(i)].name + QStringLiteral("  [") +
-                      QString::fromStdString(entries[static_cast<std::size_t>(i)].info.kind) + QLatin1Char(']'),
+                      QString::fromStdString(std::string(io::recordingKindName(entries[static_cast<std::size_t>(i)].info.kind))) + QLatin1Char(']'),
                   i);
 }
 
@@ -237,9 +237,9 @@ void RecordingView::fillCharts() {
   }
   info_->setText(tr("%1 — %2 samples at %3 Hz, %4 steps, mounting %5; grey: static").arg(e.name)
                      .arg(n)
-                     .arg(e.processed.sampleRateHz, 0, 'f', 1)
+                     .arg(e.processed.sampleRateHz(), 0, 'f', 1)
                      .arg(steps.size())
-                     .arg(QString::fromStdString(e.processed.mountingSource)));
+                     .arg(QString::fromStdString(std::string(signal::mountingSourceName(e.processed.mounting().source)))));
 }
 
 void RecordingView::fillStepLengths() {

@@ -106,7 +106,7 @@ void SubjectPanel::refreshProfile() {
          "model %8<br>calibration: %9<br>Weinberg K = %10 cm/g<sup>1/4</sup>, %11")
           .arg(qs(p.id).toHtmlEscaped(), QDir::toNativeSeparators(session_->profilePath()).toHtmlEscaped(),
                num(p.heightCm, 1), num(p.massKg, 1), num(p.legLengthCm, 1), num(p.sampleRateHz, 1),
-               p.sensorToBody ? qs(*p.sensorToBody) : tr("per recording / estimated"),
+               p.sensorToBody ? qs(signal::formatSensorToBody(*p.sensorToBody).value_or("?")) : tr("per recording / estimated"),
                p.model.empty() ? tr("(none)") : qs(p.model).toHtmlEscaped(), cal)
           .arg(session_->weinbergK(), 0, 'f', 3)
           .arg(session_->weinbergKSource().toHtmlEscaped()));
@@ -132,7 +132,7 @@ void SubjectPanel::refreshRecordings() {
       table_->setItem(r, col, item);
     };
     set(Name, e.name + (e.fromProfile ? QString() : tr(" (added)")), QDir::toNativeSeparators(e.path));
-    set(Kind, qs(e.info.kind));
+    set(Kind, qs(std::string(io::recordingKindName(e.info.kind))));
     set(Marker, num(e.info.markerStepLengthCm, 1));
     set(Cadence, num(e.info.cadenceHz, 2));
     QString ref = e.info.referenceStepCount ? QString::number(*e.info.referenceStepCount) : QStringLiteral("-");

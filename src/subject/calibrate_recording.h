@@ -7,18 +7,22 @@
 #include "io/recording.h"
 #include "signal/calibration_fit.h"
 
-namespace stepfis::signal {
+namespace stepfis::subject {
 
 enum class CalibrationTriad { Accel, Gyro };
 
 struct RecordingCalibration {
-  CalibrationFit fit;
+  signal::CalibrationFit fit;
   double sampleRateHz = 0.0;  // measured from the time column
   double reference = 1.0;     // |u| the fit aims at: 1 g, or the turntable rate in deg/s
 };
+
+// Throws std::runtime_error naming the file when the recording is not of the
+// triad's kind (accel-calibration, gyro-calibration).
+void checkCalibrationKind(const io::Recording& recording, CalibrationTriad triad);
 
 // Throws std::runtime_error naming the file: a recording of another kind, a gyro
 // recording without `turntable_rate_dps`, or a fit that fails (CalibrationError's text).
 [[nodiscard]] RecordingCalibration calibrateRecording(const io::Recording& recording, CalibrationTriad triad);
 
-}  // namespace stepfis::signal
+}  // namespace stepfis::subject

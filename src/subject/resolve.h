@@ -1,0 +1,54 @@
+#pragma once
+// What the chain needs for one recording of a subject, each value with where
+// it came from: the sensor calibration, the mounting, the sample rate. The
+// rules (docs/subject.md):
+//   calibration  option > profile > identity
+//   mounting     option (--sensor-to-body) > sidecar > profile > estimated on
+//                the calibrated samples (with its confidence)
+//   rate         measured from t (signal::rateFromTimestamps) > the sidecar's
+//                nominal sample_rate_hz; a disagreement over 1 % is a warning
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "io/recording.h"
+#include "signal/mounting.h"
+#include "signal/sensor_calibration.h"
+#include "subject/subject.h"
+#include "subject/value_source.h"
+
+namespace stepfis::subject {
+
+// A recording the chain cannot run on. Derives from std::invalid_argument: a
+// bad input, not a failure of the program.
+struct SubjectError : std::invalid_argument {
+  enum class Kind {
+    NoSampleRate,       // fewer than 3 samples and no sample_rate_hz
+    TooFewSamples,      // too short to estimate a mounting or detect steps
+    CalibrationRecording,  // poses or rotations, no gait: nothing to detect
+  };
+  SubjectError(Kind k, const std::string& message) : std::invalid_argument(message), kind(k) {}
+  Kind kind;
+};
+
+struct RecordingSetup {
+  Sourced<signal::SensorCalibration> calibration;
+  signal::Mounting mounting;
+  Sourced<double> sampleRateHz;
+  std::vector<std::string> warnings;  // the reader's, then the rate's and the mounting's
+};
+
+// The rate the chain runs at. Throws SubjectError (NoSampleRate).
+[[nodiscard]] Sourced<double> resolveSampleRate(const io::Recording& recording);
+
+// The mounting, by the rule above; `calibration` and `rateHz` are what an
+// estimate runs on. Throws SubjectError (TooFewSamples) when an estimate is
+// needed and impossible.
+[[nodiscard]] signal::Mounting resolveMounting(const io::Recording& recording, const Subject& subject,
+                                               const signal::SensorCalibration& calibration, double rateHz);
+
+// All three, and the warnings so far. Throws SubjectError.
+[[nodiscard]] RecordingSetup resolveRecording(const io::Recording& recording, const Subject& subject);
+
+}  // namespace stepfis::subject
