@@ -25,6 +25,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(Threads REQUIRED)
+# APDM Opal .h5 recordings (src/io/import/apdm_h5.cpp): the HDF5 C library.
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_subdirectory(src)
 

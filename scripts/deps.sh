@@ -8,6 +8,7 @@ STEPFIS_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libnlopt-cxx-dev libnlopt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libfuzzylite-dev
+  libhdf5-dev
   qt6-base-dev qt6-charts-dev qt6-datavisualization-dev qt6-declarative-dev
   libqt6opengl6-dev qt6-qpa-plugins libgl1-mesa-dri libglx-mesa0 xvfb xauth fonts-dejavu-core
   octave octave-fuzzy-logic-toolkit

@@ -4,7 +4,7 @@ add_library(stepfis_core STATIC)
 target_include_directories(stepfis_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stepfis_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE stepfis_warnings stepfis_sanitizers NLopt::nlopt Threads::Threads)
+  PRIVATE stepfis_warnings stepfis_sanitizers NLopt::nlopt Threads::Threads HDF5::HDF5)
 target_compile_definitions(stepfis_core PUBLIC STEPFIS_VERSION="${PROJECT_VERSION}")
 set_target_properties(stepfis_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

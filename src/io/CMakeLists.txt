@@ -8,4 +8,6 @@ target_sources(stepfis_core PRIVATE
   subject_profile.cpp
   model_file.cpp
   fis_file.cpp
+  import/axivity_cwa.cpp
+  import/apdm_h5.cpp
 )

@@ -59,6 +59,10 @@ struct Recording {
   std::filesystem::path jsonPath;
   TrialInfo info;
   std::vector<signal::ImuSample> samples;  // raw sensor axes; accel in g, gyro in deg/s
+  // False for an accelerometer-only sensor (e.g. Axivity AX3): gyro is then
+  // zero and means nothing; the sidecar says "gyroscope": false and the CSV
+  // has no gx, gy, gz columns.
+  bool hasGyroscope = true;
   bool hasMagnetometer = false;
   std::vector<signal::Vec3> magnetometer;  // one per sample when hasMagnetometer (unit as in the file)
   std::vector<RecordingWarning> warnings;

@@ -236,9 +236,14 @@ Recording parseRecording(std::string_view csvText, std::string_view jsonText, co
     if (name.empty()) continue;
     if (!column.emplace(name, i).second) throw IoError(file, headerLine, "", "column '" + name + "' appears twice in the header");
   }
+  // An accelerometer-only trial says so in its sidecar ("gyroscope": false) and has no gx, gy, gz.
+  const auto gyroField = rec.info.raw.find("gyroscope");
+  if (gyroField != rec.info.raw.end() && !gyroField->is_boolean())
+    throw IoError(jsonName.string(), 0, "gyroscope", "must be true or false");
+  rec.hasGyroscope = gyroField == rec.info.raw.end() || gyroField->get<bool>();
   std::vector<std::string> missing;
   for (const char* c : {"ax", "ay", "az", "gx", "gy", "gz"})
-    if (!column.count(c)) missing.push_back(c);
+    if (!column.count(c) && (rec.hasGyroscope || c[0] == 'a')) missing.push_back(c);
   const bool hasT = column.count("t") > 0;
   if (!hasT && !rec.info.sampleRateHz) missing.insert(missing.begin(), "t");
   if (!missing.empty()) {
@@ -272,7 +277,7 @@ Recording parseRecording(std::string_view csvText, std::string_view jsonText, co
   std::array<std::size_t, 3> colA{}, colG{}, colM{};
   for (std::size_t i = 0; i < 3; ++i) {
     colA[i] = column.at(kAccel[i]);
-    colG[i] = column.at(kGyro[i]);
+    if (rec.hasGyroscope) colG[i] = column.at(kGyro[i]);
     if (rec.hasMagnetometer) colM[i] = column.at(kMag[i]);
   }
 
@@ -299,7 +304,7 @@ Recording parseRecording(std::string_view csvText, std::string_view jsonText, co
     s.t = hasT ? parseCell(cells[colT], file, line.number, "t") : static_cast<double>(k) / *rec.info.sampleRateHz;
     for (std::size_t i = 0; i < 3; ++i) {
       s.accel[i] = parseCell(cells[colA[i]], file, line.number, kAccel[i]) * accelScale;
-      s.gyro[i] = parseCell(cells[colG[i]], file, line.number, kGyro[i]) * gyroScale;
+      if (rec.hasGyroscope) s.gyro[i] = parseCell(cells[colG[i]], file, line.number, kGyro[i]) * gyroScale;
     }
     if (rec.hasMagnetometer) {
       signal::Vec3 m{};

@@ -57,13 +57,14 @@ nlohmann::json trialInfoToJson(const TrialInfo& info) {
 
 std::string samplesToCsv(const Recording& rec) {
   const bool mag = rec.hasMagnetometer && rec.magnetometer.size() == rec.samples.size();
-  std::string out = mag ? "t,ax,ay,az,gx,gy,gz,mx,my,mz\n" : "t,ax,ay,az,gx,gy,gz\n";
+  std::string out = std::string(rec.hasGyroscope ? "t,ax,ay,az,gx,gy,gz" : "t,ax,ay,az") + (mag ? ",mx,my,mz\n" : "\n");
   out.reserve(out.size() + rec.samples.size() * (mag ? 96 : 64));
   for (std::size_t k = 0; k < rec.samples.size(); ++k) {
     const auto& s = rec.samples[k];
     appendNumber(out, s.t, 9);  // time needs more digits than the values: 1234.56 s at 100 Hz
     for (double v : s.accel) out.push_back(','), appendNumber(out, v, 6);
-    for (double v : s.gyro) out.push_back(','), appendNumber(out, v, 6);
+    if (rec.hasGyroscope)
+      for (double v : s.gyro) out.push_back(','), appendNumber(out, v, 6);
     if (mag)
       for (double v : rec.magnetometer[k]) {
         out.push_back(',');
@@ -93,7 +94,9 @@ void writeRecording(const Recording& rec, const std::filesystem::path& stemIn) {
   }
   // Compose both files before touching either, so that only an I/O failure can leave half a pair.
   const std::string csvText = samplesToCsv(rec);
-  const std::string jsonText = trialInfoToJson(rec.info).dump(1) + "\n";
+  nlohmann::json sidecar = trialInfoToJson(rec.info);
+  if (rec.hasGyroscope) sidecar.erase("gyroscope"); else sidecar["gyroscope"] = false;
+  const std::string jsonText = sidecar.dump(1) + "\n";
   writeFileAtomically(csv, csvText);
   writeFileAtomically(json, jsonText);
 }

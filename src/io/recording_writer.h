@@ -20,7 +20,8 @@ void writeRecording(const Recording& rec, const std::filesystem::path& stem);
 
 // The sidecar object writeRecording writes (raw merged with the typed fields).
 [[nodiscard]] nlohmann::json trialInfoToJson(const TrialInfo& info);
-// The CSV text writeRecording writes: t,ax,ay,az,gx,gy,gz[,mx,my,mz].
+// The CSV text writeRecording writes: t,ax,ay,az,gx,gy,gz[,mx,my,mz] (no gx,gy,gz
+// without a gyroscope; the sidecar then says "gyroscope": false).
 [[nodiscard]] std::string samplesToCsv(const Recording& rec);
 
 }  // namespace stepfis::io

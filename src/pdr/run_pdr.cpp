@@ -57,8 +57,9 @@ PdrResult runPdr(const io::Recording& recording, StepLengthModel model, const Pd
 
   r.lengthModel = model.description();
   PdrTracker tracker(r.sampleRateHz, std::move(model), options.calibration, mounting, options.signal, options.pdr);
-  if (options.keepHeadingTrace) r.headingTrace.reserve(recording.samples.size());
-  for (const auto& s : recording.samples) {
+  const std::span<const signal::ImuSample> samples = setup.samples(recording);
+  if (options.keepHeadingTrace) r.headingTrace.reserve(samples.size());
+  for (const auto& s : samples) {
     const double h0 = tracker.initialHeadingDeg();
     const PdrOutput o = tracker.push(s);
     if (options.keepHeadingTrace) r.headingTrace.push_back({o.chain.sample.t, o.headingDeg + h0, o.chain.sample.isStatic});

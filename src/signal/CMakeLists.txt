@@ -14,4 +14,5 @@ target_sources(stepfis_core PRIVATE
   step_pipeline.cpp
   process_recording.cpp
   step_matching.cpp
+  resample.cpp
 )

@@ -31,14 +31,46 @@ double measuredSampleRate(const io::Recording& recording) {
   throw std::invalid_argument(recording.stem() + ": cannot tell the sample rate (fewer than 3 samples and no sample_rate_hz)");
 }
 
+std::optional<Resampled> resampleForChain(std::span<const ImuSample> samples, double measuredRateHz, double gapS) {
+  if (std::abs(measuredRateHz / kChainRateHz - 1.0) <= kChainRateTolerance) return std::nullopt;
+  return resampleUniform(samples, kChainRateHz, gapS);
+}
+
+namespace {
+
+// The rate decision of prepareRecording: the measured rate, and the samples
+// resampled to the chain's rate when it is off by more than the tolerance.
+void chooseChainRate(const io::Recording& recording, RecordingSetup& r) {
+  r.measuredRateHz = measuredSampleRate(recording);
+  r.sampleRateHz = r.measuredRateHz;
+  std::optional<Resampled> resampled = resampleForChain(recording.samples, r.measuredRateHz);
+  if (!resampled) {
+    if (recording.info.sampleRateHz && std::abs(r.sampleRateHz / *recording.info.sampleRateHz - 1.0) > 0.01)
+      r.warnings.push_back(recording.stem() + format(": the chain runs at the measured %.3f Hz, not the nominal %.3f Hz",
+                                                     r.sampleRateHz, *recording.info.sampleRateHz));
+    return;
+  }
+  if (resampled->samples.size() < 3)
+    throw std::invalid_argument(recording.stem() + ": too few samples to resample to the chain's 100 Hz");
+  r.warnings.push_back(recording.stem() + format(": measured %.3f Hz; resampled to %.0f Hz for the step chain", r.measuredRateHz, kChainRateHz) +
+                       (resampled->lowPassed ? " (anti-aliasing low-pass first)" : ""));
+  if (!resampled->gaps.empty())
+    r.warnings.push_back(recording.stem() + format(": %.0f gap(s) longer than %.3f s left as gaps, not interpolated", static_cast<double>(resampled->gaps.size()), kMaxResampleGapS) +
+                         format(" (the first from t = %.3f s to %.3f s)", resampled->gaps.front().tStartS, resampled->gaps.front().tEndS));
+  r.sampleRateHz = kChainRateHz;
+  r.resampled = std::move(resampled->samples);
+}
+
+}  // namespace
+
 RecordingSetup prepareRecording(const io::Recording& recording, const SensorCalibration& calibration,
                                 const std::optional<Rotation>& mounting, const std::string& givenLabel) {
+  if (!recording.hasGyroscope)
+    throw std::invalid_argument(recording.stem() + ": the recording has no gyroscope (an accelerometer-only sensor such as the "
+                                "Axivity AX3); the step chain's attitude filter needs one, so steps and PDR cannot run on it");
   RecordingSetup r;
   for (const auto& w : recording.warnings) r.warnings.push_back(w.where + ": " + w.message);
-  r.sampleRateHz = measuredSampleRate(recording);
-  if (recording.info.sampleRateHz && std::abs(r.sampleRateHz / *recording.info.sampleRateHz - 1.0) > 0.01)
-    r.warnings.push_back(recording.stem() + format(": the chain runs at the measured %.3f Hz, not the nominal %.3f Hz",
-                                                   r.sampleRateHz, *recording.info.sampleRateHz));
+  chooseChainRate(recording, r);
 
   if (mounting) {
     r.sensorToBody = *mounting;
@@ -51,8 +83,9 @@ RecordingSetup prepareRecording(const io::Recording& recording, const SensorCali
     // physical quantities, not of the sensor's errors.
     const SensorCorrector corr(calibration);
     std::vector<ImuSample> calibrated;
-    calibrated.reserve(recording.samples.size());
-    for (const auto& s : recording.samples) calibrated.push_back(corr.correct(s));
+    const std::span<const ImuSample> chainSamples = r.samples(recording);
+    calibrated.reserve(chainSamples.size());
+    for (const auto& s : chainSamples) calibrated.push_back(corr.correct(s));
     r.mountingEstimate = estimateMounting(calibrated, r.sampleRateHz);
     r.sensorToBody = r.mountingEstimate->sensorToBody;
     r.mountingSource = "estimated";
@@ -76,8 +109,9 @@ ProcessResult processRecording(const io::Recording& recording, const SensorCalib
   r.warnings = std::move(setup.warnings);
 
   StepPipeline pipeline(r.sampleRateHz, calibration, r.sensorToBody, config);
-  if (options.keepTraces) r.traces.reserve(recording.samples.size());
-  for (const auto& s : recording.samples) {
+  const std::span<const ImuSample> samples = setup.samples(recording);
+  if (options.keepTraces) r.traces.reserve(samples.size());
+  for (const auto& s : samples) {
     ChainOutput o = pipeline.push(s);
     if (o.extremum) r.extrema.push_back(*o.extremum);
     if (o.step) {

@@ -3,11 +3,13 @@
 // the mounting taken from the caller, the sidecar, or estimated.
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "io/recording.h"
 #include "signal/mounting.h"
+#include "signal/resample.h"
 #include "signal/sensor_calibration.h"
 #include "signal/signal_config.h"
 #include "signal/step_pipeline.h"
@@ -35,12 +37,34 @@ struct ProcessResult {
 // when neither gives a positive rate.
 [[nodiscard]] double measuredSampleRate(const io::Recording& recording);
 
+// The rate the chain runs at (Eq. 7 sums 100 Hz samples; the filters and
+// thresholds were tuned there) and how far a recording's measured rate may be
+// from it before it is resampled.
+inline constexpr double kChainRateHz = 100.0;
+inline constexpr double kChainRateTolerance = 0.01;  // 1 %: 99-101 Hz run as they are
+
+// The chain's samples for a recording measured at measuredRateHz: nullopt
+// when the rate is within kChainRateTolerance of kChainRateHz (the
+// recording's own samples are used, unchanged), else the samples resampled to
+// kChainRateHz (resampleUniform; gaps longer than gapS are not bridged).
+[[nodiscard]] std::optional<Resampled> resampleForChain(std::span<const ImuSample> samples, double measuredRateHz,
+                                                        double gapS = kMaxResampleGapS);
+
 // What every batch run over a recording decides first, the same way for the
-// step chain and the PDR: the rate the chain runs at, the mounting (given,
-// else the sidecar's sensor_to_body, else estimated on the calibrated
-// samples) and the warnings so far (the reader's, rate, mounting).
+// step chain and the PDR: the rate the chain runs at (the measured one, or
+// kChainRateHz after resampling), the samples it runs on, the mounting
+// (given, else the sidecar's sensor_to_body, else estimated on the
+// calibrated samples) and the warnings so far (the reader's, rate, mounting).
+// Throws std::invalid_argument for a recording without a gyroscope (the
+// attitude filter needs one).
 struct RecordingSetup {
   double sampleRateHz = 0.0;
+  double measuredRateHz = 0.0;                   // the recording's own rate
+  std::optional<std::vector<ImuSample>> resampled;  // set when the chain runs on resampled samples
+  // The samples the chain runs on: the resampled ones, else the recording's.
+  [[nodiscard]] std::span<const ImuSample> samples(const io::Recording& recording) const {
+    return resampled ? std::span<const ImuSample>(*resampled) : std::span<const ImuSample>(recording.samples);
+  }
   Rotation sensorToBody;
   std::string mountingSource;  // givenLabel, "sidecar" or "estimated"
   std::optional<MountingEstimate> mountingEstimate;  // when estimated

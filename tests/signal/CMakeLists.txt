@@ -8,3 +8,5 @@ stepfis_add_gtest(test_step_pipeline test_step_pipeline.cpp)
 stepfis_add_gtest(test_fast_math test_fast_math.cpp)
 # The front end's fast path against reference code (helper e2).
 stepfis_add_gtest(test_attitude_fast_path test_attitude_fast_path.cpp)
+# Resampling to the chain's 100 Hz.
+stepfis_add_gtest(test_resample test_resample.cpp)
