@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -90,6 +91,8 @@ TEST(AxivityCwa, Ax6SampleMatchesItsDecodedReference) {
     }
     errT = std::max(errT, std::abs(rec.samples[k].t + start - time[k]));
   }
+  std::printf("skdh AX6: %zu samples; max |error| accel %.3g g, gyro %.3g deg/s, time %.4f s; %.3f Hz measured\n",
+              time.size(), errA, errG, errT, signal::measuredSampleRate(rec));
   // Values: within half a least significant bit (the file's resolution).
   EXPECT_LT(errA, 0.5 * accelLsb) << "accel max error " << errA << " g";
   EXPECT_LT(errG, 0.5 * gyroLsb) << "gyro max error " << errG << " deg/s";

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <numbers>
 #include <string>
@@ -89,32 +90,90 @@ struct StepTolerance {
   double boundaryS, frequencyPct, strengthPct, weinbergPct;
 };
 
-struct Deviation {
-  double boundaryS = 0, frequencyPct = 0, strengthPct = 0, weinbergPct = 0;
-};
-
-Deviation compareSteps(const std::vector<signal::StepFeatures>& ref, const std::vector<signal::StepFeatures>& got) {
-  Deviation d;
-  auto pct = [](double a, double b) { return 100.0 * std::abs(a - b) / std::abs(b); };
-  for (std::size_t k = 0; k < std::min(ref.size(), got.size()); ++k) {
-    d.boundaryS = std::max({d.boundaryS, std::abs(got[k].tStart - ref[k].tStart), std::abs(got[k].tEnd - ref[k].tEnd)});
-    d.frequencyPct = std::max(d.frequencyPct, pct(got[k].frequencyHz, ref[k].frequencyHz));
-    d.strengthPct = std::max(d.strengthPct, pct(got[k].strengthG, ref[k].strengthG));
-    d.weinbergPct = std::max(d.weinbergPct, pct(got[k].weinbergFeature(), ref[k].weinbergFeature()));
-  }
-  return d;
+// A walk's first two steps: its initiation step and the one after it.
+bool startsWalk(const signal::ProcessResult& r, std::size_t k) {
+  const auto& init = r.initiationSteps;
+  return std::find(init.begin(), init.end(), k) != init.end() || (k > 0 && std::find(init.begin(), init.end(), k - 1) != init.end());
 }
 
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size() - 1)))];
+}
+
+// Steps of got matched to those of ref: the same step when both boundaries lie
+// within 0.025 s (2.5 samples at 100 Hz). Deviations per matched step.
+struct Comparison {
+  std::size_t refSteps = 0, gotSteps = 0, matched = 0;
+  std::vector<double> boundaryS, frequencyPct, strengthPct, weinbergPct;  // steady steps
+  std::vector<double> startStrengthPct, startWeinbergPct;                 // a walk's first two steps
+};
+
+Comparison compareSteps(const signal::ProcessResult& ref, const signal::ProcessResult& got) {
+  Comparison c;
+  c.refSteps = ref.steps.size();
+  c.gotSteps = got.steps.size();
+  auto pct = [](double x, double r) { return 100.0 * std::abs(x - r) / std::abs(r); };
+  std::size_t j = 0;
+  for (std::size_t k = 0; k < ref.steps.size(); ++k) {
+    const auto& a = ref.steps[k];
+    while (j < got.steps.size() && got.steps[j].tEnd < a.tEnd - 0.025) ++j;
+    if (j == got.steps.size()) break;
+    const auto& b = got.steps[j];
+    if (std::abs(b.tEnd - a.tEnd) > 0.025 || std::abs(b.tStart - a.tStart) > 0.025) continue;
+    ++c.matched;
+    if (startsWalk(ref, k)) {
+      c.startStrengthPct.push_back(pct(b.strengthG, a.strengthG));
+      c.startWeinbergPct.push_back(pct(b.weinbergFeature(), a.weinbergFeature()));
+      continue;
+    }
+    c.boundaryS.push_back(std::max(std::abs(b.tStart - a.tStart), std::abs(b.tEnd - a.tEnd)));
+    c.frequencyPct.push_back(pct(b.frequencyHz, a.frequencyHz));
+    c.strengthPct.push_back(pct(b.strengthG, a.strengthG));
+    c.weinbergPct.push_back(pct(b.weinbergFeature(), a.weinbergFeature()));
+  }
+  return c;
+}
+
+// q = 1: every step within the tolerance; q = 0.95: 95 % of the steps.
+void expectWithin(const std::string& what, const Comparison& c, double q, const StepTolerance& tol) {
+  const double b = percentile(c.boundaryS, q), f = percentile(c.frequencyPct, q), st = percentile(c.strengthPct, q),
+               w = percentile(c.weinbergPct, q);
+  std::printf("%s: %zu vs %zu steps, %zu matched; steady steps (%zu) at q=%.2f: boundary %.4f s, frequency %.2f %%, "
+              "strength %.2f %%, Weinberg %.2f %% (medians %.2f %%, %.2f %%); first two steps of walks (%zu): strength max %.2f %%, Weinberg max %.2f %%\n",
+              what.c_str(), c.gotSteps, c.refSteps, c.matched, c.strengthPct.size(), q, b, f, st, w, percentile(c.strengthPct, 0.5),
+              percentile(c.weinbergPct, 0.5), c.startStrengthPct.size(), percentile(c.startStrengthPct, 1.0),
+              percentile(c.startWeinbergPct, 1.0));
+  EXPECT_LE(b, tol.boundaryS) << what;
+  EXPECT_LE(f, tol.frequencyPct) << what;
+  EXPECT_LE(st, tol.strengthPct) << what;
+  EXPECT_LE(w, tol.weinbergPct) << what;
+}
+
+// The tolerances: a step boundary may move by one 100 Hz sample (0.01 s,
+// plus rounding), which moves the frequency of a ~0.55 s step by ~1.8 % and
+// its strength (a sum over ~55 samples) by a few %. A walk's first two steps
+// (the initiation step and the next) get a looser bound on the features: the
+// chain's start of motion is the first sample whose unfiltered |SVM - 1|
+// exceeds 0.1 g, an instant that depends on the sampling and on the band of
+// the signal (resampled signals carry less above 25 or 40 Hz), and the
+// velocity and step search start there.
+constexpr StepTolerance kSteadyTolerance{0.011, 2.0, 5.0, 2.0};
+constexpr double kWalkStartStrengthPct = 25.0, kWalkStartWeinbergPct = 8.0;
+
+// Real recordings carry more above 25 Hz than the simulator (impacts, soft
+// tissue), which a 50 Hz version loses: a looser bound on the features there.
+constexpr StepTolerance kRealTolerance{0.011, 2.0, 10.0, 4.0};
+
 void expectSameSteps(const std::string& what, const signal::ProcessResult& ref, const signal::ProcessResult& got,
-                     const StepTolerance& tol) {
-  ASSERT_EQ(got.steps.size(), ref.steps.size()) << what;
-  const Deviation d = compareSteps(ref.steps, got.steps);
-  std::printf("%s: %zu steps; max |boundary| %.4f s, frequency %.2f %%, strength %.2f %%, Weinberg %.2f %%\n", what.c_str(),
-              got.steps.size(), d.boundaryS, d.frequencyPct, d.strengthPct, d.weinbergPct);
-  EXPECT_LE(d.boundaryS, tol.boundaryS) << what;
-  EXPECT_LE(d.frequencyPct, tol.frequencyPct) << what;
-  EXPECT_LE(d.strengthPct, tol.strengthPct) << what;
-  EXPECT_LE(d.weinbergPct, tol.weinbergPct) << what;
+                     const StepTolerance& tol = kSteadyTolerance) {
+  const Comparison c = compareSteps(ref, got);
+  EXPECT_EQ(c.gotSteps, c.refSteps) << what;
+  EXPECT_EQ(c.matched, c.refSteps) << what;
+  expectWithin(what, c, 1.0, tol);
+  EXPECT_LE(percentile(c.startStrengthPct, 1.0), kWalkStartStrengthPct) << what;
+  EXPECT_LE(percentile(c.startWeinbergPct, 1.0), kWalkStartWeinbergPct) << what;
 }
 
 bool mentionsResampling(const signal::ProcessResult& r) {
@@ -144,34 +203,75 @@ TEST(Resample, SimulatedWalkAtFiftyHundredTwoHundredHzGivesTheSameSteps) {
   EXPECT_TRUE(mentionsResampling(results[1]));
   EXPECT_TRUE(mentionsResampling(results[2]));
   EXPECT_GE(results[0].steps.size(), 38u);
-  const StepTolerance tol{0.015, 2.0, 3.0, 2.0};
-  expectSameSteps("simulated 50 Hz vs 100 Hz", results[0], results[1], tol);
-  expectSameSteps("simulated 200 Hz vs 100 Hz", results[0], results[2], tol);
+  expectSameSteps("simulated 50 Hz vs 100 Hz", results[0], results[1]);
+  expectSameSteps("simulated 200 Hz vs 100 Hz", results[0], results[2]);
 }
 
-// A real 100 Hz walk and the same walk decimated to 50 Hz here (a [1 2 1]/4
-// low-pass, then every other sample: independent of resampleUniform).
-TEST(Resample, RealWalkDecimatedToFiftyHzGivesTheSameSteps) {
-  const fs::path file = fs::path(STEPFIS_SHARED_DIR) / "datasets/mobgap-lab/ha001-test5-trial1.csv";
-  if (!fs::exists(file)) GTEST_SKIP() << "mobgap-lab not found: " << file;
-  const io::Recording rec = io::readRecording(file);
-  io::Recording half = rec;
-  half.samples.clear();
-  for (std::size_t k = 1; k + 1 < rec.samples.size(); k += 2) {
-    ImuSample s = rec.samples[k];
-    for (int i = 0; i < 3; ++i) {
-      s.accel[i] = 0.25 * rec.samples[k - 1].accel[i] + 0.5 * s.accel[i] + 0.25 * rec.samples[k + 1].accel[i];
-      s.gyro[i] = 0.25 * rec.samples[k - 1].gyro[i] + 0.5 * s.gyro[i] + 0.25 * rec.samples[k + 1].gyro[i];
-    }
-    half.samples.push_back(s);
+// Real 100 Hz walks (mobgap-lab, every trial) and the same walks decimated
+// to 50 Hz here, independently of resampleUniform: a 41-tap Hamming-windowed
+// sinc low-pass at 20 Hz (flat to 0.1 % below 10 Hz), then every other sample.
+std::vector<double> decimationTaps() {
+  constexpr int kHalf = 20;
+  constexpr double kCutoff = 20.0 / 100.0;  // of the 100 Hz rate
+  std::vector<double> h;
+  double sum = 0;
+  for (int n = -kHalf; n <= kHalf; ++n) {
+    const double x = 2 * std::numbers::pi * kCutoff * n;
+    const double sinc = n == 0 ? 1.0 : std::sin(x) / x;
+    h.push_back(sinc * (0.54 + 0.46 * std::cos(std::numbers::pi * n / kHalf)));
+    sum += h.back();
   }
-  half.info.sampleRateHz = 50.0;
-  const auto ref = signal::processRecording(rec, {});
-  const auto got = signal::processRecording(half, {});
-  EXPECT_FALSE(mentionsResampling(ref));
-  EXPECT_TRUE(mentionsResampling(got));
-  EXPECT_GE(ref.steps.size(), 10u);
-  expectSameSteps("mobgap ha001-test5-trial1 50 Hz vs 100 Hz", ref, got, {0.015, 2.0, 3.0, 2.0});
+  for (double& v : h) v /= sum;
+  return h;
+}
+
+io::Recording decimateByTwo(const io::Recording& rec) {
+  const std::vector<double> h = decimationTaps();
+  const std::size_t half = h.size() / 2;
+  io::Recording out = rec;
+  out.samples.clear();
+  for (std::size_t k = half; k + half < rec.samples.size(); k += 2) {
+    ImuSample s{rec.samples[k].t, {}, {}};
+    for (std::size_t j = 0; j < h.size(); ++j)
+      for (int i = 0; i < 3; ++i) {
+        s.accel[i] += h[j] * rec.samples[k + j - half].accel[i];
+        s.gyro[i] += h[j] * rec.samples[k + j - half].gyro[i];
+      }
+    out.samples.push_back(s);
+  }
+  out.info.sampleRateHz = 50.0;
+  return out;
+}
+
+TEST(Resample, RealWalksDecimatedToFiftyHzGiveTheSameSteps) {
+  const fs::path dir = fs::path(STEPFIS_SHARED_DIR) / "datasets/mobgap-lab";
+  if (!fs::is_directory(dir)) GTEST_SKIP() << "mobgap-lab not found: " << dir;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".csv") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  ASSERT_FALSE(files.empty());
+  for (const auto& file : files) {
+    const io::Recording rec = io::readRecording(file);
+    const io::Recording half = decimateByTwo(rec);
+    const auto ref = signal::processRecording(rec, {});
+    const auto got = signal::processRecording(half, {});
+    EXPECT_FALSE(mentionsResampling(ref)) << file;
+    EXPECT_TRUE(mentionsResampling(got)) << file;
+    const std::string what = "mobgap " + file.stem().string() + " 50 Hz vs 100 Hz";
+    if (file.stem().string().find("test5") != std::string::npos) {
+      expectSameSteps(what, ref, got, kRealTolerance);  // short straight walks: the same steps
+      continue;
+    }
+    // Long walks with turns and stops (test 11, 1.5-2.5 min): a step whose
+    // valley is borderline for the chain (a weak valley, a split interval)
+    // can come and go with any small change of the signal; the count within
+    // 3 %, 95 % of the steps the same, and 95 % of those within the tolerances.
+    const Comparison c = compareSteps(ref, got);
+    EXPECT_LE(std::abs(static_cast<double>(c.gotSteps) - static_cast<double>(c.refSteps)), 0.03 * static_cast<double>(c.refSteps)) << what;
+    EXPECT_GE(static_cast<double>(c.matched), 0.95 * static_cast<double>(c.refSteps)) << what;
+    expectWithin(what, c, 0.95, kRealTolerance);
+  }
 }
 
 // The demo subject is recorded at 100 Hz: nothing of it is resampled.
