@@ -114,6 +114,7 @@ int cmdInspect(const std::vector<std::string>& argv) {
     j["nominal_rate_hz"] = info.sampleRateHz ? nlohmann::json(*info.sampleRateHz) : nlohmann::json(nullptr);
     j["measured_rate_hz"] = measuredRate;
     j["has_magnetometer"] = rec.hasMagnetometer;
+    j["has_gyroscope"] = rec.hasGyroscope;
     j["mounting"] = mounting;
     nlohmann::json w = nlohmann::json::array();
     for (const auto& x : rec.warnings) w.push_back({{"where", x.where}, {"message", x.message}});
@@ -138,7 +139,8 @@ int cmdInspect(const std::vector<std::string>& argv) {
                 info.subjectMassKg ? std::to_string(std::lround(*info.subjectMassKg)).c_str() : "-");
   if (!info.source.empty()) std::printf("source:    %s\n", info.source.c_str());
   if (!info.notes.empty()) std::printf("notes:     %s\n", info.notes.c_str());
-  std::printf("samples:   %zu%s\n", n, rec.hasMagnetometer ? " (with magnetometer)" : "");
+  std::printf("samples:   %zu%s%s\n", n, rec.hasMagnetometer ? " (with magnetometer)" : "",
+              rec.hasGyroscope ? "" : " (accelerometer only: no gyroscope; steps and pdr cannot run)");
   std::printf("duration:  %.3f s\n", duration);
   if (info.sampleRateHz)
     std::printf("rate:      %.6g Hz nominal, %.6g Hz measured from t\n", *info.sampleRateHz, measuredRate);

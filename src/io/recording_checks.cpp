@@ -140,12 +140,12 @@ void checkAxis(std::span<const signal::ImuSample> s, int axis, const Locator& lo
 
 std::vector<RecordingWarning> checkSamples(std::span<const signal::ImuSample> samples, std::optional<double> nominalRateHz,
                                            const std::string& csvName, std::span<const int> csvLines,
-                                           const CheckLimits& limits) {
+                                           const CheckLimits& limits, bool hasGyroscope) {
   std::vector<RecordingWarning> out;
   const Locator loc{csvName, csvLines};
   checkGapsAndRate(samples, nominalRateHz, loc, limits, out);
   if (!samples.empty())
-    for (int axis = 0; axis < 6; ++axis) checkAxis(samples, axis, loc, limits, out);
+    for (int axis = 0; axis < (hasGyroscope ? 6 : 3); ++axis) checkAxis(samples, axis, loc, limits, out);
   return out;
 }
 

@@ -22,11 +22,12 @@ struct CheckLimits {
 
 // Gaps, saturation runs (per axis, at the recording's max |value| on that
 // axis) and a measured rate off nominalRateHz. `csvLines[k]` is the CSV line of
-// sample k (empty: warnings name the sample index instead).
+// sample k (empty: warnings name the sample index instead). Without a
+// gyroscope (hasGyroscope false) the gyro axes are not checked.
 [[nodiscard]] std::vector<RecordingWarning> checkSamples(std::span<const signal::ImuSample> samples,
                                                          std::optional<double> nominalRateHz,
                                                          const std::string& csvName,
                                                          std::span<const int> csvLines = {},
-                                                         const CheckLimits& limits = {});
+                                                         const CheckLimits& limits = {}, bool hasGyroscope = true);
 
 }  // namespace stepfis::io

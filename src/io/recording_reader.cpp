@@ -341,7 +341,7 @@ Recording parseRecording(std::string_view csvText, std::string_view jsonText, co
   if (magMissing > 0)
     rec.warnings.push_back({file + ":" + std::to_string(firstMagMissingLine),
                             std::to_string(magMissing) + " empty or NaN magnetometer cells (kept as NaN; the magnetometer is not used by the method)"});
-  auto checks = checkSamples(rec.samples, hasT ? rec.info.sampleRateHz : std::nullopt, file, sampleLines);
+  auto checks = checkSamples(rec.samples, hasT ? rec.info.sampleRateHz : std::nullopt, file, sampleLines, {}, rec.hasGyroscope);
   rec.warnings.insert(rec.warnings.end(), checks.begin(), checks.end());
 
   // Sidecar consistency that is suspicious but not wrong.

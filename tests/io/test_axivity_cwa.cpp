@@ -103,6 +103,13 @@ TEST(AxivityCwa, Ax6SampleMatchesItsDecodedReference) {
   // The device clock runs the 100 Hz nominal rate at about 98.4 Hz.
   EXPECT_NEAR(signal::measuredSampleRate(rec), 98.4, 0.2);
   EXPECT_EQ(rec.info.raw.at("imported_from").at("device_id"), "6011802");
+
+  // The chain runs on it resampled to 100 Hz, and says so.
+  const signal::ProcessResult r = signal::processRecording(rec, {});
+  EXPECT_DOUBLE_EQ(r.sampleRateHz, 100.0);
+  bool said = false;
+  for (const auto& w : r.warnings) said = said || w.find("resampled to 100 Hz") != std::string::npos;
+  EXPECT_TRUE(said);
 }
 
 TEST(AxivityCwa, Ax3PackedWalkImportsWithoutGyroscope) {
@@ -136,6 +143,7 @@ TEST(AxivityCwa, Ax3PackedWalkImportsWithoutGyroscope) {
   EXPECT_EQ(header, "t,ax,ay,az");
   const io::Recording back = io::readRecording(dir.path() / "walk.csv");
   EXPECT_FALSE(back.hasGyroscope);
+  for (const auto& w : back.warnings) EXPECT_EQ(w.message.find("column g"), std::string::npos) << w.message;
   EXPECT_EQ(back.samples.size(), rec.samples.size());
   EXPECT_NEAR(back.samples[5000].accel[2], rec.samples[5000].accel[2], 1e-5);
 }

@@ -328,3 +328,18 @@ TEST(RecordingReaderRealData, MobgapLabRecordingsLoadCleanly) {
   }
   EXPECT_EQ(count, 8);
 }
+
+TEST(RecordingReader, AccelerometerOnlyTrialNeedsTheSidecarToSaySo) {
+  const std::string accelOnly = "t,ax,ay,az\n0,0,0,1\n0.01,0,0,1\n0.02,0,0,1.01\n";
+  const IoError e = parseError(accelOnly);
+  EXPECT_NE(e.problem().find("missing columns gx, gy, gz"), std::string::npos) << e.what();
+  const std::string sidecar = R"({"format": "stepfis-trial/1", "subject": "s1", "kind": "free", "gyroscope": false})";
+  const Recording r = parse(accelOnly, sidecar);
+  EXPECT_FALSE(r.hasGyroscope);
+  ASSERT_EQ(r.samples.size(), 3u);
+  EXPECT_DOUBLE_EQ(r.samples[2].accel[2], 1.01);
+  EXPECT_FALSE(anyWarningContains(r, "column gx"));
+  const IoError bad = parseError(accelOnly, R"({"format": "stepfis-trial/1", "subject": "s1", "kind": "free", "gyroscope": "no"})");
+  EXPECT_EQ(bad.field(), "gyroscope");
+  EXPECT_TRUE(parse(csvRows(5)).hasGyroscope);
+}
