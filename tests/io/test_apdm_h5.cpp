@@ -67,6 +67,19 @@ void writeStringAttr(hid_t obj, const char* name, const std::vector<std::string>
   H5Tclose(type);
 }
 
+// The same as a variable-length string (HDF5 writers differ in which they use).
+void writeVlenStringAttr(hid_t obj, const char* name, const std::string& value) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, H5T_VARIABLE);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t a = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const char* p = value.c_str();
+  H5Awrite(a, type, &p);
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
 void writeNumberAttr(hid_t obj, const char* name, std::uint32_t v) {
   const hid_t space = H5Screate(H5S_SCALAR);
   const hid_t a = H5Acreate2(obj, name, H5T_STD_U32LE, space, H5P_DEFAULT, H5P_DEFAULT);
@@ -80,7 +93,7 @@ struct Sensor {
 };
 
 // Format 5: /Sensors/<id>/{Accelerometer,Gyroscope,Time,Configuration}.
-void writeV5(const std::string& path, const std::vector<Sensor>& sensors, std::size_t gyroRows = kN) {
+void writeV5(const std::string& path, const std::vector<Sensor>& sensors, std::size_t gyroRows = kN, bool vlenLabels = false) {
   const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   writeNumberAttr(f, "FileFormatVersion", 5);
   const hid_t root = H5Gcreate2(f, "Sensors", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -91,7 +104,10 @@ void writeV5(const std::string& path, const std::vector<Sensor>& sensors, std::s
     writeMatrix(g, "Magnetometer", static_cast<int>(i), false);
     writeTime(g, "Time");
     const hid_t c = H5Gcreate2(g, "Configuration", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    writeStringAttr(c, "Label 0", {sensors[i].label}, true);
+    if (vlenLabels)
+      writeVlenStringAttr(c, "Label 0", sensors[i].label);
+    else
+      writeStringAttr(c, "Label 0", {sensors[i].label}, true);
     writeNumberAttr(c, "Sample Rate", static_cast<std::uint32_t>(kRate));
     H5Gclose(c);
     H5Gclose(g);
@@ -146,6 +162,15 @@ TEST(ApdmH5, FormatFiveDefaultsToTheLumbarSensor) {
   EXPECT_EQ(rec.info.raw.at("imported_from").at("device_id"), "XI-000102");
   EXPECT_EQ(rec.info.raw.at("imported_from").at("label"), "Lumbar");
   EXPECT_TRUE(rec.hasMagnetometer);
+}
+
+TEST(ApdmH5, VariableLengthLabelsRead) {
+  testing::TempDir dir;
+  const std::string file = (dir.path() / "vlen.h5").string();
+  writeV5(file, kSet, kN, true);
+  const io::Recording rec = io::readApdmH5(file, {});
+  expectSensor(rec, 1);
+  EXPECT_EQ(rec.info.raw.at("imported_from").at("label"), "Lumbar");
 }
 
 TEST(ApdmH5, SensorChosenByIdOrLabel) {

@@ -191,5 +191,107 @@ TEST(AxivityCwa, TruncatedAndCorruptedFilesAreRefusedNamingTheBlock) {
   EXPECT_THROW((void)io::parseAxivityCwa(notCwa, "x.cwa", {}), io::IoError);
 }
 
+
+// --- synthetic files for the layouts the samples do not have -----------------
+
+void put16(std::vector<std::uint8_t>& b, std::size_t at, unsigned v) {
+  b[at] = static_cast<std::uint8_t>(v & 0xff);
+  b[at + 1] = static_cast<std::uint8_t>((v >> 8) & 0xff);
+}
+void put32(std::vector<std::uint8_t>& b, std::size_t at, std::uint32_t v) {
+  put16(b, at, v & 0xffff);
+  put16(b, at + 2, v >> 16);
+}
+
+std::vector<std::uint8_t> header(unsigned hardware, unsigned rateCode = 0x4a) {
+  std::vector<std::uint8_t> h(1024, 0xff);
+  put16(h, 0, 0x444D);
+  put16(h, 2, 1020);
+  h[4] = static_cast<std::uint8_t>(hardware);
+  put16(h, 5, 1234);
+  put16(h, 11, 0xffff);
+  h[35] = 0x00;
+  h[36] = static_cast<std::uint8_t>(rateCode);
+  h[41] = 42;
+  return h;
+}
+
+// 2020-01-02 03:04:05 packed, + seconds.
+std::uint32_t packedTime(unsigned sec) { return (20u << 26) | (1u << 22) | (2u << 17) | (3u << 12) | (4u << 6) | sec; }
+
+void appendBlock(std::vector<std::uint8_t>& file, std::uint32_t sequence, unsigned sec, unsigned numAxesBps, unsigned light,
+                 const std::vector<std::int16_t>& values, std::uint32_t packedCount = 0, const std::vector<std::uint32_t>& packed = {},
+                 unsigned rateCode = 0x4a) {
+  std::vector<std::uint8_t> b(512, 0);
+  put16(b, 0, 0x5841);
+  put16(b, 2, 508);
+  put16(b, 4, 0);  // no fraction
+  put32(b, 10, sequence);
+  put32(b, 14, packedTime(sec));
+  put16(b, 18, light);
+  b[24] = static_cast<std::uint8_t>(rateCode);  // 0x4a: 100 Hz
+  b[25] = static_cast<std::uint8_t>(numAxesBps);
+  put16(b, 26, 0);  // the timestamp is valid at sample 0
+  const unsigned axes = numAxesBps >> 4;
+  const std::size_t count = packed.empty() ? values.size() / axes : packedCount;
+  put16(b, 28, static_cast<unsigned>(count));
+  for (std::size_t i = 0; i < values.size(); ++i) put16(b, 30 + 2 * i, static_cast<std::uint16_t>(values[i]));
+  for (std::size_t i = 0; i < packed.size(); ++i) put32(b, 30 + 4 * i, packed[i]);
+  std::uint16_t sum = 0;
+  for (std::size_t k = 0; k < 510; k += 2) sum = static_cast<std::uint16_t>(sum + le16(&b[k]));
+  put16(b, 510, static_cast<std::uint16_t>(0x10000 - sum));
+  file.insert(file.end(), b.begin(), b.end());
+}
+
+TEST(AxivityCwa, Ax3UnpackedAndPackedExponentDecode) {
+  std::vector<std::uint8_t> f = header(0x17);
+  std::vector<std::int16_t> v;
+  for (int k = 0; k < 80; ++k) v.insert(v.end(), {static_cast<std::int16_t>(k), static_cast<std::int16_t>(-256), 256});
+  appendBlock(f, 0, 5, 0x32, 0, v);
+  // Packed: x = -1, y = +5, z = -512, exponent 2 -> -4, 20, -2048 (1/256 g).
+  const std::uint32_t word = (2u << 30) | (0x200u << 20) | (5u << 10) | 0x3ffu;
+  appendBlock(f, 1, 6, 0x30, 0, {}, 120, std::vector<std::uint32_t>(120, word));
+  // Two configurations in one file are refused; each on its own reads.
+  EXPECT_THROW((void)io::parseAxivityCwa(f, "mixed.cwa", {}), io::IoError);
+  std::vector<std::uint8_t> unpacked(f.begin(), f.begin() + 1536), packed = header(0x17);
+  packed.insert(packed.end(), f.begin() + 1536, f.end());
+  const io::Recording u = io::parseAxivityCwa(unpacked, "u.cwa", {});
+  ASSERT_EQ(u.samples.size(), 80u);
+  EXPECT_FALSE(u.hasGyroscope);
+  EXPECT_DOUBLE_EQ(u.samples[7].accel[0], 7.0 / 256);
+  EXPECT_DOUBLE_EQ(u.samples[7].accel[1], -1.0);
+  EXPECT_DOUBLE_EQ(u.samples[7].accel[2], 1.0);
+  EXPECT_NEAR(u.samples[1].t, 0.01, 1e-12);  // a single block: the nominal 100 Hz
+  const io::Recording p = io::parseAxivityCwa(packed, "p.cwa", {});
+  ASSERT_EQ(p.samples.size(), 120u);
+  EXPECT_DOUBLE_EQ(p.samples[3].accel[0], -4.0 / 256);
+  EXPECT_DOUBLE_EQ(p.samples[3].accel[1], 20.0 / 256);
+  EXPECT_DOUBLE_EQ(p.samples[3].accel[2], -2048.0 / 256);
+}
+
+TEST(AxivityCwa, NineAxisBlocksAndTimesBetweenBlocks) {
+  std::vector<std::uint8_t> f = header(0x64, 0x48);  // 25 Hz
+  // AX6 scale bits: accel n = 3 (1/2048 g), gyro n = 3 (8000 / 8 = 1000 deg/s).
+  const unsigned light = (3u << 13) | (3u << 10);
+  for (std::uint32_t b = 0; b < 2; ++b) {
+    std::vector<std::int16_t> v;
+    for (int k = 0; k < 26; ++k) v.insert(v.end(), {100, -100, 32, 2048, 0, -2048, 7, 8, 9});
+    appendBlock(f, b, 10 + b, 0x92, light, v, 0, {}, 0x48);  // 26 samples at 25 Hz, blocks one second apart
+  }
+  const io::Recording r = io::parseAxivityCwa(f, "nine.cwa", {});
+  ASSERT_EQ(r.samples.size(), 52u);
+  EXPECT_TRUE(r.hasGyroscope);
+  ASSERT_TRUE(r.hasMagnetometer);
+  EXPECT_DOUBLE_EQ(r.samples[0].gyro[0], 100 * 1000.0 / 32768);
+  EXPECT_DOUBLE_EQ(r.samples[0].accel[0], 1.0);
+  EXPECT_DOUBLE_EQ(r.samples[0].accel[2], -1.0);
+  EXPECT_DOUBLE_EQ(r.magnetometer[0][2], 9.0);
+  // The first block's samples spread over the second between the two timestamps.
+  EXPECT_NEAR(r.samples[1].t, 1.0 / 26, 1e-9);
+  EXPECT_NEAR(r.samples[26].t, 1.0, 1e-9);
+  EXPECT_NEAR(r.samples[51].t - r.samples[50].t, 1.0 / 25, 1e-9);  // the last block: nominal rate
+  EXPECT_EQ(r.info.raw.at("start_time_utc"), "2020-01-02T03:04:10.000Z");
+}
+
 }  // namespace
 }  // namespace stepfis

@@ -88,7 +88,10 @@ struct BlockLayout {
 struct Block {
   BlockLayout layout;
   std::uint32_t sequence = 0;
-  double firstSampleUnixS = 0.0;  // time of the block's sample 0
+  // Time of the block's sample 0: wholeUnixS + offsetS, kept apart so that
+  // differences between blocks keep sub-microsecond precision.
+  double wholeUnixS = 0.0;
+  double offsetS = 0.0;
   std::size_t count = 0;
 };
 
@@ -144,10 +147,11 @@ Block parseBlockHeader(const std::uint8_t* p, std::size_t index, const Header& h
   const std::uint16_t fractional = u16(p + 4);
   if (fractional & 0x8000) {
     const std::uint32_t frac16 = static_cast<std::uint32_t>(fractional & 0x7fff) << 1;
-    t += frac16 / 65536.0;
+    t += frac16 / 65536.0;  // exact in a double at this magnitude (16 fraction bits)
     offset += static_cast<double>((frac16 * static_cast<std::uint32_t>(b.layout.rateHz)) >> 16);
   }
-  b.firstSampleUnixS = t - offset / b.layout.rateHz;
+  b.wholeUnixS = *whole;
+  b.offsetS = t - *whole - offset / b.layout.rateHz;
   return b;
 }
 
@@ -185,25 +189,29 @@ void appendSamples(const std::uint8_t* p, const Block& b, Recording& rec) {
   }
 }
 
-// Block-to-block times: samples spread evenly between consecutive blocks'
-// first-sample times (the device clock's real rate); the nominal rate after a
-// sequence jump or an implausible spacing, and in the last block.
-void assignTimes(const std::vector<Block>& blocks, Recording& rec, const std::string& file) {
+// Block-to-block times, in seconds from the first block's whole second:
+// samples spread evenly between consecutive blocks' first-sample times (the
+// device clock's real rate); the nominal rate after a sequence jump or an
+// implausible spacing, and in the last block. Returns that whole second (Unix s).
+double assignTimes(const std::vector<Block>& blocks, Recording& rec, const std::string& file) {
+  const double base = blocks.front().wholeUnixS;
+  auto start = [base](const Block& b) { return (b.wholeUnixS - base) + b.offsetS; };
   std::size_t k = 0;
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     const Block& b = blocks[i];
     const double nominal = static_cast<double>(b.count) / b.layout.rateHz;
     double span = nominal;
     if (i + 1 < blocks.size() && blocks[i + 1].sequence == b.sequence + 1) {
-      const double next = blocks[i + 1].firstSampleUnixS - b.firstSampleUnixS;
+      const double next = start(blocks[i + 1]) - start(b);
       if (next > 0.5 * nominal && next < 1.5 * nominal) span = next;
     }
     if (i > 0 && blocks[i - 1].sequence + 1 != b.sequence)
       rec.warnings.push_back({file + ": " + where(i), "sequence jumps from " + std::to_string(blocks[i - 1].sequence) + " to " +
                                                          std::to_string(b.sequence) + " (blocks missing: a gap)"});
     for (std::size_t j = 0; j < b.count; ++j, ++k)
-      rec.samples[k].t = b.firstSampleUnixS + span * static_cast<double>(j) / static_cast<double>(b.count);
+      rec.samples[k].t = start(b) + span * static_cast<double>(j) / static_cast<double>(b.count);
   }
+  return base;
 }
 
 std::string utcText(double unixS) {
@@ -267,9 +275,10 @@ Recording parseAxivityCwa(std::span<const std::uint8_t> bytes, const std::string
   const BlockLayout& L = blocks.front().layout;
   rec.hasGyroscope = L.gyroLsbDps > 0;
   rec.hasMagnetometer = L.axes == 9;
-  assignTimes(blocks, rec, file);
-  const double startUnix = rec.samples.front().t;
-  for (auto& s : rec.samples) s.t -= startUnix;
+  const double base = assignTimes(blocks, rec, file);
+  const double first = rec.samples.front().t;
+  for (auto& s : rec.samples) s.t -= first;
+  const double startUnix = base + first;
   for (std::size_t k = 1; k < rec.samples.size(); ++k)
     if (!(rec.samples[k].t > rec.samples[k - 1].t))
       throw IoError(file, 0, "sample " + std::to_string(k), "the block timestamps go backwards (the device clock was reset?)");
