@@ -11,5 +11,8 @@ stepfis_add_library(stepfis_io SOURCES
   subject_profile.cpp
   model_file.cpp
   fis_file.cpp
+  import/axivity_cwa.cpp
+  import/apdm_h5.cpp
   PUBLIC stepfis_fis stepfis_signal nlohmann_json::nlohmann_json
+  PRIVATE HDF5::HDF5
 )

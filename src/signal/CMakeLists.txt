@@ -11,5 +11,6 @@ stepfis_add_library(stepfis_signal SOURCES
   step_pipeline.cpp
   step_matching.cpp
   sample_rate.cpp
+  resample.cpp
   PUBLIC Eigen3::Eigen
 )

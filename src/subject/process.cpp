@@ -19,8 +19,9 @@ ProcessedRecording processRecording(const io::Recording& recording, RecordingSet
   r.warnings = r.setup.warnings;
   const signal::SignalConfig& config = options.signal;
   signal::StepPipeline pipeline(r.sampleRateHz(), r.setup.calibration.value, r.setup.mounting.sensorToBody, config);
-  if (options.keepTraces) r.traces.reserve(recording.samples.size());
-  for (const auto& s : recording.samples) {
+  const std::span<const signal::ImuSample> samples = r.setup.samples(recording);
+  if (options.keepTraces) r.traces.reserve(samples.size());
+  for (const auto& s : samples) {
     signal::ChainOutput o = pipeline.push(s);
     if (o.extremum) r.extrema.push_back(*o.extremum);
     if (o.step) {

@@ -6,8 +6,12 @@
 //   mounting     option (--sensor-to-body) > sidecar > profile > estimated on
 //                the calibrated samples (with its confidence)
 //   rate         measured from t (signal::rateFromTimestamps) > the sidecar's
-//                nominal sample_rate_hz; a disagreement over 1 % is a warning
+//                nominal sample_rate_hz; a disagreement over 1 % is a warning;
+//                a recording more than 1 % off the chain's 100 Hz is resampled
+//                to it (signal::resampleForChain) and says so
 
+#include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -27,6 +31,7 @@ struct SubjectError : std::invalid_argument {
     NoSampleRate,       // fewer than 3 samples and no sample_rate_hz
     TooFewSamples,      // too short to estimate a mounting or detect steps
     CalibrationRecording,  // poses or rotations, no gait: nothing to detect
+    NoGyroscope,        // an accelerometer-only recording: the attitude filter needs a gyroscope
   };
   SubjectError(Kind k, const std::string& message) : std::invalid_argument(message), kind(k) {}
   Kind kind;
@@ -35,17 +40,25 @@ struct SubjectError : std::invalid_argument {
 struct RecordingSetup {
   Sourced<signal::SensorCalibration> calibration;
   signal::Mounting mounting;
-  Sourced<double> sampleRateHz;
+  Sourced<double> sampleRateHz;  // the rate the chain runs at
+  double measuredRateHz = 0.0;   // the recording's own rate (= sampleRateHz unless resampled)
+  std::optional<std::vector<signal::ImuSample>> resampled;  // set when the chain runs on resampled samples
   std::vector<std::string> warnings;  // the reader's, then the rate's and the mounting's
+
+  // The samples the chain runs on: the resampled ones, else the recording's.
+  [[nodiscard]] std::span<const signal::ImuSample> samples(const io::Recording& recording) const {
+    return resampled ? std::span<const signal::ImuSample>(*resampled) : std::span<const signal::ImuSample>(recording.samples);
+  }
 };
 
 // The rate the chain runs at. Throws SubjectError (NoSampleRate).
 [[nodiscard]] Sourced<double> resolveSampleRate(const io::Recording& recording);
 
-// The mounting, by the rule above; `calibration` and `rateHz` are what an
-// estimate runs on. Throws SubjectError (TooFewSamples) when an estimate is
-// needed and impossible.
+// The mounting, by the rule above; an estimate runs on `samples` (the
+// chain's, at rateHz) corrected with `calibration`. Throws SubjectError
+// (TooFewSamples) when an estimate is needed and impossible.
 [[nodiscard]] signal::Mounting resolveMounting(const io::Recording& recording, const Subject& subject,
+                                               std::span<const signal::ImuSample> samples,
                                                const signal::SensorCalibration& calibration, double rateHz);
 
 // All three, and the warnings so far. Throws SubjectError.

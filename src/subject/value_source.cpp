@@ -9,6 +9,7 @@ std::string_view valueSourceName(ValueSource source) noexcept {
     case ValueSource::Profile: return "profile";
     case ValueSource::Measured: return "measured";
     case ValueSource::Nominal: return "nominal";
+    case ValueSource::Resampled: return "resampled";
     case ValueSource::Fitted: return "fitted";
     case ValueSource::Default: return "default";
   }

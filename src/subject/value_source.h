@@ -11,11 +11,12 @@ enum class ValueSource {
   Profile,    // the subject profile
   Measured,   // measured from the recording's samples (the rate from t)
   Nominal,    // the sidecar's nominal value, used because nothing could be measured
+  Resampled,  // the chain's 100 Hz, the recording resampled to it (its own rate was off)
   Fitted,     // fitted on the subject's referenced walks
   Default,    // the documented default (docs/subject.md)
 };
 
-// "option", "sidecar", "profile", "measured", "nominal", "fitted", "default".
+// "option", "sidecar", "profile", "measured", "nominal", "resampled", "fitted", "default".
 [[nodiscard]] std::string_view valueSourceName(ValueSource source) noexcept;
 
 // A value and where it came from.
