@@ -8,6 +8,7 @@ endfunction()
 stepfis_add_benchmark(bench_eval bench_eval.cpp)
 stepfis_add_benchmark(bench_tuning bench_tuning.cpp)
 stepfis_add_benchmark(bench_signal bench_signal.cpp)
+stepfis_add_benchmark(bench_import bench_import.cpp)
 # The same model in fuzzylite (Debian libfuzzylite-dev), for the issue's speed ratio.
 find_path(FUZZYLITE_INCLUDE_DIR fl/Headers.h)
 find_library(FUZZYLITE_LIBRARY fuzzylite)

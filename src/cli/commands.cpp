@@ -14,6 +14,7 @@ static const Command kCommands[] = {
     {"surface", "write a model's output surface over a grid to CSV", cmdSurface},
     {"convert", "convert a model between stepfis .json and MATLAB .fis", cmdConvert},
     {"simulate", "write a simulated waist-IMU recording (walks, static, calibration) with its truth", cmdSimulate},
+    {"import", "import vendor recordings (Xsens, Movella DOT, APDM, Axivity, Shimmer, phone loggers, any CSV) as trials", cmdImport},
     {"inspect", "summarize a recording: sidecar, samples, rate, mounting (given or estimated), warnings", cmdInspect},
     {"profile", "create (new) or print (show) a subject profile", cmdProfile},
     {"tune", "tune a subject's fuzzy model on its trials (NLopt), fit Weinberg's K, write the Table-4 report", cmdTune},

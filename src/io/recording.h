@@ -29,6 +29,23 @@ struct RecordingWarning {
   std::string message;
 };
 
+// Where the sample rate of an imported recording comes from, in the order
+// the importer tries them (import_rate.h decides).
+enum class RateSource { Option, Header, SampleTimeFine, Timestamps };
+
+// What an imported recording was made from: written to the sidecar as
+// "imported_from" so that a trial says which vendor file it came from.
+struct ImportSource {
+  std::string vendor;                      // "Xsens MT Manager", "Shimmer Consensys", ...
+  std::string deviceId;                    // as the file names it; empty when it does not
+  std::string firmware;                    // empty when the file does not say
+  std::vector<std::string> originalFiles;  // file names as given
+  std::vector<std::string> columns;        // source columns read, in the order ax, ay, az, gx, gy, gz
+  double rateHz = 0.0;
+  RateSource rateFrom = RateSource::Timestamps;
+  std::vector<std::string> notes;          // choices the importer made (which stream, which unit, ...)
+};
+
 // The sidecar's known fields, typed. `raw` keeps the whole JSON object so that
 // unknown fields survive a rewrite.
 struct TrialInfo {
@@ -51,6 +68,7 @@ struct TrialInfo {
   std::optional<double> subjectMassKg;
   std::string notes;
   std::string source;
+  std::optional<ImportSource> importedFrom;  // set by the importers; kept in raw when read back
   nlohmann::json raw = nlohmann::json::object();
 };
 

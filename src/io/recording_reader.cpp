@@ -12,13 +12,12 @@
 #include "io/io_error.h"
 #include "io/json_fields.h"
 #include "io/recording_checks.h"
+#include "io/units.h"
 #include "signal/mounting.h"
 
 namespace stepfis::io {
 
 namespace {
-
-constexpr double kStandardGravity = 9.80665;  // m/s^2 per g
 
 // --- sidecar ---------------------------------------------------------------
 
@@ -263,8 +262,8 @@ Recording parseRecording(std::string_view csvText, std::string_view jsonText, co
   }
   if (lines.size() == 1) throw IoError(file, headerLine, "", "no samples (only the header row)");
 
-  const double accelScale = rec.info.accelUnit == "m/s^2" ? 1.0 / kStandardGravity : 1.0;
-  const double gyroScale = rec.info.gyroUnit == "rad/s" ? 180.0 / std::numbers::pi : 1.0;
+  const double accelScale = rec.info.accelUnit == "m/s^2" ? kGPerMps2 : 1.0;
+  const double gyroScale = rec.info.gyroUnit == "rad/s" ? kDegPerRad : 1.0;
   static constexpr const char* kAccel[3] = {"ax", "ay", "az"};
   static constexpr const char* kGyro[3] = {"gx", "gy", "gz"};
   static constexpr const char* kMag[3] = {"mx", "my", "mz"};

@@ -20,6 +20,25 @@ void appendNumber(std::string& out, double v, int digits) {
 
 }  // namespace
 
+std::string_view rateSourceName(RateSource s) {
+  switch (s) {
+    case RateSource::Option: return "option";
+    case RateSource::Header: return "header";
+    case RateSource::SampleTimeFine: return "SampleTimeFine";
+    case RateSource::Timestamps: return "timestamps";
+  }
+  return "timestamps";
+}
+
+nlohmann::json importSourceToJson(const ImportSource& s) {
+  nlohmann::json j = {{"vendor", s.vendor}, {"original_files", s.originalFiles}, {"columns", s.columns},
+                      {"sample_rate_hz", s.rateHz}, {"rate_from", rateSourceName(s.rateFrom)}};
+  if (!s.deviceId.empty()) j["device_id"] = s.deviceId;
+  if (!s.firmware.empty()) j["firmware"] = s.firmware;
+  if (!s.notes.empty()) j["notes"] = s.notes;
+  return j;
+}
+
 nlohmann::json trialInfoToJson(const TrialInfo& info) {
   nlohmann::json j = info.raw.is_object() ? info.raw : nlohmann::json::object();
   j["format"] = kTrialFormat;
@@ -52,6 +71,7 @@ nlohmann::json trialInfoToJson(const TrialInfo& info) {
   setOrErase(j, "subject_mass_kg", info.subjectMassKg);
   if (!info.notes.empty()) j["notes"] = info.notes; else j.erase("notes");
   if (!info.source.empty()) j["source"] = info.source; else j.erase("source");
+  if (info.importedFrom) j["imported_from"] = importSourceToJson(*info.importedFrom);
   return j;
 }
 

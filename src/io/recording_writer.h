@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -20,6 +21,10 @@ void writeRecording(const Recording& rec, const std::filesystem::path& stem);
 
 // The sidecar object writeRecording writes (raw merged with the typed fields).
 [[nodiscard]] nlohmann::json trialInfoToJson(const TrialInfo& info);
+// "option", "header", "SampleTimeFine", "timestamps".
+[[nodiscard]] std::string_view rateSourceName(RateSource s);
+// The sidecar's "imported_from" object.
+[[nodiscard]] nlohmann::json importSourceToJson(const ImportSource& s);
 // The CSV text writeRecording writes: t,ax,ay,az,gx,gy,gz[,mx,my,mz].
 [[nodiscard]] std::string samplesToCsv(const Recording& rec);
 

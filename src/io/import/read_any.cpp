@@ -1,0 +1,95 @@
+#include "io/import/read_any.h"
+
+#include <fstream>
+
+#include "io/import/apdm_csv.h"
+#include "io/import/generic_csv.h"
+#include "io/import/movella_dot.h"
+#include "io/import/phyphox.h"
+#include "io/import/sensor_logger.h"
+#include "io/import/shimmer_csv.h"
+#include "io/import/text_table.h"
+#include "io/import/xsens_mt_manager.h"
+#include "io/io_error.h"
+#include "io/recording_reader.h"
+#if STEPFIS_HAVE_BINARY_IMPORTERS
+#include "io/import/apdm_h5.h"
+#include "io/import/axivity_cwa.h"
+#endif
+
+namespace stepfis::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string head(const fs::path& file, std::size_t bytes = 4096) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw IoError(file.string(), 0, "", "cannot be opened");
+  std::string out(bytes, '\0');
+  in.read(out.data(), static_cast<std::streamsize>(bytes));
+  out.resize(static_cast<std::size_t>(in.gcount()));
+  if (out.size() >= 3 && out.compare(0, 3, "\xEF\xBB\xBF") == 0) out.erase(0, 3);
+  return out;
+}
+
+bool isStepfisTrial(const fs::path& file) {
+  const RecordingPaths paths = recordingPaths(file);
+  return fs::exists(paths.json) && fs::exists(paths.csv) && head(paths.json).find("stepfis-trial/") != std::string::npos;
+}
+
+VendorFormat detectFolder(const fs::path& folder) {
+  if (looksLikeSensorLoggerFolder(folder)) return VendorFormat::SensorLogger;
+  if (looksLikePhyphoxFolder(folder)) return VendorFormat::Phyphox;
+  for (const auto& e : fs::directory_iterator(folder))
+    if (e.is_regular_file() && lowerCase(e.path().extension().string()) == ".txt" && looksLikeXsensExport(e.path()))
+      return VendorFormat::XsensMtManager;
+  throw IoError(folder.string(), 0, "", "a folder with no Sensor Logger, phyphox or Xsens MT Manager export");
+}
+
+[[noreturn]] void notBuilt(const fs::path& path, VendorFormat f) {
+  throw IoError(path.string(), 0, "", std::string(vendorFormatName(f)) + " files are not supported by this build");
+}
+
+}  // namespace
+
+VendorFormat detectFormat(const fs::path& path) {
+  if (!fs::exists(path)) throw IoError(path.string(), 0, "", "does not exist");
+  if (fs::is_directory(path)) return detectFolder(path);
+  const std::string ext = lowerCase(path.extension().string());
+  if (ext == ".cwa") return VendorFormat::AxivityCwa;
+  if (ext == ".h5" || ext == ".hdf5") return VendorFormat::ApdmH5;
+  if (ext == ".json" || ((ext == ".csv") && isStepfisTrial(path))) return VendorFormat::StepfisTrial;
+  const std::string h = head(path);
+  if (h.rfind("//", 0) == 0) return VendorFormat::XsensMtManager;
+  if (looksLikeMovellaDot(h)) return VendorFormat::MovellaDot;
+  if (looksLikeApdmCsv(h)) return VendorFormat::ApdmCsv;
+  if (looksLikeShimmerCsv(h)) return VendorFormat::Shimmer;
+  if (h.rfind("time,seconds_elapsed", 0) == 0) return VendorFormat::SensorLogger;
+  if (h.rfind("\"Time (s)\"", 0) == 0) return VendorFormat::Phyphox;
+  return VendorFormat::GenericCsv;
+}
+
+Recording readAnyRecording(const fs::path& path, const ImportOptions& options) {
+  const VendorFormat f = options.columns ? VendorFormat::GenericCsv : detectFormat(path);
+  switch (f) {
+    case VendorFormat::StepfisTrial: return readRecording(path);
+    case VendorFormat::XsensMtManager: return readXsensMtManager(path, options);
+    case VendorFormat::MovellaDot: return readMovellaDot(path, options);
+    case VendorFormat::ApdmCsv: return readApdmCsv(path, options);
+    case VendorFormat::Shimmer: return readShimmerCsv(path, options);
+    case VendorFormat::SensorLogger: return readSensorLogger(path, options);
+    case VendorFormat::Phyphox: return readPhyphox(path, options);
+    case VendorFormat::GenericCsv: return readGenericCsv(path, options);
+#if STEPFIS_HAVE_BINARY_IMPORTERS
+    case VendorFormat::AxivityCwa: return readAxivityCwa(path, options);
+    case VendorFormat::ApdmH5: return readApdmH5(path, options);
+#else
+    case VendorFormat::AxivityCwa:
+    case VendorFormat::ApdmH5: notBuilt(path, f);
+#endif
+  }
+  notBuilt(path, f);
+}
+
+}  // namespace stepfis::io
