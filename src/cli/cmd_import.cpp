@@ -92,12 +92,15 @@ void refuseExisting(const fs::path& stem, std::set<fs::path>& seen) {
 }
 
 void printPlanned(const Planned& p) {
-  const auto& src = *p.rec.info.importedFrom;
   const double duration = p.rec.samples.size() > 1 ? p.rec.samples.back().t : 0.0;
-  std::printf("%s -> %s.csv/.json: %s%s, %zu samples, %.1f s, %.6g Hz (from %s)\n", p.input.string().c_str(), p.stem.string().c_str(),
-              src.vendor.c_str(), src.deviceId.empty() ? "" : (" " + src.deviceId).c_str(), p.rec.samples.size(), duration, src.rateHz,
-              std::string(io::rateSourceName(src.rateFrom)).c_str());
-  for (const auto& n : src.notes) std::printf("  note: %s\n", n.c_str());
+  std::printf("%s -> %s.csv/.json: %zu samples, %.1f s", p.input.string().c_str(), p.stem.string().c_str(), p.rec.samples.size(), duration);
+  if (const auto& src = p.rec.info.importedFrom) {
+    std::printf(", %s%s, %.6g Hz (from %s)\n", src->vendor.c_str(), src->deviceId.empty() ? "" : (" " + src->deviceId).c_str(),
+                src->rateHz, std::string(io::rateSourceName(src->rateFrom)).c_str());
+    for (const auto& n : src->notes) std::printf("  note: %s\n", n.c_str());
+  } else {
+    std::printf("\n");
+  }
   for (const auto& w : p.rec.warnings) std::printf("  warning: %s: %s\n", w.where.c_str(), w.message.c_str());
 }
 
@@ -119,8 +122,9 @@ int cmdImport(const std::vector<std::string>& argv) {
   std::vector<Planned> planned;
   std::set<fs::path> seen;
   for (const auto& in : args.positionals()) {
+    if (!options.columns && io::detectFormat(in) == io::VendorFormat::StepfisTrial)
+      throw std::runtime_error(in + ": already a stepfis trial; copy it instead of importing it");
     Planned p{in, {}, io::readAnyRecording(in, options)};
-    if (!p.rec.info.importedFrom) throw std::runtime_error(in + ": already a stepfis trial; copy it instead of importing it");
     p.stem = out / trialStem(p.rec.csvPath);  // a phone logger's folder, not one of its files
     refuseExisting(p.stem, seen);
     p.rec.info.subject = args.get("subject").value_or("unknown");

@@ -58,8 +58,8 @@ TEST(ImportGenerated, XsensCounterWrapsAndDroppedPacketsAreGaps) {
   EXPECT_NEAR(r.samples[4].t, 0.05, 1e-12);  // 1 -> 3: one packet dropped
   bool reported = false;
   for (const auto& w : r.warnings)
-    if (w.where == f.string() + ":11" && w.message.find("1 packet(s) dropped") != std::string::npos) reported = true;
-  EXPECT_TRUE(reported) << "no dropped-packet warning naming line 11";
+    if (w.where == f.string() + ":12" && w.message.find("1 packet(s) dropped") != std::string::npos) reported = true;
+  EXPECT_TRUE(reported) << "no dropped-packet warning naming line 12";
   EXPECT_NEAR(r.samples[0].gyro[0], 0.01 * 180.0 / M_PI, 1e-12);
   EXPECT_NEAR(r.samples[0].accel[2], 1.0, 1e-6);
 }
@@ -99,13 +99,26 @@ TEST(ImportGenerated, XsensWithoutGyroscopeIsRefusedNamingTheColumn) {
 
 TEST(ImportGenerated, XsensNotANumberNamesLineAndColumn) {
   std::string text = std::string(kXsensHeader) + "PacketCounter\tSampleTimeFine\tAcc_X\tAcc_Y\tAcc_Z\tGyr_X\tGyr_Y\tGyr_Z\n";
-  text += xsensRow(0, "") + "1\t\t0.1\tNaN\t9.8\t0\t0\t0\n";
+  text += xsensRow(0, "") + "1\t\t0.1\t0,2\t9.8\t0\t0\t0\n";
   io::ImportOptions o;
   o.rateHz = 100;
   const auto e = refusal(write(scratch() / "MT_x_00B4AAAA.txt", text), o);
   ASSERT_TRUE(e);
   EXPECT_EQ(e->line(), 9);
   EXPECT_NE(e->problem().find("Acc_Y"), std::string::npos) << e->what();
+}
+
+TEST(ImportGenerated, XsensNaNPacketIsAGapNotAValue) {
+  std::string text = std::string(kXsensHeader) + "PacketCounter\tSampleTimeFine\tAcc_X\tAcc_Y\tAcc_Z\tGyr_X\tGyr_Y\tGyr_Z\n";
+  text += xsensRow(0, "") + "1\t\t0.1\tNaN\t9.8\t0\t0\t0\n" + xsensRow(2, "");
+  io::ImportOptions o;
+  o.rateHz = 100;
+  const fs::path f = write(scratch() / "MT_x_00B4AAAA.txt", text);
+  const io::Recording r = io::readAnyRecording(f, o);
+  ASSERT_EQ(r.samples.size(), 2u);
+  EXPECT_NEAR(r.samples[1].t, 0.02, 1e-12);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_EQ(r.warnings.front().where, f.string() + ":9");
 }
 
 TEST(ImportGenerated, XsensSetNeedsADeviceOrAPlacementMap) {

@@ -76,16 +76,24 @@ TEST(ImportSamples, XsensCommaWalkBothSensors) {
 
 TEST(ImportSamples, Xsens2022WithoutRateIsRefusedThenTakesRateOption) {
   SKIP_WITHOUT_SAMPLES();
-  for (const fs::path f : {samples() / "xsens_mtmanager_txt" / "MT2022_ACC_GYRO_ROT_ALL_TAB_NAN_00B42D4B.txt",
-                           samples() / "xsens_mtmanager_csv" / "MT2022_ACC_GYRO_ROT_MAT_COMMA_00B42D4B.txt"}) {
+  const fs::path tab = samples() / "xsens_mtmanager_txt" / "MT2022_ACC_GYRO_ROT_ALL_TAB_NAN_00B42D4B.txt";
+  const fs::path comma = samples() / "xsens_mtmanager_csv" / "MT2022_ACC_GYRO_ROT_MAT_COMMA_00B42D4B.txt";
+  for (const fs::path& f : {tab, comma}) {
     EXPECT_NE(refusal(f).find("pass --rate"), std::string::npos) << f;
     const io::Recording r = io::readAnyRecording(f, rate(100));
-    EXPECT_EQ(r.samples.size(), 5u);
     EXPECT_EQ(r.info.importedFrom->rateFrom, io::RateSource::Option);
     EXPECT_EQ(r.info.importedFrom->deviceId, "00B42D4B");
     EXPECT_EQ(r.info.importedFrom->firmware, "4.4.0");
-    EXPECT_NEAR(r.samples[0].accel[2], 9.922524 / 9.80665, 1e-12);
   }
+  // The comma file has all five packets; the tab file's first has Acc_X = NaN: left out as a gap, with its line.
+  const io::Recording c = io::readAnyRecording(comma, rate(100));
+  ASSERT_EQ(c.samples.size(), 5u);
+  EXPECT_NEAR(c.samples[0].accel[2], 9.922524 / 9.80665, 1e-12);
+  const io::Recording t = io::readAnyRecording(tab, rate(100));
+  ASSERT_EQ(t.samples.size(), 4u);
+  EXPECT_NEAR(t.samples[0].accel[2], 9.938693 / 9.80665, 1e-12);
+  ASSERT_FALSE(t.warnings.empty());
+  EXPECT_EQ(t.warnings.front().where, tab.string() + ":14");
 }
 
 TEST(ImportSamples, XsensLumbarExportEqualsTheDatasetTrial) {

@@ -98,15 +98,16 @@ fs::path chooseSensorFile(const fs::path& input, const ImportOptions& options, s
 std::vector<double> unwrapCounter(const std::vector<double>& raw, const std::vector<int>& lines, const std::string& file,
                                   std::vector<RecordingWarning>& warnings) {
   const bool sixteenBit = std::all_of(raw.begin(), raw.end(), [](double c) { return c >= 0 && c < 65536; });
-  std::vector<double> out(raw.size());
+  std::vector<double> out;
+  out.reserve(raw.size());
+  if (!raw.empty()) out.push_back(0.0);
   int reported = 0;
   long long dropped = 0;
-  for (std::size_t k = 0; k < raw.size(); ++k) {
-    if (k == 0) continue;
+  for (std::size_t k = 1; k < raw.size(); ++k) {
     long long d = static_cast<long long>(raw[k]) - static_cast<long long>(raw[k - 1]);
     if (sixteenBit && d <= 0) d += 65536;
     if (d <= 0) throw IoError(file, lines[k], "", "PacketCounter goes backwards (" + std::to_string(static_cast<long long>(raw[k])) + " after " + std::to_string(static_cast<long long>(raw[k - 1])) + ")");
-    out[k] = out[k - 1] + static_cast<double>(d);
+    out.push_back(out.back() + static_cast<double>(d));
     if (d > 1) {
       dropped += d - 1;
       if (++reported <= kMaxGapReports)
@@ -124,11 +125,11 @@ std::vector<double> unwrapCounter(const std::vector<double>& raw, const std::vec
 std::vector<double> fineTicks(const std::vector<std::optional<double>>& raw) {
   std::vector<double> out;
   if (raw.empty() || std::any_of(raw.begin(), raw.end(), [](const auto& v) { return !v; })) return out;
-  out.resize(raw.size());
+  out.reserve(raw.size());
   double offset = 0.0;
   for (std::size_t k = 0; k < raw.size(); ++k) {
     if (k > 0 && *raw[k] < *raw[k - 1]) offset += 4294967296.0;
-    out[k] = *raw[k] + offset;
+    out.push_back(*raw[k] + offset);
   }
   return out;
 }
@@ -157,6 +158,13 @@ Columns findColumns(const std::vector<std::string_view>& header, const std::stri
     c.gyr[i] = *g;
   }
   return c;
+}
+
+bool missingValue(const std::vector<std::string_view>& cells, const Columns& col) {
+  for (int k = 0; k < 3; ++k)
+    for (const std::size_t c : {col.acc[k], col.gyr[k]})
+      if (lowerCase(cells[c]) == "nan") return true;
+  return false;
 }
 
 }  // namespace
@@ -200,6 +208,7 @@ Recording readXsensMtManager(const fs::path& input, const ImportOptions& options
   std::vector<double> counter;
   std::vector<std::optional<double>> fine;
   std::vector<std::string_view> cells;
+  int nanRows = 0;
   for (++i; i < lines.size(); ++i) {
     const TextLine& line = lines[i];
     if (trimCell(line.text).empty()) continue;
@@ -209,6 +218,11 @@ Recording readXsensMtManager(const fs::path& input, const ImportOptions& options
       const bool last = i + 1 == lines.size();
       throw IoError(file, line.number, "", (last && cells.size() < header.size() ? "truncated file: the last row has " : "row has ") +
                                                std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
+    }
+    if (col.counter && missingValue(cells, col)) {
+      // MT Manager writes NaN for a packet whose data did not arrive: a gap (the counter keeps the time), not a value.
+      if (nanRows++ == 0) s.warnings.push_back({file + ":" + std::to_string(line.number), "NaN in Acc/Gyr: the packet is left out as a gap"});
+      continue;
     }
     signal::Vec3 a{}, g{};
     for (int k = 0; k < 3; ++k) {
@@ -222,6 +236,7 @@ Recording readXsensMtManager(const fs::path& input, const ImportOptions& options
     s.lines.push_back(line.number);
   }
   if (s.accel.empty()) throw IoError(file, headerLine, "", "no samples after the header row");
+  if (nanRows > 1) s.warnings.push_back({file, std::to_string(nanRows) + " packets with NaN in Acc/Gyr left out as gaps"});
 
   RateCandidates rates;
   if (auto it = fields.find("update rate"); it != fields.end()) rates.header = parseRateText(it->second);
@@ -230,12 +245,10 @@ Recording readXsensMtManager(const fs::path& input, const ImportOptions& options
   const RateChoice rate = chooseRate(options, rates, {}, file);
   if (col.counter) {
     const std::vector<double> packets = unwrapCounter(counter, s.lines, file, s.warnings);
-    s.t.resize(packets.size());
-    for (std::size_t k = 0; k < packets.size(); ++k) s.t[k] = packets[k] / rate.hz;
+    for (const double packet : packets) s.t.push_back(packet / rate.hz);
     source.notes.push_back("time = unwrapped PacketCounter / rate");
   } else if (!ticks.empty()) {
-    s.t.resize(ticks.size());
-    for (std::size_t k = 0; k < ticks.size(); ++k) s.t[k] = ticks[k] / kSampleTimeFineHz;
+    for (const double tick : ticks) s.t.push_back(tick / kSampleTimeFineHz);
     source.notes.push_back("time = SampleTimeFine / 10 kHz");
   }
   return finishImport(std::move(s), rate, std::move(source), path);
