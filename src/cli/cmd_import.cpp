@@ -133,7 +133,7 @@ int cmdImport(const std::vector<std::string>& argv) {
   }
   fs::create_directories(out);
   for (const auto& p : planned) {
-    io::writeRecording(p.rec, p.stem);
+    io::writeRecording(p.rec, p.stem, io::SampleDigits::RoundTrip);
     printPlanned(p);
   }
   return 0;

@@ -11,10 +11,12 @@ namespace stepfis::io {
 
 namespace {
 
-// Shortest text with `digits` significant digits ("0.01", "-0.98765", "1e-07").
+// Shortest text with `digits` significant digits ("0.01", "-0.98765", "1e-07");
+// digits <= 0: the shortest text that reads back as v.
 void appendNumber(std::string& out, double v, int digits) {
   char buf[32];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, digits);
+  const auto [ptr, ec] = digits > 0 ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, digits)
+                                    : std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, ec == std::errc() ? ptr : buf);
 }
 
@@ -75,26 +77,28 @@ nlohmann::json trialInfoToJson(const TrialInfo& info) {
   return j;
 }
 
-std::string samplesToCsv(const Recording& rec) {
+std::string samplesToCsv(const Recording& rec, SampleDigits digits) {
+  const bool exact = digits == SampleDigits::RoundTrip;
+  const int timeDigits = exact ? 0 : 9, valueDigits = exact ? 0 : 6;
   const bool mag = rec.hasMagnetometer && rec.magnetometer.size() == rec.samples.size();
   std::string out = mag ? "t,ax,ay,az,gx,gy,gz,mx,my,mz\n" : "t,ax,ay,az,gx,gy,gz\n";
   out.reserve(out.size() + rec.samples.size() * (mag ? 96 : 64));
   for (std::size_t k = 0; k < rec.samples.size(); ++k) {
     const auto& s = rec.samples[k];
-    appendNumber(out, s.t, 9);  // time needs more digits than the values: 1234.56 s at 100 Hz
-    for (double v : s.accel) out.push_back(','), appendNumber(out, v, 6);
-    for (double v : s.gyro) out.push_back(','), appendNumber(out, v, 6);
+    appendNumber(out, s.t, timeDigits);  // time needs more digits than the values: 1234.56 s at 100 Hz
+    for (double v : s.accel) out.push_back(','), appendNumber(out, v, valueDigits);
+    for (double v : s.gyro) out.push_back(','), appendNumber(out, v, valueDigits);
     if (mag)
       for (double v : rec.magnetometer[k]) {
         out.push_back(',');
-        if (std::isfinite(v)) appendNumber(out, v, 6);  // a missing value stays an empty cell
+        if (std::isfinite(v)) appendNumber(out, v, valueDigits);  // a missing value stays an empty cell
       }
     out.push_back('\n');
   }
   return out;
 }
 
-void writeRecording(const Recording& rec, const std::filesystem::path& stemIn) {
+void writeRecording(const Recording& rec, const std::filesystem::path& stemIn, SampleDigits digits) {
   std::filesystem::path stem = stemIn;
   if (stem.extension() == ".csv" || stem.extension() == ".json") stem.replace_extension();
   std::filesystem::path csv = stem, json = stem;
@@ -112,7 +116,7 @@ void writeRecording(const Recording& rec, const std::filesystem::path& stemIn) {
       throw IoError(csv.string(), 0, "", "time is not strictly increasing at sample " + std::to_string(k) + "; nothing was written");
   }
   // Compose both files before touching either, so that only an I/O failure can leave half a pair.
-  const std::string csvText = samplesToCsv(rec);
+  const std::string csvText = samplesToCsv(rec, digits);
   const std::string jsonText = trialInfoToJson(rec.info).dump(1) + "\n";
   writeFileAtomically(csv, csvText);
   writeFileAtomically(json, jsonText);

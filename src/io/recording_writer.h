@@ -17,7 +17,12 @@ namespace stepfis::io {
 // accel_unit "g" and gyro_unit "deg/s" whatever the source had. Typed fields of
 // rec.info override raw; other raw fields are kept. Each file is written
 // atomically; throws IoError (an existing file is then left as it was).
-void writeRecording(const Recording& rec, const std::filesystem::path& stem);
+// Sample numbers: ~6 significant digits (9 for t), or the shortest text that
+// reads back as the same double (imports: converting m/s^2 to g makes more
+// digits than the source had, and a trial must hold exactly what was read).
+enum class SampleDigits { Six, RoundTrip };
+
+void writeRecording(const Recording& rec, const std::filesystem::path& stem, SampleDigits digits = SampleDigits::Six);
 
 // The sidecar object writeRecording writes (raw merged with the typed fields).
 [[nodiscard]] nlohmann::json trialInfoToJson(const TrialInfo& info);
@@ -26,6 +31,6 @@ void writeRecording(const Recording& rec, const std::filesystem::path& stem);
 // The sidecar's "imported_from" object.
 [[nodiscard]] nlohmann::json importSourceToJson(const ImportSource& s);
 // The CSV text writeRecording writes: t,ax,ay,az,gx,gy,gz[,mx,my,mz].
-[[nodiscard]] std::string samplesToCsv(const Recording& rec);
+[[nodiscard]] std::string samplesToCsv(const Recording& rec, SampleDigits digits = SampleDigits::Six);
 
 }  // namespace stepfis::io
