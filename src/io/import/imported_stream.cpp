@@ -46,7 +46,7 @@ Recording finishImport(ImportedStream stream, const RateChoice& rate, ImportSour
     s.accel = stream.accel[k];
     s.gyro = stream.gyro[k];
     if (k > 0 && !(s.t > rec.samples[k - 1].t))
-      throw IoError(file, stream.lines[k], "",
+      throw IoError(stream.linesFile.empty() ? file : stream.linesFile.string(), stream.lines[k], "",
                     std::string(s.t == rec.samples[k - 1].t ? "time repeats" : "time goes backwards") +
                         " (previous sample at line " + std::to_string(stream.lines[k - 1]) + "): time must increase");
   }
@@ -58,7 +58,7 @@ Recording finishImport(ImportedStream stream, const RateChoice& rate, ImportSour
   rec.info.source = source.vendor + " export " + original.filename().string();
   rec.info.importedFrom = std::move(source);
   rec.warnings = std::move(stream.warnings);
-  auto checks = checkSamples(rec.samples, rate.hz, file, stream.lines);
+  auto checks = checkSamples(rec.samples, rate.hz, stream.linesFile.empty() ? file : stream.linesFile.string(), stream.lines);
   rec.warnings.insert(rec.warnings.end(), checks.begin(), checks.end());
   return rec;
 }

@@ -4,6 +4,7 @@
 // candidates the file offers. The rate rule and the finishing steps (time
 // from zero, checks, provenance) live here once for every format.
 
+#include <filesystem>
 #include <optional>
 #include <span>
 #include <string>
@@ -20,6 +21,7 @@ struct ImportedStream {
   std::vector<signal::Vec3> accel;   // g
   std::vector<signal::Vec3> gyro;    // deg/s
   std::vector<int> lines;            // source line of each sample (for messages)
+  std::filesystem::path linesFile;   // the file `lines` refer to, when not the recording's own path
   std::vector<RecordingWarning> warnings;
 };
 

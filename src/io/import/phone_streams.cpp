@@ -67,6 +67,7 @@ ImportedStream alignOnAccelClock(const TimedTriads& a, const TimedTriads& g, dou
                                               seconds(a.t.front()) + ".." + seconds(a.t.back()) + ", gyroscope " +
                                               seconds(g.t.front()) + ".." + seconds(g.t.back()) + ")");
   ImportedStream s;
+  s.linesFile = a.file;
   std::size_t j = 0;  // g.t[j] <= t < g.t[j + 1]
   int gyroGaps = 0;
   for (std::size_t k = 0; k < a.t.size(); ++k) {
