@@ -172,25 +172,20 @@ Recording readApdmCsv(const std::filesystem::path& path, const ImportOptions& op
     gScale = unitScale(sensor.gyrUnit, false, file, headerLine, sensor.label + "/Angular Velocity");
   }
 
+  TriadColumns triads;
+  for (std::size_t k = 0; k < 3; ++k) triads.index[k] = *sensor.acc[k], triads.index[k + 3] = *sensor.gyr[k];
+  for (std::size_t k = 0; k < 6; ++k) triads.name[k] = source.columns[k];
+  triads.accelScale = aScale;
+  triads.gyroScale = gScale;
   ImportedStream s;
   std::vector<std::string_view> cells;
   for (std::size_t i = L.firstDataLine; i < lines.size(); ++i) {
     const TextLine& line = lines[i];
     if (trimCell(line.text).empty()) continue;
     splitCellsInto(line.text, ',', cells);
-    if (cells.size() > L.cellCount && cells.back().empty()) cells.pop_back();
-    if (cells.size() < L.cellCount)
-      throw IoError(file, line.number, "", std::string(i + 1 == lines.size() ? "truncated file: the last row has " : "row has ") +
-                                               std::to_string(cells.size()) + " cells, the header has " + std::to_string(L.cellCount));
-    signal::Vec3 a{}, g{};
-    for (int k = 0; k < 3; ++k) {
-      a[k] = requireNumber(cells[*sensor.acc[k]], file, line.number, source.columns[k]) * aScale;
-      g[k] = requireNumber(cells[*sensor.gyr[k]], file, line.number, source.columns[k + 3]) * gScale;
-    }
+    checkRowCells(cells, L.cellCount, i + 1 == lines.size(), true, file, line.number);
+    appendTriadRow(s, cells, triads, file, line.number);
     s.t.push_back(requireNumber(cells[L.timeColumn], file, line.number, "Time") * L.timeScale);
-    s.accel.push_back(a);
-    s.gyro.push_back(g);
-    s.lines.push_back(line.number);
   }
   if (s.accel.empty()) throw IoError(file, headerLine, "", "no samples after the header rows");
   RateCandidates rates;

@@ -85,6 +85,10 @@ Recording readGenericCsv(const std::filesystem::path& path, const ImportOptions&
   source.deviceId = options.deviceId.value_or("");
   source.originalFiles = {path.filename().string()};
   for (auto c : col) source.columns.emplace_back(header[c]);
+  TriadColumns triads;
+  for (std::size_t k = 0; k < 6; ++k) triads.index[k] = col[k], triads.name[k] = source.columns[k];
+  triads.accelScale = aScale;
+  triads.gyroScale = gScale;
   ImportedStream s;
   std::vector<std::string_view> cells;
   for (std::size_t i = h + 1; i < lines.size(); ++i) {
@@ -92,19 +96,9 @@ Recording readGenericCsv(const std::filesystem::path& path, const ImportOptions&
     const std::string_view t = trimCell(line.text);
     if (t.empty() || t.front() == '#') continue;
     splitCellsInto(line.text, delim, cells);
-    if (cells.size() > header.size() && cells.back().empty()) cells.pop_back();
-    if (cells.size() != header.size())
-      throw IoError(file, line.number, "", std::string(i + 1 == lines.size() && cells.size() < header.size() ? "truncated file: the last row has " : "row has ") +
-                                               std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
-    signal::Vec3 a{}, g{};
-    for (int k = 0; k < 3; ++k) {
-      a[k] = requireNumber(cells[col[k]], file, line.number, header[col[k]]) * aScale;
-      g[k] = requireNumber(cells[col[k + 3]], file, line.number, header[col[k + 3]]) * gScale;
-    }
+    checkRowCells(cells, header.size(), i + 1 == lines.size(), false, file, line.number);
+    appendTriadRow(s, cells, triads, file, line.number);
     if (tCol) s.t.push_back(requireNumber(cells[*tCol], file, line.number, header[*tCol]) * tScale);
-    s.accel.push_back(a);
-    s.gyro.push_back(g);
-    s.lines.push_back(line.number);
   }
   if (s.accel.empty()) throw IoError(file, headerLine, "", "no samples after the header row");
   const RateChoice rate = chooseRate(options, {}, s.t, file);

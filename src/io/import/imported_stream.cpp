@@ -21,6 +21,18 @@ std::optional<double> medianRateHz(std::span<const double> t) {
   return 1.0 / *mid;
 }
 
+void appendTriadRow(ImportedStream& stream, const std::vector<std::string_view>& cells, const TriadColumns& c,
+                    const std::string& file, int line) {
+  signal::Vec3 a{}, g{};
+  for (std::size_t k = 0; k < 3; ++k) {
+    a[k] = requireNumber(cells[c.index[k]], file, line, c.name[k]) * c.accelScale;
+    g[k] = requireNumber(cells[c.index[k + 3]], file, line, c.name[k + 3]) * c.gyroScale;
+  }
+  stream.accel.push_back(a);
+  stream.gyro.push_back(g);
+  stream.lines.push_back(line);
+}
+
 RateChoice chooseRate(const ImportOptions& options, const RateCandidates& c, std::span<const double> t,
                       const std::string& file) {
   if (options.rateHz) return {*options.rateHz, RateSource::Option};

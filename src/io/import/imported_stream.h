@@ -5,9 +5,11 @@
 // from zero, checks, provenance) live here once for every format.
 
 #include <filesystem>
+#include <array>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "io/import/import_options.h"
@@ -24,6 +26,19 @@ struct ImportedStream {
   std::filesystem::path linesFile;   // the file `lines` refer to, when not the recording's own path
   std::vector<RecordingWarning> warnings;
 };
+
+// Where a reader finds ax, ay, az, gx, gy, gz in a row, their names (for
+// messages) and the scales to g and deg/s.
+struct TriadColumns {
+  std::array<std::size_t, 6> index{};
+  std::array<std::string, 6> name;
+  double accelScale = 1.0;
+  double gyroScale = 1.0;
+};
+
+// Appends the row's sample (accel, gyro, line); throws IoError naming the line and column of a bad cell.
+void appendTriadRow(ImportedStream& stream, const std::vector<std::string_view>& cells, const TriadColumns& columns,
+                    const std::string& file, int line);
 
 // The rates a file offers besides its timestamps.
 struct RateCandidates {

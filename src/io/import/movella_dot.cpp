@@ -68,8 +68,10 @@ Recording readMovellaDot(const std::filesystem::path& path, const ImportOptions&
   source.originalFiles = {path.filename().string()};
   for (const char* n : names) source.columns.emplace_back(n);
   source.notes.push_back("Acc read as m/s^2, Gyr as deg/s (DOT user manual); time = SampleTimeFine / 1 MHz");
-  const double aScale = accelScale(options.accelUnit.value_or(AccelUnit::MetersPerSecond2));
-  const double gScale = gyroScale(options.gyroUnit.value_or(GyroUnit::DegPerSecond));
+  TriadColumns triads;
+  for (std::size_t k = 0; k < 6; ++k) triads.index[k] = *col[k], triads.name[k] = names[k];
+  triads.accelScale = accelScale(options.accelUnit.value_or(AccelUnit::MetersPerSecond2));
+  triads.gyroScale = gyroScale(options.gyroUnit.value_or(GyroUnit::DegPerSecond));
 
   ImportedStream s;
   std::vector<std::string_view> cells;
@@ -78,23 +80,14 @@ Recording readMovellaDot(const std::filesystem::path& path, const ImportOptions&
     const TextLine& line = lines[i];
     if (trimCell(line.text).empty()) continue;
     splitCellsInto(line.text, ',', cells);
-    if (cells.size() < header.size())
-      throw IoError(file, line.number, "", std::string(i + 1 == lines.size() ? "truncated file: the last row has " : "row has ") +
-                                               std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
-    signal::Vec3 a{}, g{};
-    for (int k = 0; k < 3; ++k) {
-      a[k] = requireNumber(cells[*col[k]], file, line.number, names[k]) * aScale;
-      g[k] = requireNumber(cells[*col[k + 3]], file, line.number, names[k + 3]) * gScale;
-    }
+    checkRowCells(cells, header.size(), i + 1 == lines.size(), true, file, line.number);
+    appendTriadRow(s, cells, triads, file, line.number);
     if (fineCol) {
       const double fine = requireNumber(cells[*fineCol], file, line.number, "SampleTimeFine");
       if (previousFine >= 0 && fine < previousFine) wrap += 4294967296.0;
       previousFine = fine;
       s.t.push_back((fine + wrap) / kFineTicksPerSecond);
     }
-    s.accel.push_back(a);
-    s.gyro.push_back(g);
-    s.lines.push_back(line.number);
   }
   if (s.accel.empty()) throw IoError(file, headerLine, "", "no samples after the header row");
   RateCandidates rates;

@@ -43,9 +43,7 @@ TimedTriads readTimedTriads(const std::filesystem::path& path, const std::array<
     const TextLine& line = lines[i];
     if (trimCell(line.text).empty()) continue;
     splitCellsInto(line.text, delim, cells);
-    if (cells.size() < header.size())
-      throw IoError(file, line.number, "", std::string(i + 1 == lines.size() ? "truncated file: the last row has " : "row has ") +
-                                               std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
+    checkRowCells(cells, header.size(), i + 1 == lines.size(), true, file, line.number);
     const double t = requireNumber(cells[col[0]], file, line.number, header[col[0]]) * timeScale;
     if (!out.t.empty() && !(t > out.t.back()))
       throw IoError(file, line.number, "", "time does not increase (previous sample at line " + std::to_string(out.lines.back()) + ")");

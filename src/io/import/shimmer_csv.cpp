@@ -85,25 +85,19 @@ Recording readShimmerCsv(const std::filesystem::path& path, const ImportOptions&
   const bool wideRange = lowerCase(names[*col[0]]).find("_accel_wr_") != std::string::npos;
   if (wideRange) source.notes.push_back("wide-range accelerometer (Accel_WR) chosen over the low-noise one (Accel_LN, +/-2 g)");
 
+  TriadColumns triads;
+  for (std::size_t k = 0; k < 6; ++k) triads.index[k] = *col[k], triads.name[k] = std::string(names[*col[k]]);
+  triads.accelScale = aScale;
+  triads.gyroScale = gScale;
   ImportedStream s;
   std::vector<std::string_view> cells;
   for (std::size_t li = i + 2; li < lines.size(); ++li) {
     const TextLine& line = lines[li];
     if (trimCell(line.text).empty()) continue;
     splitCellsInto(line.text, delim, cells);
-    if (cells.size() > names.size() && cells.back().empty()) cells.pop_back();
-    if (cells.size() < names.size())
-      throw IoError(file, line.number, "", std::string(li + 1 == lines.size() ? "truncated file: the last row has " : "row has ") +
-                                               std::to_string(cells.size()) + " cells, the header has " + std::to_string(names.size()));
-    signal::Vec3 a{}, g{};
-    for (int k = 0; k < 3; ++k) {
-      a[k] = requireNumber(cells[*col[k]], file, line.number, names[*col[k]]) * aScale;
-      g[k] = requireNumber(cells[*col[k + 3]], file, line.number, names[*col[k + 3]]) * gScale;
-    }
+    checkRowCells(cells, names.size(), li + 1 == lines.size(), true, file, line.number);
+    appendTriadRow(s, cells, triads, file, line.number);
     s.t.push_back(requireNumber(cells[*tCol], file, line.number, names[*tCol]) * tScale);
-    s.accel.push_back(a);
-    s.gyro.push_back(g);
-    s.lines.push_back(line.number);
   }
   if (s.accel.empty()) throw IoError(file, unitsLine, "", "no samples after the units row");
   const RateChoice rate = chooseRate(options, {}, s.t, file);

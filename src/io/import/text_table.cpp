@@ -63,6 +63,14 @@ std::vector<std::string_view> splitCells(std::string_view line, char delimiter, 
   return cells;
 }
 
+void checkRowCells(std::vector<std::string_view>& cells, std::size_t want, bool lastLine, bool allowExtra,
+                   const std::string& file, int line) {
+  if (cells.size() > want && cells.back().empty()) cells.pop_back();
+  if (cells.size() == want || (allowExtra && cells.size() > want)) return;
+  throw IoError(file, line, "", std::string(lastLine && cells.size() < want ? "truncated file: the last row has " : "row has ") +
+                                    std::to_string(cells.size()) + " cells, the header has " + std::to_string(want));
+}
+
 char guessDelimiter(std::string_view header) {
   for (char c : {'\t', ',', ';'})
     if (header.find(c) != std::string_view::npos) return c;

@@ -22,6 +22,11 @@ struct TextLine {
 // when `dropTrailingEmpty` (Shimmer and APDM write one).
 [[nodiscard]] std::vector<std::string_view> splitCells(std::string_view line, char delimiter, bool dropTrailingEmpty = false);
 void splitCellsInto(std::string_view line, char delimiter, std::vector<std::string_view>& out);
+// A data row must have `want` cells (a trailing empty cell after a final
+// delimiter is dropped first); fewer is an error ("truncated file" on the last
+// line), more is one unless `allowExtra`. Throws IoError naming the line.
+void checkRowCells(std::vector<std::string_view>& cells, std::size_t want, bool lastLine, bool allowExtra,
+                   const std::string& file, int line);
 // Tab, comma, semicolon, else space: whichever the header row holds.
 [[nodiscard]] char guessDelimiter(std::string_view headerLine);
 // nullopt when the cell is empty, "NaN" or not a number.

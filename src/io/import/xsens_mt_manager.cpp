@@ -198,8 +198,11 @@ Recording readXsensMtManager(const fs::path& input, const ImportOptions& options
   source.originalFiles = {path.filename().string()};
   for (auto c : col.acc) source.columns.emplace_back(header[c]);
   for (auto c : col.gyr) source.columns.emplace_back(header[c]);
-  const double aScale = accelScale(options.accelUnit.value_or(AccelUnit::MetersPerSecond2));
-  const double gScale = gyroScale(options.gyroUnit.value_or(GyroUnit::RadPerSecond));
+  TriadColumns triads;
+  for (std::size_t k = 0; k < 3; ++k) triads.index[k] = col.acc[k], triads.index[k + 3] = col.gyr[k];
+  for (std::size_t k = 0; k < 6; ++k) triads.name[k] = source.columns[k];
+  triads.accelScale = accelScale(options.accelUnit.value_or(AccelUnit::MetersPerSecond2));
+  triads.gyroScale = gyroScale(options.gyroUnit.value_or(GyroUnit::RadPerSecond));
   source.notes.push_back(std::string("Acc read as ") + (options.accelUnit == AccelUnit::G ? "g" : "m/s^2") + ", Gyr as " +
                          (options.gyroUnit == GyroUnit::DegPerSecond ? "deg/s" : "rad/s") +
                          (options.accelUnit || options.gyroUnit ? " (options)" : " (MT Manager's units; the export has no unit row)"));
@@ -213,27 +216,15 @@ Recording readXsensMtManager(const fs::path& input, const ImportOptions& options
     const TextLine& line = lines[i];
     if (trimCell(line.text).empty()) continue;
     splitCellsInto(line.text, delim, cells);
-    if (cells.size() > header.size() && cells.back().empty()) cells.pop_back();
-    if (cells.size() != header.size()) {
-      const bool last = i + 1 == lines.size();
-      throw IoError(file, line.number, "", (last && cells.size() < header.size() ? "truncated file: the last row has " : "row has ") +
-                                               std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
-    }
+    checkRowCells(cells, header.size(), i + 1 == lines.size(), false, file, line.number);
     if (col.counter && missingValue(cells, col)) {
       // MT Manager writes NaN for a packet whose data did not arrive: a gap (the counter keeps the time), not a value.
       if (nanRows++ == 0) s.warnings.push_back({file + ":" + std::to_string(line.number), "NaN in Acc/Gyr: the packet is left out as a gap"});
       continue;
     }
-    signal::Vec3 a{}, g{};
-    for (int k = 0; k < 3; ++k) {
-      a[k] = requireNumber(cells[col.acc[k]], file, line.number, header[col.acc[k]]) * aScale;
-      g[k] = requireNumber(cells[col.gyr[k]], file, line.number, header[col.gyr[k]]) * gScale;
-    }
+    appendTriadRow(s, cells, triads, file, line.number);
     if (col.counter) counter.push_back(requireNumber(cells[*col.counter], file, line.number, "PacketCounter"));
     if (col.fine) fine.push_back(toNumber(cells[*col.fine]));
-    s.accel.push_back(a);
-    s.gyro.push_back(g);
-    s.lines.push_back(line.number);
   }
   if (s.accel.empty()) throw IoError(file, headerLine, "", "no samples after the header row");
   if (nanRows > 1) s.warnings.push_back({file, std::to_string(nanRows) + " packets with NaN in Acc/Gyr left out as gaps"});
