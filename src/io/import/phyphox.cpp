@@ -27,7 +27,7 @@ std::string unitInName(std::string_view name) {
 }
 
 PhyphoxHeader readHeader(const fs::path& file) {
-  const std::string text = readTextFile(file);
+  const std::string text = readFileHead(file, 1024);
   const auto lines = splitLines(text);
   if (lines.empty()) throw IoError(file.string(), 0, "", "empty file");
   const auto cells = splitCells(lines[0].text, guessDelimiter(lines[0].text));
@@ -51,7 +51,7 @@ fs::path folderOf(const fs::path& p) { return fs::is_directory(p) ? p : p.parent
 bool looksLikePhyphoxFolder(const fs::path& p) {
   const fs::path folder = folderOf(p);
   if (!fs::exists(folder / "Accelerometer.csv") || !fs::exists(folder / "Gyroscope.csv")) return false;
-  return readTextFile(folder / "Accelerometer.csv").rfind("\"Time (s)\"", 0) == 0;
+  return readFileHead(folder / "Accelerometer.csv", 64).rfind("\"Time (s)\"", 0) == 0;
 }
 
 Recording readPhyphox(const fs::path& input, const ImportOptions& options) {

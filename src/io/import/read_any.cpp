@@ -1,7 +1,5 @@
 #include "io/import/read_any.h"
 
-#include <fstream>
-
 #include "io/import/apdm_csv.h"
 #include "io/import/generic_csv.h"
 #include "io/import/movella_dot.h"
@@ -23,19 +21,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string head(const fs::path& file, std::size_t bytes = 4096) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw IoError(file.string(), 0, "", "cannot be opened");
-  std::string out(bytes, '\0');
-  in.read(out.data(), static_cast<std::streamsize>(bytes));
-  out.resize(static_cast<std::size_t>(in.gcount()));
-  if (out.size() >= 3 && out.compare(0, 3, "\xEF\xBB\xBF") == 0) out.erase(0, 3);
-  return out;
-}
-
 bool isStepfisTrial(const fs::path& file) {
   const RecordingPaths paths = recordingPaths(file);
-  return fs::exists(paths.json) && fs::exists(paths.csv) && head(paths.json).find("stepfis-trial/") != std::string::npos;
+  return fs::exists(paths.json) && fs::exists(paths.csv) && readFileHead(paths.json).find("stepfis-trial/") != std::string::npos;
 }
 
 VendorFormat detectFolder(const fs::path& folder) {
@@ -60,7 +48,7 @@ VendorFormat detectFormat(const fs::path& path) {
   if (ext == ".cwa") return VendorFormat::AxivityCwa;
   if (ext == ".h5" || ext == ".hdf5") return VendorFormat::ApdmH5;
   if (ext == ".json" || ((ext == ".csv") && isStepfisTrial(path))) return VendorFormat::StepfisTrial;
-  const std::string h = head(path);
+  const std::string h = readFileHead(path);
   if (h.rfind("//", 0) == 0) return VendorFormat::XsensMtManager;
   if (looksLikeMovellaDot(h)) return VendorFormat::MovellaDot;
   if (looksLikeApdmCsv(h)) return VendorFormat::ApdmCsv;

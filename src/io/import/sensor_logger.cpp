@@ -74,8 +74,7 @@ bool looksLikeSensorLoggerFolder(const fs::path& folder) {
   if (!fs::is_directory(folder)) return false;
   for (const char* f : {"TotalAcceleration.csv", "AccelerometerUncalibrated.csv", "Accelerometer.csv"}) {
     if (!fs::exists(folder / f)) continue;
-    const std::string text = readTextFile(folder / f);
-    if (text.rfind("time,seconds_elapsed", 0) == 0) return true;
+    if (readFileHead(folder / f, 64).rfind("time,seconds_elapsed", 0) == 0) return true;
   }
   return false;
 }

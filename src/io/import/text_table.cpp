@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
 
 #include "io/io_error.h"
 
@@ -69,6 +70,16 @@ void checkRowCells(std::vector<std::string_view>& cells, std::size_t want, bool 
   if (cells.size() == want || (allowExtra && cells.size() > want)) return;
   throw IoError(file, line, "", std::string(lastLine && cells.size() < want ? "truncated file: the last row has " : "row has ") +
                                     std::to_string(cells.size()) + " cells, the header has " + std::to_string(want));
+}
+
+std::string readFileHead(const std::filesystem::path& file, std::size_t bytes) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw IoError(file.string(), 0, "", "cannot be opened");
+  std::string out(bytes, '\0');
+  in.read(out.data(), static_cast<std::streamsize>(bytes));
+  out.resize(static_cast<std::size_t>(in.gcount()));
+  if (out.size() >= 3 && out.compare(0, 3, "\xEF\xBB\xBF") == 0) out.erase(0, 3);
+  return out;
 }
 
 char guessDelimiter(std::string_view header) {

@@ -3,6 +3,7 @@
 // numbers (BOM and CR dropped), cells split on one delimiter (spaces and
 // quotes trimmed), numbers parsed with errors naming file, line and column.
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -27,6 +28,9 @@ void splitCellsInto(std::string_view line, char delimiter, std::vector<std::stri
 // line), more is one unless `allowExtra`. Throws IoError naming the line.
 void checkRowCells(std::vector<std::string_view>& cells, std::size_t want, bool lastLine, bool allowExtra,
                    const std::string& file, int line);
+// The first `bytes` of a file (a UTF-8 BOM dropped), for telling formats apart
+// without reading it whole; IoError when it cannot be opened.
+[[nodiscard]] std::string readFileHead(const std::filesystem::path& file, std::size_t bytes = 4096);
 // Tab, comma, semicolon, else space: whichever the header row holds.
 [[nodiscard]] char guessDelimiter(std::string_view headerLine);
 // nullopt when the cell is empty, "NaN" or not a number.

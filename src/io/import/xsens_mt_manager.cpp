@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <fstream>
 #include <map>
 
 #include "io/atomic_file.h"
@@ -170,9 +169,7 @@ bool missingValue(const std::vector<std::string_view>& cells, const Columns& col
 }  // namespace
 
 bool looksLikeXsensExport(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::string first(2, '\0');
-  return in.read(first.data(), 2) && first == "//";
+  return readFileHead(file, 8).rfind("//", 0) == 0;
 }
 
 Recording readXsensMtManager(const fs::path& input, const ImportOptions& options) {
