@@ -6,8 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include <unistd.h>
+
+#include "io/atomic_file.h"
 #include "io/import/read_any.h"
 #include "io/io_error.h"
 #include "io/recording_reader.h"
@@ -215,4 +221,58 @@ TEST(ImportSamples, SensorLoggerIosUncalibratedIsNegatedToSpecificForce) {
   for (const auto& s : gravity.samples)
     for (int i = 0; i < 3; ++i) g[i] += s.accel[i];
   EXPECT_LT(a[0] * g[0] + a[1] * g[1] + a[2] * g[2], 0.0);
+}
+
+namespace {
+
+// A copy of `file` in `dir` with its last row cut in the middle, as an interrupted copy leaves it.
+fs::path truncatedCopy(const fs::path& file, const fs::path& dir, int& lastLine) {
+  std::string text = io::readTextFile(file);
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  const std::size_t start = text.rfind('\n') + 1;
+  text.resize(start + (text.size() - start) / 2);
+  lastLine = 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+  fs::create_directories(dir);
+  std::ofstream(dir / file.filename(), std::ios::binary) << text;
+  return dir / file.filename();
+}
+
+}  // namespace
+
+TEST(ImportSamples, TruncatedSamplesAreRefusedAtTheirLastLine) {
+  SKIP_WITHOUT_SAMPLES();
+  const fs::path scratch = fs::temp_directory_path() / ("stepfis-import-truncated-" + std::to_string(::getpid()));
+  const std::vector<std::pair<fs::path, io::ImportOptions>> cases = {
+      {samples() / "xsens_mtmanager_txt" / "MT_012005D6_031-000_00B421AF.txt", {}},
+      {samples() / "xsens_mtmanager_csv" / "S02-Trial-Walk-1-000_00B40C55.txt", {}},
+      {samples() / "apdm_csv" / "imuData01.csv", [] { io::ImportOptions o; o.deviceId = "Static"; return o; }()},
+      {samples() / "shimmer_consensys_csv" / "pyshimmer_triaxcal_calibrated.csv", {}},
+  };
+  for (const auto& [file, options] : cases) {
+    int lastLine = 0;
+    const fs::path cut = truncatedCopy(file, scratch / file.parent_path().filename(), lastLine);
+    try {
+      (void)io::readAnyRecording(cut, options);
+      ADD_FAILURE() << cut << " was not refused";
+    } catch (const io::IoError& e) {
+      EXPECT_EQ(e.file(), cut.string());
+      EXPECT_EQ(e.line(), lastLine) << e.what();
+      EXPECT_NE(e.problem().find("truncated file"), std::string::npos) << e.what();
+    }
+  }
+  // A phone logger's stream: the refusal names the stream's file.
+  const fs::path logger = scratch / "logger";
+  fs::create_directories(logger);
+  const fs::path src = samples() / "phone_sensorlogger" / "eth_android_2023-03-17";
+  fs::copy_file(src / "Gyroscope.csv", logger / "Gyroscope.csv", fs::copy_options::overwrite_existing);
+  int lastLine = 0;
+  const fs::path cut = truncatedCopy(src / "TotalAcceleration.csv", logger, lastLine);
+  try {
+    (void)io::readAnyRecording(logger);
+    ADD_FAILURE() << logger << " was not refused";
+  } catch (const io::IoError& e) {
+    EXPECT_EQ(e.file(), cut.string());
+    EXPECT_EQ(e.line(), lastLine) << e.what();
+  }
+  fs::remove_all(scratch);
 }
