@@ -17,6 +17,7 @@ add_executable(stepfis
   cmd_steps.cpp
   cmd_calibrate.cpp
   cmd_pdr.cpp
+  cmd_import.cpp
 )
 target_link_libraries(stepfis PRIVATE
   stepfis_fis stepfis_signal stepfis_io stepfis_subject stepfis_pdr stepfis_tuning stepfis_export stepfis_sim

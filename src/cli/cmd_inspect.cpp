@@ -9,6 +9,7 @@
 #include "cli/cli_args.h"
 #include "cli/commands.h"
 #include "cli/subject_args.h"
+#include "io/import/read_any.h"
 #include "io/recording_reader.h"
 #include "signal/mounting.h"
 #include "signal/sample_rate.h"
@@ -21,7 +22,8 @@ namespace {
 constexpr const char* kInspectHelp =
     "usage: stepfis inspect RECORDING [--profile P] [--sensor-to-body AXES] [--json]\n"
     "\n"
-    "Reads a stepfis-trial/1 recording (RECORDING is the .csv, the .json or the\n"
+    "Reads a recording (a stepfis-trial/1 .csv, .json or stem, or any vendor file\n"
+    "`stepfis import` reads: docs/import/) (RECORDING is the .csv, the .json or the\n"
     "stem) and prints the sidecar summary, sample count, duration, sample rate\n"
     "(nominal, and measured from t as 1 / the median time step), the mounting as\n"
     "steps/pdr/tune resolve it (--sensor-to-body, else the sidecar's, else the\n"
@@ -96,7 +98,7 @@ int cmdInspect(const std::vector<std::string>& argv) {
   }
   args.expectPositionals({"RECORDING"});
   const subject::Subject who = subjectFromArgs(args);
-  const io::Recording rec = io::readRecording(args.positionals()[0]);
+  const io::Recording rec = io::readAnyRecording(args.positionals()[0]);
   const auto& info = rec.info;
   const std::size_t n = rec.samples.size();
   const double duration = n > 1 ? rec.samples.back().t - rec.samples.front().t : 0.0;

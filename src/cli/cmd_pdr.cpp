@@ -13,6 +13,7 @@
 #include "cli/commands.h"
 #include "cli/subject_args.h"
 #include "io/atomic_file.h"
+#include "io/import/read_any.h"
 #include "io/recording_reader.h"
 #include "pdr/run_pdr.h"
 #include "signal/mounting.h"
@@ -26,7 +27,8 @@ constexpr const char* kPdrHelp = R"(usage: stepfis pdr RECORDING [--profile P] [
                    [--weinberg-k K] [--sensor-to-body AXES] [--gyro-range-dps R]
                    [--out TRACK.csv] [--json] [--bouts]
 
-Runs the paper's pedestrian dead reckoning over a recording (RECORDING is the
+Runs the paper's pedestrian dead reckoning over a recording (a vendor file that
+`stepfis import` reads works too, with its defaults; RECORDING is the
 .csv, the .json or the stem): the step-detection chain, the gyro bias from the
 quiet standing before the walk, the heading (body rates taken to the level
 frame with the complementary filter's roll and pitch, Eq. 8), one heading per
@@ -87,7 +89,7 @@ int cmdPdr(const std::vector<std::string>& argv) {
   if (gyroRange && !(*gyroRange > 0.0)) throw UsageError("--gyro-range-dps must be positive");
 
   const subject::Subject who = subjectFromArgs(args);
-  const io::Recording rec = io::readRecording(args.positionals()[0]);
+  const io::Recording rec = io::readAnyRecording(args.positionals()[0]);
 
   pdr::PdrOptions options;
   std::vector<std::string> notes;

@@ -15,6 +15,7 @@
 #include "cli/commands.h"
 #include "cli/subject_args.h"
 #include "fis/evaluator.h"
+#include "io/import/read_any.h"
 #include "io/recording_reader.h"
 #include "signal/mounting.h"
 #include "subject/process.h"
@@ -30,7 +31,8 @@ constexpr const char* kStepsHelp =
     "\n"
     "Runs the step-detection chain (calibration, 5 Hz low-pass, complementary\n"
     "filter, static detection, forward velocity, peaks and valleys; see\n"
-    "docs/signal-chain.md) over RECORDING and prints one row per step: start and\n"
+    "docs/signal-chain.md) over RECORDING (a stepfis trial, or any vendor file\n"
+    "`stepfis import` reads, with its defaults) and prints one row per step: start and\n"
     "end (s, valleys of the forward velocity), frequency (Eq. 6), strength (Eq. 7,\n"
     "at 100 Hz), Weinberg's feature (a_max - a_min)^(1/4) (Eq. 5), the fuzzy\n"
     "model's step length and Weinberg's, then totals (and the sidecar's reference\n"
@@ -57,7 +59,7 @@ int cmdSteps(const std::vector<std::string>& argv) {
   args.expectPositionals({"RECORDING"});
 
   const subject::Subject who = subjectFromArgs(args);
-  const io::Recording rec = io::readRecording(args.positionals()[0]);
+  const io::Recording rec = io::readAnyRecording(args.positionals()[0]);
   const subject::ModelChoice model = subject::resolveModel(who);
   fis::Evaluator fuzzy(model.engine);
   const subject::Sourced<double> weinberg = subject::resolveWeinbergK(who);

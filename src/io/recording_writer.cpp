@@ -11,14 +11,35 @@ namespace stepfis::io {
 
 namespace {
 
-// Shortest text with `digits` significant digits ("0.01", "-0.98765", "1e-07").
+// Shortest text with `digits` significant digits ("0.01", "-0.98765", "1e-07");
+// digits <= 0: the shortest text that reads back as v.
 void appendNumber(std::string& out, double v, int digits) {
   char buf[32];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, digits);
+  const auto [ptr, ec] = digits > 0 ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, digits)
+                                    : std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, ec == std::errc() ? ptr : buf);
 }
 
 }  // namespace
+
+std::string_view rateSourceName(RateSource s) {
+  switch (s) {
+    case RateSource::Option: return "option";
+    case RateSource::Header: return "header";
+    case RateSource::SampleTimeFine: return "SampleTimeFine";
+    case RateSource::Timestamps: return "timestamps";
+  }
+  return "timestamps";
+}
+
+nlohmann::json importSourceToJson(const ImportSource& s) {
+  nlohmann::json j = {{"vendor", s.vendor}, {"original_files", s.originalFiles}, {"columns", s.columns},
+                      {"sample_rate_hz", s.rateHz}, {"rate_from", rateSourceName(s.rateFrom)}};
+  if (!s.deviceId.empty()) j["device_id"] = s.deviceId;
+  if (!s.firmware.empty()) j["firmware"] = s.firmware;
+  if (!s.notes.empty()) j["notes"] = s.notes;
+  return j;
+}
 
 nlohmann::json trialInfoToJson(const TrialInfo& info) {
   nlohmann::json j = info.raw.is_object() ? info.raw : nlohmann::json::object();
@@ -52,30 +73,33 @@ nlohmann::json trialInfoToJson(const TrialInfo& info) {
   setOrErase(j, "subject_mass_kg", info.subjectMassKg);
   if (!info.notes.empty()) j["notes"] = info.notes; else j.erase("notes");
   if (!info.source.empty()) j["source"] = info.source; else j.erase("source");
+  if (info.importedFrom) j["imported_from"] = importSourceToJson(*info.importedFrom);
   return j;
 }
 
-std::string samplesToCsv(const Recording& rec) {
+std::string samplesToCsv(const Recording& rec, SampleDigits digits) {
+  const bool exact = digits == SampleDigits::RoundTrip;
+  const int timeDigits = exact ? 0 : 9, valueDigits = exact ? 0 : 6;
   const bool mag = rec.hasMagnetometer && rec.magnetometer.size() == rec.samples.size();
   std::string out = std::string(rec.hasGyroscope ? "t,ax,ay,az,gx,gy,gz" : "t,ax,ay,az") + (mag ? ",mx,my,mz\n" : "\n");
   out.reserve(out.size() + rec.samples.size() * (mag ? 96 : 64));
   for (std::size_t k = 0; k < rec.samples.size(); ++k) {
     const auto& s = rec.samples[k];
-    appendNumber(out, s.t, 9);  // time needs more digits than the values: 1234.56 s at 100 Hz
-    for (double v : s.accel) out.push_back(','), appendNumber(out, v, 6);
+    appendNumber(out, s.t, timeDigits);  // time needs more digits than the values: 1234.56 s at 100 Hz
+    for (double v : s.accel) out.push_back(','), appendNumber(out, v, valueDigits);
     if (rec.hasGyroscope)
-      for (double v : s.gyro) out.push_back(','), appendNumber(out, v, 6);
+      for (double v : s.gyro) out.push_back(','), appendNumber(out, v, valueDigits);
     if (mag)
       for (double v : rec.magnetometer[k]) {
         out.push_back(',');
-        if (std::isfinite(v)) appendNumber(out, v, 6);  // a missing value stays an empty cell
+        if (std::isfinite(v)) appendNumber(out, v, valueDigits);  // a missing value stays an empty cell
       }
     out.push_back('\n');
   }
   return out;
 }
 
-void writeRecording(const Recording& rec, const std::filesystem::path& stemIn) {
+void writeRecording(const Recording& rec, const std::filesystem::path& stemIn, SampleDigits digits) {
   std::filesystem::path stem = stemIn;
   if (stem.extension() == ".csv" || stem.extension() == ".json") stem.replace_extension();
   std::filesystem::path csv = stem, json = stem;
@@ -92,7 +116,7 @@ void writeRecording(const Recording& rec, const std::filesystem::path& stemIn) {
       throw IoError(csv.string(), 0, "", "time is not strictly increasing at sample " + std::to_string(k) + "; nothing was written");
   }
   // Compose both files before touching either, so that only an I/O failure can leave half a pair.
-  const std::string csvText = samplesToCsv(rec);
+  const std::string csvText = samplesToCsv(rec, digits);
   nlohmann::json sidecar = trialInfoToJson(rec.info);
   if (rec.hasGyroscope) sidecar.erase("gyroscope"); else sidecar["gyroscope"] = false;
   const std::string jsonText = sidecar.dump(1) + "\n";
