@@ -1,6 +1,7 @@
 // stepfis inspect RECORDING [--json]: what a recording is, and what is wrong with it.
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,7 @@ int cmdInspect(const std::vector<std::string>& argv) {
 
   nlohmann::json mounting;
   std::string mountingText;
+  std::optional<std::string> mountingWarning;  // a low-confidence estimate
   const bool calibrationKind = info.kind == "accel-calibration" || info.kind == "gyro-calibration";
   if (calibrationKind && !info.sensorToBody) {
     mounting = {{"source", "none"}, {"reason", "calibration recording"}};
@@ -73,6 +75,9 @@ int cmdInspect(const std::vector<std::string>& argv) {
                     {"forward_cues", {{"accelerometer", e.accelForwardInSensor},
                                       {"gyroscope", e.gyroForwardInSensor},
                                       {"apart_deg", cuesApartDeg}}},
+                    {"step_axis", {{"in_sensor", e.stepAxisInSensor}, {"polarization", e.stepAxisPolarization}}},
+                    {"forward_rule", signal::forwardRuleName(e.forwardRule)},
+                    {"low_confidence", signal::isLowMountingConfidence(e)},
                     {"euler_zyx_deg", {{"roll", e.eulerDeg[0]}, {"pitch", e.eulerDeg[1]}, {"yaw", e.eulerDeg[2]}}},
                     {"gravity_source", e.gravitySource},
                     {"walking_s", e.walkingSeconds},
@@ -97,6 +102,7 @@ int cmdInspect(const std::vector<std::string>& argv) {
                       e.stepFrequencyHz, e.gravityQuality, e.forwardQuality, e.signQuality, e.confidence);
         mountingText = buf;
         for (const auto& note : e.notes) mountingText += "\n  note: " + note;
+        if (signal::isLowMountingConfidence(e)) mountingWarning = signal::lowMountingConfidenceWarning(e);
       }
     } catch (const std::invalid_argument& e) {
       mounting = {{"source", "unknown"}, {"error", e.what()}};
@@ -117,7 +123,9 @@ int cmdInspect(const std::vector<std::string>& argv) {
     j["mounting"] = mounting;
     nlohmann::json w = nlohmann::json::array();
     for (const auto& x : rec.warnings) w.push_back({{"where", x.where}, {"message", x.message}});
+    if (mountingWarning) w.push_back({{"where", "mounting"}, {"message", *mountingWarning}});
     j["warnings"] = w;
+    if (mountingWarning) std::fprintf(stderr, "stepfis inspect: warning: %s\n", mountingWarning->c_str());
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
@@ -145,8 +153,12 @@ int cmdInspect(const std::vector<std::string>& argv) {
   else
     std::printf("rate:      %.6g Hz measured from t (no sample_rate_hz in the sidecar)\n", measuredRate);
   std::printf("mounting:  %s\n", mountingText.c_str());
-  std::printf("warnings:  %zu\n", rec.warnings.size());
+  std::printf("warnings:  %zu\n", rec.warnings.size() + (mountingWarning ? 1 : 0));
   for (const auto& w : rec.warnings) std::printf("  %s: %s\n", w.where.c_str(), w.message.c_str());
+  if (mountingWarning) {
+    std::printf("  mounting: %s\n", mountingWarning->c_str());
+    std::fprintf(stderr, "stepfis inspect: warning: %s\n", mountingWarning->c_str());
+  }
   return 0;
 }
 

@@ -139,6 +139,8 @@ int cmdPdr(const std::vector<std::string>& argv) {
   }
   if (auto out = args.get("out")) io::writeFileAtomically(*out, pdr::trackCsv(r));
 
+  if (r.mountingEstimate && signal::isLowMountingConfidence(*r.mountingEstimate))
+    std::fprintf(stderr, "stepfis pdr: warning: %s\n", signal::lowMountingConfidenceWarning(*r.mountingEstimate).c_str());
   if (args.flag("json")) {
     nlohmann::json j;
     j["recording"] = rec.csvPath.string();

@@ -52,6 +52,7 @@ PdrResult runPdr(const io::Recording& recording, StepLengthModel model, const Pd
       signal::prepareRecording(recording, options.calibration, options.mounting, options.mountingLabel);
   r.sampleRateHz = setup.sampleRateHz;
   r.mountingSource = std::move(setup.mountingSource);
+  r.mountingEstimate = setup.mountingEstimate;
   r.warnings = std::move(setup.warnings);
   const signal::Rotation mounting = setup.sensorToBody;
 

@@ -40,6 +40,7 @@ struct PdrResult {
   std::string lengthModel;                  // StepLengthModel::description()
   double sampleRateHz = 0.0;
   std::string mountingSource;               // caller label, "sidecar" or "estimated"
+  std::optional<signal::MountingEstimate> mountingEstimate;  // when estimated
   BiasSource biasSource = BiasSource::None;
   GyroBias bias;
   double initialHeadingDeg = 0.0;           // in the frame of the start of the walk

@@ -73,16 +73,36 @@ struct AxisAlignedMounting {
 void applyMounting(std::span<ImuSample> samples, const Rotation& sensorToBody) noexcept;
 [[nodiscard]] std::vector<ImuSample> applyMounting(std::span<const ImuSample> samples, const Rotation& sensorToBody);
 
+// How the forward axis was decided (see mounting_estimate.cpp and
+// docs/recording-format.md for each rule and the data behind it).
+enum class ForwardRule {
+  NoWalking,           // no gait found: a placeholder axis, confidence 0
+  CuesAgree,           // accelerometer and gyroscope cues within kCuesAgreeDeg: their mean
+  StepAxisChoseAccel,  // cues conflict; the accelerometer cue lies on the step-frequency axis
+  StepAxisChoseGyro,   // cues conflict; the gyroscope cue lies on the step-frequency axis
+  AccelerometerSign,   // cues conflict on the same axis (opposite signs) or the step axis cannot
+                       // tell: the accelerometer cue (the inverted pendulum's phase) decides
+};
+[[nodiscard]] const char* forwardRuleName(ForwardRule rule) noexcept;
+
 // The estimate of an unknown mounting and how much to trust it.
 struct MountingEstimate {
   Rotation sensorToBody;
   Vec3 upInSensor{};        // body z in sensor coordinates (unit)
   Vec3 forwardInSensor{};   // body x in sensor coordinates (unit)
-  // The two cues forward is the mean of (unit, horizontal, sensor coordinates;
-  // zero when no walking was found): the accelerometer's (forward acceleration
+  // The two signed forward cues (unit, horizontal, sensor coordinates; zero
+  // when no walking was found): the accelerometer's (forward acceleration
   // leads the vertical) and the gyroscope's (pitch rate lags it).
   Vec3 accelForwardInSensor{};
   Vec3 gyroForwardInSensor{};
+  // The step-frequency axis: the horizontal direction (unsigned) that holds
+  // most of the horizontal acceleration at the step frequency (forward
+  // acceleration repeats every step, lateral sway every stride), and how
+  // polarised it is (power along it / power across it; >= 1).
+  Vec3 stepAxisInSensor{};
+  double stepAxisPolarization = 0.0;
+  ForwardRule forwardRule = ForwardRule::NoWalking;
+  double cuesApartDeg = 0.0;  // angle between the two cues (0..180)
   Vec3 eulerDeg{};          // eulerZyxDeg(sensorToBody): roll, pitch, yaw
   std::string gravitySource;  // "quiet standing (N s)" or "long-run mean"
   double quietSeconds = 0.0;  // length of the quiet-standing data used for gravity
@@ -90,12 +110,22 @@ struct MountingEstimate {
   double stepFrequencyHz = 0.0; // dominant step frequency found
   // Quality figures in [0, 1]:
   double gravityQuality = 0.0;  // |mean accel| consistency (1: a clean 1 g with no spread)
-  double forwardQuality = 0.0;  // how dominant the forward axis is over the lateral one at the step frequency
-  double signQuality = 0.0;     // how clear the forward/backward decision was
-  double confidence = 0.0;      // the product of the three
+  double forwardQuality = 0.0;  // how clearly the forward axis was decided (the rule's margin) and enough walking
+  double signQuality = 0.0;     // how consistently the windows' deciding cue points forward
+  double confidence = 0.0;      // the product of the three; see isLowMountingConfidence
   AxisAlignedMounting nearest;  // nearest axis-aligned mounting ("+z,-y,+x") and its distance
   std::vector<std::string> notes;  // human-readable remarks (e.g. "little walking found")
 };
+
+// Below this confidence an estimated forward axis is not to be trusted: chosen
+// leave-one-person-out on the real sets (docs/recording-format.md). The one
+// place the threshold lives; every caller (inspect, steps, pdr, tune, the
+// workbench) asks isLowMountingConfidence.
+inline constexpr double kLowMountingConfidence = 0.10;
+[[nodiscard]] bool isLowMountingConfidence(const MountingEstimate& estimate) noexcept;
+// The warning text for a low-confidence estimate: what is wrong and how to
+// give the mounting instead.
+[[nodiscard]] std::string lowMountingConfidenceWarning(const MountingEstimate& estimate);
 
 // Estimates the sensor-to-body rotation from raw samples (accel in g, gyro in
 // deg/s) at sampleRateHz. Throws std::invalid_argument when there are too few

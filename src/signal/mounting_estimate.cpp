@@ -22,6 +22,8 @@
 #include <complex>
 #include <cstdio>
 #include <numbers>
+#include <tuple>
+#include <utility>
 
 #include "signal/mounting.h"
 
@@ -62,6 +64,19 @@ constexpr double kMinWalkS = 4.0;
 // accelerometer cue's window headings is smallest at 0.05-0.1 m; see the docs).
 constexpr double kYawLeverArmM = 0.10;
 constexpr double kStandardGravity = 9.80665;  // m/s^2 per g
+constexpr double kPlentyWalkS = 30.0;    // walking that counts as plenty for the forward estimate
+// Cues within this angle agree and are averaged; farther apart they conflict.
+constexpr double kCuesAgreeDeg = 45.0;
+// The step-frequency axis decides a conflict only when it is clear (power along
+// it this many times the power across) and one cue is this much nearer to it.
+constexpr double kMinStepAxisPolarization = 3.0;
+constexpr double kStepAxisMarginDeg = 20.0;
+// The step-frequency axis is clear at this polarisation; forward within this
+// angle of it is on it (the axis' own scatter on mobgap: up to 14 deg).
+constexpr double kClearStepAxisPolarization = 4.0;
+constexpr double kStepAxisAlignedDeg = 20.0;
+// A decided conflict is worth at most this much of an agreement.
+constexpr double kConflictMargin = 0.5;
 
 struct Window {
   std::size_t start;
@@ -72,25 +87,41 @@ struct Window {
   // The accelerometer cue's lateral part from the yaw lever arm, per metre of
   // the sensor's distance behind the trunk's yaw axis (g/m): see kYawLeverArmM.
   double yawLeverCue;
+  std::array<double, 9> stepPower;  // Re(A_h(f) A_h(f)^H) / |V(f)|^2, sensor coordinates
 };
 
+// The windowed DFT at the step-frequency search grid (0.5-3.5 Hz in 0.02 Hz),
+// its kernels computed once: the estimator runs it on every 4 s window.
 class Spectrum {
  public:
-  Spectrum(std::size_t n, double rate) : rate_(rate), hann_(n) {
-    for (std::size_t k = 0; k < n; ++k)
-      hann_[k] = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n - 1));
+  static constexpr double kLowHz = 0.5, kHighHz = 3.5, kStepHz = 0.02;
+  Spectrum(std::size_t n, double rate) : n_(n), bins_(static_cast<std::size_t>(std::lround((kHighHz - kLowHz) / kStepHz)) + 1) {
+    kernel_.resize(n_ * bins_);
+    for (std::size_t b = 0; b < bins_; ++b) {
+      const double w = -2.0 * std::numbers::pi * frequency(b) / rate;
+      for (std::size_t k = 0; k < n_; ++k) {
+        const double hann = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n_ - 1));
+        kernel_[b * n_ + k] = hann * std::polar(1.0, w * static_cast<double>(k));
+      }
+    }
   }
+  [[nodiscard]] std::size_t bins() const noexcept { return bins_; }
+  [[nodiscard]] double frequency(std::size_t bin) const noexcept { return kLowHz + kStepHz * static_cast<double>(bin); }
   template <typename Get>
-  Complex at(Get get, double f) const {
-    Complex c = 0.0;
-    const double w = -2.0 * std::numbers::pi * f / rate_;
-    for (std::size_t k = 0; k < hann_.size(); ++k) c += hann_[k] * get(k) * std::polar(1.0, w * static_cast<double>(k));
-    return c;
+  Complex at(Get get, std::size_t bin) const {
+    const Complex* e = &kernel_[bin * n_];
+    double re = 0.0, im = 0.0;
+    for (std::size_t k = 0; k < n_; ++k) {
+      const double x = get(k);
+      re += e[k].real() * x;
+      im += e[k].imag() * x;
+    }
+    return {re, im};
   }
 
  private:
-  double rate_;
-  std::vector<double> hann_;
+  std::size_t n_, bins_;
+  std::vector<Complex> kernel_;
 };
 
 std::optional<Window> analyseWalking(std::span<const ImuSample> s, std::size_t start, std::size_t n,
@@ -120,23 +151,29 @@ std::optional<Window> analyseWalking(std::span<const ImuSample> s, std::size_t s
   }
   if (std::sqrt(var / static_cast<double>(n)) < kWalkVerticalStdG) return std::nullopt;
   const auto vertical = [&v](std::size_t k) { return v[k]; };
-  double bestHz = 0.0, bestPower = -1.0;
-  for (double f = 0.5; f <= 3.5 + 1e-9; f += 0.02) {
-    const double p = std::norm(spectrum.at(vertical, f));
+  std::size_t bestBin = 0;
+  double bestPower = -1.0;
+  for (std::size_t b = 0; b < spectrum.bins(); ++b) {
+    const double p = std::norm(spectrum.at(vertical, b));
     if (p > bestPower) {
       bestPower = p;
-      bestHz = f;
+      bestBin = b;
     }
   }
-  if (bestHz < kMinStepHz || bestHz > kMaxStepHz) return std::nullopt;
-  const Complex cv = spectrum.at(vertical, bestHz);
+  const double bestHz = spectrum.frequency(bestBin);
+  if (bestHz < kMinStepHz - 1e-9 || bestHz > kMaxStepHz + 1e-9) return std::nullopt;
+  const Complex cv = spectrum.at(vertical, bestBin);
   const double scale = 1.0 / std::abs(cv);
-  Window w{start, mu, bestHz, {}, {}, 0.0};
+  Window w{start, mu, bestHz, {}, {}, 0.0, {}};
   std::array<Complex, 3> ca{}, cg{};
   for (std::size_t j = 0; j < 3; ++j) {
-    ca[j] = spectrum.at([&h, j](std::size_t k) { return h[k][j]; }, bestHz);
-    cg[j] = spectrum.at([&g, j](std::size_t k) { return g[k][j]; }, bestHz);
+    ca[j] = spectrum.at([&h, j](std::size_t k) { return h[k][j]; }, bestBin);
+    cg[j] = spectrum.at([&g, j](std::size_t k) { return g[k][j]; }, bestBin);
   }
+  // The horizontal acceleration's power at f, as a matrix (its principal axis
+  // is the step-frequency axis), per unit vertical power so windows weigh alike.
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) w.stepPower[3 * i + j] = std::real(ca[i] * std::conj(ca[j])) * scale * scale;
   // Gravity leakage: as the trunk rotates, gravity's direction in sensor axes
   // moves by du/dt = u x omega, and the accelerometer (specific force a + u, in
   // g) sees that as horizontal "acceleration". At f: dU = (u x Omega) / (i 2 pi f),
@@ -154,9 +191,113 @@ std::optional<Window> analyseWalking(std::span<const ImuSample> s, std::size_t s
   // Yaw lever arm: the sensor at r = -d x (behind the axis) feels
   // a = i w Omega_z up x r = -i w d Omega_z y (y = left); the cue has that
   // added back along left once left is known: Im(i w d Oz conj V) = w d Re(Oz conj V).
-  const Complex cz = spectrum.at([&yaw](std::size_t k) { return yaw[k]; }, bestHz);
+  const Complex cz = spectrum.at([&yaw](std::size_t k) { return yaw[k]; }, bestBin);
   w.yawLeverCue = std::imag(iw) * kRadPerDeg / kStandardGravity * std::real(cz * std::conj(cv)) * scale;
   return w;
+}
+
+// The unsigned angle between two axes (0..90 deg).
+double axisAngleDeg(const Vec3& a, const Vec3& b) {
+  const double d = angleBetweenDeg(a, b);
+  return d > 90.0 ? 180.0 - d : d;
+}
+
+// The principal axis of a symmetric 3x3 matrix restricted to the horizontal
+// plane, and the ratio of its power to the power across it.
+std::pair<Vec3, double> horizontalPrincipalAxis(const std::array<double, 9>& m, const Vec3& up) {
+  // Two horizontal unit vectors spanning the plane.
+  const Vec3 seed = std::abs(up[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 e1 = unit(horizontal(seed, up)), e2 = cross(up, e1);
+  const auto quad = [&m](const Vec3& a, const Vec3& b) {
+    double q = 0.0;
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j) q += a[i] * m[3 * i + j] * b[j];
+    return q;
+  };
+  const double a = quad(e1, e1), c = quad(e2, e2), b = quad(e1, e2);
+  const double theta = 0.5 * std::atan2(2.0 * b, a - c);
+  const Vec3 axis = plus(scaled(e1, std::cos(theta)), scaled(e2, std::sin(theta)));
+  const double mean = 0.5 * (a + c), radius = std::hypot(0.5 * (a - c), b);
+  const double across = mean - radius;
+  return {axis, across > 0.0 ? (mean + radius) / across : 1e9};
+}
+
+struct ForwardDecision {
+  Vec3 forward, accelCue, gyroCue, stepAxis;
+  double polarization = 0.0, cuesApartDeg = 0.0;
+  ForwardRule rule = ForwardRule::NoWalking;
+  double margin = 0.0;       // how clear the decision was, 0..1
+  double signQuality = 0.0;  // 0..1
+};
+
+// Forward from the walking windows' cues. Conflicting cues are never
+// averaged: their mean of two cues far apart lies on neither (antiparallel
+// cues average to the lateral axis). Where they conflict, the step-frequency
+// axis (forward acceleration repeats every step, lateral sway every stride)
+// chooses the cue lying on it; where it cannot (the cues on one axis with
+// opposite signs, or no clear axis) the accelerometer cue decides: the
+// inverted pendulum's phase is physics of walking, the pelvis' pitch-rate
+// phase is not (it varies between people; docs/recording-format.md).
+ForwardDecision decideForward(const std::vector<Window>& walking, const Vec3& up) {
+  ForwardDecision d;
+  Vec3 accelSum{}, gyroSum{};
+  std::array<double, 9> power{};
+  double yawLever = 0.0;
+  for (const auto& w : walking) {
+    accelSum = plus(accelSum, w.accelCue);
+    gyroSum = plus(gyroSum, w.gyroCue);
+    yawLever += w.yawLeverCue;
+    for (std::size_t i = 0; i < 9; ++i) power[i] += w.stepPower[i];
+  }
+  // The yaw lever arm acts along left, which needs forward: start without it;
+  // it turns the accelerometer cue by a few degrees, so three passes settle it.
+  const auto leverCorrected = [&up](const Vec3& cue, double lever, const Vec3& fwd) {
+    return unit(horizontal(plus(cue, scaled(cross(up, fwd), kYawLeverArmM * lever)), up));
+  };
+  d.gyroCue = unit(horizontal(gyroSum, up));
+  d.accelCue = unit(horizontal(accelSum, up));
+  std::tie(d.stepAxis, d.polarization) = horizontalPrincipalAxis(power, up);
+  // The lever correction needs a forward: iterate on the decision.
+  for (int pass = 0; pass < 4; ++pass) {
+    d.cuesApartDeg = angleBetweenDeg(d.accelCue, d.gyroCue);
+    const double accelOff = axisAngleDeg(d.accelCue, d.stepAxis), gyroOff = axisAngleDeg(d.gyroCue, d.stepAxis);
+    if (d.cuesApartDeg <= kCuesAgreeDeg) {
+      d.rule = ForwardRule::CuesAgree;
+      d.forward = unit(plus(d.accelCue, d.gyroCue));
+      d.margin = 1.0 - d.cuesApartDeg / 90.0;
+    } else if (d.polarization >= kMinStepAxisPolarization && std::abs(accelOff - gyroOff) >= kStepAxisMarginDeg) {
+      const bool accel = accelOff < gyroOff;
+      d.rule = accel ? ForwardRule::StepAxisChoseAccel : ForwardRule::StepAxisChoseGyro;
+      d.forward = accel ? d.accelCue : d.gyroCue;
+      d.margin = kConflictMargin * std::min(1.0, std::abs(accelOff - gyroOff) / 45.0);
+    } else {
+      d.rule = ForwardRule::AccelerometerSign;
+      d.forward = d.accelCue;
+      d.margin = 0.0;
+    }
+    if (norm(d.forward) == 0.0) return d;
+    d.accelCue = leverCorrected(accelSum, yawLever, d.forward);
+  }
+  // Sign: the share of windows whose deciding cue(s) point forward, not backward.
+  std::size_t agree = 0, count = 0;
+  const bool useAccel = d.rule != ForwardRule::StepAxisChoseGyro, useGyro = d.rule == ForwardRule::CuesAgree || !useAccel;
+  for (const auto& w : walking) {
+    if (useAccel) agree += dot(leverCorrected(w.accelCue, w.yawLeverCue, d.forward), d.forward) > 0.0 ? 1 : 0, ++count;
+    if (useGyro) agree += dot(horizontal(w.gyroCue, up), d.forward) > 0.0 ? 1 : 0, ++count;
+  }
+  const double share = static_cast<double>(agree) / static_cast<double>(std::max<std::size_t>(1, count));
+  d.signQuality = std::clamp(2.0 * share - 1.0, 0.0, 1.0);
+  return d;
+}
+
+// How well the step-frequency axis supports the decided forward: half when it
+// is not clear (little polarised: it says nothing), full when it is clear and
+// forward lies on it, down to 0 when it is clear and forward lies across it.
+double stepAxisSupport(const ForwardDecision& d) {
+  const double clarity = std::clamp((d.polarization - 1.0) / (kClearStepAxisPolarization - 1.0), 0.0, 1.0);
+  const double off = axisAngleDeg(d.forward, d.stepAxis);
+  const double aligned = std::clamp(1.0 - (off - kStepAxisAlignedDeg) / kStepAxisAlignedDeg, 0.0, 1.0);
+  return (0.5 + 0.5 * clarity) * (1.0 - clarity * (1.0 - aligned));
 }
 
 std::string fmt(const char* format, double a) {
@@ -243,29 +384,30 @@ MountingEstimate estimateMounting(std::span<const ImuSample> samples, double rat
   }
 
   // Forward / body x.
-  Vec3 accelCue{}, gyroCue{};
-  double stepHz = 0.0, yawLever = 0.0;
-  for (const auto& w : walking) {
-    accelCue = plus(accelCue, w.accelCue);
-    gyroCue = plus(gyroCue, w.gyroCue);
-    yawLever += w.yawLeverCue;
-    stepHz += w.stepHz;
+  Vec3 forward{};
+  if (!walking.empty()) {
+    const ForwardDecision d = decideForward(walking, up);
+    forward = d.forward;
+    est.accelForwardInSensor = d.accelCue;
+    est.gyroForwardInSensor = d.gyroCue;
+    est.stepAxisInSensor = d.stepAxis;
+    est.stepAxisPolarization = d.polarization;
+    est.cuesApartDeg = d.cuesApartDeg;
+    est.forwardRule = d.rule;
+    est.forwardQuality = d.margin * stepAxisSupport(d) * std::min(1.0, walkSeconds / kPlentyWalkS);
+    est.signQuality = d.signQuality;
+    double stepHz = 0.0;
+    for (const auto& w : walking) stepHz += w.stepHz;
+    est.stepFrequencyHz = stepHz / static_cast<double>(walking.size());
+    est.notes.push_back("forward cues: accelerometer and gyroscope disagree by " + fmt("%.1f", d.cuesApartDeg) + " deg");
+    if (d.rule != ForwardRule::CuesAgree)
+      est.notes.push_back(std::string("forward cues conflict: ") + forwardRuleName(d.rule) + " (the step-frequency axis is " +
+                          fmt("%.0f", axisAngleDeg(d.stepAxis, d.accelCue)) + " deg from the accelerometer cue's axis, " +
+                          fmt("%.0f", axisAngleDeg(d.stepAxis, d.gyroCue)) + " deg from the gyroscope's; polarised " +
+                          fmt("%.1f", d.polarization) + ":1)");
+    if (walkSeconds < 10.0) est.notes.push_back("little walking found (" + fmt("%.0f", walkSeconds) + " s): forward is uncertain");
   }
-  // The yaw lever arm acts along left, which needs forward: start without it;
-  // it turns the accelerometer cue by a few degrees, so three passes settle it.
-  const auto leverCorrected = [&up](const Vec3& cue, double lever, const Vec3& fwd) {
-    return plus(cue, scaled(cross(up, fwd), kYawLeverArmM * lever));
-  };
-  const Vec3 ug = unit(horizontal(gyroCue, up));
-  Vec3 ua = unit(horizontal(accelCue, up));
-  Vec3 forward = unit(plus(ua, ug));
-  for (int pass = 0; pass < 3 && norm(forward) > 0.0; ++pass) {
-    ua = unit(horizontal(leverCorrected(accelCue, yawLever, forward), up));
-    forward = unit(plus(ua, ug));
-  }
-  est.accelForwardInSensor = ua;
-  est.gyroForwardInSensor = ug;
-  if (walking.empty() || norm(forward) == 0.0) {
+  if (norm(forward) == 0.0) {
     est.notes.push_back("no walking found: forward is unknown; a sensor axis perpendicular to gravity is used");
     // The sensor axis most perpendicular to up, made horizontal: a placeholder with zero quality.
     std::size_t best = 0;
@@ -274,24 +416,9 @@ MountingEstimate estimateMounting(std::span<const ImuSample> samples, double rat
     Vec3 axis{};
     axis[best] = 1.0;
     forward = unit(horizontal(axis, up));
+    est.forwardRule = ForwardRule::NoWalking;
     est.forwardQuality = 0.0;
     est.signQuality = 0.0;
-  } else {
-    stepHz /= static_cast<double>(walking.size());
-    est.stepFrequencyHz = stepHz;
-    const double disagreement = angleBetweenDeg(ua, ug);
-    est.notes.push_back("forward cues: accelerometer and gyroscope disagree by " + fmt("%.1f", disagreement) + " deg");
-    // Quality: agreement of the two cues, and enough walking (30 s counts as plenty).
-    est.forwardQuality = std::clamp(1.0 - disagreement / 45.0, 0.0, 1.0) * std::min(1.0, walkSeconds / 30.0);
-    // Sign: the share of windows whose cues point forward, not backward.
-    std::size_t agree = 0;
-    for (const auto& w : walking) {
-      agree += dot(horizontal(leverCorrected(w.accelCue, w.yawLeverCue, forward), up), forward) > 0.0 ? 1 : 0;
-      agree += dot(horizontal(w.gyroCue, up), forward) > 0.0 ? 1 : 0;
-    }
-    const double share = static_cast<double>(agree) / (2.0 * static_cast<double>(walking.size()));
-    est.signQuality = std::clamp(2.0 * share - 1.0, 0.0, 1.0);
-    if (walkSeconds < 10.0) est.notes.push_back("little walking found (" + fmt("%.0f", walkSeconds) + " s): forward is uncertain");
   }
   est.forwardInSensor = forward;
   const Vec3 left = cross(up, forward);
@@ -300,6 +427,28 @@ MountingEstimate estimateMounting(std::span<const ImuSample> samples, double rat
   est.confidence = est.gravityQuality * est.forwardQuality * est.signQuality;
   est.nearest = nearestAxisAligned(est.sensorToBody);
   return est;
+}
+
+const char* forwardRuleName(ForwardRule rule) noexcept {
+  switch (rule) {
+    case ForwardRule::NoWalking: return "no walking found";
+    case ForwardRule::CuesAgree: return "the accelerometer and gyroscope cues agree";
+    case ForwardRule::StepAxisChoseAccel: return "the accelerometer cue, which lies on the step-frequency axis";
+    case ForwardRule::StepAxisChoseGyro: return "the gyroscope cue, which lies on the step-frequency axis";
+    case ForwardRule::AccelerometerSign: return "the accelerometer cue (the step-frequency axis cannot tell)";
+  }
+  return "?";
+}
+
+bool isLowMountingConfidence(const MountingEstimate& estimate) noexcept {
+  return !(estimate.confidence >= kLowMountingConfidence);
+}
+
+std::string lowMountingConfidenceWarning(const MountingEstimate& estimate) {
+  return "the estimated mounting has low confidence (" + fmt("%.2f", estimate.confidence) + " < " +
+         fmt("%.2f", kLowMountingConfidence) +
+         "): forward may be wrong by 90 or 180 deg; give the mounting: sensor_to_body in the recording's sidecar or "
+         "the subject profile, or --sensor-to-body AXES (e.g. +z,-y,+x: body x, y, z as signed sensor axes)";
 }
 
 MountingChoice chooseMounting(const std::optional<std::string>& sensorToBody, std::span<const ImuSample> samples,

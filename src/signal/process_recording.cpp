@@ -60,6 +60,8 @@ RecordingSetup prepareRecording(const io::Recording& recording, const SensorCali
                                                    r.mountingEstimate->confidence, r.mountingEstimate->nearest.angleDeg) +
                          " " + r.mountingEstimate->nearest.text);
     for (const auto& n : r.mountingEstimate->notes) r.warnings.push_back(recording.stem() + ": mounting: " + n);
+    if (isLowMountingConfidence(*r.mountingEstimate))
+      r.warnings.push_back(recording.stem() + ": " + lowMountingConfidenceWarning(*r.mountingEstimate));
   }
   return r;
 }

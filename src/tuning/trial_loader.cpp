@@ -28,6 +28,12 @@ TrialData loadTrial(const std::filesystem::path& recording, const LoadOptions& o
   } catch (const std::invalid_argument& e) {
     throw TrainingDataError("trial '" + name + "' (" + rec.csvPath.string() + "): " + e.what());
   }
+  // A low-confidence mounting estimate is never tuned on: a wrong forward
+  // axis gives wrong steps, and the model would learn them.
+  if (processed.mountingEstimate && signal::isLowMountingConfidence(*processed.mountingEstimate))
+    throw TrainingDataError("trial '" + name + "' (" + rec.csvPath.string() + "): not tuned on: " +
+                            signal::lowMountingConfidenceWarning(*processed.mountingEstimate) +
+                            " (for tune: the profile's sensor_to_body, set with 'stepfis profile ... --sensor-to-body AXES')");
   if (warnings)
     for (const std::string& w : processed.warnings) warnings->push_back(name + ": " + w);
   std::vector<signal::StepFeatures> steps;

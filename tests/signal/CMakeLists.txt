@@ -8,3 +8,6 @@ stepfis_add_gtest(test_step_pipeline test_step_pipeline.cpp)
 stepfis_add_gtest(test_fast_math test_fast_math.cpp)
 # The front end's fast path against reference code (helper e2).
 stepfis_add_gtest(test_attitude_fast_path test_attitude_fast_path.cpp)
+# The mounting estimate on real recordings: re-mountings, the by-eye forward
+# axes of movingreality-lumbar, the confidence threshold leave-one-person-out.
+stepfis_add_gtest(test_mounting_real test_mounting_rotation.cpp test_mounting_confidence.cpp)
