@@ -121,7 +121,7 @@ struct MountingEstimate {
 // leave-one-person-out on the real sets (docs/recording-format.md). The one
 // place the threshold lives; every caller (inspect, steps, pdr, tune, the
 // workbench) asks isLowMountingConfidence.
-inline constexpr double kLowMountingConfidence = 0.10;
+inline constexpr double kLowMountingConfidence = 0.11;
 [[nodiscard]] bool isLowMountingConfidence(const MountingEstimate& estimate) noexcept;
 // The warning text for a low-confidence estimate: what is wrong and how to
 // give the mounting instead.

@@ -75,6 +75,9 @@ constexpr double kStepAxisMarginDeg = 20.0;
 // angle of it is on it (the axis' own scatter on mobgap: up to 14 deg).
 constexpr double kClearStepAxisPolarization = 4.0;
 constexpr double kStepAxisAlignedDeg = 20.0;
+// A window's rhythm is ambiguous when the vertical's power at half the step
+// frequency found is at least this share of its power at it.
+constexpr double kSubharmonicPowerRatio = 0.5;
 // A decided conflict is worth at most this much of an agreement.
 constexpr double kConflictMargin = 0.5;
 
@@ -88,6 +91,7 @@ struct Window {
   // the sensor's distance behind the trunk's yaw axis (g/m): see kYawLeverArmM.
   double yawLeverCue;
   std::array<double, 9> stepPower;  // Re(A_h(f) A_h(f)^H) / |V(f)|^2, sensor coordinates
+  bool ambiguousRhythm;  // the vertical about as strong at f/2: f may be the step's harmonic
 };
 
 // The windowed DFT at the step-frequency search grid (0.5-3.5 Hz in 0.02 Hz),
@@ -95,15 +99,23 @@ struct Window {
 class Spectrum {
  public:
   static constexpr double kLowHz = 0.5, kHighHz = 3.5, kStepHz = 0.02;
-  Spectrum(std::size_t n, double rate) : n_(n), bins_(static_cast<std::size_t>(std::lround((kHighHz - kLowHz) / kStepHz)) + 1) {
+  Spectrum(std::size_t n, double rate)
+      : n_(n), rate_(rate), bins_(static_cast<std::size_t>(std::lround((kHighHz - kLowHz) / kStepHz)) + 1), hann_(n) {
+    for (std::size_t k = 0; k < n_; ++k)
+      hann_[k] = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n_ - 1));
     kernel_.resize(n_ * bins_);
     for (std::size_t b = 0; b < bins_; ++b) {
       const double w = -2.0 * std::numbers::pi * frequency(b) / rate;
-      for (std::size_t k = 0; k < n_; ++k) {
-        const double hann = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n_ - 1));
-        kernel_[b * n_ + k] = hann * std::polar(1.0, w * static_cast<double>(k));
-      }
+      for (std::size_t k = 0; k < n_; ++k) kernel_[b * n_ + k] = hann_[k] * std::polar(1.0, w * static_cast<double>(k));
     }
+  }
+  // At any frequency (off the grid): computed on the spot.
+  template <typename Get>
+  Complex atHz(Get get, double f) const {
+    Complex c = 0.0;
+    const double w = -2.0 * std::numbers::pi * f / rate_;
+    for (std::size_t k = 0; k < n_; ++k) c += hann_[k] * get(k) * std::polar(1.0, w * static_cast<double>(k));
+    return c;
   }
   [[nodiscard]] std::size_t bins() const noexcept { return bins_; }
   [[nodiscard]] double frequency(std::size_t bin) const noexcept { return kLowHz + kStepHz * static_cast<double>(bin); }
@@ -120,7 +132,10 @@ class Spectrum {
   }
 
  private:
-  std::size_t n_, bins_;
+  std::size_t n_;
+  double rate_;
+  std::size_t bins_;
+  std::vector<double> hann_;
   std::vector<Complex> kernel_;
 };
 
@@ -164,7 +179,12 @@ std::optional<Window> analyseWalking(std::span<const ImuSample> s, std::size_t s
   if (bestHz < kMinStepHz - 1e-9 || bestHz > kMaxStepHz + 1e-9) return std::nullopt;
   const Complex cv = spectrum.at(vertical, bestBin);
   const double scale = 1.0 / std::abs(cv);
-  Window w{start, mu, bestHz, {}, {}, 0.0, {}};
+  Window w{start, mu, bestHz, {}, {}, 0.0, {}, false};
+  // Slow gait can put the vertical's peak on the step's 2nd harmonic: then the
+  // vertical is as strong at half the frequency found, and the cues at f are
+  // not the step's. Symmetric or not, gait's vertical at the stride frequency
+  // is well below its step-frequency peak.
+  w.ambiguousRhythm = std::norm(spectrum.atHz(vertical, 0.5 * bestHz)) >= kSubharmonicPowerRatio * bestPower;
   std::array<Complex, 3> ca{}, cg{};
   for (std::size_t j = 0; j < 3; ++j) {
     ca[j] = spectrum.at([&h, j](std::size_t k) { return h[k][j]; }, bestBin);
@@ -269,7 +289,10 @@ ForwardDecision decideForward(const std::vector<Window>& walking, const Vec3& up
       const bool accel = accelOff < gyroOff;
       d.rule = accel ? ForwardRule::StepAxisChoseAccel : ForwardRule::StepAxisChoseGyro;
       d.forward = accel ? d.accelCue : d.gyroCue;
-      d.margin = kConflictMargin * std::min(1.0, std::abs(accelOff - gyroOff) / 45.0);
+      // The gyroscope cue's phase is an empirical pattern of the pelvis, the
+      // accelerometer's is the inverted pendulum's physics: a conflict decided
+      // for the gyroscope is trusted half as much.
+      d.margin = (accel ? 1.0 : 0.5) * kConflictMargin * std::min(1.0, std::abs(accelOff - gyroOff) / 45.0);
     } else {
       d.rule = ForwardRule::AccelerometerSign;
       d.forward = d.accelCue;
@@ -394,7 +417,14 @@ MountingEstimate estimateMounting(std::span<const ImuSample> samples, double rat
     est.stepAxisPolarization = d.polarization;
     est.cuesApartDeg = d.cuesApartDeg;
     est.forwardRule = d.rule;
-    est.forwardQuality = d.margin * stepAxisSupport(d) * std::min(1.0, walkSeconds / kPlentyWalkS);
+    std::size_t ambiguous = 0;
+    for (const auto& w : walking) ambiguous += w.ambiguousRhythm ? 1 : 0;
+    const double clearRhythm = 1.0 - static_cast<double>(ambiguous) / static_cast<double>(walking.size());
+    est.forwardQuality = d.margin * stepAxisSupport(d) * clearRhythm * std::min(1.0, walkSeconds / kPlentyWalkS);
+    if (ambiguous > 0)
+      est.notes.push_back(fmt("%.0f %% of the walking windows", 100.0 * (1.0 - clearRhythm)) +
+                          " have as strong a vertical rhythm at half the step frequency found (slow gait: the step's "
+                          "harmonic may have been taken for it)");
     est.signQuality = d.signQuality;
     double stepHz = 0.0;
     for (const auto& w : walking) stepHz += w.stepHz;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -74,6 +75,9 @@ const Vec3* expectedForward(const std::string& stem) {
 constexpr double kWrongAxisDeg = 30.0;
 
 struct Piece {
+  std::string stem;
+  double startS = 0.0;
+  signal::MountingEstimate estimate;
   std::string person;
   double seconds = 0.0;
   double errorDeg = 0.0;
@@ -97,19 +101,23 @@ void addPieces(const io::Recording& rec, const Vec3& truthForward, std::vector<P
       } catch (const std::invalid_argument&) {
         continue;
       }
-      Piece p{personOf(rec), static_cast<double>(m) / rate, 0.0, est.confidence};
+      Piece p{rec.stem(), static_cast<double>(start) / rate, est, personOf(rec), static_cast<double>(m) / rate, 0.0, est.confidence};
       p.errorDeg = std::abs(headingErrorDeg(est.forwardInSensor, truthForward, est.upInSensor));
       out.push_back(p);
     }
   }
 }
 
-// The smallest threshold that puts every wrong piece below it (2 decimals up).
+// The threshold rule: twice the highest confidence of a wrong piece (2
+// decimals, rounded up; at least 0.01). Twice, not just above it: a person not
+// seen can be a little worse than those seen, and right estimates of whole
+// walks score far higher (0.5-1 on 30 s or more of walking).
+constexpr double kThresholdMarginFactor = 2.0;
 double thresholdFor(const std::vector<Piece>& pieces) {
   double t = 0.0;
   for (const auto& p : pieces)
     if (p.wrong()) t = std::max(t, p.confidence);
-  return std::ceil(t * 100.0 + 1e-9) / 100.0 + (t > 0.0 ? 0.0 : 0.01);
+  return std::max(0.01, std::ceil(kThresholdMarginFactor * t * 100.0 - 1e-9) / 100.0);
 }
 
 }  // namespace
@@ -141,6 +149,13 @@ TEST(MountingConfidence, ThresholdLeaveOnePersonOut) {
   if (pieces.empty()) GTEST_SKIP() << "datasets absent under " << datasetDir("");
   std::set<std::string> people;
   for (const auto& p : pieces) people.insert(p.person);
+  for (const auto& p : pieces)
+    if (p.wrong() || std::getenv("STEPFIS_VERBOSE"))
+      std::printf("  %s %-20s %5.0f s + %3.0f s: error %5.1f deg, confidence %.2f (forward %.2f, sign %.2f), %3.0f s walking, "
+                  "cues %3.0f deg apart, step axis %4.1f:1; %s\n",
+                  p.wrong() ? "wrong" : "right", p.stem.c_str(), p.startS, p.seconds, p.errorDeg, p.confidence,
+                  p.estimate.forwardQuality, p.estimate.signQuality, p.estimate.walkingSeconds, p.estimate.cuesApartDeg,
+                  p.estimate.stepAxisPolarization, signal::forwardRuleName(p.estimate.forwardRule));
 
   int heldWrong = 0, heldWrongAbove = 0, heldRight = 0, heldRightBelow = 0, heldBelow = 0, heldBelowWrong = 0;
   double maxThreshold = 0.0;
