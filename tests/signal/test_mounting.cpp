@@ -33,7 +33,10 @@ double headingErrorDeg(const Vec3& direction, const Vec3& reference, const Vec3&
 // A synthetic waist signal in the body frame: vertical acceleration at the step
 // frequency, forward acceleration leading it by 90 deg, lateral at half of it,
 // and pitch rate about +y lagging vertical by 90 deg (the patterns of real gait).
-std::vector<ImuSample> syntheticWalk(double seconds, double rate, double stepHz) {
+// pitchSign -1 turns the pitch rate's phase over (it leads the vertical), and
+// pitchAboutX puts it about the forward axis instead: the gyroscope cue then
+// points backward or sideways while the accelerometer's stays right.
+std::vector<ImuSample> syntheticWalk(double seconds, double rate, double stepHz, double pitchSign = 1.0, bool pitchAboutX = false) {
   std::vector<ImuSample> out;
   const double w = 2.0 * std::numbers::pi * stepHz;
   for (int k = 0; k < static_cast<int>(seconds * rate); ++k) {
@@ -43,8 +46,9 @@ std::vector<ImuSample> syntheticWalk(double seconds, double rate, double stepHz)
     const double walking = t > 3.0 ? 1.0 : 0.0;  // 3 s quiet standing first
     s.accel = {walking * 0.15 * std::cos(w * t + std::numbers::pi / 2), walking * 0.08 * std::sin(0.5 * w * t),
                1.0 + walking * 0.2 * std::cos(w * t)};
-    s.gyro = {walking * 8.0 * std::sin(0.5 * w * t), walking * 10.0 * std::cos(w * t - std::numbers::pi / 2),
-              walking * 6.0 * std::sin(0.5 * w * t + 1.0)};
+    const double pitchRate = walking * pitchSign * 10.0 * std::cos(w * t - std::numbers::pi / 2);
+    const double rollRate = walking * 8.0 * std::sin(0.5 * w * t);
+    s.gyro = {pitchAboutX ? pitchRate : rollRate, pitchAboutX ? 0.0 : pitchRate, walking * 6.0 * std::sin(0.5 * w * t + 1.0)};
     out.push_back(s);
   }
   return out;
@@ -214,6 +218,30 @@ TEST(MountingEstimate, AccelerometerCueCorrectedForTheTrunksRotation) {
   EXPECT_LT(std::abs(gyro), 1.0);
   EXPECT_LT(std::abs(heading), 1.0);
   EXPECT_EQ(est.nearest.text, "+z,-y,+x");
+}
+
+// Conflicting cues are never averaged into a third axis. Antiparallel cues
+// (the gyroscope's phase turned over) lie on one axis: the accelerometer cue
+// decides, with confidence 0 (a warning). A gyroscope cue on the lateral axis:
+// the step-frequency axis (forward repeats every step, lateral sway every
+// stride) chooses the accelerometer cue. The old mean of the two unit cues
+// lay 90 and 45 deg off.
+TEST(MountingEstimate, ConflictingCuesAreDecidedNotAveraged) {
+  const Rotation truth = stepfis::signal::parseSensorToBody("+z,-y,+x");
+  for (const bool aboutX : {false, true}) {
+    const auto body = syntheticWalk(20.0, 100.0, 1.8, aboutX ? 1.0 : -1.0, aboutX);
+    const auto sensor = stepfis::signal::applyMounting(std::span<const ImuSample>(body), truth.transposed());
+    const auto est = stepfis::signal::estimateMounting(sensor, 100.0);
+    EXPECT_GT(est.cuesApartDeg, aboutX ? 80.0 : 170.0);
+    EXPECT_LT(stepfis::signal::angleBetweenDeg(est.forwardInSensor, truth.row(0)), 1.0) << "about x: " << aboutX;
+    if (aboutX) {
+      EXPECT_EQ(est.forwardRule, stepfis::signal::ForwardRule::StepAxisChoseAccel);
+      EXPECT_FALSE(stepfis::signal::isLowMountingConfidence(est)) << est.confidence;
+    } else {
+      EXPECT_EQ(est.forwardRule, stepfis::signal::ForwardRule::AccelerometerSign);
+      EXPECT_TRUE(stepfis::signal::isLowMountingConfidence(est)) << est.confidence;
+    }
+  }
 }
 
 TEST(MountingEstimate, TooShortIsAnError) {

@@ -19,15 +19,17 @@ namespace {
 
 // The forward axis (body x) of each movingreality-lumbar walk in sensor
 // coordinates, as estimated and then checked by eye (docs/recording-format.md,
-// "movingreality-lumbar"): plots of the vertical,
-// forward and lateral acceleration over 10 s of each walk with the feet's
-// mid-swing times, 2-5 walks per person. Checked: (1) the forward component
-// repeats every step and the lateral one every stride, in step with the
-// alternating feet; (2) at each heel strike the vertical impact spike comes
-// with a backward (braking) spike in the forward component, which fixes the
-// sign independently of the estimator's cues; (3) the sensor's x axis is up and
-// the case lies flat on the back with z pointing backward on all 7 people, as
-// the estimated forward (about -z, turned 0-20 deg on the belt) says.
+// "movingreality-lumbar"): 4 s plots of the vertical, forward and left
+// acceleration (0.3-12 Hz and 6-25 Hz) with the foot sensors' mid-swing times,
+// 2 walks per person. Checked: (1) the left acceleration is positive around
+// each left mid-swing and negative around each right one (the pelvis over the
+// stance foot accelerates towards the other side): with up, that fixes forward
+// = left x up, axis and sign, independently of the estimator's cues; (2) the
+// forward component repeats every step (on pp02 and pp08 it peaks just before
+// each heel strike and drops at it: braking); (3) on all 7 people up is sensor
+// +x and forward about sensor -z (turned -29 to +14 deg about up): the case
+// lies flat on the back, z pointing backward. The estimate's own scatter is
+// below what a plot shows, so the values are the estimate's, to 5 deg.
 struct ExpectedForward {
   const char* stem;
   Vec3 forward;
@@ -111,7 +113,8 @@ void addPieces(const io::Recording& rec, const Vec3& truthForward, std::vector<P
 // The threshold rule: twice the highest confidence of a wrong piece (2
 // decimals, rounded up; at least 0.01). Twice, not just above it: a person not
 // seen can be a little worse than those seen, and right estimates of whole
-// walks score far higher (0.5-1 on 30 s or more of walking).
+// walks mostly score far higher (0.16-0.31 on mobgap, 0.49-0.99 on most of
+// movingreality).
 constexpr double kThresholdMarginFactor = 2.0;
 double thresholdFor(const std::vector<Piece>& pieces) {
   double t = 0.0;
