@@ -199,3 +199,24 @@ TEST_F(CliTune, RecommendedIsTheDocumentedOptionSetAndSmoothnessIsChecked) {
   EXPECT_NE(r.err.find("--smoothness"), std::string::npos) << r.err;
   EXPECT_EQ(snapshot(), before);
 }
+// A trial whose mounting is estimated with low confidence is refused, with how
+// to give the mounting; with the profile's sensor_to_body it is taken.
+TEST_F(CliTune, LowConfidenceMountingIsRefused) {
+  if (!fs::exists(kDemo)) GTEST_SKIP() << "no demo-subject recordings";
+  copyDemo("design-30cm-1.0hz", "slow");  // 1 Hz steps of 30 cm: too little gait for the estimate
+  auto side = nlohmann::json::parse(io::readTextFile(dir_ / "slow.json"));
+  const std::string mounting = side.at("sensor_to_body");
+  side.erase("sensor_to_body");
+  io::writeFileAtomically(dir_ / "slow.json", side.dump(2));
+  const auto before = snapshot();
+  const std::string args = " --trials " + (dir_ / "slow.json").string() + " --out " + (dir_ / "tuned.json").string();
+  const CliRun r = runStepfis("tune --quiet --profile " + (dir_ / "profile.json").string() + args);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("'slow'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("low confidence"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--sensor-to-body"), std::string::npos) << r.err;
+  EXPECT_EQ(snapshot(), before);
+  ASSERT_EQ(runStepfis("profile new --id tester --sensor-to-body " + mounting + " --out " + (dir_ / "given.json").string()).code, 0);
+  const CliRun given = runStepfis("tune --quiet --profile " + (dir_ / "given.json").string() + args);
+  EXPECT_EQ(given.err.find("low confidence"), std::string::npos) << given.err;
+}
