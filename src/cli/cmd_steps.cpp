@@ -162,6 +162,10 @@ int cmdSteps(const std::vector<std::string>& argv) {
     if (result.mountingEstimate) {
       mount["confidence"] = result.mountingEstimate->confidence;
       mount["nearest_axis_aligned_deg"] = result.mountingEstimate->nearest.angleDeg;
+      mount["low_confidence"] = signal::isLowMountingConfidence(*result.mountingEstimate);
+      // stdout is the JSON; a mounting not to be trusted is said on stderr too.
+      if (signal::isLowMountingConfidence(*result.mountingEstimate))
+        std::fprintf(stderr, "stepfis steps: warning: %s\n", signal::lowMountingConfidenceWarning(*result.mountingEstimate).c_str());
     }
     nlohmann::json j = {{"recording", rec.csvPath.string()},
                         {"model", modelPath.string()},
