@@ -14,7 +14,10 @@
 //    a sensor behind the yaw axis;
 //  - gyroscope: the trunk's pitch rate about body +y lags V by ~90 deg (measured
 //    on all 8 mobgap lab recordings), so forward ~ -(Im(G_h(f) conj(V(f))) x up).
-// The two unit directions are averaged; their disagreement sets the quality.
+//  - the step-frequency axis: the principal axis of the horizontal acceleration
+//    at f (forward repeats every step, lateral sway every stride), unsigned.
+// Cues that agree are averaged; conflicting ones never are (decideForward).
+// What decides and why: docs/signal-chain.md, "The mounting estimate".
 
 #include <algorithm>
 #include <array>
