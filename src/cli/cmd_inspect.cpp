@@ -1,6 +1,7 @@
 // stepfis inspect RECORDING [--json]: what a recording is, and what is wrong with it.
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,9 @@ nlohmann::json estimateJson(const signal::MountingEstimate& e) {
           {"up_in_sensor", e.upInSensor},
           {"forward_in_sensor", e.forwardInSensor},
           {"forward_cues", {{"accelerometer", e.accelForwardInSensor}, {"gyroscope", e.gyroForwardInSensor}, {"apart_deg", cuesApartDeg}}},
+          {"step_axis", {{"in_sensor", e.stepAxisInSensor}, {"polarization", e.stepAxisPolarization}}},
+          {"forward_rule", signal::forwardRuleName(e.forwardRule)},
+          {"low_confidence", signal::isLowMountingConfidence(e)},
           {"euler_zyx_deg", {{"roll", e.eulerDeg[0]}, {"pitch", e.eulerDeg[1]}, {"yaw", e.eulerDeg[2]}}},
           {"gravity_source", e.gravitySource},
           {"walking_s", e.walkingSeconds},
@@ -120,6 +124,9 @@ int cmdInspect(const std::vector<std::string>& argv) {
       if (m.estimate) {
         mounting = estimateJson(*m.estimate);
         mountingText = estimateText(*m.estimate);
+        // stdout may be the JSON; a mounting not to be trusted is said on stderr too.
+        if (m.lowConfidence())
+          std::fprintf(stderr, "stepfis inspect: warning: %s\n", signal::lowMountingConfidenceWarning(*m.estimate).c_str());
       } else {
         mounting = {{"source", source}, {"sensor_to_body", m.text()}};
         mountingText = m.text() + " (from the " + source + ")";

@@ -101,6 +101,10 @@ int cmdSteps(const std::vector<std::string>& argv) {
     if (mounting.estimate) {
       mount["confidence"] = mounting.estimate->confidence;
       mount["nearest_axis_aligned_deg"] = mounting.estimate->nearest.angleDeg;
+      mount["low_confidence"] = mounting.lowConfidence();
+      // stdout is the JSON; a mounting not to be trusted is said on stderr too.
+      if (mounting.lowConfidence())
+        std::fprintf(stderr, "stepfis steps: warning: %s\n", signal::lowMountingConfidenceWarning(*mounting.estimate).c_str());
     }
     nlohmann::json j = {{"recording", rec.csvPath.string()},
                         {"model", model.file.empty() ? model.label() : model.file.string()},

@@ -39,6 +39,7 @@ void addMountingWarnings(const io::Recording& recording, const signal::Mounting&
                        m.estimate->confidence, m.estimate->nearest.angleDeg) +
                 " " + m.estimate->nearest.text);
   for (const auto& n : m.estimate->notes) out.push_back(recording.stem() + ": mounting: " + n);
+  if (m.lowConfidence()) out.push_back(recording.stem() + ": " + signal::lowMountingConfidenceWarning(*m.estimate));
 }
 
 // The chain's rate and samples: the measured rate when it is within 1 % of

@@ -16,6 +16,13 @@ LoadOptions loadOptionsFor(const io::SubjectProfile& profile, const std::filesys
 
 TrialData trialFromProcessed(const io::Recording& recording, const subject::ProcessedRecording& processed,
                              double referenceTolerance) {
+  // A low-confidence mounting estimate is never tuned on: a wrong forward
+  // axis gives wrong steps, and the model would learn them.
+  if (processed.mounting().lowConfidence())
+    throw TrainingDataError("trial '" + recording.stem() + "' (" + recording.csvPath.string() + "): not tuned on: " +
+                            signal::lowMountingConfidenceWarning(*processed.mounting().estimate) +
+                            " (for tune: --sensor-to-body AXES, or the profile's sensor_to_body, set with 'stepfis "
+                            "profile ... --sensor-to-body AXES')");
   try {
     return makeTrialData(recording.stem(), recording.info, subject::stepsInWalkWindow(processed.steps, recording.info),
                          referenceTolerance);

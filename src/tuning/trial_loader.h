@@ -28,7 +28,8 @@ struct LoadOptions {
 [[nodiscard]] LoadOptions loadOptionsFor(const io::SubjectProfile& profile, const std::filesystem::path& profileFile = {});
 
 // The training data of a recording already processed: its steps inside the
-// walk window. Throws TrainingDataError naming the sidecar.
+// walk window. Throws TrainingDataError naming the sidecar, and for a
+// low-confidence mounting estimate (it says how to give the mounting).
 [[nodiscard]] TrialData trialFromProcessed(const io::Recording& recording, const subject::ProcessedRecording& processed,
                                            double referenceTolerance);
 

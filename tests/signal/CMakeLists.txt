@@ -10,3 +10,6 @@ stepfis_add_gtest(test_fast_math test_fast_math.cpp)
 stepfis_add_gtest(test_attitude_fast_path test_attitude_fast_path.cpp)
 # Resampling to the chain's 100 Hz.
 stepfis_add_gtest(test_resample test_resample.cpp)
+# The mounting estimate on real recordings: re-mountings, the by-eye forward
+# axes of movingreality-lumbar, the confidence threshold leave-one-person-out.
+stepfis_add_gtest(test_mounting_real test_mounting_rotation.cpp test_mounting_confidence.cpp)
