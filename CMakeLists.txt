@@ -14,6 +14,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 option(STEPFIS_BUILD_UI "Build the Qt workbench" ON)
 option(STEPFIS_BUILD_TESTS "Build the tests" ON)
 option(STEPFIS_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(STEPFIS_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; see scripts/fuzz)" OFF)
 
 include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
@@ -26,7 +27,19 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(Threads REQUIRED)
 
+if(STEPFIS_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "STEPFIS_BUILD_FUZZERS needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Everything the fuzzers link is instrumented: coverage for libFuzzer, ASan, UBSan (fatal).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(src)
+if(STEPFIS_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 if(STEPFIS_BUILD_UI)
   add_subdirectory(ui)

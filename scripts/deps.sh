@@ -12,6 +12,7 @@ STEPFIS_PACKAGES=(
   libqt6opengl6-dev qt6-qpa-plugins libgl1-mesa-dri libglx-mesa0 xvfb xauth fonts-dejavu-core
   octave octave-fuzzy-logic-toolkit
   gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
+  clang libclang-rt-14-dev
 )
 
 stepfis_missing_packages() {

@@ -10,6 +10,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "io/output_paths.h"
 #include "io/recording_reader.h"
 #include "io/subject_profile.h"
 #include "signal/calibrate_recording.h"
@@ -61,6 +62,8 @@ int cmdCalibrate(const std::vector<std::string>& argv) {
   const bool dryRun = args.flag("dry-run");
 
   const io::Recording rec = io::readRecording(args.positionals()[1]);
+  io::refuseOutputsOverInputs(std::vector<std::filesystem::path>{profilePath},
+                              std::vector<std::filesystem::path>{rec.csvPath, rec.jsonPath});
   const std::string wantKind = triad == "accel" ? "accel-calibration" : "gyro-calibration";
   if (rec.info.kind != wantKind)
     throw std::runtime_error(rec.jsonPath.string() + ": kind is '" + rec.info.kind + "', but 'calibrate " + triad +
@@ -81,6 +84,7 @@ int cmdCalibrate(const std::vector<std::string>& argv) {
 
   const signal::RecordingCalibration result =
       signal::calibrateRecording(rec, triad == "accel" ? signal::CalibrationTriad::Accel : signal::CalibrationTriad::Gyro);
+  for (const auto& w : result.warnings) std::fprintf(stderr, "stepfis calibrate: warning: %s\n", w.c_str());
   const signal::CalibrationFit& fit = result.fit;
   const double rate = result.sampleRateHz;
   const double reference = result.reference;

@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "fis/validation.h"
 #include "io/model_file.h"
+#include "io/output_paths.h"
 
 namespace stepfis::cli {
 
@@ -39,6 +40,7 @@ int cmdConvert(const std::vector<std::string>& argv) {
   args.expectPositionals({"IN", "OUT"});
   const std::string in = args.positionals()[0];
   const std::string out = args.positionals()[1];
+  io::refuseOutputsOverInputs(std::vector<std::filesystem::path>{out}, std::vector<std::filesystem::path>{in});
   const fis::Engine engine = io::loadModel(in);
   for (const auto& issue : fis::validate(engine).issues)
     std::fprintf(stderr, "stepfis convert: %s\n", issue.toString().c_str());

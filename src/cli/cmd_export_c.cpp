@@ -11,6 +11,7 @@
 #include "export/fnv1a.h"
 #include "io/atomic_file.h"
 #include "io/model_file.h"
+#include "io/output_paths.h"
 
 namespace stepfis::cli {
 
@@ -59,6 +60,7 @@ int cmdExportC(const std::vector<std::string>& argv) {
   args.expectPositionals({"MODEL"});
   const std::filesystem::path modelPath = args.positionals()[0];
   const std::filesystem::path out = args.require("out");
+  io::refuseOutputsOverInputs(std::vector<std::filesystem::path>{out}, std::vector<std::filesystem::path>{modelPath});
 
   cexport::CExportOptions options;
   if (const auto v = args.get("variant")) {

@@ -13,6 +13,7 @@
 #include "cli/commands.h"
 #include "fis/paper_model.h"
 #include "io/atomic_file.h"
+#include "io/output_paths.h"
 #include "io/model_file.h"
 #include "io/recording_reader.h"
 #include "io/subject_profile.h"
@@ -106,6 +107,8 @@ int cmdPdr(const std::vector<std::string>& argv) {
   }
   options.pdr.gyroRangeDps = gyroRange;
 
+  std::vector<std::filesystem::path> inputs = {rec.csvPath, rec.jsonPath};
+  if (profile) inputs.push_back(profilePath);
   std::optional<pdr::StepLengthModel> model;
   if (lengthSource == "truth") {
     try {
@@ -125,6 +128,7 @@ int cmdPdr(const std::vector<std::string>& argv) {
       modelPath = *m;
     else if (profile && !profile->model.empty())
       modelPath = io::resolveProfilePath(profilePath, profile->model);
+    if (!modelPath.empty()) inputs.push_back(modelPath);
     if (modelPath.empty())
       model = pdr::StepLengthModel::fuzzy(fis::paperTargetSubjectModel(), "fuzzy: built-in paper-target-subject model");
     else
@@ -137,7 +141,10 @@ int cmdPdr(const std::vector<std::string>& argv) {
     if (rec.info.trueSteps.empty()) throw UsageError("--bouts: the recording has no true_steps");
     bouts = pdr::referencedBouts(rec.info, r);
   }
-  if (auto out = args.get("out")) io::writeFileAtomically(*out, pdr::trackCsv(r));
+  if (auto out = args.get("out")) {
+    io::refuseOutputsOverInputs(std::vector<std::filesystem::path>{*out}, inputs);
+    io::writeFileAtomically(*out, pdr::trackCsv(r));
+  }
 
   if (args.flag("json")) {
     nlohmann::json j;

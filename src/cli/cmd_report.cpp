@@ -11,6 +11,7 @@
 #include "fis/validation.h"
 #include "io/atomic_file.h"
 #include "io/model_file.h"
+#include "io/output_paths.h"
 #include "io/subject_profile.h"
 #include "tuning/table_report.h"
 #include "tuning/trial_loader.h"
@@ -19,7 +20,8 @@
 namespace stepfis::cli {
 
 std::vector<tuning::TrialData> loadTuningTrials(const io::SubjectProfile& profile, const std::filesystem::path& profileFile,
-                                                const std::vector<std::string>& explicitTrials, bool verbose);
+                                                const std::vector<std::string>& explicitTrials, bool verbose,
+                                                std::vector<std::filesystem::path>& inputFiles);
 
 namespace {
 
@@ -62,7 +64,10 @@ int cmdReport(const std::vector<std::string>& argv) {
   if (!check.ok()) throw std::invalid_argument(modelPath + ": the model is invalid:\n" + check.summary());
   if (model.metadata.name.empty()) model.metadata.name = std::filesystem::path(modelPath).filename().string();
 
-  const std::vector<tuning::TrialData> trials = loadTuningTrials(profile, profileFile, args.positionals(), !args.flag("quiet"));
+  std::vector<std::filesystem::path> inputs = {profileFile, modelPath};
+  const std::vector<tuning::TrialData> trials =
+      loadTuningTrials(profile, profileFile, args.positionals(), !args.flag("quiet"), inputs);
+  if (auto out = args.get("out")) io::refuseOutputsOverInputs(std::vector<std::filesystem::path>{*out}, inputs);
   std::string kNote;
   double k = 0.0;
   if (auto given = args.optionalNumber("weinberg-k")) {

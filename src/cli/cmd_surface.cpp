@@ -10,6 +10,7 @@
 #include "fis/evaluator.h"
 #include "io/atomic_file.h"
 #include "io/model_file.h"
+#include "io/output_paths.h"
 
 namespace stepfis::cli {
 
@@ -41,6 +42,7 @@ int cmdSurface(const std::vector<std::string>& argv) {
   const std::string path = args.positionals()[0];
   const auto [nf, ns] = parseGrid("--grid", args.get("grid").value_or("41x41"));
   const std::string out = args.require("out");
+  if (out != "-") io::refuseOutputsOverInputs(std::vector<std::filesystem::path>{out}, std::vector<std::filesystem::path>{path});
   fis::Engine engine = io::loadModel(path);
   if (engine.inputCount() != 2)
     throw UsageError(path + ": surface needs a two-input (frequency, strength) model; this one has " +

@@ -15,7 +15,10 @@
 #include "cli/cli_args.h"
 #include "cli/commands.h"
 #include "fis/paper_model.h"
+#include "io/atomic_file.h"
 #include "io/model_file.h"
+#include "io/output_paths.h"
+#include "io/recording_reader.h"
 #include "io/subject_profile.h"
 #include "tuning/algorithms.h"
 #include "tuning/cross_validation.h"
@@ -150,17 +153,23 @@ void parseFree(const std::string& text, tuning::ParameterMapOptions& map) {
 
 }  // namespace
 
-// Shared with cmd_report.cpp: the trials of a profile or of explicit paths.
+// Shared with cmd_report.cpp: the trials of a profile or of explicit paths; their
+// .csv and .json files are appended to inputFiles (outputs must not replace them).
 std::vector<tuning::TrialData> loadTuningTrials(const io::SubjectProfile& profile, const std::filesystem::path& profileFile,
-                                                const std::vector<std::string>& explicitTrials, bool verbose);
+                                                const std::vector<std::string>& explicitTrials, bool verbose,
+                                                std::vector<std::filesystem::path>& inputFiles);
 
 std::vector<tuning::TrialData> loadTuningTrials(const io::SubjectProfile& profile, const std::filesystem::path& profileFile,
-                                                const std::vector<std::string>& explicitTrials, bool verbose) {
+                                                const std::vector<std::string>& explicitTrials, bool verbose,
+                                                std::vector<std::filesystem::path>& inputFiles) {
   const std::vector<std::filesystem::path> paths =
       explicitTrials.empty() ? tuning::profileTrials(profile, profileFile) : tuning::expandTrialPaths(explicitTrials);
   const tuning::LoadOptions options = tuning::loadOptionsFor(profile);
   std::vector<tuning::TrialData> trials;
   for (const auto& p : paths) {
+    const io::RecordingPaths files = io::recordingPaths(p);
+    inputFiles.push_back(files.csv);
+    inputFiles.push_back(files.json);
     std::vector<std::string> warnings;
     trials.push_back(tuning::loadTrial(p, options, &warnings));
     if (verbose)
@@ -249,15 +258,20 @@ int cmdTune(const std::vector<std::string>& argv) {
   const bool quiet = args.flag("quiet");
 
   io::SubjectProfile profile = io::loadProfile(profileFile);
+  const bool updateProfile = args.flag("update-profile");
+  std::vector<std::filesystem::path> inputs;
+  if (!updateProfile) inputs.push_back(profileFile);  // else it is an output, checked against the others
   fis::Engine start;
   std::string startName;
   if (auto m = args.get("model")) {
     start = io::loadModel(*m);
     startName = *m;
+    inputs.push_back(*m);
   } else if (!profile.model.empty()) {
     const auto path = io::resolveProfilePath(profileFile, profile.model);
     start = io::loadModel(path);
     startName = path.string();
+    inputs.push_back(path);
   } else {
     start = fis::paperTargetSubjectModel();
     startName = "built-in paper-structure model";
@@ -266,7 +280,11 @@ int cmdTune(const std::vector<std::string>& argv) {
     throw std::invalid_argument(startName + ": tuning needs a two-input (frequency, strength) model; this one has " +
                                 std::to_string(start.inputCount()) + " inputs");
 
-  const std::vector<tuning::TrialData> trials = loadTuningTrials(profile, profileFile, trialArgs, !quiet);
+  const std::vector<tuning::TrialData> trials = loadTuningTrials(profile, profileFile, trialArgs, !quiet, inputs);
+  std::vector<std::filesystem::path> outputs = {out};
+  if (auto r = args.get("report")) outputs.emplace_back(*r);
+  if (updateProfile) outputs.push_back(profileFile);
+  io::refuseOutputsOverInputs(outputs, inputs);
   int steps = 0;
   for (const auto& t : trials) steps += t.stepCount();
   if (!quiet) std::fprintf(stderr, "tuning %s on %zu trial(s), %d detected steps\n", startName.c_str(), trials.size(), steps);
@@ -322,13 +340,16 @@ int cmdTune(const std::vector<std::string>& argv) {
       report.notes.push_back("CV: leave-one-trial-out, each fold tuned with the same options on the other trials.");
   }
 
+  // Every output's text first, then all files or none.
   result.model.metadata.subject = profile.id;
-  io::saveModel(result.model, out);
-  if (auto r = args.get("report")) tuning::writeReport(report, *r, tuning::formatFromExtension(*r));
-  if (args.flag("update-profile")) {
+  io::OutputBatch batch;
+  batch.add(out, io::modelText(result.model, out));
+  if (auto r = args.get("report")) batch.add(*r, tuning::reportText(report, tuning::formatFromExtension(*r)));
+  if (updateProfile) {
     profile.weinbergK = weinberg.k;
-    io::saveProfile(profile, profileFile);
+    batch.add(profileFile, io::profileText(profile, profileFile));
   }
+  batch.commit();
   std::fputs(tuning::toMarkdown(report).c_str(), stdout);
   std::printf("\nwrote %s%s%s\n", out.string().c_str(), args.get("report") ? (" and " + *args.get("report")).c_str() : "",
               args.flag("update-profile") ? " and updated the profile's weinberg_k" : "");

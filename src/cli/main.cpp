@@ -4,8 +4,11 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "io/json_fields.h"
 
 namespace {
 
@@ -33,6 +36,13 @@ int main(int argc, char** argv) {
     } catch (const stepfis::cli::UsageError& e) {
       std::fprintf(stderr, "stepfis %s: %s\n", name.c_str(), e.what());
       return 2;
+    } catch (const nlohmann::json::exception& e) {
+      // Every reader rephrases its JSON errors; what gets here is a printout: say what failed, not the library's code.
+      if (e.id == 316)
+        std::fprintf(stderr, "stepfis %s: error: cannot print the JSON output: a text in it is not valid UTF-8\n", name.c_str());
+      else
+        std::fprintf(stderr, "stepfis %s: error: %s\n", name.c_str(), stepfis::io::jsonErrorText(e).c_str());
+      return 1;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "stepfis %s: error: %s\n", name.c_str(), e.what());
       return 1;

@@ -93,6 +93,32 @@ std::string usageExample(CVariant variant) {
 
 }  // namespace
 
+double errorBoundFraction(CVariant variant) noexcept {
+  switch (variant) {
+    case CVariant::Exact: return 1e-4;
+    case CVariant::Lut:
+    case CVariant::Q15: break;
+  }
+  return 0.02;
+}
+
+namespace {
+void checkAccuracy(const Accuracy& a, CVariant variant, const fis::Variable& output) {
+  if (!std::isfinite(a.maxAbsError) || !std::isfinite(a.rmsError))
+    throw ExportError("the header's error against the engine is not finite (max " + shortNumber(a.maxAbsError) + ", rms " +
+                      shortNumber(a.rmsError) + " at " + shortNumber(a.worstFrequency) + " Hz, " +
+                      shortNumber(a.worstStrength) + " g): the model's arithmetic does not carry into float; nothing exported");
+  const double bound = errorBoundFraction(variant) * (output.max - output.min);
+  if (a.maxAbsError > bound)
+    throw ExportError("the " + std::string(toString(variant)) + " header's max error against the engine is " +
+                      shortNumber(a.maxAbsError) + " " + commentText(output.unit) + " (at " + shortNumber(a.worstFrequency) +
+                      " Hz, " + shortNumber(a.worstStrength) + " g), beyond the variant's bound of " + shortNumber(bound) +
+                      " (" + shortNumber(errorBoundFraction(variant) * 100.0) + " % of the output range); " +
+                      (variant == CVariant::Exact ? "use --variant lut or q15" : "use a finer --lut grid") +
+                      "; nothing exported");
+}
+}  // namespace
+
 CExport exportC(const fis::Engine& engine, const CExportOptions& options) {
   const CNames names = namesFor(options.prefix);
   const fis::ValidationReport report = fis::validate(engine);
@@ -148,6 +174,7 @@ CExport exportC(const fis::Engine& engine, const CExportOptions& options) {
                      : measureAgainstEngine(engine, out.stepLength, measureFrequencies, measureStrengths,
                                             options.randomPoints, options.seed);
   const Accuracy& a = out.accuracy;
+  checkAccuracy(a, options.variant, engine.output);
 
   const CRanges ranges = CRanges::of(engine);
   const fis::Variable& f = engine.inputs[0];

@@ -49,8 +49,16 @@ struct CExport {
   std::function<float(float, float)> stepLength;
 };
 
+// The largest error against the engine an export of `variant` may have, as a
+// fraction of the output range: float rounding for exact, table
+// interpolation for lut and q15 (docs/firmware-export.md). Beyond it the
+// export is refused.
+[[nodiscard]] double errorBoundFraction(CVariant variant) noexcept;
+
 // Throws ExportError if the model fails validation or the variant cannot
-// express it (or the prefix or grid is unusable). Writes nothing.
+// express it (or the prefix or grid is unusable), if a constant does not fit
+// its C type, or if the measured error is not finite or beyond
+// errorBoundFraction(). Writes nothing.
 [[nodiscard]] CExport exportC(const fis::Engine& engine, const CExportOptions& options);
 
 // exportC() then an atomic write: a refused export, or a failed write, leaves

@@ -51,6 +51,10 @@ std::string expand(std::string_view cTemplate, const CNames& names) {
 }
 
 std::string floatLiteral(float v) {
+  // C has no literal for inf or nan: a constant beyond float range cannot be exported.
+  if (!std::isfinite(v))
+    throw ExportError("a constant of the header is " + shortNumber(static_cast<double>(v)) +
+                      " in float (beyond +-3.4e38): the model cannot be exported as C; nothing exported");
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
   std::string s = buf;

@@ -49,11 +49,26 @@ class Checker {
   ValidationReport& report_;
 };
 
+// The centroid sums x * mu * dx over the range: ends beyond +-1e15 or a width
+// too small to resolve make it overflow to inf or underflow to 0.
+constexpr double kMaxMagnitude = 1e15;
+constexpr double kMinRelativeSpan = 1e-9;
+
+bool rangeCarried(const Variable& v) {
+  const double magnitude = std::max({1.0, std::abs(v.min), std::abs(v.max)});
+  return magnitude <= kMaxMagnitude && v.max - v.min >= kMinRelativeSpan * magnitude;
+}
+
 void checkTerm(Checker& c, const Variable& v, const Term& t, const std::string& where) {
   const auto& p = t.params;
   for (int i = 0; i < t.parameterCount(); ++i) {
     if (!std::isfinite(p[static_cast<std::size_t>(i)])) {
       c.error(where, "parameter " + std::to_string(i) + " is not a finite number");
+      return;
+    }
+    if (std::abs(p[static_cast<std::size_t>(i)]) > kMaxMagnitude) {
+      c.error(where, "parameter " + std::to_string(i) + " = " + num(p[static_cast<std::size_t>(i)]) +
+                         " is beyond what the arithmetic carries (+-" + num(kMaxMagnitude) + ")");
       return;
     }
   }
@@ -88,6 +103,12 @@ bool checkVariable(Checker& c, const Variable& v, const std::string& where) {
   if (v.name.empty()) c.warn(where, "variable has no name");
   if (!std::isfinite(v.min) || !std::isfinite(v.max) || !(v.min < v.max)) {
     c.error(where, "range must be finite with min < max, got [" + num(v.min) + ", " + num(v.max) + "]");
+    return false;
+  }
+  if (!rangeCarried(v)) {
+    c.error(where, "range [" + num(v.min) + ", " + num(v.max) + "] is beyond what the arithmetic carries: ends within +-" +
+                       num(kMaxMagnitude) + " and a width of at least " + num(kMinRelativeSpan) +
+                       " times the larger of 1 and the ends' magnitude (the centroid's sums overflow or underflow otherwise)");
     return false;
   }
   if (v.terms.empty()) {

@@ -1,6 +1,7 @@
 target_sources(stepfis_core PRIVATE
   io_error.cpp
   atomic_file.cpp
+  output_paths.cpp
   json_fields.cpp
   recording_reader.cpp
   recording_writer.cpp

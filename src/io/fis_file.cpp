@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/io_error.h"
+#include "io/json_fields.h"
 #include "io/model_file.h"
 
 // The MATLAB .fis text format, as written by MATLAB's writefis and read by
@@ -33,6 +34,7 @@ using nlohmann::json;
 
 constexpr std::string_view kCommentTag = "% stepfis: ";
 constexpr std::size_t kCommentChunk = 100;  // short comment lines: some .fis readers use fixed line buffers
+constexpr double kMaxCount = 100000;  // NumInputs, NumMFs, NumRules: far beyond any hand-made model
 
 std::string num(double v) {
   char buf[64];
@@ -48,6 +50,41 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(b, e - b + 1));
 }
 
+// Control characters (C0 and DEL) end up in no .fis line, on either side.
+bool isControl(char ch) {
+  const auto c = static_cast<unsigned char>(ch);
+  return c < 0x20 || c == 0x7F;
+}
+
+// The position of the first byte that does not belong to a well-formed UTF-8
+// sequence (overlong forms, surrogates and code points beyond U+10FFFF
+// included), or npos.
+std::size_t firstInvalidUtf8(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = 0;
+    unsigned lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
+    if (c < 0x80) n = 0;
+    else if (c >= 0xC2 && c <= 0xDF) n = 1;
+    else if (c == 0xE0) n = 2, lo = 0xA0;
+    else if (c >= 0xE1 && c <= 0xEC) n = 2;
+    else if (c == 0xED) n = 2, hi = 0x9F;
+    else if (c >= 0xEE && c <= 0xEF) n = 2;
+    else if (c == 0xF0) n = 3, lo = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3) n = 3;
+    else if (c == 0xF4) n = 3, hi = 0x8F;
+    else return i;
+    if (n > 0 && i + n >= s.size()) return i;
+    for (std::size_t k = 1; k <= n; ++k) {
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xBF)) return i;
+    }
+    i += n + 1;
+  }
+  return std::string_view::npos;
+}
+
 // Names the toolkit's readfis can split back out of "MFk='name':'type',[...]"
 // and read with sscanf("%s"): no separators, quotes or blanks.
 void checkName(const std::string& what, const std::string& name) {
@@ -56,13 +93,20 @@ void checkName(const std::string& what, const std::string& name) {
     if (std::string_view("=':,[]()").find(ch) != std::string_view::npos || std::isspace(static_cast<unsigned char>(ch)))
       throw std::invalid_argument(what + " name '" + name + "' contains '" + std::string(1, ch) +
                                   "', which .fis readers (MATLAB, Octave) split on; rename it to export");
+    if (isControl(ch))
+      throw std::invalid_argument(what + " name " + quoteExcerpt(name) +
+                                  " contains a control character, which .fis files do not carry; rename it to export");
   }
+  if (firstInvalidUtf8(name) != std::string::npos)
+    throw std::invalid_argument(what + " name " + quoteExcerpt(name) + " is not valid UTF-8 (.fis files are UTF-8)");
 }
 
+// The [System] Name is informative (the exact name travels in the stepfis
+// comment): characters no .fis line can carry become '_'.
 std::string systemName(const std::string& name) {
-  std::string s = name.empty() ? "stepfis-model" : name;
+  std::string s = name.empty() || firstInvalidUtf8(name) != std::string::npos ? "stepfis-model" : name;
   for (char& ch : s)
-    if (ch == '\'' || std::isspace(static_cast<unsigned char>(ch))) ch = '_';
+    if (ch == '\'' || std::isspace(static_cast<unsigned char>(ch)) || isControl(ch)) ch = '_';
   return s;
 }
 
@@ -185,6 +229,7 @@ class FisReader {
  private:
   [[noreturn]] void fail(int line, const std::string& what) const { throw IoError(source_, line, "", what); }
   void scan(std::string_view text);
+  void checkLineText(std::string_view raw, int lineNo) const;
   double number(const Entry& e, const std::string& what) const;
   int count(const Section& s, const std::string& sec, const char* key) const;
   std::string quoted(const Entry& e, const std::string& what) const;
@@ -208,11 +253,14 @@ void FisReader::scan(std::string_view text) {
   bool inRules = false;
   int lineNo = 0;
   std::size_t pos = 0;
+  // .fis is UTF-8 (ASCII is a subset); a byte-order mark is skipped as for JSON and CSV.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") pos = 3;
   while (pos <= text.size()) {
     const std::size_t nl = text.find('\n', pos);
     const std::string_view raw = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
     pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
     ++lineNo;
+    checkLineText(raw, lineNo);
     const std::string line = trim(raw);
     if (line.rfind(kCommentTag.substr(0, kCommentTag.size() - 1), 0) == 0) {  // "% stepfis:" (value may be empty)
       if (stepfisLine_ == 0) stepfisLine_ = lineNo;
@@ -220,7 +268,6 @@ void FisReader::scan(std::string_view text) {
       continue;
     }
     if (line.empty() || line[0] == '%' || line[0] == '#') continue;
-    if (line.find('\0') != std::string::npos) fail(lineNo, "binary data (NUL byte): not a .fis text file");
     if (line.front() == '[' && line.back() == ']') {  // rule lines never start with '['
 
       const std::string name = line.substr(1, line.size() - 2);
@@ -228,7 +275,7 @@ void FisReader::scan(std::string_view text) {
       auto sectionNumber = [&](std::size_t prefix) {
         int n = 0;
         auto [p, ec] = std::from_chars(name.data() + prefix, name.data() + name.size(), n);
-        if (ec != std::errc() || p != name.data() + name.size() || n < 1) fail(lineNo, "bad section header '" + line + "'");
+        if (ec != std::errc() || p != name.data() + name.size() || n < 1) fail(lineNo, "bad section header " + quoteExcerpt(line));
         return n;
       };
       std::map<int, Section>* group = nullptr;
@@ -249,7 +296,7 @@ void FisReader::scan(std::string_view text) {
         group = &outputs_;
         n = sectionNumber(6);
       } else {
-        fail(lineNo, "unknown section '" + line + "' (expected [System], [InputN], [OutputN] or [Rules])");
+        fail(lineNo, "unknown section " + quoteExcerpt(line) + " (expected [System], [InputN], [OutputN] or [Rules])");
       }
       if (group) {
         if (group->count(n)) fail(lineNo, "second " + line + " section");
@@ -264,7 +311,7 @@ void FisReader::scan(std::string_view text) {
     }
     const auto eq = line.find('=');
     if (eq == std::string::npos || eq == 0)
-      fail(lineNo, "expected [Section] or Key=Value, got '" + line.substr(0, 60) + "'");
+      fail(lineNo, "expected [Section] or Key=Value, got " + quoteExcerpt(line));
     if (!current) fail(lineNo, "Key=Value line before any [System] section: not a .fis file?");
     const std::string key = trim(std::string_view(line).substr(0, eq));
     Entry entry{trim(std::string_view(line).substr(eq + 1)), lineNo};
@@ -272,12 +319,25 @@ void FisReader::scan(std::string_view text) {
         key.find_first_not_of("0123456789", 2) == std::string::npos) {
       int k = 0;
       std::from_chars(key.data() + 2, key.data() + key.size(), k);
-      if (k < 1) fail(lineNo, "bad membership function key '" + key + "'");
+      if (k < 1) fail(lineNo, "bad membership function key " + quoteExcerpt(key));
       if (!current->mfs.emplace(k, entry).second) fail(lineNo, "second " + key);
       continue;
     }
-    if (!current->keys.emplace(key, entry).second) fail(lineNo, "key '" + key + "' given twice in this section");
+    if (!current->keys.emplace(key, entry).second) fail(lineNo, "key " + quoteExcerpt(key) + " given twice in this section");
   }
+}
+
+// The encoding rule (docs/model-format.md): UTF-8, no control characters but
+// tab (and the CR of CRLF line ends).
+void FisReader::checkLineText(std::string_view raw, int lineNo) const {
+  if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
+  if (const auto bad = firstInvalidUtf8(raw); bad != std::string_view::npos)
+    fail(lineNo, "not UTF-8: byte " + printableExcerpt(raw.substr(bad, 1)) + " at column " + std::to_string(bad + 1) +
+                     " (.fis files are read as UTF-8; re-save the file as UTF-8)");
+  for (std::size_t i = 0; i < raw.size(); ++i)
+    if (isControl(raw[i]) && raw[i] != '\t')
+      fail(lineNo, (raw[i] == '\0' ? std::string("binary data (NUL byte) at column ") : "control character " + printableExcerpt(raw.substr(i, 1)) + " at column ") +
+                       std::to_string(i + 1) + ": not a .fis text line");
 }
 
 double FisReader::number(const Entry& e, const std::string& what) const {
@@ -285,7 +345,7 @@ double FisReader::number(const Entry& e, const std::string& what) const {
   const char* b = e.value.data();
   const char* end = b + e.value.size();
   auto [p, ec] = std::from_chars(b, end, v);
-  if (ec != std::errc() || p != end || !std::isfinite(v)) fail(e.line, what + ": '" + e.value + "' is not a finite number");
+  if (ec != std::errc() || p != end || !std::isfinite(v)) fail(e.line, what + ": " + quoteExcerpt(e.value) + " is not a finite number");
   return v;
 }
 
@@ -293,19 +353,21 @@ int FisReader::count(const Section& s, const std::string& sec, const char* key) 
   auto it = s.keys.find(key);
   if (it == s.keys.end()) fail(s.line, "[" + sec + "] has no " + key + "= line");
   const double v = number(it->second, "[" + sec + "] " + key);
-  if (v < 0 || v != std::floor(v) || v > 100000) fail(it->second.line, "[" + sec + "] " + key + " must be a whole number, got " + it->second.value);
+  if (v < 0 || v != std::floor(v) || v > kMaxCount)
+    fail(it->second.line, "[" + sec + "] " + key + " must be a whole number from 0 to " + std::to_string(static_cast<int>(kMaxCount)) + ", got " +
+                              quoteExcerpt(it->second.value));
   return static_cast<int>(v);
 }
 
 std::string FisReader::quoted(const Entry& e, const std::string& what) const {
   if (e.value.size() < 2 || e.value.front() != '\'' || e.value.back() != '\'')
-    fail(e.line, what + ": expected a quoted string like 'name', got " + e.value);
+    fail(e.line, what + ": expected a quoted string like 'name', got " + quoteExcerpt(e.value));
   return e.value.substr(1, e.value.size() - 2);
 }
 
 std::vector<double> FisReader::vector(std::string_view text, int line, const std::string& what) const {
   const std::string t = trim(text);
-  if (t.size() < 2 || t.front() != '[' || t.back() != ']') fail(line, what + ": expected [numbers], got '" + t + "'");
+  if (t.size() < 2 || t.front() != '[' || t.back() != ']') fail(line, what + ": expected [numbers], got " + quoteExcerpt(t));
   std::vector<double> out;
   std::string_view body = std::string_view(t).substr(1, t.size() - 2);
   std::size_t i = 0;
@@ -337,7 +399,7 @@ fis::Variable FisReader::variable(const Section& s, const std::string& sec, FisI
   for (const auto& [k, e] : s.mfs)
     if (k > n) fail(e.line, "[" + sec + "] MF" + std::to_string(k) + " but NumMFs=" + std::to_string(n));
   for (const auto& [key, e] : s.keys)
-    if (key != "Name" && key != "Range" && key != "NumMFs") imp.unsupported.push_back("[" + sec + "] " + key + "=" + e.value + " (unknown key)");
+    if (key != "Name" && key != "Range" && key != "NumMFs") imp.unsupported.push_back("[" + sec + "] " + printableExcerpt(key + "=" + e.value) + " (unknown key)");
   for (int k = 1; k <= n; ++k) {
     auto it = s.mfs.find(k);
     if (it == s.mfs.end()) fail(s.line, "[" + sec + "] NumMFs=" + std::to_string(n) + " but there is no MF" + std::to_string(k) + " (truncated file?)");
@@ -354,7 +416,7 @@ fis::Variable FisReader::variable(const Section& s, const std::string& sec, FisI
     if (q1 != 0 || comma == std::string::npos || trim(std::string_view(val).substr(q2 + 1, colon - q2 - 1)) != "" ||
         trim(std::string_view(val).substr(colon + 1, q3 - colon - 1)) != "" ||
         trim(std::string_view(val).substr(q4 + 1, comma - q4 - 1)) != "")
-      fail(e.line, what + ": expected 'name':'type',[params], got " + val);
+      fail(e.line, what + ": expected 'name':'type',[params], got " + quoteExcerpt(val));
     fis::Term t;
     t.name = val.substr(q1 + 1, q2 - q1 - 1);
     const std::string type = val.substr(q3 + 1, q4 - q3 - 1);
@@ -392,7 +454,7 @@ void FisReader::rule(const Entry& e, int nInputs, int nOutputs, const fis::Engin
   const auto close = open == std::string::npos ? open : s.find(')', open);
   const auto colon = close == std::string::npos ? close : s.find(':', close);
   if (comma == std::string::npos || open == std::string::npos || close == std::string::npos || colon == std::string::npos)
-    fail(e.line, "rule: expected 'i j, k (weight) : connective', got '" + s + "'");
+    fail(e.line, "rule: expected 'i j, k (weight) : connective', got " + quoteExcerpt(s));
   const std::string where = "[Rules] line " + std::to_string(e.line);
   auto numbers = [&](std::string_view part, const char* what) {
     std::vector<double> out;
@@ -417,7 +479,7 @@ void FisReader::rule(const Entry& e, int nInputs, int nOutputs, const fis::Engin
     fail(e.line, "rule has " + std::to_string(cons.size()) + " consequent numbers, NumOutputs=" + std::to_string(nOutputs));
   const double weight = number(Entry{trim(std::string_view(s).substr(open + 1, close - open - 1)), e.line}, "rule weight");
   const std::string conn = trim(std::string_view(s).substr(colon + 1));
-  if (conn != "1" && conn != "2") fail(e.line, "rule connective must be 1 (AND) or 2 (OR), got '" + conn + "'");
+  if (conn != "1" && conn != "2") fail(e.line, "rule connective must be 1 (AND) or 2 (OR), got " + quoteExcerpt(conn));
 
   fis::Rule r;
   r.weight = weight;
@@ -472,9 +534,10 @@ void FisReader::applyStepfisComment(FisImport& imp) const {
   if (stepfisComment_.empty()) return;
   json j;
   try {
-    j = json::parse(stepfisComment_);
-  } catch (const json::exception& ex) {
-    fail(stepfisLine_, std::string("the '% stepfis:' comment lines are not valid JSON (edited by hand?): ") + ex.what());
+    j = parseJsonText(stepfisComment_, source_);
+  } catch (const IoError& ex) {
+    fail(stepfisLine_, std::string("the '% stepfis:' comment lines are not valid JSON (edited by hand?): ") +
+                           (ex.field().empty() ? "" : "field '" + ex.field() + "': ") + ex.problem());
   }
   const std::string src = source_;
   auto bad = [&](const std::string& what) { throw IoError(src, stepfisLine_, "", "'% stepfis:' comment: " + what); };
@@ -525,7 +588,7 @@ void FisReader::applyStepfisComment(FisImport& imp) const {
       }
     }
   } catch (const json::exception& ex) {
-    bad(ex.what());
+    bad(jsonErrorText(ex));
   }
 }
 
@@ -559,7 +622,7 @@ FisImport FisReader::build() {
     static const char* known[] = {"Name", "Type", "Version", "NumInputs", "NumOutputs", "NumRules",
                                   "AndMethod", "OrMethod", "ImpMethod", "AggMethod", "DefuzzMethod"};
     if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return key == k; }) == std::end(known))
-      imp.unsupported.push_back("[System] " + key + "=" + entry.value + " (unknown key)");
+      imp.unsupported.push_back("[System] " + printableExcerpt(key + "=" + entry.value) + " (unknown key)");
   }
   const int nIn = count(sys, "System", "NumInputs");
   const int nOut = count(sys, "System", "NumOutputs");
@@ -631,7 +694,12 @@ std::string fisText(const fis::Engine& e) {
   meta["defuzzifier"] = {{"mode", std::string(fis::toString(e.defuzzifier.mode))},
                          {"samples", e.defuzzifier.samples}};
   meta["shoulders"] = shoulders;
-  const std::string metaText = meta.dump(-1, ' ', true);  // one line, ASCII only
+  std::string metaText;
+  try {
+    metaText = meta.dump(-1, ' ', true);  // one line, ASCII only
+  } catch (const json::type_error&) {
+    throw std::invalid_argument("a name, unit or note is not valid UTF-8 (.fis files are UTF-8)");
+  }
 
   std::string out;
   out += "% Written by stepfis " STEPFIS_VERSION ": a Mamdani max-min model with centroid defuzzification.\n";

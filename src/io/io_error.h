@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace stepfis::io {
 
@@ -23,5 +24,12 @@ class IoError : public std::runtime_error {
   std::string field_;
   std::string problem_;
 };
+
+// Text from a file as a message quotes it: in single quotes, at most
+// maxChars characters (then "..."), control and non-ASCII bytes as \xNN, so
+// that a NUL does not cut the message and a 100 KB line does not flood it.
+[[nodiscard]] std::string quoteExcerpt(std::string_view text, std::size_t maxChars = 60);
+// The same without the quotes.
+[[nodiscard]] std::string printableExcerpt(std::string_view text, std::size_t maxChars = 60);
 
 }  // namespace stepfis::io

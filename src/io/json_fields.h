@@ -6,12 +6,25 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
 #include "signal/imu_sample.h"
 
 namespace stepfis::io {
+
+// Parses one JSON document, the one way every reader does: a syntax error is
+// an IoError with the line and column, a key given twice in one object is
+// refused naming it. Throws IoError.
+[[nodiscard]] nlohmann::json parseJsonText(std::string_view text, const std::string& sourceName);
+
+// j.dump(2), with nlohmann's error for text that is not UTF-8 (type_error 316)
+// rephrased as an IoError naming the file. Throws IoError.
+[[nodiscard]] std::string dumpJson(const nlohmann::json& j, const std::string& fileName, int indent = 2);
+
+// nlohmann's message without its "[json.exception.type_error.302] " prefix.
+[[nodiscard]] std::string jsonErrorText(const nlohmann::json::exception& e);
 
 // "a number", "a string", ... for messages.
 [[nodiscard]] const char* jsonTypeName(const nlohmann::json& v) noexcept;

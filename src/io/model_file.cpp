@@ -14,6 +14,7 @@
 #include "io/atomic_file.h"
 #include "io/fis_file.h"
 #include "io/io_error.h"
+#include "io/json_fields.h"
 
 namespace stepfis::io {
 
@@ -255,43 +256,6 @@ fis::ModelMetadata readMetadata(const Reader& r, const json& j, const std::strin
   return m;
 }
 
-json parseText(std::string_view text, const std::string& sourceName) {
-  try {
-    return json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    // e.byte is 1-based, the position just past what was read.
-    const std::size_t end = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    int line = 1;
-    std::size_t lineStart = 0;
-    for (std::size_t i = 0; i < end; ++i)
-      if (text[i] == '\n') {
-        ++line;
-        lineStart = i + 1;
-      }
-    std::string what = e.what();
-    // Drop nlohmann's "[json.exception...] parse error at line L, column C: " prefix: we say it ourselves.
-    if (auto col = what.find("column "); col != std::string::npos) {
-      if (auto colon = what.find(": ", col); colon != std::string::npos) what = what.substr(colon + 2);
-    }
-    // nlohmann quotes everything "last read" -- a whole long string value, say: keep its end.
-    if (auto lr = what.find("; last read: '"); lr != std::string::npos && what.size() - lr > 60)
-      what = what.substr(0, lr + 14) + "..." + what.substr(what.size() - 40);
-    if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) what = "the file is empty";
-    throw IoError(sourceName, line, "", "not valid JSON (column " + std::to_string(end - lineStart + 1) + "): " + what);
-  } catch (const json::exception& e) {
-    // e.g. "number overflow parsing '1e999'": no position given, so find the token.
-    std::string what = e.what();
-    if (auto b = what.find("] "); b != std::string::npos) what = what.substr(b + 2);
-    int line = 0;
-    const auto q1 = what.find('\'');
-    const auto q2 = q1 == std::string::npos ? q1 : what.find('\'', q1 + 1);
-    if (q2 != std::string::npos) {
-      if (auto at = text.find(what.substr(q1 + 1, q2 - q1 - 1)); at != std::string_view::npos)
-        line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-    }
-    throw IoError(sourceName, line, "", "not valid JSON: " + what);
-  }
-}
 
 // ---- writing ---------------------------------------------------------------
 
@@ -394,7 +358,7 @@ void validateLoaded(const fis::Engine& engine, const std::string& sourceName) {
 }
 
 fis::Engine parseModelJson(std::string_view text, const std::string& sourceName) {
-  const json doc = parseText(text, sourceName);
+  const json doc = parseJsonText(text, sourceName);
   const Reader r(sourceName);
   if (!doc.is_object()) r.fail("", "expected a JSON object with \"format\": \"" + std::string(kModelFormat) + "\", got " + typeName(doc));
   const json* format = r.member(doc, "", "format", false);
@@ -492,7 +456,7 @@ fis::Engine loadModel(const std::filesystem::path& path) {
   return std::move(imp.engine);
 }
 
-void saveModel(const fis::Engine& engine, const std::filesystem::path& path) {
+std::string modelText(const fis::Engine& engine, const std::filesystem::path& path) {
   const std::string ext = lowerExtension(path);
   std::string text;
   try {
@@ -501,8 +465,14 @@ void saveModel(const fis::Engine& engine, const std::filesystem::path& path) {
     else throw IoError(path.string(), 0, "", "unknown model file type '" + ext + "' (expected .json or .fis)");
   } catch (const std::invalid_argument& e) {
     throw IoError(path.string(), 0, "", std::string("cannot write this model: ") + e.what());
+  } catch (const nlohmann::json::type_error&) {
+    throw IoError(path.string(), 0, "", "cannot write this model: a name, unit or note is not valid UTF-8 (model files are UTF-8)");
   }
-  writeFileAtomically(path, text);
+  return text;
+}
+
+void saveModel(const fis::Engine& engine, const std::filesystem::path& path) {
+  writeFileAtomically(path, modelText(engine, path));
 }
 
 }  // namespace stepfis::io

@@ -18,6 +18,8 @@ inline constexpr std::string_view kModelFormat = "stepfis-fis/1";
 // By extension: .json (stepfis-fis/1) or .fis (MATLAB). Throws IoError.
 // A .fis import with features stepfis cannot represent throws IoError listing them.
 [[nodiscard]] fis::Engine loadModel(const std::filesystem::path& path);
+// The text saveModel writes, by the extension of `path`. Throws IoError.
+[[nodiscard]] std::string modelText(const fis::Engine& engine, const std::filesystem::path& path);
 // Atomic; by extension. Throws IoError (and leaves an existing file untouched).
 void saveModel(const fis::Engine& engine, const std::filesystem::path& path);
 

@@ -136,6 +136,29 @@ void checkAxis(std::span<const signal::ImuSample> s, int axis, const Locator& lo
                                     std::to_string(runSamples) + " samples in all"});
 }
 
+void checkSpikes(std::span<const signal::ImuSample> s, int axis, const Locator& loc, const CheckLimits& limits,
+                 std::vector<RecordingWarning>& out) {
+  static constexpr const char* kNames[6] = {"ax", "ay", "az", "gx", "gy", "gz"};
+  const double limit = axis < 3 ? limits.spikeAccelG : limits.spikeGyroDps;
+  const auto value = [axis](const signal::ImuSample& x) {
+    return axis < 3 ? x.accel[static_cast<std::size_t>(axis)] : x.gyro[static_cast<std::size_t>(axis - 3)];
+  };
+  int spikes = 0;
+  for (std::size_t k = 1; k + 1 < s.size(); ++k) {
+    const double before = value(s[k - 1]), v = value(s[k]), after = value(s[k + 1]);
+    const bool alone = (v - before) * (v - after) > 0.0 && std::min(std::abs(v - before), std::abs(v - after)) > limit &&
+                       std::abs(after - before) < 0.5 * limit;
+    if (!alone) continue;
+    if (++spikes <= limits.maxReportsPerKind)
+      out.push_back({loc.at(k), std::string(kNames[axis]) + " = " + fmt("%.6g", v) + (axis < 3 ? " g" : " deg/s") +
+                                    " at t = " + fmt("%.4f", s[k].t) + " s is a single-sample spike (its neighbours read " +
+                                    fmt("%.4g", before) + " and " + fmt("%.4g", after) + "): a glitch in the data?"});
+  }
+  if (spikes > limits.maxReportsPerKind)
+    out.push_back({loc.csvName, std::string(kNames[axis]) + " has " + std::to_string(spikes) + " single-sample spikes (" +
+                                    std::to_string(spikes - limits.maxReportsPerKind) + " more than listed)"});
+}
+
 }  // namespace
 
 std::vector<RecordingWarning> checkSamples(std::span<const signal::ImuSample> samples, std::optional<double> nominalRateHz,
@@ -145,7 +168,10 @@ std::vector<RecordingWarning> checkSamples(std::span<const signal::ImuSample> sa
   const Locator loc{csvName, csvLines};
   checkGapsAndRate(samples, nominalRateHz, loc, limits, out);
   if (!samples.empty())
-    for (int axis = 0; axis < 6; ++axis) checkAxis(samples, axis, loc, limits, out);
+    for (int axis = 0; axis < 6; ++axis) {
+      checkAxis(samples, axis, loc, limits, out);
+      checkSpikes(samples, axis, loc, limits, out);
+    }
   return out;
 }
 

@@ -17,11 +17,16 @@ struct CheckLimits {
   double rateTolerance = 0.01;   // measured rate off nominal by more than this fraction
   int saturationRunSamples = 3;  // a run this long at the axis' max |value| is saturation, provided more
                                  // samples sit at that value than within 2% below it (a rail, not a flat top)
-  int maxReportsPerKind = 10;    // further gaps/saturation runs are counted in one summary warning
+  // A single sample this far beyond both neighbours (which agree with each
+  // other) is a spike: real waist recordings (mobgap, movingreality) reach at
+  // most 2.1 g and 270 deg/s.
+  double spikeAccelG = 8.0;
+  double spikeGyroDps = 1000.0;
+  int maxReportsPerKind = 10;    // further gaps/saturation runs/spikes are counted in one summary warning
 };
 
 // Gaps, saturation runs (per axis, at the recording's max |value| on that
-// axis) and a measured rate off nominalRateHz. `csvLines[k]` is the CSV line of
+// axis), single-sample spikes and a measured rate off nominalRateHz. `csvLines[k]` is the CSV line of
 // sample k (empty: warnings name the sample index instead).
 [[nodiscard]] std::vector<RecordingWarning> checkSamples(std::span<const signal::ImuSample> samples,
                                                          std::optional<double> nominalRateHz,

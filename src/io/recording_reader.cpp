@@ -19,6 +19,13 @@ namespace stepfis::io {
 namespace {
 
 constexpr double kStandardGravity = 9.80665;  // m/s^2 per g
+// Beyond any IMU's range (the widest parts measure +-400 g and +-40,000 deg/s):
+// such a value is a corrupt cell, not a measurement, and is refused.
+constexpr double kMaxAccelG = 1000.0;
+constexpr double kMaxGyroDps = 50000.0;
+// Inertial sensors are sampled at a few Hz to tens of kHz.
+constexpr double kMinSampleRateHz = 1.0;
+constexpr double kMaxSampleRateHz = 100000.0;
 
 // --- sidecar ---------------------------------------------------------------
 
@@ -91,11 +98,11 @@ double parseCell(std::string_view cell, const std::string& file, int line, const
   if (*begin == '+') ++begin;
   const auto [ptr, ec] = std::from_chars(begin, end, v);
   if (ec == std::errc::result_out_of_range)
-    throw IoError(file, line, "", "value '" + std::string(cell) + "' in column '" + column + "' is out of range");
+    throw IoError(file, line, "", "value " + quoteExcerpt(cell) + " in column '" + column + "' is out of range");
   if (ec != std::errc() || ptr != end)
-    throw IoError(file, line, "", "'" + std::string(cell) + "' in column '" + column + "' is not a number");
+    throw IoError(file, line, "", quoteExcerpt(cell) + " in column '" + column + "' is not a number");
   if (std::isnan(v)) throw IoError(file, line, "", "NaN in column '" + column + "' (missing values are not accepted; cut the recording or fill the gap explicitly)");
-  if (std::isinf(v)) throw IoError(file, line, "", "infinite value '" + std::string(cell) + "' in column '" + column + "'");
+  if (std::isinf(v)) throw IoError(file, line, "", "infinite value " + quoteExcerpt(cell) + " in column '" + column + "'");
   return v;
 }
 
@@ -141,6 +148,9 @@ TrialInfo parseTrialInfo(const nlohmann::json& j, const std::string& file) {
   info.kind = *kind;
 
   info.sampleRateHz = sc.number("sample_rate_hz", true);
+  if (info.sampleRateHz && (*info.sampleRateHz < kMinSampleRateHz || *info.sampleRateHz > kMaxSampleRateHz))
+    sc.fail("sample_rate_hz", "is " + shortNumber(*info.sampleRateHz) + " Hz; an inertial recording is sampled at " +
+                                  shortNumber(kMinSampleRateHz) + " .. " + shortNumber(kMaxSampleRateHz) + " Hz");
   if (auto u = sc.string("accel_unit")) {
     if (*u != "g" && *u != "m/s^2") sc.fail("accel_unit", "is \"" + *u + "\"; expected \"g\" or \"m/s^2\"");
     info.accelUnit = *u;
@@ -206,15 +216,7 @@ TrialInfo parseTrialInfo(const nlohmann::json& j, const std::string& file) {
 
 TrialInfo parseTrialInfoText(std::string_view jsonText, const std::string& file) {
   if (trim(jsonText).empty()) throw IoError(file, 0, "", "empty file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(jsonText.begin(), jsonText.end());
-  } catch (const nlohmann::json::parse_error& e) {
-    // Count the line of the byte the parser stopped at.
-    const auto upTo = std::min<std::size_t>(e.byte, jsonText.size());
-    const int line = 1 + static_cast<int>(std::count(jsonText.begin(), jsonText.begin() + static_cast<std::ptrdiff_t>(upTo > 0 ? upTo - 1 : 0), '\n'));
-    throw IoError(file, line, "", std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = parseJsonText(jsonText, file);
   return parseTrialInfo(j, file);
 }
 
@@ -234,7 +236,7 @@ Recording parseRecording(std::string_view csvText, std::string_view jsonText, co
   for (std::size_t i = 0; i < header.size(); ++i) {
     const std::string name = lower(header[i]);
     if (name.empty()) continue;
-    if (!column.emplace(name, i).second) throw IoError(file, headerLine, "", "column '" + name + "' appears twice in the header");
+    if (!column.emplace(name, i).second) throw IoError(file, headerLine, "", "column " + quoteExcerpt(name) + " appears twice in the header");
   }
   std::vector<std::string> missing;
   for (const char* c : {"ax", "ay", "az", "gx", "gy", "gz"})
@@ -248,7 +250,7 @@ Recording parseRecording(std::string_view csvText, std::string_view jsonText, co
     for (const auto& h : header) got += (got.empty() ? "" : ",") + std::string(h);
     throw IoError(file, headerLine, "", "missing column" + std::string(missing.size() > 1 ? "s " : " ") + list +
                                             (hasT || rec.info.sampleRateHz ? "" : " (t may be left out only when the sidecar gives sample_rate_hz)") +
-                                            "; the header is \"" + got + "\"");
+                                            "; the header is " + quoteExcerpt(got, 120));
   }
   const int magCount = static_cast<int>(column.count("mx") + column.count("my") + column.count("mz"));
   if (magCount != 0 && magCount != 3)
@@ -300,6 +302,14 @@ Recording parseRecording(std::string_view csvText, std::string_view jsonText, co
     for (std::size_t i = 0; i < 3; ++i) {
       s.accel[i] = parseCell(cells[colA[i]], file, line.number, kAccel[i]) * accelScale;
       s.gyro[i] = parseCell(cells[colG[i]], file, line.number, kGyro[i]) * gyroScale;
+      if (!(std::abs(s.accel[i]) <= kMaxAccelG))
+        throw IoError(file, line.number, "", quoteExcerpt(cells[colA[i]]) + " in column '" + kAccel[i] + "' is " +
+                                                 shortNumber(s.accel[i]) + " g, beyond any accelerometer's range (+-" +
+                                                 shortNumber(kMaxAccelG) + " g): a corrupt value?");
+      if (!(std::abs(s.gyro[i]) <= kMaxGyroDps))
+        throw IoError(file, line.number, "", quoteExcerpt(cells[colG[i]]) + " in column '" + kGyro[i] + "' is " +
+                                                 shortNumber(s.gyro[i]) + " deg/s, beyond any gyroscope's range (+-" +
+                                                 shortNumber(kMaxGyroDps) + " deg/s): a corrupt value?");
     }
     if (rec.hasMagnetometer) {
       signal::Vec3 m{};
@@ -313,7 +323,7 @@ Recording parseRecording(std::string_view csvText, std::string_view jsonText, co
             v = std::nan("");
             if (magMissing++ == 0) firstMagMissingLine = line.number;
           } else {
-            throw IoError(file, line.number, "", "'" + std::string(c) + "' in column '" + kMag[i] + "' is not a number");
+            throw IoError(file, line.number, "", quoteExcerpt(c) + " in column '" + kMag[i] + "' is not a number");
           }
         }
         m[i] = v;
@@ -323,10 +333,10 @@ Recording parseRecording(std::string_view csvText, std::string_view jsonText, co
     if (k > 0 && hasT) {
       const double prev = rec.samples.back().t;
       if (s.t == prev)
-        throw IoError(file, line.number, "", "time t = " + std::string(cells[colT]) + " s repeats the previous sample (line " +
+        throw IoError(file, line.number, "", "time t = " + quoteExcerpt(cells[colT]) + " s repeats the previous sample (line " +
                                                  std::to_string(sampleLines.back()) + "): t must be strictly increasing");
       if (s.t < prev)
-        throw IoError(file, line.number, "", "time goes backwards: t = " + std::string(cells[colT]) + " s after " +
+        throw IoError(file, line.number, "", "time goes backwards: t = " + quoteExcerpt(cells[colT]) + " s after " +
                                                  shortNumber(prev) + " s (line " + std::to_string(sampleLines.back()) +
                                                  "): t must be strictly increasing");
     }

@@ -91,11 +91,13 @@ void writeRecording(const Recording& rec, const std::filesystem::path& stemIn) {
     if (k > 0 && !(s.t > rec.samples[k - 1].t))
       throw IoError(csv.string(), 0, "", "time is not strictly increasing at sample " + std::to_string(k) + "; nothing was written");
   }
-  // Compose both files before touching either, so that only an I/O failure can leave half a pair.
+  // Compose both files, then write both or neither.
   const std::string csvText = samplesToCsv(rec);
-  const std::string jsonText = trialInfoToJson(rec.info).dump(1) + "\n";
-  writeFileAtomically(csv, csvText);
-  writeFileAtomically(json, jsonText);
+  const std::string jsonText = dumpJson(trialInfoToJson(rec.info), json.string(), 1) + "\n";
+  OutputBatch pair;
+  pair.add(csv, csvText);
+  pair.add(json, jsonText);
+  pair.commit();
 }
 
 }  // namespace stepfis::io

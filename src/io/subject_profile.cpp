@@ -73,7 +73,10 @@ SubjectProfile parseProfile(const nlohmann::json& j, const std::string& file) {
     p.sensorToBody = *m;
   }
   p.sampleRateHz = f.number("sample_rate_hz", true);
+  // An empty string is refused like an empty trial path: absent (or null) means the built-in model.
   p.model = f.string("model").value_or("");
+  if (f.find("model") && p.model.empty())
+    f.fail("model", "must not be empty (a model file relative to the profile; leave the field out for the built-in model)");
   p.weinbergK = f.number("weinberg_k", true);
   if (const auto* t = f.find("trials")) {
     if (!t->is_array()) f.fail("trials", std::string("must be an array of recording paths, not ") + jsonTypeName(*t));
@@ -109,19 +112,10 @@ SubjectProfile loadProfile(const std::filesystem::path& path) {
   const std::string text = readTextFile(path);
   const std::string file = path.string();
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw IoError(file, 0, "", "empty file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    const std::size_t upTo = std::min<std::size_t>(e.byte, text.size());
-    int line = 1;
-    for (std::size_t i = 0; i + 1 < upTo; ++i) line += text[i] == '\n' ? 1 : 0;
-    throw IoError(file, line, "", std::string("not valid JSON: ") + e.what());
-  }
-  return parseProfile(j, file);
+  return parseProfile(parseJsonText(text, file), file);
 }
 
-void saveProfile(const SubjectProfile& profile, const std::filesystem::path& path) {
+std::string profileText(const SubjectProfile& profile, const std::filesystem::path& path) {
   if (profile.id.empty()) throw IoError(path.string(), 0, "id", "cannot save a profile without an id");
   if (profile.sensorToBody) {
     try {
@@ -130,7 +124,11 @@ void saveProfile(const SubjectProfile& profile, const std::filesystem::path& pat
       throw IoError(path.string(), 0, "sensor_to_body", e.what());
     }
   }
-  writeFileAtomically(path, profileToJson(profile).dump(2) + "\n");
+  return dumpJson(profileToJson(profile), path.string()) + "\n";
+}
+
+void saveProfile(const SubjectProfile& profile, const std::filesystem::path& path) {
+  writeFileAtomically(path, profileText(profile, path));
 }
 
 std::filesystem::path resolveProfilePath(const std::filesystem::path& profileFile, const std::filesystem::path& relative) {

@@ -36,6 +36,8 @@ struct SubjectProfile {
 
 // Reads a profile file. Throws IoError naming the file and field.
 [[nodiscard]] SubjectProfile loadProfile(const std::filesystem::path& path);
+// The text saveProfile writes; throws IoError (no id, bad sensor_to_body).
+[[nodiscard]] std::string profileText(const SubjectProfile& profile, const std::filesystem::path& path);
 // Writes atomically (an existing file is left untouched on failure). Throws IoError.
 void saveProfile(const SubjectProfile& profile, const std::filesystem::path& path);
 

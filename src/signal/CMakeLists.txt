@@ -13,5 +13,6 @@ target_sources(stepfis_core PRIVATE
   attitude_filter.cpp
   step_pipeline.cpp
   process_recording.cpp
+  plausibility.cpp
   step_matching.cpp
 )

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "signal/plausibility.h"
 #include "signal/process_recording.h"
 
 namespace stepfis::signal {
@@ -16,6 +17,7 @@ RecordingCalibration calibrateRecording(const io::Recording& rec, CalibrationTri
                              want + "'");
   RecordingCalibration out;
   out.sampleRateHz = measuredSampleRate(rec);
+  out.warnings = checkRecordingUnits(rec, out.sampleRateHz);
   try {
     if (accel) {
       out.fit = calibrateAccelerometer(rec.samples, out.sampleRateHz);
@@ -28,6 +30,10 @@ RecordingCalibration calibrateRecording(const io::Recording& rec, CalibrationTri
   } catch (const CalibrationError& e) {
     throw std::runtime_error(rec.csvPath.string() + ": " + e.what());
   }
+  for (const auto& issue :
+       checkCalibrationPlausibility(out.fit.calibration, accel ? SensorTriad::Accel : SensorTriad::Gyro))
+    if (issue.severity == Severity::Error)
+      throw std::runtime_error(rec.csvPath.string() + ": refusing this calibration: " + issue.message);
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "signal/calibration_model.h"
+#include "signal/plausibility.h"
 
 namespace stepfis::signal {
 
@@ -31,6 +32,17 @@ double measuredSampleRate(const io::Recording& recording) {
   throw std::invalid_argument(recording.stem() + ": cannot tell the sample rate (fewer than 3 samples and no sample_rate_hz)");
 }
 
+std::vector<std::string> checkRecordingUnits(const io::Recording& recording, double rateHz) {
+  const DeclaredUnits declared{recording.info.accelUnit == "m/s^2" ? AccelUnit::MetersPerSecond2 : AccelUnit::G,
+                               recording.info.gyroUnit == "rad/s" ? GyroUnit::RadiansPerSecond : GyroUnit::DegreesPerSecond};
+  std::vector<std::string> warnings;
+  for (const auto& issue : checkUnitPlausibility(recording.samples, rateHz, declared)) {
+    if (issue.severity == Severity::Error) throw std::invalid_argument(recording.stem() + ": " + issue.message);
+    warnings.push_back(recording.stem() + ": " + issue.message);
+  }
+  return warnings;
+}
+
 RecordingSetup prepareRecording(const io::Recording& recording, const SensorCalibration& calibration,
                                 const std::optional<Rotation>& mounting, const std::string& givenLabel) {
   RecordingSetup r;
@@ -39,6 +51,7 @@ RecordingSetup prepareRecording(const io::Recording& recording, const SensorCali
   if (recording.info.sampleRateHz && std::abs(r.sampleRateHz / *recording.info.sampleRateHz - 1.0) > 0.01)
     r.warnings.push_back(recording.stem() + format(": the chain runs at the measured %.3f Hz, not the nominal %.3f Hz",
                                                    r.sampleRateHz, *recording.info.sampleRateHz));
+  for (auto& w : checkRecordingUnits(recording, r.sampleRateHz)) r.warnings.push_back(std::move(w));
 
   if (mounting) {
     r.sensorToBody = *mounting;

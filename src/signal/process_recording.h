@@ -35,10 +35,16 @@ struct ProcessResult {
 // when neither gives a positive rate.
 [[nodiscard]] double measuredSampleRate(const io::Recording& recording);
 
+// The unit plausibility checks (signal/plausibility.h) on a recording's
+// samples at rateHz: an error throws std::invalid_argument naming the
+// recording; warnings come back as text. Run by prepareRecording and by
+// calibrateRecording.
+[[nodiscard]] std::vector<std::string> checkRecordingUnits(const io::Recording& recording, double rateHz);
+
 // What every batch run over a recording decides first, the same way for the
 // step chain and the PDR: the rate the chain runs at, the mounting (given,
 // else the sidecar's sensor_to_body, else estimated on the calibrated
-// samples) and the warnings so far (the reader's, rate, mounting).
+// samples) and the warnings so far (the reader's, rate, units, mounting).
 struct RecordingSetup {
   double sampleRateHz = 0.0;
   Rotation sensorToBody;

@@ -195,7 +195,8 @@ std::string toJson(const Table4Report& r) {
     j["cv_weinberg"] = summaryJson(*r.cvWeinberg);
   }
   j["notes"] = r.notes;
-  return j.dump(2) + "\n";
+  // A trial named by a file name that is not UTF-8 is shown with U+FFFD, not refused: the report is for reading.
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::string toCsv(const Table4Report& r) {
@@ -233,12 +234,17 @@ ReportFormat formatFromExtension(const std::filesystem::path& path) {
   return ReportFormat::Markdown;
 }
 
-void writeReport(const Table4Report& report, const std::filesystem::path& path, ReportFormat format) {
+std::string reportText(const Table4Report& report, ReportFormat format) {
   switch (format) {
-    case ReportFormat::Markdown: io::writeFileAtomically(path, toMarkdown(report)); return;
-    case ReportFormat::Json: io::writeFileAtomically(path, toJson(report)); return;
-    case ReportFormat::Csv: io::writeFileAtomically(path, toCsv(report)); return;
+    case ReportFormat::Json: return toJson(report);
+    case ReportFormat::Csv: return toCsv(report);
+    case ReportFormat::Markdown: break;
   }
+  return toMarkdown(report);
+}
+
+void writeReport(const Table4Report& report, const std::filesystem::path& path, ReportFormat format) {
+  io::writeFileAtomically(path, reportText(report, format));
 }
 
 }  // namespace stepfis::tuning

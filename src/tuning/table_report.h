@@ -63,6 +63,8 @@ struct Table4Report {
 [[nodiscard]] std::string toCsv(const Table4Report& report);
 
 enum class ReportFormat : unsigned char { Markdown, Json, Csv };
+// The text of the report in a format.
+[[nodiscard]] std::string reportText(const Table4Report& report, ReportFormat format);
 // By format; atomic (io::writeFileAtomically). Throws io::IoError.
 void writeReport(const Table4Report& report, const std::filesystem::path& path, ReportFormat format);
 // .md / .json / .csv; Markdown for anything else.

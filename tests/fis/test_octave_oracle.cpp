@@ -55,18 +55,24 @@ namespace {
 
 constexpr int kRandomModels = 20;
 constexpr int kToolkitPoints = 101;
-constexpr int kOtherPoints = 51;   // evalfis(x, fis, 51): the point count is honoured, not just 101
-constexpr int kOtherInputs = 100;  // per model at kOtherPoints
+constexpr int kOtherPoints = 51;  // evalfis(x, fis, 51): the point count is honoured, not just 101
 
-// Evaluations per model sent to Octave: the 1,000 by default;
-// STEPFIS_ORACLE_INPUTS=N changes the count (e.g. 25 for a quick run). The
-// toolkit takes about 25-40 ms of CPU per evaluation, matrix input or not.
-int oracleInputs() {
+// The default run sends each model a stratified set (stratifiedInputs: every
+// rule region once, the corners and the edges) -- about 32 inputs, half a
+// minute of Octave CPU for all 21 models. The full run (label oracle-full,
+// STEPFIS_ORACLE_FULL=1) sends 1,000 random inputs per model, the set the
+// stratified one is sized against; STEPFIS_ORACLE_INPUTS=N changes its count.
+// The toolkit takes about 25-40 ms of CPU per evaluation, matrix input or not.
+int fullOracleInputs() {
   if (const char* s = std::getenv("STEPFIS_ORACLE_INPUTS")) {
     const int n = std::atoi(s);
     if (n > 0) return n;
   }
   return 1000;
+}
+bool fullOracleRequested() {
+  const char* s = std::getenv("STEPFIS_ORACLE_FULL");
+  return s && std::string(s) == "1";
 }
 
 Engine withDefuzzifier(Engine e, fis::DefuzzMode mode, int points) {
@@ -134,6 +140,39 @@ std::vector<std::array<double, 2>> randomInputs(const Engine& e, int n, unsigned
   return in;
 }
 
+// The distinct peaks of a variable's terms inside its range, with both range
+// ends: between two neighbours at most two terms are active, so each cell of
+// the grid these make (per input) is one region of at most 2 x 2 rules.
+std::vector<double> cellEdges(const fis::Variable& v) {
+  std::vector<double> edges{v.min, v.max};
+  for (const auto& t : v.terms)
+    if (t.peak() > v.min && t.peak() < v.max) edges.push_back(t.peak());
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+// The default oracle set: the 4 corners (where shoulders are rewritten for
+// .fis), one random point on each edge of the input box (a range end with the
+// other input free), then one random point inside every rule region.
+std::vector<std::array<double, 2>> stratifiedInputs(const Engine& e, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const fis::Variable& f = e.inputs[0];
+  const fis::Variable& s = e.inputs[1];
+  const auto at = [&](const fis::Variable& v, double w) { return v.min + w * (v.max - v.min); };
+  std::vector<std::array<double, 2>> in{{f.min, s.min}, {f.max, s.max}, {f.min, s.max}, {f.max, s.min}};
+  in.push_back({f.min, at(s, u(rng))});
+  in.push_back({f.max, at(s, u(rng))});
+  in.push_back({at(f, u(rng)), s.min});
+  in.push_back({at(f, u(rng)), s.max});
+  const auto fe = cellEdges(f), se = cellEdges(s);
+  for (std::size_t i = 0; i + 1 < fe.size(); ++i)
+    for (std::size_t j = 0; j + 1 < se.size(); ++j)
+      in.push_back({fe[i] + u(rng) * (fe[i + 1] - fe[i]), se[j] + u(rng) * (se[j + 1] - se[j])});
+  return in;
+}
+
 // The aggregate at the toolkit's sample points, from the engine's clip levels.
 std::vector<double> aggregate(const Engine& e, const std::vector<double>& clip, std::vector<double>& xs, int points) {
   const double lo = e.output.min, hi = e.output.max;
@@ -179,13 +218,17 @@ std::string findOnPath(const std::string& exe) {
   return {};
 }
 
+enum class OracleSet { Stratified, FullRandom };
+
 struct OracleRun {
+  OracleSet set = OracleSet::Stratified;
   bool skipped = false;
   std::string why;
   std::vector<Engine> models;  // in centroid-sampled-trapz mode, 101 points, as exported
   std::vector<std::vector<std::array<double, 2>>> inputs;
   // evalfis per model and input (NaN where the toolkit gives NaN): at 101
-  // points on every input, at kOtherPoints on the first kOtherInputs.
+  // points on every input, at kOtherPoints on the first otherInputs.
+  int otherInputs = 0;
   std::vector<std::vector<double>> octave, octaveOther;
   std::string timing;  // what Octave measured for the evalfis calls
 };
@@ -207,8 +250,11 @@ std::string fileText(const std::filesystem::path& file) {
 
 // The toolkit evaluates row by row (a matrix input is no faster than single
 // calls), so the models are split over one octave-cli process per core.
-OracleRun runOracle() {
+OracleRun runOracle(OracleSet set) {
   OracleRun r;
+  r.set = set;
+  // The 51-point check: the corners and edges (stratified), or the first 100 random inputs.
+  r.otherInputs = set == OracleSet::Stratified ? 8 : 100;
   const std::string octave = findOnPath("octave-cli");
   if (octave.empty()) {
     r.skipped = true;
@@ -218,7 +264,6 @@ OracleRun runOracle() {
   for (const Engine& e : oracleModels()) r.models.push_back(trapz(e, kToolkitPoints));
   const auto dir = std::filesystem::temp_directory_path() / ("stepfis-oracle-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  const int n = oracleInputs();
   const std::size_t procs = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 4);
   std::vector<std::string> scripts(procs);
   for (auto& script : scripts)
@@ -227,7 +272,8 @@ OracleRun runOracle() {
     const std::string stem = (dir / ("m" + std::to_string(m))).string();
     // The file carries "centroid-sampled-trapz" in its "% stepfis:" comment; Octave must ignore it.
     std::ofstream(stem + ".fis") << io::fisText(r.models[m]);
-    r.inputs.push_back(randomInputs(r.models[m], n, static_cast<unsigned>(1000 + m)));
+    r.inputs.push_back(set == OracleSet::Stratified ? stratifiedInputs(r.models[m], static_cast<unsigned>(3000 + m))
+                                                    : randomInputs(r.models[m], fullOracleInputs(), static_cast<unsigned>(1000 + m)));
     std::ofstream in(stem + ".in");
     char buf[80];
     for (const auto& x : r.inputs.back()) {
@@ -236,7 +282,7 @@ OracleRun runOracle() {
     }
     scripts[m % procs] += "fis = readfis('" + stem + ".fis');\nx = load('" + stem + ".in');\n" +
                           "c0 = cputime; y = evalfis(x, fis); t = cputime - c0;\n" +
-                          "z = evalfis(x(1:min(rows(x), " + std::to_string(kOtherInputs) + "), :), fis, " +
+                          "z = evalfis(x(1:min(rows(x), " + std::to_string(r.otherInputs) + "), :), fis, " +
                           std::to_string(kOtherPoints) + ");\n" +
                           "fid = fopen('" + stem + ".out', 'w'); fprintf(fid, '%.17g\\n', y); fclose(fid);\n" +
                           "fid = fopen('" + stem + ".other', 'w'); fprintf(fid, '%.17g\\n', z); fclose(fid);\n" +
@@ -271,11 +317,14 @@ OracleRun runOracle() {
       r.octaveOther.push_back(readColumn(dir / (stem + ".other")));
       cpu += std::atof(fileText(dir / (stem + ".time")).c_str());
     }
-    char buf[200];
+    std::size_t evaluations = 0;
+    for (const auto& in : r.inputs) evaluations += in.size();
+    char buf[240];
     std::snprintf(buf, sizeof buf,
-                  "evalfis at 101 points: %.1f CPU s for %zu x %d inputs (%.1f ms each); %zu octave-cli processes, "
-                  "%.0f s wall in all (with the 51-point check and start-up)",
-                  cpu, r.models.size(), n, 1000.0 * cpu / (static_cast<double>(r.models.size()) * n), procs, wall);
+                  "%s set: evalfis at 101 points: %.1f CPU s for %zu evaluations over %zu models (%.1f ms each); %zu "
+                  "octave-cli processes, %.0f s wall in all (with the 51-point check and start-up)",
+                  set == OracleSet::Stratified ? "stratified" : "full random", cpu, evaluations, r.models.size(),
+                  1000.0 * cpu / static_cast<double>(evaluations), procs, wall);
     r.timing = buf;
   }
   if (!r.why.empty()) r.models.clear();
@@ -287,11 +336,12 @@ OracleRun runOracle() {
 // `perModel` inputs of each model).
 void expectTrapzModeMatches(const OracleRun& r, int points, const std::vector<std::vector<double>>& octave, int perModel) {
   double worst = 0.0;
-  int compared = 0, nan = 0;
+  int compared = 0, nan = 0, sent = 0;
   const auto count = static_cast<std::size_t>(perModel);
   for (std::size_t m = 0; m < r.models.size(); ++m) {
     fis::Evaluator ev(trapz(r.models[m], points));
     ASSERT_EQ(octave[m].size(), std::min(count, r.inputs[m].size())) << "model " << m;
+    sent += static_cast<int>(octave[m].size());
     for (std::size_t i = 0; i < octave[m].size(); ++i) {
       const fis::Evaluation e = ev.evaluateDetailed(r.inputs[m][i]);
       const double oct = octave[m][i];
@@ -309,7 +359,7 @@ void expectTrapzModeMatches(const OracleRun& r, int points, const std::vector<st
   std::printf("[ oracle   ] centroid-sampled-trapz, %d points: %zu models, %d evaluations compared, %d NaN; "
               "max |engine - evalfis| = %.3g cm\n",
               points, r.models.size(), compared, nan, worst);
-  EXPECT_GT(compared, static_cast<int>(r.models.size()) * std::min(perModel, oracleInputs()) * 9 / 10);
+  EXPECT_GT(compared, sent * 9 / 10);
 }
 
 // The sampled modes are the discrete-sum and trapezoidal centroids of the
@@ -349,28 +399,39 @@ void expectSampledModesAreDiscreteCentroids(const OracleRun& r) {
   EXPECT_GT(worstAll, 1e-3);
 }
 
-}  // namespace
-
-// Every check against Octave in one test: ctest runs each test in its own
-// process, and the toolkit takes minutes for all inputs.
-TEST(OctaveOracle, EvalfisAgreesWithTheEngine) {
-  const OracleRun r = runOracle();
+// Every check against Octave in one run: ctest runs each test in its own
+// process, and the toolkit takes a while for all inputs.
+void checkAgainstOctave(OracleSet set) {
+  const OracleRun r = runOracle(set);
   if (r.skipped) GTEST_SKIP() << r.why;
   ASSERT_FALSE(r.models.empty()) << r.why;
   std::printf("[ oracle   ] %s\n", r.timing.c_str());
   {
     SCOPED_TRACE("centroid-sampled-trapz, 101 points");
-    expectTrapzModeMatches(r, kToolkitPoints, r.octave, oracleInputs());
+    expectTrapzModeMatches(r, kToolkitPoints, r.octave, static_cast<int>(r.inputs.front().size()));
   }
   {
     SCOPED_TRACE("centroid-sampled-trapz, 51 points");
-    expectTrapzModeMatches(r, kOtherPoints, r.octaveOther, kOtherInputs);
+    expectTrapzModeMatches(r, kOtherPoints, r.octaveOther, r.otherInputs);
   }
   {
     SCOPED_TRACE("centroid-sampled (MATLAB's formula)");
     expectSampledModesAreDiscreteCentroids(r);
   }
 }
+
+}  // namespace
+
+// The default: every model on its stratified set (about half a minute of CPU).
+TEST(OctaveOracle, EvalfisAgreesWithTheEngine) { checkAgainstOctave(OracleSet::Stratified); }
+
+// The full set, 1,000 random inputs per model (5-30 minutes): run with
+// STEPFIS_ORACLE_FULL=1 ctest --preset release -L oracle-full
+TEST(OctaveOracle, EvalfisAgreesWithTheEngineOnTheFullRandomSet) {
+  if (!fullOracleRequested()) GTEST_SKIP() << "the full oracle runs with STEPFIS_ORACLE_FULL=1 (ctest -L oracle-full)";
+  checkAgainstOctave(OracleSet::FullRandom);
+}
+
 
 TEST(OctaveOracle, ExportedTrapzModelsRoundTrip) {
   // The files Octave evaluated above read back into the same models, mode included.
