@@ -95,11 +95,11 @@ std::string usageExample(CVariant variant) {
 
 double errorBoundFraction(CVariant variant) noexcept {
   switch (variant) {
-    case CVariant::Exact: return 1e-4;
+    case CVariant::Exact: return 1e-4;  // float rounding only: the default model measures 3e-7
     case CVariant::Lut:
     case CVariant::Q15: break;
   }
-  return 0.02;
+  return 0.1;  // a tenth of the output range: a 2x2 table of the default model (19 %) is refused, 3x3 (9 %) passes
 }
 
 namespace {

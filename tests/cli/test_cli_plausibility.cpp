@@ -82,7 +82,7 @@ class CliPlausibility : public ::testing::Test {
 
 TEST_F(CliPlausibility, OneAbsurdSampleIsAnErrorWithItsLine) {
   const fs::path rec = copyScaled("design-60cm-1.5hz", 1.0, 1.0, 100, "1e20");
-  for (const std::string& cmd : {"inspect ", "steps "}) {
+  for (const std::string cmd : {"inspect ", "steps "}) {
     const CliRun r = runStepfis(cmd + quote(rec.string()));
     EXPECT_NE(r.code, 0) << cmd << r.out;
     EXPECT_TRUE(has(r.err, "design-60cm-1.5hz.csv:")) << r.err;
@@ -104,8 +104,9 @@ TEST_F(CliPlausibility, DegreesPerSecondDeclaredAsRadiansIsRefused) {
   const fs::path rec = copyScaled("free-course-1", 1.0, 1.0);
   // Declare the deg/s data as rad/s in the sidecar.
   std::string json = io::readTextFile(rec.string() + ".json");
-  const auto brace = json.find('{');
-  json.insert(brace + 1, "\"gyro_unit\": \"rad/s\", ");
+  const auto unit = json.find("\"deg/s\"");
+  ASSERT_NE(unit, std::string::npos);
+  json.replace(unit, 7, "\"rad/s\"");
   std::ofstream(rec.string() + ".json", std::ios::binary) << json;
   const CliRun r = runStepfis("steps " + quote(rec.string()));
   EXPECT_NE(r.code, 0) << r.out;
