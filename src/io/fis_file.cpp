@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -619,10 +620,9 @@ FisImport FisReader::build() {
     }
   }
   for (const auto& [key, entry] : sys.keys) {
-    static const char* known[] = {"Name", "Type", "Version", "NumInputs", "NumOutputs", "NumRules",
-                                  "AndMethod", "OrMethod", "ImpMethod", "AggMethod", "DefuzzMethod"};
-    if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return key == k; }) == std::end(known))
-      imp.unsupported.push_back("[System] " + printableExcerpt(key + "=" + entry.value) + " (unknown key)");
+    static const std::set<std::string> known = {"Name",       "Type",     "Version",  "NumInputs", "NumOutputs", "NumRules",
+                                                "AndMethod", "OrMethod", "ImpMethod", "AggMethod", "DefuzzMethod"};
+    if (!known.count(key)) imp.unsupported.push_back("[System] " + printableExcerpt(key + "=" + entry.value) + " (unknown key)");
   }
   const int nIn = count(sys, "System", "NumInputs");
   const int nOut = count(sys, "System", "NumOutputs");
