@@ -10,6 +10,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "io/output_paths.h"
 #include "io/recording_reader.h"
 #include "io/subject_profile.h"
 #include "subject/calibrate_recording.h"
@@ -61,6 +62,8 @@ int cmdCalibrate(const std::vector<std::string>& argv) {
   const bool dryRun = args.flag("dry-run");
 
   const io::Recording rec = io::readRecording(args.positionals()[1]);
+  io::refuseOutputsOverInputs(std::vector<std::filesystem::path>{profilePath},
+                              std::vector<std::filesystem::path>{rec.csvPath, rec.jsonPath});
   const subject::CalibrationTriad which = triad == "accel" ? subject::CalibrationTriad::Accel : subject::CalibrationTriad::Gyro;
   subject::checkCalibrationKind(rec, which);
 
@@ -78,6 +81,7 @@ int cmdCalibrate(const std::vector<std::string>& argv) {
   for (const auto& w : rec.warnings) std::fprintf(stderr, "stepfis calibrate: warning: %s: %s\n", w.where.c_str(), w.message.c_str());
 
   const subject::RecordingCalibration result = subject::calibrateRecording(rec, which);
+  for (const auto& w : result.warnings) std::fprintf(stderr, "stepfis calibrate: warning: %s\n", w.c_str());
   const signal::CalibrationFit& fit = result.fit;
   const double rate = result.sampleRateHz;
   const double reference = result.reference;

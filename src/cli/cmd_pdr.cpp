@@ -14,6 +14,7 @@
 #include "cli/subject_args.h"
 #include "io/atomic_file.h"
 #include "io/import/read_any.h"
+#include "io/output_paths.h"
 #include "io/recording_reader.h"
 #include "pdr/run_pdr.h"
 #include "signal/mounting.h"
@@ -96,6 +97,8 @@ int cmdPdr(const std::vector<std::string>& argv) {
   if (!who.profile) notes.push_back("no --profile: identity sensor calibration");
   options.pdr.gyroRangeDps = gyroRange;
 
+  std::vector<std::filesystem::path> inputs = {rec.csvPath, rec.jsonPath};
+  if (who.profile) inputs.push_back(who.profileFile);
   std::optional<pdr::StepLengthModel> model;
   if (lengthSource == "truth") {
     try {
@@ -112,6 +115,7 @@ int cmdPdr(const std::vector<std::string>& argv) {
     model = pdr::StepLengthModel::weinberg(k.value, label);
   } else {
     subject::ModelChoice m = subject::resolveModel(who);
+    if (!m.file.empty()) inputs.push_back(m.file);
     const std::string label = m.file.empty() ? "fuzzy: built-in paper-target-subject model" : "fuzzy: " + m.file.string();
     model = pdr::StepLengthModel::fuzzy(std::move(m.engine), label);
   }
@@ -122,7 +126,10 @@ int cmdPdr(const std::vector<std::string>& argv) {
     if (rec.info.trueSteps.empty()) throw UsageError("--bouts: the recording has no true_steps");
     bouts = pdr::referencedBouts(rec.info, r);
   }
-  if (auto out = args.get("out")) io::writeFileAtomically(*out, pdr::trackCsv(r));
+  if (auto out = args.get("out")) {
+    io::refuseOutputsOverInputs(std::vector<std::filesystem::path>{*out}, inputs);
+    io::writeFileAtomically(*out, pdr::trackCsv(r));
+  }
 
   if (r.mounting.lowConfidence())
     std::fprintf(stderr, "stepfis pdr: warning: %s\n", signal::lowMountingConfidenceWarning(*r.mounting.estimate).c_str());

@@ -13,6 +13,7 @@
 #include "fis/validation.h"
 #include "io/atomic_file.h"
 #include "io/model_file.h"
+#include "io/output_paths.h"
 #include "io/subject_profile.h"
 #include "tuning/table_report.h"
 #include "tuning/trial_loader.h"
@@ -76,7 +77,9 @@ int cmdReport(const std::vector<std::string>& argv) {
   if (!check.ok()) throw std::invalid_argument(modelPath + ": the model is invalid:\n" + check.summary());
   if (model.metadata.name.empty()) model.metadata.name = std::filesystem::path(modelPath).filename().string();
 
-  const std::vector<tuning::TrialData> trials = loadTuningTrials(who, args.positionals(), !args.flag("quiet"));
+  std::vector<std::filesystem::path> inputs = {profileFile, modelPath};
+  const std::vector<tuning::TrialData> trials = loadTuningTrials(who, args.positionals(), !args.flag("quiet"), inputs);
+  if (auto out = args.get("out")) io::refuseOutputsOverInputs(std::vector<std::filesystem::path>{*out}, inputs);
   const subject::Sourced<double> weinberg =
       subject::resolveWeinbergK(who, [&]() -> std::optional<double> {
         try {

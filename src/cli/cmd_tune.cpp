@@ -17,7 +17,10 @@
 #include "cli/subject_args.h"
 #include "cli/tuning_trials.h"
 #include "fis/paper_model.h"
+#include "io/atomic_file.h"
 #include "io/model_file.h"
+#include "io/output_paths.h"
+#include "io/recording_reader.h"
 #include "io/subject_profile.h"
 #include "tuning/algorithms.h"
 #include "tuning/cross_validation.h"
@@ -235,7 +238,11 @@ int cmdTune(const std::vector<std::string>& argv) {
 
   const subject::Subject who = subjectFromArgs(args);
   io::SubjectProfile profile = *who.profile;
+  const bool updateProfile = args.flag("update-profile");
+  std::vector<std::filesystem::path> inputs;
+  if (!updateProfile) inputs.push_back(profileFile);  // else it is an output, checked against the others
   subject::ModelChoice startChoice = subject::resolveModel(who);
+  if (!startChoice.file.empty()) inputs.push_back(startChoice.file);
   fis::Engine start = std::move(startChoice.engine);
   const std::string startName =
       startChoice.file.empty() ? std::string("built-in paper-structure model") : startChoice.file.string();
@@ -243,7 +250,11 @@ int cmdTune(const std::vector<std::string>& argv) {
     throw std::invalid_argument(startName + ": tuning needs a two-input (frequency, strength) model; this one has " +
                                 std::to_string(start.inputCount()) + " inputs");
 
-  const std::vector<tuning::TrialData> trials = loadTuningTrials(who, trialArgs, !quiet);
+  const std::vector<tuning::TrialData> trials = loadTuningTrials(who, trialArgs, !quiet, inputs);
+  std::vector<std::filesystem::path> outputs = {out};
+  if (auto r = args.get("report")) outputs.emplace_back(*r);
+  if (updateProfile) outputs.push_back(profileFile);
+  io::refuseOutputsOverInputs(outputs, inputs);
   int steps = 0;
   for (const auto& t : trials) steps += t.stepCount();
   if (!quiet) std::fprintf(stderr, "tuning %s on %zu trial(s), %d detected steps\n", startName.c_str(), trials.size(), steps);
@@ -299,13 +310,16 @@ int cmdTune(const std::vector<std::string>& argv) {
       report.notes.push_back("CV: leave-one-trial-out, each fold tuned with the same options on the other trials.");
   }
 
+  // Every output's text first, then all files or none.
   result.model.metadata.subject = profile.id;
-  io::saveModel(result.model, out);
-  if (auto r = args.get("report")) tuning::writeReport(report, *r, tuning::formatFromExtension(*r));
-  if (args.flag("update-profile")) {
+  io::OutputBatch batch;
+  batch.add(out, io::modelText(result.model, out));
+  if (auto r = args.get("report")) batch.add(*r, tuning::reportText(report, tuning::formatFromExtension(*r)));
+  if (updateProfile) {
     profile.weinbergK = weinberg.k;
-    io::saveProfile(profile, profileFile);
+    batch.add(profileFile, io::profileText(profile, profileFile));
   }
+  batch.commit();
   std::fputs(tuning::toMarkdown(report).c_str(), stdout);
   std::printf("\nwrote %s%s%s\n", out.string().c_str(), args.get("report") ? (" and " + *args.get("report")).c_str() : "",
               args.flag("update-profile") ? " and updated the profile's weinberg_k" : "");

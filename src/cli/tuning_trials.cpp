@@ -3,18 +3,22 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "io/recording_reader.h"
 #include "tuning/trial_loader.h"
 
 namespace stepfis::cli {
 
 std::vector<tuning::TrialData> loadTuningTrials(const subject::Subject& who, const std::vector<std::string>& explicitTrials,
-                                                bool verbose) {
+                                                bool verbose, std::vector<std::filesystem::path>& inputFiles) {
   const std::vector<std::filesystem::path> paths =
       explicitTrials.empty() ? tuning::profileTrials(*who.profile, who.profileFile) : tuning::expandTrialPaths(explicitTrials);
   tuning::LoadOptions options;
   options.subject = who;
   std::vector<tuning::TrialData> trials;
   for (const auto& p : paths) {
+    const io::RecordingPaths files = io::recordingPaths(p);
+    inputFiles.push_back(files.csv);
+    inputFiles.push_back(files.json);
     std::vector<std::string> warnings;
     trials.push_back(tuning::loadTrial(p, options, &warnings));
     if (verbose)

@@ -2,6 +2,7 @@
 // The walks `tune` and `report` run on: the profile's trials, or the
 // recordings and folders given on the command line.
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,9 @@
 namespace stepfis::cli {
 
 // `who` must have a profile. Warnings of the chain go to stderr when verbose.
+// The trials' .csv and .json files are appended to inputFiles (outputs must not replace them).
 [[nodiscard]] std::vector<tuning::TrialData> loadTuningTrials(const subject::Subject& who,
-                                                              const std::vector<std::string>& explicitTrials, bool verbose);
+                                                              const std::vector<std::string>& explicitTrials, bool verbose,
+                                                              std::vector<std::filesystem::path>& inputFiles);
 
 }  // namespace stepfis::cli

@@ -4,6 +4,7 @@
 stepfis_add_library(stepfis_io SOURCES
   io_error.cpp
   atomic_file.cpp
+  output_paths.cpp
   json_fields.cpp
   recording_kind.cpp
   recording_reader.cpp

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "signal/plausibility.h"
 #include "subject/resolve.h"
 
 namespace stepfis::subject {
@@ -21,6 +22,7 @@ RecordingCalibration calibrateRecording(const io::Recording& rec, CalibrationTri
   checkCalibrationKind(rec, triad);
   RecordingCalibration out;
   out.sampleRateHz = resolveSampleRate(rec).value;
+  out.warnings = checkRecordingUnits(rec, out.sampleRateHz);
   try {
     if (accel) {
       out.fit = signal::calibrateAccelerometer(rec.samples, out.sampleRateHz);
@@ -33,6 +35,10 @@ RecordingCalibration calibrateRecording(const io::Recording& rec, CalibrationTri
   } catch (const signal::CalibrationError& e) {
     throw std::runtime_error(rec.csvPath.string() + ": " + e.what());
   }
+  const signal::SensorTriad which = accel ? signal::SensorTriad::Accel : signal::SensorTriad::Gyro;
+  for (const auto& issue : signal::checkCalibrationPlausibility(out.fit.calibration, which))
+    if (issue.severity == signal::Severity::Error)
+      throw std::runtime_error(rec.csvPath.string() + ": refusing this calibration: " + issue.message);
   return out;
 }
 

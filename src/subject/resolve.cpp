@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "signal/calibration_model.h"
+#include "signal/plausibility.h"
 #include "signal/resample.h"
 #include "signal/sample_rate.h"
 
@@ -92,6 +93,19 @@ signal::Mounting resolveMounting(const io::Recording& recording, const Subject& 
   return {r, MountingSource::Estimated, std::move(e)};
 }
 
+std::vector<std::string> checkRecordingUnits(const io::Recording& recording, double rateHz) {
+  const signal::DeclaredUnits declared{
+      recording.info.accelUnit == "m/s^2" ? signal::AccelUnit::MetersPerSecond2 : signal::AccelUnit::G,
+      recording.info.gyroUnit == "rad/s" ? signal::GyroUnit::RadiansPerSecond : signal::GyroUnit::DegreesPerSecond};
+  std::vector<std::string> warnings;
+  for (const auto& issue : signal::checkUnitPlausibility(recording.samples, rateHz, declared)) {
+    if (issue.severity == signal::Severity::Error)
+      throw SubjectError(SubjectError::Kind::ImplausibleUnits, recording.stem() + ": " + issue.message);
+    warnings.push_back(recording.stem() + ": " + issue.message);
+  }
+  return warnings;
+}
+
 RecordingSetup resolveRecording(const io::Recording& recording, const Subject& subject) {
   if (!recording.hasGyroscope)
     throw SubjectError(SubjectError::Kind::NoGyroscope,
@@ -101,6 +115,7 @@ RecordingSetup resolveRecording(const io::Recording& recording, const Subject& s
   for (const auto& w : recording.warnings) r.warnings.push_back(w.where + ": " + w.message);
   r.calibration = resolveCalibration(subject);
   chooseChainRate(recording, r);
+  for (auto& w : checkRecordingUnits(recording, r.measuredRateHz)) r.warnings.push_back(std::move(w));
   r.mounting = resolveMounting(recording, subject, r.samples(recording), r.calibration.value, r.sampleRateHz.value);
   addMountingWarnings(recording, r.mounting, r.warnings);
   return r;

@@ -32,6 +32,7 @@ struct SubjectError : std::invalid_argument {
     TooFewSamples,      // too short to estimate a mounting or detect steps
     CalibrationRecording,  // poses or rotations, no gait: nothing to detect
     NoGyroscope,        // an accelerometer-only recording: the attitude filter needs a gyroscope
+    ImplausibleUnits,   // the numbers cannot be in the units the sidecar declares (9.8 g at rest, ...)
   };
   SubjectError(Kind k, const std::string& message) : std::invalid_argument(message), kind(k) {}
   Kind kind;
@@ -60,6 +61,12 @@ struct RecordingSetup {
 [[nodiscard]] signal::Mounting resolveMounting(const io::Recording& recording, const Subject& subject,
                                                std::span<const signal::ImuSample> samples,
                                                const signal::SensorCalibration& calibration, double rateHz);
+
+// The unit plausibility checks (signal/plausibility.h) on a recording's raw
+// samples at rateHz: an error throws SubjectError (ImplausibleUnits) naming the
+// recording; warnings come back as text. Run by resolveRecording and by
+// calibrateRecording.
+[[nodiscard]] std::vector<std::string> checkRecordingUnits(const io::Recording& recording, double rateHz);
 
 // All three, and the warnings so far. Throws SubjectError.
 [[nodiscard]] RecordingSetup resolveRecording(const io::Recording& recording, const Subject& subject);
