@@ -3,7 +3,9 @@
 // report with leave-one-trial-out cross-validated figures.
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <climits>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -22,6 +24,7 @@
 #include "tuning/recommended_options.h"
 #include "tuning/table_report.h"
 #include "tuning/trial_loader.h"
+#include "tuning/tune_options_check.h"
 #include "tuning/tuner.h"
 #include "tuning/weinberg.h"
 
@@ -60,8 +63,7 @@ constexpr const char* kTuneHelp =
     "  --fixed-feet       move only the peaks (terms stay a Ruspini partition)\n"
     "  --min-width F      minimum spacing of neighbouring peaks, fraction of the range (0.02)\n"
     "  --recommended      the options recommended for design walks (docs/tuning.md):\n"
-    "                     --rules --monotone --pull 5 --smoothness 3 --transient-weight 0.36\n"
-    "                     --ensemble 8; options given beside it override its values\n"
+    "{recommended}; options given beside it override its values\n"
     "                     (--starts N replaces its ensemble)\n"
     "  --rules            also search the rule consequents (alternating with NLopt)\n"
     "  --monotone         rule search keeps length non-decreasing in strength and\n"
@@ -134,6 +136,34 @@ struct ScopedInterrupt {
   void (*previous)(int) = SIG_DFL;
 };
 
+// recommendedOptions() as command-line options, indented under --recommended.
+std::string recommendedHelpLines() {
+  constexpr std::size_t kIndent = 21;
+  constexpr std::size_t kWidth = 88;
+  const std::string words = tuning::joinSettings(tuning::recommendedSettings(), tuning::cliOptionName, " ");
+  std::string out(kIndent, ' ');
+  std::size_t lineStart = 0;
+  std::stringstream ss(words);
+  std::string word;
+  bool first = true;
+  while (ss >> word) {
+    // An option and its value stay on one line.
+    const bool value = word.rfind("--", 0) != 0;
+    if (!first && !value && out.size() - lineStart + 1 + word.size() > kWidth) {
+      out += "\n" + std::string(kIndent, ' ');
+      lineStart = out.size() - kIndent;
+    } else if (!first) {
+      out += ' ';
+    }
+    out += word;
+    first = false;
+  }
+  return out;
+}
+
+// Out-of-range values stay out of range (validateTuneOptions reports them).
+int clampToInt(long n) { return static_cast<int>(std::clamp<long>(n, INT_MIN, INT_MAX)); }
+
 void parseFree(const std::string& text, tuning::ParameterMapOptions& map) {
   map.freeInputs = {false, false};
   map.freeOutput = false;
@@ -175,7 +205,10 @@ int cmdTune(const std::vector<std::string>& argv) {
                    "min-width", "huber", "pull", "transient-weight", "smoothness", "starts", "ensemble"},
                   {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended"});
   if (args.help()) {
-    std::fputs(kTuneHelp, stdout);
+    std::string help = kTuneHelp;
+    const std::string marker = "{recommended}";
+    help.replace(help.find(marker), marker.size(), recommendedHelpLines());
+    std::fputs(help.c_str(), stdout);
     std::printf("\nalgorithms:\n");
     for (const auto& a : tuning::availableAlgorithms())
       std::printf("  %-14.*s %.*s\n", static_cast<int>(a.name.size()), a.name.data(), static_cast<int>(a.description.size()),
@@ -199,53 +232,25 @@ int cmdTune(const std::vector<std::string>& argv) {
       throw UsageError(std::string("--algorithm: ") + e.what());
     }
   }
-  if (auto n = args.optionalInteger("max-evals")) {
-    if (*n <= 0) throw UsageError("--max-evals must be > 0");
-    options.maxEvaluations = *n;
-  }
-  if (auto t = args.optionalNumber("max-time")) {
-    if (!(std::isfinite(*t) && *t > 0)) throw UsageError("--max-time must be a number of seconds > 0");
-    options.maxTimeS = *t;
-  }
-  if (auto s = args.optionalInteger("seed")) {
-    if (*s < 0) throw UsageError("--seed must be >= 0");
-    options.seed = static_cast<unsigned>(*s);
-  }
+  if (auto n = args.optionalInteger("max-evals")) options.maxEvaluations = *n;
+  if (auto t = args.optionalNumber("max-time")) options.maxTimeS = *t;
+  // A negative seed becomes UINT_MAX, above kSeedLimits, and is reported as out of range.
+  if (auto s = args.optionalInteger("seed")) options.seed = static_cast<unsigned>(std::clamp<long>(*s, -1, UINT_MAX));
   if (auto f = args.get("free")) parseFree(*f, options.map);
   options.map.freeFeet = !args.flag("fixed-feet");
-  if (auto w = args.optionalNumber("min-width")) {
-    if (!(std::isfinite(*w) && *w >= 0 && *w < 0.5)) throw UsageError("--min-width must be in [0, 0.5)");
-    options.map.minWidth = *w;
-  }
-  if (auto h = args.optionalNumber("huber")) {
-    if (!(std::isfinite(*h) && *h > 0)) throw UsageError("--huber must be a number of cm > 0");
-    options.objective.huberDeltaCm = *h;
-  }
-  if (auto p = args.optionalNumber("pull")) {
-    if (!(std::isfinite(*p) && *p >= 0)) throw UsageError("--pull must be a number >= 0");
-    options.objective.pullWeight = *p;
-  }
-  if (auto w = args.optionalNumber("transient-weight")) {
-    if (!(std::isfinite(*w) && *w >= 0 && *w <= 1)) throw UsageError("--transient-weight must be a number in [0, 1]");
-    options.objective.transientWeight = *w;
-  }
-  if (auto m = args.optionalNumber("smoothness")) {
-    if (!(std::isfinite(*m) && *m >= 0)) throw UsageError("--smoothness must be a number >= 0");
-    options.objective.smoothnessWeight = *m;
-  }
+  if (auto w = args.optionalNumber("min-width")) options.map.minWidth = *w;
+  if (auto h = args.optionalNumber("huber")) options.objective.huberDeltaCm = *h;
+  if (auto p = args.optionalNumber("pull")) options.objective.pullWeight = *p;
+  if (auto w = args.optionalNumber("transient-weight")) options.objective.transientWeight = *w;
+  if (auto m = args.optionalNumber("smoothness")) options.objective.smoothnessWeight = *m;
   if (auto n = args.optionalInteger("starts")) {
-    if (*n < 1 || *n > 1000) throw UsageError("--starts must be an integer in [1, 1000]");
-    options.starts = static_cast<int>(*n);
+    options.starts = clampToInt(*n);
     if (options.starts > 1) options.ensemble = 1;  // replaces --recommended's ensemble (an explicit --ensemble is checked below)
   }
-  if (auto n = args.optionalInteger("ensemble")) {
-    if (*n < 1 || *n > 100) throw UsageError("--ensemble must be an integer in [1, 100]");
-    options.ensemble = static_cast<int>(*n);
-  }
-  if (options.ensemble > 1 && options.starts > 1) throw UsageError("--ensemble and --starts do not combine: give one");
+  if (auto n = args.optionalInteger("ensemble")) options.ensemble = clampToInt(*n);
   if (args.flag("rules")) options.searchRules = true;
   if (args.flag("monotone")) options.monotone = true;
-  if (options.monotone && !options.searchRules) throw UsageError("--monotone constrains the rule search: give --rules too");
+  if (const auto problem = tuning::validateTuneOptions(options)) throw UsageError(problem->message);
   const bool quiet = args.flag("quiet");
 
   io::SubjectProfile profile = io::loadProfile(profileFile);

@@ -11,6 +11,7 @@ target_sources(stepfis_core PRIVATE
   trial_data.cpp
   trial_estimate.cpp
   trial_loader.cpp
+  tune_options_check.cpp
   tuner.cpp
   weinberg.cpp
 )

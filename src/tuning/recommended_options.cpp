@@ -1,5 +1,8 @@
 #include "tuning/recommended_options.h"
 
+#include <cstdio>
+#include <optional>
+
 namespace stepfis::tuning {
 
 TuneOptions recommendedOptions() {
@@ -16,6 +19,69 @@ TuneOptions recommendedOptions() {
   // hardly does (docs/tuning.md, "Ensemble").
   o.ensemble = 8;
   return o;
+}
+
+namespace {
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// A field's value as the settings write it; nullopt for a switch that is off.
+std::optional<std::string> valueText(const TuneOptions& o, TuneOptionField field) {
+  using F = TuneOptionField;
+  switch (field) {
+    case F::Algorithm: return o.algorithm;
+    case F::MaxEvaluations: return std::to_string(o.maxEvaluations);
+    case F::MaxTime: return number(o.maxTimeS);
+    case F::Seed: return std::to_string(o.seed);
+    case F::MinWidth: return number(o.map.minWidth);
+    case F::HuberDelta:
+      if (!o.objective.huberDeltaCm) return std::nullopt;
+      return number(*o.objective.huberDeltaCm);
+    case F::Pull: return number(o.objective.pullWeight);
+    case F::TransientWeight: return number(o.objective.transientWeight);
+    case F::Smoothness: return number(o.objective.smoothnessWeight);
+    case F::SearchRules: return o.searchRules ? std::optional<std::string>("") : std::nullopt;
+    case F::Monotone: return o.monotone ? std::optional<std::string>("") : std::nullopt;
+    case F::Rounds: return std::to_string(o.rounds);
+    case F::Starts: return std::to_string(o.starts);
+    case F::StartSpread: return number(o.startSpread);
+    case F::Ensemble: return std::to_string(o.ensemble);
+    case F::MemberSpread: return number(o.memberSpread);
+    case F::DistillGrid: return std::to_string(o.distillGrid);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<OptionSetting> recommendedSettings() {
+  using F = TuneOptionField;
+  // The order a reader meets them in: the rule search, then the objective, then the runs.
+  constexpr F kOrder[] = {F::SearchRules, F::Monotone, F::HuberDelta, F::Pull,      F::Smoothness, F::TransientWeight,
+                          F::Ensemble,    F::Starts,   F::Algorithm,  F::MinWidth,  F::MaxEvaluations, F::MaxTime,
+                          F::Seed,        F::Rounds,   F::StartSpread, F::MemberSpread, F::DistillGrid};
+  const TuneOptions defaults;
+  const TuneOptions recommended = recommendedOptions();
+  std::vector<OptionSetting> out;
+  for (const F field : kOrder) {
+    const auto value = valueText(recommended, field);
+    if (value && value != valueText(defaults, field)) out.push_back({field, *value});
+  }
+  return out;
+}
+
+std::string joinSettings(const std::vector<OptionSetting>& settings, const TuneOptionNamer& name, const std::string& separator) {
+  std::string out;
+  for (const OptionSetting& s : settings) {
+    if (!out.empty()) out += separator;
+    out += name(s.field);
+    if (!s.value.empty()) out += " " + s.value;
+  }
+  return out;
 }
 
 }  // namespace stepfis::tuning

@@ -18,6 +18,7 @@
 #include "fis/rule_table.h"
 #include "fis/validation.h"
 #include "tuning/algorithms.h"
+#include "tuning/tune_options_check.h"
 
 namespace stepfis::tuning {
 
@@ -356,18 +357,8 @@ Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, cons
 
 TuneResult tune(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
                 ProgressSink& progress) {
-  (void)findAlgorithm(options.algorithm);  // a clear error before any work
-  if (options.maxEvaluations <= 0) throw std::invalid_argument("the evaluation limit must be > 0");
-  if (options.maxTimeS < 0.0 || !std::isfinite(options.maxTimeS)) throw std::invalid_argument("the time limit must be >= 0 s");
-  if (options.rounds < 1) throw std::invalid_argument("rounds must be >= 1");
-  if (options.starts < 1) throw std::invalid_argument("starts must be >= 1");
-  if (!(options.startSpread >= 0.0 && options.startSpread <= 1.0)) throw std::invalid_argument("the start spread must be in [0, 1]");
-  if (options.ensemble < 1) throw std::invalid_argument("the ensemble size must be >= 1");
-  if (options.ensemble > 1 && options.starts > 1)
-    throw std::invalid_argument("an ensemble and multi-start do not combine: choose ensemble > 1 or starts > 1");
-  if (!(options.memberSpread >= 0.0 && options.memberSpread <= 1.0)) throw std::invalid_argument("the member spread must be in [0, 1]");
-  if (options.ensemble > 1 && (options.distillGrid < 3 || options.distillGrid > 200))
-    throw std::invalid_argument("the ensemble's grid must have 3 to 200 points a side, got " + std::to_string(options.distillGrid));
+  // A clear error before any work.
+  if (const auto problem = validateTuneOptions(options, tuneOptionName)) throw std::invalid_argument(problem->message);
   if (trials.empty()) throw TrainingDataError("no trials to tune on");
   const fis::ValidationReport report = fis::validate(start);
   if (!report.ok()) throw std::invalid_argument("the starting model is invalid:\n" + report.summary());
