@@ -7,7 +7,7 @@
 
 #include <filesystem>
 
-#include "app/model_document.h"
+#include "document/model_document.h"
 #include "fis/paper_model.h"
 #include "io/model_file.h"
 #include "models/rule_table_model.h"

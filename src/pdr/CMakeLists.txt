@@ -1,5 +1,5 @@
 # Sources of src/pdr are added here with target_sources(stepfis_core PRIVATE ...).
-# Heading and dead reckoning (helper H).
+# Heading and dead reckoning.
 target_sources(stepfis_core PRIVATE
   heading.cpp
   gyro_bias.cpp

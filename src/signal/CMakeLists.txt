@@ -3,7 +3,7 @@ target_sources(stepfis_core PRIVATE
   mounting.cpp
   mounting_estimate.cpp
 )
-# The step-detection chain and the sensor calibration (helper C).
+# The step-detection chain and the sensor calibration.
 target_sources(stepfis_core PRIVATE
   calibration_model.cpp
   calibration_fit.cpp

@@ -2,7 +2,7 @@
 // A synthetic subject for tests and benchmarks: marker trials at the paper's
 // design grid (30/60/90 cm x 1/1.5/2/2.5 Hz), whose step features follow a
 // smooth made-up gait law with noise and slower first steps. It is not a gait
-// model (helper D's simulator is); it only gives the tuner data of the right
+// model (src/sim is); it only gives the tuner data of the right
 // shape and size, with a known answer.
 
 #include <vector>

@@ -255,7 +255,7 @@ TEST(CExport, VertexGridHasANodeOnEveryTermVertexAndTheHeaderHoldsTheNodes) {
   for (std::size_t k = 0; k < 33; ++k) EXPECT_DOUBLE_EQ(g.strength[k], 2.0 + 23.0 * static_cast<double>(k) / 32.0);
 }
 
-// Issue 5's target for the default grid: 0.5 cm at 33x33. Sampled values on
+// The target for the default grid: 0.5 cm at 33x33. Sampled values on
 // vertex-aligned nodes gave 1.57 cm (uniform: 1.59); what meets it is the
 // node placement by equidistribution and the minimax-fitted values (see
 // lut_nodes.h). The compiled headers are checked against the figure they

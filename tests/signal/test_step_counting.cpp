@@ -201,7 +201,7 @@ TEST(StepCountingDemoSubject, SimulatedTrialsWithinOneStep) {
   const double accuracy = 100.0 * (reference - miscounted) / reference;
   std::printf("  demo subject: %d steps miscounted of %d (%.2f %% counted right) in %d trials\n", miscounted,
               reference, accuracy, trialsCounted);
-  // Issue #3 / paper Table 4: at least 99.5 %, no trial off by more than one
+  // The paper (Table 4): at least 99.5 %, no trial off by more than one
   // (measured: every trial exact, 1016 of 1016; the paper's chain, without
   // splitting, 988).
   EXPECT_GE(accuracy, 99.5);

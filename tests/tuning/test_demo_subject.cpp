@@ -1,4 +1,4 @@
-// The demo subject (helper D's simulated recordings): tuned on its design
+// The demo subject (simulated recordings, src/sim): tuned on its design
 // trials, evaluated on the 50-step validation walks it never saw, against the
 // paper's Table 4 figures. Skips when the recordings are not there.
 #include <gtest/gtest.h>

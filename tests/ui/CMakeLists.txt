@@ -3,9 +3,11 @@
 # tables are plain widgets and are tested for real.
 find_package(Qt6 REQUIRED COMPONENTS Test)
 
+# stepfis_add_qttest(name LIBS <ui libraries> SOURCES <files>)
 function(stepfis_add_qttest name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE stepfis_ui stepfis_warnings Qt6::Test)
+  cmake_parse_arguments(T "" "" "LIBS;SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} stepfis_warnings Qt6::Test)
   target_compile_definitions(${name} PRIVATE STEPFIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   add_test(NAME ${name} COMMAND ${name})
@@ -13,17 +15,22 @@ function(stepfis_add_qttest name)
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;STEPFIS_NO_GL=1")
 endfunction()
 
-stepfis_add_qttest(test_ui_models test_ui_models.cpp)
-stepfis_add_qttest(test_workbench test_workbench.cpp)
-stepfis_add_qttest(test_subject test_subject.cpp)
+# The item models on a document, without any window.
+stepfis_add_qttest(test_ui_models LIBS stepfis_ui_models SOURCES test_ui_models.cpp)
+stepfis_add_qttest(test_workbench LIBS stepfis_ui_app SOURCES test_workbench.cpp)
+stepfis_add_qttest(test_subject LIBS stepfis_ui_app SOURCES test_subject.cpp)
 # Steps on the model views, calibration residuals (compared with the stepfis CLI).
-stepfis_add_qttest(test_model_steps test_model_steps.cpp)
+stepfis_add_qttest(test_model_steps LIBS stepfis_ui_app SOURCES test_model_steps.cpp)
 target_compile_definitions(test_model_steps PRIVATE STEPFIS_CLI="$<TARGET_FILE:stepfis>")
 add_dependencies(test_model_steps stepfis)
 # The Compare and Trajectory tabs (the track's end compared with `stepfis pdr --json`).
-stepfis_add_qttest(test_compare_trajectory test_compare_trajectory.cpp)
+stepfis_add_qttest(test_compare_trajectory LIBS stepfis_ui_app SOURCES test_compare_trajectory.cpp)
 target_compile_definitions(test_compare_trajectory PRIVATE STEPFIS_CLI="$<TARGET_FILE:stepfis>")
 add_dependencies(test_compare_trajectory stepfis)
+
+# No ui folder includes a layer above it (document < models < views < app).
+add_test(NAME ui_layers COMMAND ${CMAKE_COMMAND} -DUI_DIR=${PROJECT_SOURCE_DIR}/ui -P ${CMAKE_CURRENT_SOURCE_DIR}/check_ui_layers.cmake)
+set_tests_properties(ui_layers PROPERTIES LABELS gui)
 
 # The real window with the OpenGL 3-D surface, rendered once to a PNG under a
 # virtual X server (only where xvfb-run exists).

@@ -1,4 +1,4 @@
-// The Compare tab (issue 7) and the Trajectory tab (issue 8) driven through
+// The Compare tab and the Trajectory tab driven through
 // the real window: identical models compare to 0 everywhere, a loaded model B
 // differs by what an independent evaluation says, editing A into B brings the
 // difference back to 0, a failed load changes nothing, an applied tuning
@@ -26,10 +26,8 @@
 
 #include "app/main_window.h"
 #include "app/message_sink.h"
-#include "scripted_sink.h"
-#include "workbench_fixture.h"
-#include "app/model_document.h"
-#include "app/subject_session.h"
+#include "document/model_document.h"
+#include "document/subject_session.h"
 #include "fis/evaluator.h"
 #include "fis/paper_model.h"
 #include "io/atomic_file.h"
@@ -39,6 +37,7 @@
 #include "models/table4_model.h"
 #include "models/trajectory_model.h"
 #include "models/true_path.h"
+#include "scripted_sink.h"
 #include "signal/sensor_calibration.h"
 #include "tuning/table_report.h"
 #include "views/compare_difference_map.h"
@@ -49,6 +48,7 @@
 #include "views/time_series_chart.h"
 #include "views/trajectory_view.h"
 #include "views/tuning_panel.h"
+#include "workbench_fixture.h"
 
 using namespace stepfis;
 using namespace stepfis::ui;

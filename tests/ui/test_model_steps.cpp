@@ -1,4 +1,4 @@
-// Issue 7 (live fit on the model views, calibration in the subject panel),
+// The live fit on the model views and the calibration in the subject panel,
 // driven through the real widgets offscreen:
 // - the demo subject's steps on the surface panel's heat map (one point per
 //   detected step, coloured by fuzzy - truth as an independent evaluation
@@ -33,16 +33,15 @@
 
 #include "app/main_window.h"
 #include "app/message_sink.h"
-#include "gap_probe.h"
-#include "scripted_sink.h"
-#include "workbench_fixture.h"
-#include "app/model_document.h"
-#include "app/subject_session.h"
+#include "document/model_document.h"
+#include "document/subject_session.h"
 #include "fis/evaluator.h"
+#include "gap_probe.h"
 #include "io/model_file.h"
 #include "io/subject_profile.h"
-#include "tuning/trial_data.h"
 #include "models/step_points.h"
+#include "scripted_sink.h"
+#include "tuning/trial_data.h"
 #include "views/calibration_panel.h"
 #include "views/heat_map_view.h"
 #include "views/live_fit_panel.h"
@@ -53,6 +52,7 @@
 #include "views/surface_3d_view.h"
 #include "views/surface_panel.h"
 #include "views/variable_editor.h"
+#include "workbench_fixture.h"
 
 using namespace stepfis;
 using namespace stepfis::ui;

@@ -1,10 +1,11 @@
-// Workbench part 2 driven like a user: the demo subject opened (the live
+// The subject side of the workbench driven like a user: the demo subject opened (the live
 // table must show what `stepfis report` prints), recordings dropped on the
 // subject panel (a malformed one changes nothing), F5, the recording view,
 // a tuning run to completion, a cancelled one, apply + undo, and a C header
 // exported from the panel and compiled with gcc -std=c99.
 // Offscreen (QT_QPA_PLATFORM=offscreen, STEPFIS_NO_GL=1).
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDropEvent>
 #include <QElapsedTimer>
@@ -32,18 +33,18 @@
 
 #include "app/main_window.h"
 #include "app/message_sink.h"
+#include "document/model_document.h"
+#include "document/subject_session.h"
 #include "gap_probe.h"
-#include "scripted_sink.h"
-#include "workbench_fixture.h"
-#include "app/model_document.h"
-#include "app/subject_session.h"
 #include "io/model_file.h"
 #include "io/recording_reader.h"
 #include "io/subject_profile.h"
+#include "scripted_sink.h"
 #include "signal/sensor_calibration.h"
 #include "tuning/recommended_options.h"
 #include "tuning/table_report.h"
 #include "tuning/trial_loader.h"
+#include "tuning/tune_options_check.h"
 #include "tuning/weinberg.h"
 #include "views/export_panel.h"
 #include "views/heat_map_view.h"
@@ -52,6 +53,7 @@
 #include "views/subject_panel.h"
 #include "views/time_series_chart.h"
 #include "views/tuning_panel.h"
+#include "workbench_fixture.h"
 
 using namespace stepfis;
 using namespace stepfis::ui;
@@ -560,6 +562,37 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(o.map.freeOutput, r.map.freeOutput);
     QCOMPARE(o.map.minWidth, r.map.minWidth);
     QCOMPARE(o.seed, r.seed);
+  }
+
+  void tuningPanelTakesItsLimitsAndChecksFromTheTuningOptions() {
+    TuningPanel* panel = window_->tuningPanel();
+    auto* starts = panel->findChild<QSpinBox*>(QStringLiteral("starts"));
+    auto* ensemble = panel->findChild<QSpinBox*>(QStringLiteral("ensemble"));
+    auto* minWidth = panel->findChild<QDoubleSpinBox*>(QStringLiteral("minWidth"));
+    auto* rules = panel->findChild<QCheckBox*>(QStringLiteral("rules"));
+    auto* monotone = panel->findChild<QCheckBox*>(QStringLiteral("monotone"));
+    auto* recommended = panel->findChild<QPushButton*>(QStringLiteral("recommended"));
+    QVERIFY(starts && ensemble && minWidth && rules && monotone && recommended);
+    QCOMPARE(starts->maximum(), static_cast<int>(tuning::kStartsLimits.max));
+    QCOMPARE(ensemble->maximum(), static_cast<int>(tuning::kEnsembleLimits.max));
+    // The excluded end of [0, 0.5) is one step of the box's last decimal inside.
+    QVERIFY(minWidth->maximum() < tuning::kMinWidthLimits.max);
+    QVERIFY(tuning::withinLimits(minWidth->maximum(), tuning::kMinWidthLimits));
+    QVERIFY(minWidth->maximum() > 0.49);
+    // The Recommended tooltip lists what recommendedOptions() sets.
+    for (const tuning::OptionSetting& s : tuning::recommendedSettings())
+      QVERIFY2(recommended->toolTip().contains(QString::fromStdString(tuning::tuneOptionName(s.field))),
+               qPrintable(recommended->toolTip()));
+    QVERIFY(recommended->toolTip().contains(QStringLiteral("pull 5")));
+    // Options that do not combine are refused before a run, naming the panel's labels.
+    openDemo();
+    rules->setChecked(false);
+    monotone->setChecked(true);
+    QVERIFY(!panel->startTuning());
+    QVERIFY(!panel->isRunning());
+    const QString status = panel->statusLabel()->text();
+    QVERIFY2(status.contains(TuningPanel::fieldLabel(tuning::TuneOptionField::Monotone)), qPrintable(status));
+    QVERIFY2(status.contains(TuningPanel::fieldLabel(tuning::TuneOptionField::SearchRules)), qPrintable(status));
   }
 
   void ensembleRunShowsItsMembersAndTheirMedian() {

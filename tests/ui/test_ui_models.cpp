@@ -6,7 +6,7 @@
 #include <QtTest>
 #include <cmath>
 
-#include "app/model_document.h"
+#include "document/model_document.h"
 #include "fis/evaluator.h"
 #include "fis/paper_model.h"
 #include "models/rule_table_model.h"

@@ -3,7 +3,9 @@
 // unsupported feature, closing with unsaved changes, crash recovery.
 // Runs on the offscreen platform; questions go to a scripted MessageSink.
 
+#include <QAction>
 #include <QElapsedTimer>
+#include <QMenu>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -12,10 +14,12 @@
 #include <cmath>
 #include <vector>
 
-#include "app/autosave.h"
 #include "app/main_window.h"
 #include "app/message_sink.h"
-#include "app/model_document.h"
+#include "app/panel_table.h"
+#include "app/startup.h"
+#include "document/autosave.h"
+#include "document/model_document.h"
 #include "fis/paper_model.h"
 #include "io/atomic_file.h"
 #include "io/model_file.h"
@@ -450,6 +454,63 @@ class TestWorkbench : public QObject {
     int fired = 0;
     for (double w : viewer->evaluation()->firing) fired += w > 0 ? 1 : 0;
     QVERIFY(fired >= 1 && fired <= 4);  // a Ruspini partition: at most 2 x 2 rules fire
+  }
+
+  // The panel table is the one list: every entry has a tab (in table order), a
+  // View menu entry with its shortcut, a line in the shortcut help and a
+  // --screenshot-panel name, and each of them shows that panel.
+  void everyPanelHasATabAMenuEntryAShortcutAndAName() {
+    const auto table = panelTable();
+    QCOMPARE(table.size(), static_cast<std::size_t>(Panel::Trajectory) + 1);  // every Panel is in it
+    QCOMPARE(window_->tabs()->count(), static_cast<int>(table.size()));
+    const QList<QAction*> actions = window_->viewMenu()->actions();
+    QTest::keyClick(window_.get(), Qt::Key_F1);
+    QCOMPARE(log_.infos.size(), 1);
+    const QString help = log_.infos.front();
+    QStringList names;
+    QList<QKeySequence> shortcuts;
+    for (std::size_t k = 0; k < table.size(); ++k) {
+      const PanelSpec& spec = table[k];
+      const QString name = QString::fromLatin1(spec.name);
+      QWidget* page = window_->panel(spec.id);
+      QVERIFY2(page != nullptr, qPrintable(name));
+      const int tab = static_cast<int>(k);
+      QCOMPARE(window_->tabs()->widget(tab), page);
+      QCOMPARE(window_->tabs()->tabText(tab), panelTitle(spec));
+      QVERIFY(window_->tabs()->tabToolTip(tab).contains(panelShortcutText(spec)));
+
+      const auto entry = std::find_if(actions.begin(), actions.end(), [&](QAction* a) { return a->text() == panelTitle(spec); });
+      QVERIFY2(entry != actions.end(), qPrintable(name));
+      const QKeySequence shortcut = (*entry)->shortcut();
+      QVERIFY2(!shortcut.isEmpty(), qPrintable(name));
+      QCOMPARE(shortcut, QKeySequence(spec.shortcut));
+      QVERIFY2(!shortcuts.contains(shortcut), qPrintable(name));
+      shortcuts << shortcut;
+      QVERIFY2(help.contains(panelShortcutText(spec) + QLatin1Char(' ') + panelPlainTitle(spec)), qPrintable(help));
+
+      QVERIFY(!name.isEmpty() && !names.contains(name));
+      names << name;
+      int exitCode = -1;
+      const auto options = parseStartupOptions(
+          {QStringLiteral("stepfis-workbench"), QStringLiteral("--screenshot-panel"), name}, exitCode);
+      QVERIFY2(options && options->screenshotPanel == spec.id, qPrintable(name));
+
+      // Each road shows the panel.
+      const Panel other = k == 0 ? table[1].id : table[0].id;
+      window_->showPanel(other);
+      (*entry)->trigger();
+      QCOMPARE(window_->tabs()->currentWidget(), page);
+      window_->showPanel(other);
+      QVERIFY(window_->showPanel(name));
+      QCOMPARE(window_->tabs()->currentWidget(), page);
+    }
+    QCOMPARE(panelNames(), names);
+    int exitCode = -1;
+    QVERIFY(!parseStartupOptions({QStringLiteral("stepfis-workbench"), QStringLiteral("--screenshot-panel"),
+                                  QStringLiteral("nosuch")},
+                                 exitCode));
+    QCOMPARE(exitCode, 2);
+    QVERIFY(!window_->showPanel(QStringLiteral("nosuch")));
   }
 
   void shortcutsAndScreenshot() {

@@ -16,10 +16,10 @@
 #include <vector>
 
 #include "app/main_window.h"
-#include "app/subject_session.h"
+#include "document/subject_session.h"
 #include "io/subject_profile.h"
-#include "tuning/trial_data.h"
 #include "scripted_sink.h"
+#include "tuning/trial_data.h"
 #include "views/live_fit_panel.h"
 
 namespace stepfis::ui::test {

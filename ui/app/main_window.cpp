@@ -19,23 +19,24 @@
 #include <QTableWidget>
 #include <algorithm>
 
-#include "app/autosave.h"
 #include "app/message_sink.h"
-#include "app/model_document.h"
+#include "app/panel_table.h"
+#include "document/autosave.h"
+#include "document/model_document.h"
+#include "document/subject_session.h"
 #include "fis/paper_model.h"
 #include "io/atomic_file.h"
 #include "io/fis_file.h"
 #include "io/io_error.h"
 #include "io/model_file.h"
-#include "app/subject_session.h"
 #include "views/compare_view.h"
 #include "views/export_panel.h"
 #include "views/live_fit_panel.h"
 #include "views/membership_editor.h"
 #include "views/recording_view.h"
-#include "views/subject_panel.h"
 #include "views/rule_table_view.h"
 #include "views/rule_viewer.h"
+#include "views/subject_panel.h"
 #include "views/surface_3d_view.h"
 #include "views/surface_panel.h"
 #include "views/trajectory_view.h"
@@ -62,83 +63,11 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
                            options.autosaveDirectory.isEmpty() ? Autosave::defaultDirectory() : options.autosaveDirectory,
                            options.autosaveIntervalMs, this);
 
+  session_ = new SubjectSession(this);
   tabs_ = new QTabWidget(this);
   tabs_->setDocumentMode(true);
-  membership_ = new MembershipEditor(doc_, tabs_);
-  rules_ = new RuleTableView(doc_, tabs_);
-  surface_ = new SurfacePanel(doc_, tabs_);
-  viewer_ = new RuleViewer(doc_, tabs_);
-  tabs_->addTab(membership_, tr("&Membership functions"));
-  tabs_->addTab(rules_, tr("&Rules"));
-  tabs_->addTab(surface_, tr("S&urface"));
-  tabs_->addTab(viewer_, tr("Rule &viewer"));
-  tabs_->setTabToolTip(0, tr("Drag vertices or type exact values (Ctrl+1)"));
-  tabs_->setTabToolTip(1, tr("The rule table (Ctrl+2)"));
-  tabs_->setTabToolTip(2, tr("Step length over frequency x strength (Ctrl+3)"));
-  tabs_->setTabToolTip(3, tr("Why the model answers what it answers at one point (Ctrl+4)"));
-
-  session_ = new SubjectSession(this);
-  surface_->setSession(session_);     // the subject's steps on the surface and heat map
-  membership_->setSession(session_);  // and along the membership charts' axes
-  subject_ = new SubjectPanel(session_, tabs_);
-  recording_ = new RecordingView(doc_, session_, tabs_);
-  liveFit_ = new LiveFitPanel(doc_, session_, tabs_);
-  tabs_->addTab(subject_, tr("Su&bject"));
-  tabs_->addTab(recording_, tr("Re&cording"));
-  tabs_->addTab(liveFit_, tr("&Live fit"));
-  tabs_->setTabToolTip(4, tr("The subject's profile and recordings (Ctrl+5)"));
-  tabs_->setTabToolTip(5, tr("One recording's signals and steps (Ctrl+6)"));
-  tabs_->setTabToolTip(6, tr("Table 4 for the subject's walks, live (Ctrl+7)"));
-  tuning_ = new TuningPanel(doc_, session_, tabs_);
-  export_ = new ExportPanel(doc_, tabs_);
-  tabs_->addTab(tuning_, tr("&Tuning"));
-  tabs_->addTab(export_, tr("E&xport C"));
-  tabs_->setTabToolTip(7, tr("Tune the model on the subject's walks (Ctrl+8)"));
-  tabs_->setTabToolTip(8, tr("The model as a C99 header for firmware (Ctrl+9)"));
-  compare_ = new CompareView(doc_, session_, tabs_);
-  trajectory_ = new TrajectoryView(doc_, session_, tabs_);
-  tabs_->setTabToolTip(tabs_->addTab(compare_, tr("C&ompare")), tr("Two models side by side: surfaces, B - A, Table 4 (Ctrl+0)"));
-  tabs_->setTabToolTip(tabs_->addTab(trajectory_, tr("Tr&ajectory")),
-                       tr("The PDR track of a walk under the current model (Ctrl+T)"));
-  connect(compare_, &CompareView::loadRequested, this, [this] {
-    const QString path = sink_->openFileName(this, tr("Load model B"), tr("Models (*.json *.fis);;All files (*)"));
-    if (path.isEmpty()) return;
-    QString error;
-    if (!compare_->loadModelB(path, &error))
-      sink_->error(this, tr("Cannot load model B"), tr("%1 could not be opened:\n%2").arg(QDir::toNativeSeparators(path), error));
-  });
-  // The trajectory follows the recording chosen in the subject panel and the recording view.
-  connect(subject_, &SubjectPanel::recordingActivated, trajectory_, &TrajectoryView::showRecording);
-  connect(subject_->table(), &QTableWidget::itemSelectionChanged, this, [this] {
-    if (const int k = subject_->selectedRecording(); k >= 0) trajectory_->showRecording(k);  // a cleared selection keeps the track
-  });
-  connect(recording_->recordingBox(), &QComboBox::activated, this,
-          [this] { trajectory_->showRecording(recording_->currentRecording()); });
-  connect(export_, &ExportPanel::saveRequested, this, [this] {
-    const QString suggestion = QFileInfo(doc_->filePath()).completeBaseName();
-    const QString path = sink_->saveFileName(this, tr("Save C header"),
-                                             (suggestion.isEmpty() ? QStringLiteral("step_length") : suggestion) +
-                                                 QStringLiteral(".h"),
-                                             tr("C headers (*.h);;All files (*)"));
-    if (path.isEmpty()) return;
-    QString error;
-    if (export_->saveTo(path, &error)) statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
-    else sink_->error(this, tr("Cannot export C"), tr("%1 was not written:\n%2").arg(QDir::toNativeSeparators(path), error));
-  });
-  connect(subject_, &SubjectPanel::recordingActivated, this, [this](int index) {
-    recording_->showRecording(index);
-    showPanel(Panel::Recording);
-  });
-  connect(subject_, &SubjectPanel::filesDropped, this, [this](const QStringList& paths) { addRecordings(paths); });
-  connect(subject_, &SubjectPanel::addRequested, this, [this] {
-    const QString path = sink_->openFileName(this, tr("Add recording"), tr("Recordings (*.json *.csv);;All files (*)"));
-    if (!path.isEmpty()) addRecordings({path});
-  });
-  connect(subject_, &SubjectPanel::reloadRequested, this, [this] { reloadSubject(); });
-  connect(subject_, &SubjectPanel::openRequested, this, [this] {
-    const QString path = sink_->openFileName(this, tr("Open subject profile"), tr("Subject profiles (*.json);;All files (*)"));
-    if (!path.isEmpty()) openSubject(path);
-  });
+  createPanels();
+  connectPanels();
   setCentralWidget(tabs_);
 
   validation_ = new ValidationPanel(doc_, this);
@@ -149,14 +78,6 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   addDockWidget(Qt::BottomDockWidgetArea, validationDock_);
   resizeDocks({validationDock_}, {120}, Qt::Vertical);  // a few lines; the panels need the room
 
-  // A picked point on the surface is inspected in the rule viewer.
-  connect(surface_, &SurfacePanel::pointPicked, this, [this](double f, double s) {
-    viewer_->setPoint(f, s);
-    statusBar()->showMessage(tr("f = %1 Hz, s = %2 g: step length %3 cm (Ctrl+4 for the rule viewer)")
-                                 .arg(f, 0, 'f', 2)
-                                 .arg(s, 0, 'f', 2)
-                                 .arg(doc_->stepLength(f, s), 0, 'f', 1));
-  });
   connect(doc_, &ModelDocument::modifiedChanged, this, &MainWindow::updateTitle);
   connect(doc_, &ModelDocument::filePathChanged, this, &MainWindow::updateTitle);
   connect(doc_, &ModelDocument::modelChanged, this, &MainWindow::updateTitle);
@@ -169,6 +90,91 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
 }
 
 MainWindow::~MainWindow() = default;
+
+void MainWindow::createPanels() {
+  const PanelContext context{doc_, session_, tabs_};
+  for (const PanelSpec& spec : panelTable()) {
+    QWidget* page = spec.create(context);
+    panels_.push_back(page);
+    tabs_->setTabToolTip(tabs_->addTab(page, panelTitle(spec)), panelToolTip(spec));
+  }
+}
+
+QWidget* MainWindow::panel(Panel id) const {
+  const auto table = panelTable();
+  for (std::size_t k = 0; k < table.size() && k < panels_.size(); ++k)  // panels_ fills in createPanels()
+    if (table[k].id == id) return panels_[k];
+  return nullptr;
+}
+
+MembershipEditor* MainWindow::membershipEditor() const { return static_cast<MembershipEditor*>(panel(Panel::Membership)); }
+RuleTableView* MainWindow::ruleTableView() const { return static_cast<RuleTableView*>(panel(Panel::Rules)); }
+SurfacePanel* MainWindow::surfacePanel() const { return static_cast<SurfacePanel*>(panel(Panel::Surface)); }
+RuleViewer* MainWindow::ruleViewer() const { return static_cast<RuleViewer*>(panel(Panel::Viewer)); }
+SubjectPanel* MainWindow::subjectPanel() const { return static_cast<SubjectPanel*>(panel(Panel::Subject)); }
+RecordingView* MainWindow::recordingView() const { return static_cast<RecordingView*>(panel(Panel::Recording)); }
+LiveFitPanel* MainWindow::liveFitPanel() const { return static_cast<LiveFitPanel*>(panel(Panel::LiveFit)); }
+TuningPanel* MainWindow::tuningPanel() const { return static_cast<TuningPanel*>(panel(Panel::Tuning)); }
+ExportPanel* MainWindow::exportPanel() const { return static_cast<ExportPanel*>(panel(Panel::Export)); }
+CompareView* MainWindow::compareView() const { return static_cast<CompareView*>(panel(Panel::Compare)); }
+TrajectoryView* MainWindow::trajectoryView() const { return static_cast<TrajectoryView*>(panel(Panel::Trajectory)); }
+
+// What one panel does to another; the panels know only the document and the session.
+void MainWindow::connectPanels() {
+  SubjectPanel* subject = subjectPanel();
+  RecordingView* recording = recordingView();
+  TrajectoryView* trajectory = trajectoryView();
+  CompareView* compare = compareView();
+  ExportPanel* exporter = exportPanel();
+  connect(compare, &CompareView::loadRequested, this, [this, compare] {
+    const QString path = sink_->openFileName(this, tr("Load model B"), tr("Models (*.json *.fis);;All files (*)"));
+    if (path.isEmpty()) return;
+    QString error;
+    if (!compare->loadModelB(path, &error))
+      sink_->error(this, tr("Cannot load model B"), tr("%1 could not be opened:\n%2").arg(QDir::toNativeSeparators(path), error));
+  });
+  // The trajectory follows the recording chosen in the subject panel and the recording view.
+  connect(subject, &SubjectPanel::recordingActivated, trajectory, &TrajectoryView::showRecording);
+  connect(subject->table(), &QTableWidget::itemSelectionChanged, this, [subject, trajectory] {
+    if (const int k = subject->selectedRecording(); k >= 0) trajectory->showRecording(k);  // a cleared selection keeps the track
+  });
+  connect(recording->recordingBox(), &QComboBox::activated, this,
+          [recording, trajectory] { trajectory->showRecording(recording->currentRecording()); });
+  connect(exporter, &ExportPanel::saveRequested, this, [this, exporter] {
+    const QString suggestion = QFileInfo(doc_->filePath()).completeBaseName();
+    const QString path = sink_->saveFileName(this, tr("Save C header"),
+                                             (suggestion.isEmpty() ? QStringLiteral("step_length") : suggestion) +
+                                                 QStringLiteral(".h"),
+                                             tr("C headers (*.h);;All files (*)"));
+    if (path.isEmpty()) return;
+    QString error;
+    if (exporter->saveTo(path, &error)) statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
+    else sink_->error(this, tr("Cannot export C"), tr("%1 was not written:\n%2").arg(QDir::toNativeSeparators(path), error));
+  });
+  connect(subject, &SubjectPanel::recordingActivated, this, [this, recording](int index) {
+    recording->showRecording(index);
+    showPanel(Panel::Recording);
+  });
+  connect(subject, &SubjectPanel::filesDropped, this, [this](const QStringList& paths) { addRecordings(paths); });
+  connect(subject, &SubjectPanel::addRequested, this, [this] {
+    const QString path = sink_->openFileName(this, tr("Add recording"), tr("Recordings (*.json *.csv);;All files (*)"));
+    if (!path.isEmpty()) addRecordings({path});
+  });
+  connect(subject, &SubjectPanel::reloadRequested, this, [this] { reloadSubject(); });
+  connect(subject, &SubjectPanel::openRequested, this, [this] {
+    const QString path = sink_->openFileName(this, tr("Open subject profile"), tr("Subject profiles (*.json);;All files (*)"));
+    if (!path.isEmpty()) openSubject(path);
+  });
+  // A picked point on the surface is inspected in the rule viewer.
+  connect(surfacePanel(), &SurfacePanel::pointPicked, this, [this](double f, double s) {
+    ruleViewer()->setPoint(f, s);
+    statusBar()->showMessage(tr("f = %1 Hz, s = %2 g: step length %3 cm (%4 for the rule viewer)")
+                                 .arg(f, 0, 'f', 2)
+                                 .arg(s, 0, 'f', 2)
+                                 .arg(doc_->stepLength(f, s), 0, 'f', 1)
+                                 .arg(panelShortcutText(panelSpec(Panel::Viewer))));
+  });
+}
 
 void MainWindow::showReprocessing() {
   // After a calibration write the recordings are processed again on a worker;
@@ -264,19 +270,7 @@ void MainWindow::createActions() {
   a->setShortcuts({QKeySequence::Redo, QKeySequence(tr("Ctrl+Y"))});
   edit->addAction(a);
 
-  QMenu* view = menuBar()->addMenu(tr("&View"));
-  const QStringList names{tr("&Membership functions"), tr("&Rules"), tr("S&urface"), tr("Rule &viewer"), tr("Su&bject"),
-                          tr("Re&cording"), tr("&Live fit"), tr("&Tuning"), tr("E&xport C")};
-  for (int k = 0; k < names.size() && k < tabs_->count(); ++k) {
-    a = view->addAction(names[k], this, [this, k] { tabs_->setCurrentIndex(k); });
-    a->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_1 + k)));
-  }
-  a = view->addAction(tr("C&ompare models"), this, [this] { showPanel(Panel::Compare); });
-  a->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
-  a = view->addAction(tr("Tr&ajectory"), this, [this] { showPanel(Panel::Trajectory); });
-  a->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
-  view->addSeparator();
-  view->addAction(validationDock_->toggleViewAction());
+  createViewMenu();
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   a = help->addAction(tr("&Shortcuts"), this, &MainWindow::showShortcuts);
@@ -284,29 +278,27 @@ void MainWindow::createActions() {
   help->addAction(tr("&About stepfis workbench"), this, &MainWindow::showAbout);
 }
 
+void MainWindow::createViewMenu() {
+  viewMenu_ = menuBar()->addMenu(tr("&View"));
+  for (const PanelSpec& spec : panelTable()) {
+    QAction* a = viewMenu_->addAction(panelTitle(spec), this, [this, id = spec.id] { showPanel(id); });
+    a->setShortcut(QKeySequence(spec.shortcut));
+  }
+  viewMenu_->addSeparator();
+  viewMenu_->addAction(validationDock_->toggleViewAction());
+}
+
 void MainWindow::updateTitle() {
   setWindowTitle(QStringLiteral("%1[*] - stepfis workbench").arg(doc_->displayName()));
   setWindowModified(doc_->isModified());
 }
 
-void MainWindow::showPanel(Panel panel) {
-  // The two late tabs by widget: their index depends on what was added before them.
-  if (panel == Panel::Compare) tabs_->setCurrentWidget(compare_);
-  else if (panel == Panel::Trajectory) tabs_->setCurrentWidget(trajectory_);
-  else tabs_->setCurrentIndex(static_cast<int>(panel));
-}
+void MainWindow::showPanel(Panel id) { tabs_->setCurrentWidget(panel(id)); }
 
 bool MainWindow::showPanel(const QString& name) {
-  if (name == QStringLiteral("compare") || name == QStringLiteral("trajectory")) {
-    showPanel(name == QStringLiteral("compare") ? Panel::Compare : Panel::Trajectory);
-    return true;
-  }
-  static const QStringList kNames{QStringLiteral("membership"), QStringLiteral("rules"),     QStringLiteral("surface"),
-                                  QStringLiteral("viewer"),     QStringLiteral("subject"),   QStringLiteral("recording"),
-                                  QStringLiteral("live"),       QStringLiteral("tuning"),    QStringLiteral("export")};
-  const auto k = kNames.indexOf(name);
-  if (k < 0 || k >= tabs_->count()) return false;
-  tabs_->setCurrentIndex(static_cast<int>(k));
+  const PanelSpec* spec = findPanel(name);
+  if (spec == nullptr) return false;
+  showPanel(spec->id);
   return true;
 }
 
@@ -526,9 +518,7 @@ void MainWindow::showShortcuts() {
                      tr("Files: Ctrl+N new, Ctrl+O open, Ctrl+S save, Ctrl+Shift+S save as, Ctrl+I import .fis, "
                         "Ctrl+E export .fis, Ctrl+Q quit.\n"
                         "Edit: Ctrl+Z undo, Ctrl+Shift+Z / Ctrl+Y redo (a whole drag is one step).\n"
-                        "Panels: Ctrl+1 membership, Ctrl+2 rules, Ctrl+3 surface, Ctrl+4 rule viewer, Ctrl+5 subject, "
-                        "Ctrl+6 recording, Ctrl+7 live fit, Ctrl+8 tuning, Ctrl+9 export C, Ctrl+0 compare models, "
-                        "Ctrl+T trajectory.\n"
+                        "Panels: %1.\n"
                         "Compare: Alt+D load model B, Alt+N B = before the last tuning, Alt+S B = snapshot of A; "
                         "click a map to read A, B and B - A.\n"
                         "Trajectory: Alt+K picks the walk (it also follows the subject panel); Alt+Y colours by step "
@@ -544,7 +534,8 @@ void MainWindow::showShortcuts() {
                         "Rule table: arrows move; 1..7 or the term name set the cell; 0, Delete or Backspace "
                         "remove the rule; Enter/F2 or double-click opens a list; right-click for a menu.\n"
                         "Surface: click the heat map to inspect a point; drag the 3-D view with the right "
-                        "mouse button to rotate it."));
+                        "mouse button to rotate it.")
+                         .arg(panelShortcutHelp()));
 }
 
 void MainWindow::showAbout() {
@@ -557,7 +548,7 @@ void MainWindow::showAbout() {
 
 QImage MainWindow::renderScreenshot() {
   QImage shot = grab().toImage();
-  Surface3DView* s3d = surface_->surface3d();
+  Surface3DView* s3d = surfacePanel()->surface3d();
   if (s3d->isVisible() && s3d->hasGraph()) {
     const QImage graph = s3d->renderImage();
     if (!graph.isNull()) {

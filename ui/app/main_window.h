@@ -1,11 +1,15 @@
 #pragma once
-// The main window stays thin: it owns the document, the autosave and the
-// message sink, lays out the panels (ui/views) and runs the file commands.
-// Part 2 (recordings, live fit, tuning, export) adds panels the same way.
+// The main window stays thin: it owns the document, the subject session, the
+// autosave and the message sink, makes the panels of panelTable() (tabs,
+// View menu, shortcuts), wires the panels to each other and runs the file
+// commands.
 
 #include <QImage>
 #include <QMainWindow>
 #include <memory>
+#include <vector>
+
+#include "app/panel_table.h"
 
 class QAction;
 class QDockWidget;
@@ -45,27 +49,30 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
-  enum class Panel { Membership = 0, Rules, Surface, Viewer, Subject, Recording, LiveFit, Tuning, Export, Compare, Trajectory };
+  using Panel = ui::Panel;
 
   explicit MainWindow(MainWindowOptions options = {}, QWidget* parent = nullptr);
   ~MainWindow() override;
 
   [[nodiscard]] ModelDocument* document() const noexcept { return doc_; }
-  [[nodiscard]] MembershipEditor* membershipEditor() const noexcept { return membership_; }
-  [[nodiscard]] RuleTableView* ruleTableView() const noexcept { return rules_; }
-  [[nodiscard]] SurfacePanel* surfacePanel() const noexcept { return surface_; }
-  [[nodiscard]] RuleViewer* ruleViewer() const noexcept { return viewer_; }
+  // The panel's widget (its tab's page).
+  [[nodiscard]] QWidget* panel(Panel id) const;
+  [[nodiscard]] MembershipEditor* membershipEditor() const;
+  [[nodiscard]] RuleTableView* ruleTableView() const;
+  [[nodiscard]] SurfacePanel* surfacePanel() const;
+  [[nodiscard]] RuleViewer* ruleViewer() const;
+  [[nodiscard]] SubjectPanel* subjectPanel() const;
+  [[nodiscard]] RecordingView* recordingView() const;
+  [[nodiscard]] LiveFitPanel* liveFitPanel() const;
+  [[nodiscard]] TuningPanel* tuningPanel() const;
+  [[nodiscard]] ExportPanel* exportPanel() const;
+  [[nodiscard]] CompareView* compareView() const;
+  [[nodiscard]] TrajectoryView* trajectoryView() const;
   [[nodiscard]] ValidationPanel* validationPanel() const noexcept { return validation_; }
   [[nodiscard]] Autosave* autosave() const noexcept { return autosave_; }
   [[nodiscard]] QTabWidget* tabs() const noexcept { return tabs_; }
+  [[nodiscard]] QMenu* viewMenu() const noexcept { return viewMenu_; }
   [[nodiscard]] SubjectSession* session() const noexcept { return session_; }
-  [[nodiscard]] SubjectPanel* subjectPanel() const noexcept { return subject_; }
-  [[nodiscard]] RecordingView* recordingView() const noexcept { return recording_; }
-  [[nodiscard]] LiveFitPanel* liveFitPanel() const noexcept { return liveFit_; }
-  [[nodiscard]] TuningPanel* tuningPanel() const noexcept { return tuning_; }
-  [[nodiscard]] ExportPanel* exportPanel() const noexcept { return export_; }
-  [[nodiscard]] CompareView* compareView() const noexcept { return compare_; }
-  [[nodiscard]] TrajectoryView* trajectoryView() const noexcept { return trajectory_; }
   // In the status bar while the session processes the recordings again after
   // a calibration write (hidden otherwise).
   [[nodiscard]] QProgressBar* reprocessIndicator() const noexcept { return reprocessBar_; }
@@ -74,8 +81,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] MessageSink& messages() const noexcept { return *sink_; }
 
   void showPanel(Panel panel);
-  // "membership", "rules", "surface", "viewer", "subject", "recording", "live",
-  // "tuning", "export", "compare", "trajectory"; false if unknown.
+  // By PanelSpec::name; false if no panel has it.
   bool showPanel(const QString& name);
 
   // File commands; false when cancelled or failed (the sink got the message).
@@ -103,7 +109,10 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
 
  private:
+  void createPanels();
+  void connectPanels();
   void createActions();
+  void createViewMenu();
   void updateTitle();
   void addRecentFile(const QString& path);
   void rebuildRecentMenu();
@@ -115,22 +124,13 @@ class MainWindow : public QMainWindow {
   ModelDocument* doc_;
   Autosave* autosave_;
   std::unique_ptr<MessageSink> sink_;
-  QTabWidget* tabs_;
-  MembershipEditor* membership_;
-  RuleTableView* rules_;
-  SurfacePanel* surface_;
-  RuleViewer* viewer_;
-  ValidationPanel* validation_;
   SubjectSession* session_;
-  SubjectPanel* subject_;
-  RecordingView* recording_;
-  LiveFitPanel* liveFit_;
-  TuningPanel* tuning_ = nullptr;
-  ExportPanel* export_ = nullptr;
-  CompareView* compare_ = nullptr;
-  TrajectoryView* trajectory_ = nullptr;
+  QTabWidget* tabs_;
+  std::vector<QWidget*> panels_;  // in panelTable() order
+  ValidationPanel* validation_;
   QDockWidget* validationDock_;
   QMenu* recentMenu_ = nullptr;
+  QMenu* viewMenu_ = nullptr;
   QProgressBar* reprocessBar_ = nullptr;
 };
 

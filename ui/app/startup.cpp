@@ -1,15 +1,21 @@
 #include "app/startup.h"
 
+#include <QApplication>
+#include <QComboBox>
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QImage>
+#include <QSpinBox>
 #include <QTimer>
 #include <cstdio>
 #include <memory>
 
 #include "app/main_window.h"
-#include "app/subject_session.h"
+#include "app/message_sink.h"
+#include "app/panel_table.h"
+#include "document/subject_session.h"
 #include "models/trajectory_model.h"
 #include "views/compare_view.h"
 #include "views/trajectory_view.h"
@@ -30,10 +36,10 @@ std::optional<StartupOptions> parseStartupOptions(const QStringList& arguments, 
   const QCommandLineOption shot(QStringLiteral("screenshot"),
                                 QStringLiteral("Render the main window to this PNG and exit."), QStringLiteral("FILE.png"));
   const QCommandLineOption panel(QStringLiteral("screenshot-panel"),
-                                 QStringLiteral("Panel to show: membership, rules, surface, viewer, subject, recording, live, "
-                                                "tuning (a run is started and captured mid-run), export, compare (with "
-                                                "--screenshot and no --compare-with: a tuning is run and applied, B is the "
-                                                "model before it) or trajectory."),
+                                 QStringLiteral("Panel to show: %1. With --screenshot, tuning is captured mid-run; "
+                                                "compare without --compare-with after a tuning that was run and applied "
+                                                "(B is the model before it); trajectory once its track is drawn.")
+                                     .arg(panelNames().join(QStringLiteral(", "))),
                                  QStringLiteral("NAME"));
   const QCommandLineOption noRecovery(QStringLiteral("no-recovery"), QStringLiteral("Don't offer to recover crashed sessions."));
   const QCommandLineOption compareWith(QStringLiteral("compare-with"),
@@ -65,27 +71,17 @@ std::optional<StartupOptions> parseStartupOptions(const QStringList& arguments, 
   }
   o.profile = p.value(profile);
   o.screenshot = p.value(shot);
-  o.screenshotPanel = p.value(panel);
   o.noRecovery = p.isSet(noRecovery) || !o.screenshot.isEmpty();
   o.compareWith = p.value(compareWith);
-  static const QStringList kPanels{QString(),
-                                   QStringLiteral("membership"),
-                                   QStringLiteral("rules"),
-                                   QStringLiteral("surface"),
-                                   QStringLiteral("viewer"),
-                                   QStringLiteral("subject"),
-                                   QStringLiteral("recording"),
-                                   QStringLiteral("live"),
-                                   QStringLiteral("tuning"),
-                                   QStringLiteral("export"),
-                                   QStringLiteral("compare"),
-                                   QStringLiteral("trajectory")};
-  if (!kPanels.contains(o.screenshotPanel)) {
-    std::fprintf(stderr, "stepfis-workbench: --screenshot-panel must be membership, rules, surface, viewer, subject, "
-                 "recording, live, tuning, export, compare or trajectory, not '%s'\n",
-                 qPrintable(o.screenshotPanel));
-    exitCode = 2;
-    return std::nullopt;
+  if (const QString name = p.value(panel); !name.isEmpty()) {
+    const PanelSpec* spec = findPanel(name);
+    if (spec == nullptr) {
+      std::fprintf(stderr, "stepfis-workbench: --screenshot-panel must be one of %s, not '%s'\n",
+                   qPrintable(panelNames().join(QStringLiteral(", "))), qPrintable(name));
+      exitCode = 2;
+      return std::nullopt;
+    }
+    o.screenshotPanel = spec->id;
   }
   return o;
 }
@@ -102,9 +98,66 @@ QString findDefaultModelFile() {
   return {};
 }
 
-}  // namespace stepfis::ui
+namespace {
 
-namespace stepfis::ui {
+bool isScreenshotOf(const StartupOptions& options, Panel panel) {
+  return !options.screenshot.isEmpty() && options.screenshotPanel == panel;
+}
+
+// B = the model before a tuning: run one with the panel's defaults, apply it.
+void tuneThenCaptureCompare(MainWindow& window, const std::function<void()>& settleThenCapture,
+                            const std::function<void()>& capture) {
+  TuningPanel* tuning = window.tuningPanel();
+  QObject::connect(tuning, &TuningPanel::tuningFinished, &window, [&window, tuning, settleThenCapture](bool completed) {
+    if (!completed || !tuning->applyResult()) std::fprintf(stderr, "stepfis-workbench: the tuning did not complete\n");
+    window.showPanel(Panel::Compare);
+    settleThenCapture();
+  });
+  QTimer::singleShot(300, &window, [tuning, capture] {
+    if (!tuning->startTuning()) {
+      std::fprintf(stderr, "stepfis-workbench: the tuning could not start\n");
+      capture();
+    }
+  });
+}
+
+// The first track drawn (or 30 s passed).
+void captureTrajectoryWhenDrawn(MainWindow& window, const std::function<void()>& settleThenCapture,
+                                const std::function<void()>& capture) {
+  TrajectoryModel* track = window.trajectoryView()->model();
+  auto done = std::make_shared<bool>(false);
+  const auto ready = [track, done, settleThenCapture] {
+    if (*done || track->isBusy() || !track->result()) return;
+    *done = true;
+    settleThenCapture();
+  };
+  QObject::connect(track, &TrajectoryModel::resultChanged, &window, ready);
+  QTimer::singleShot(0, &window, ready);
+  QTimer::singleShot(30000, &window, [done, capture] {  // never hang: capture what there is
+    if (*done) return;
+    *done = true;
+    std::fprintf(stderr, "stepfis-workbench: no track after 30 s\n");
+    capture();
+  });
+}
+
+// Mid-run: a tuning is started and captured after some progress reports.
+void captureTuningMidRun(MainWindow& window, const std::function<void()>& capture) {
+  TuningPanel* tuning = window.tuningPanel();
+  constexpr int kReportsBeforeShot = 12;
+  QObject::connect(tuning, &TuningPanel::progressReported, &window, [capture](int count) {
+    if (count == kReportsBeforeShot) QTimer::singleShot(0, capture);
+  });
+  QObject::connect(tuning, &TuningPanel::tuningFinished, &window, [capture](bool) { capture(); });
+  // A global search with a large budget runs long enough to be caught mid-run.
+  tuning->algorithmBox()->setCurrentText(QStringLiteral("GN_CRS2_LM"));
+  tuning->maxEvaluationsBox()->setValue(20000);
+  QTimer::singleShot(300, &window, [tuning] {
+    if (!tuning->startTuning()) std::fprintf(stderr, "stepfis-workbench: the tuning could not start\n");
+  });
+}
+
+}  // namespace
 
 bool prepareStartupPanels(MainWindow& window, const StartupOptions& options, const std::function<void()>& capture) {
   CompareView* compare = window.compareView();
@@ -114,53 +167,76 @@ bool prepareStartupPanels(MainWindow& window, const StartupOptions& options, con
     haveB = compare->loadModelB(options.compareWith, &error);
     if (!haveB) std::fprintf(stderr, "stepfis-workbench: --compare-with %s: %s\n", qPrintable(options.compareWith), qPrintable(error));
   }
-  if (options.screenshot.isEmpty()) return false;
   const auto settleThenCapture = [&window, capture] { QTimer::singleShot(600, &window, capture); };
-
-  if (options.screenshotPanel == QStringLiteral("compare")) {
-    TuningPanel* tuning = window.tuningPanel();
+  if (isScreenshotOf(options, Panel::Compare)) {
     if (haveB || !window.session()->hasWalkTrials()) {
       if (!haveB) compare->snapshotAsB();  // no subject to tune on: B = A (a zero difference)
       settleThenCapture();
-      return true;
+    } else {
+      tuneThenCaptureCompare(window, settleThenCapture, capture);
     }
-    // B = the model before a tuning: run one with the panel's defaults, apply it.
-    QObject::connect(tuning, &TuningPanel::tuningFinished, &window, [&window, tuning, settleThenCapture](bool completed) {
-      if (!completed || !tuning->applyResult()) std::fprintf(stderr, "stepfis-workbench: the tuning did not complete\n");
-      window.showPanel(MainWindow::Panel::Compare);
-      settleThenCapture();
-    });
-    QTimer::singleShot(300, &window, [tuning, capture] {
-      if (!tuning->startTuning()) {
-        std::fprintf(stderr, "stepfis-workbench: the tuning could not start\n");
-        capture();
-      }
-    });
     return true;
   }
-  if (options.screenshotPanel == QStringLiteral("trajectory")) {
-    if (!window.session()->isOpen()) {  // no walk, no track: the panel says so
-      settleThenCapture();
-      return true;
-    }
-    TrajectoryModel* track = window.trajectoryView()->model();
-    auto done = std::make_shared<bool>(false);
-    const auto ready = [track, done, settleThenCapture] {
-      if (*done || track->isBusy() || !track->result()) return;
-      *done = true;
-      settleThenCapture();
-    };
-    QObject::connect(track, &TrajectoryModel::resultChanged, &window, ready);
-    QTimer::singleShot(0, &window, ready);
-    QTimer::singleShot(30000, &window, [done, capture] {  // never hang: capture what there is
-      if (*done) return;
-      *done = true;
-      std::fprintf(stderr, "stepfis-workbench: no track after 30 s\n");
-      capture();
-    });
+  if (isScreenshotOf(options, Panel::Trajectory)) {
+    if (window.session()->isOpen()) captureTrajectoryWhenDrawn(window, settleThenCapture, capture);
+    else settleThenCapture();  // no walk, no track: the panel says so
+    return true;
+  }
+  if (isScreenshotOf(options, Panel::Tuning)) {
+    captureTuningMidRun(window, capture);
     return true;
   }
   return false;
+}
+
+namespace {
+
+// The subject, then the model: --model, else the one the profile names, else
+// the default. A file that cannot be opened ends an unattended run (1).
+std::optional<int> openStartupFiles(MainWindow& window, const StartupOptions& options) {
+  const bool unattended = !options.screenshot.isEmpty();
+  if (!options.profile.isEmpty() && !window.openSubject(options.profile) && unattended) {
+    std::fprintf(stderr, "stepfis-workbench: cannot open the subject %s\n", qPrintable(options.profile));
+    return 1;
+  }
+  QString model = options.model;
+  if (model.isEmpty() && window.session()->isOpen()) model = window.session()->modelPath();
+  if (model.isEmpty()) model = findDefaultModelFile();
+  if (!model.isEmpty() && !window.openFile(model) && !options.model.isEmpty() && unattended) {
+    std::fprintf(stderr, "stepfis-workbench: cannot open %s\n", qPrintable(model));
+    return 1;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+int runWorkbench(const StartupOptions& options) {
+  MainWindow window;
+  // No modal dialog may block an unattended screenshot run.
+  if (!options.screenshot.isEmpty()) window.setMessageSink(std::make_unique<ConsoleMessageSink>());
+  if (const auto exitCode = openStartupFiles(window, options)) return *exitCode;
+  if (options.screenshotPanel) window.showPanel(*options.screenshotPanel);
+  window.show();
+
+  if (options.screenshot.isEmpty()) {
+    prepareStartupPanels(window, options, {});  // --compare-with
+    if (!options.noRecovery) QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
+    return QApplication::exec();
+  }
+  auto captured = std::make_shared<bool>(false);
+  const auto capture = [&window, &options, captured] {
+    if (*captured) return;
+    *captured = true;
+    const QImage shot = window.renderScreenshot();
+    const bool ok = shot.save(options.screenshot, "PNG");
+    if (!ok) std::fprintf(stderr, "stepfis-workbench: cannot write %s\n", qPrintable(options.screenshot));
+    else std::printf("wrote %s (%dx%d)\n", qPrintable(options.screenshot), shot.width(), shot.height());
+    QApplication::exit(ok ? 0 : 1);
+  };
+  // Let layouts settle and the 3-D graph render once before grabbing.
+  if (!prepareStartupPanels(window, options, capture)) QTimer::singleShot(800, &window, capture);
+  return QApplication::exec();
 }
 
 }  // namespace stepfis::ui

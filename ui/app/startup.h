@@ -1,14 +1,14 @@
 #pragma once
-// The command line and where the default model comes from.
+// The command line, where the default model comes from, and the run itself.
 //   stepfis-workbench [--model M] [--profile P] [--screenshot FILE.png]
-//                     [--screenshot-panel membership|rules|surface|viewer|subject|recording|live|tuning|export|
-//                                         compare|trajectory]
-//                     [--compare-with B] [FILE]
+//                     [--screenshot-panel NAME (a PanelSpec::name)] [--compare-with B] [FILE]
 
 #include <QString>
 #include <QStringList>
 #include <functional>
 #include <optional>
+
+#include "app/panel_table.h"
 
 namespace stepfis::ui {
 
@@ -16,7 +16,7 @@ struct StartupOptions {
   QString model;            // --model or the positional FILE
   QString profile;          // --profile: the subject to open (its model too, unless --model is given)
   QString screenshot;       // render the main window to this PNG and exit
-  QString screenshotPanel;  // which panel to show for the screenshot
+  std::optional<Panel> screenshotPanel;  // which panel to show (for the screenshot)
   bool noRecovery = false;  // --no-recovery: don't offer crashed sessions
   QString compareWith;      // --compare-with: model B of the compare tab
 };
@@ -33,11 +33,16 @@ class MainWindow;
 [[nodiscard]] QString findDefaultModelFile();
 
 // After the window is set up: loads --compare-with as model B. For a
-// --screenshot of the compare or trajectory tab, also prepares what the
+// --screenshot of the compare, trajectory or tuning tab, also prepares what the
 // picture needs and calls `capture` once it is ready (compare without
 // --compare-with: a tuning with the panel's defaults is run and applied, so
-// that B is the model before it; trajectory: the first track has been drawn).
-// Returns true when it will call `capture` itself.
+// that B is the model before it; trajectory: the first track has been drawn;
+// tuning: a run is started and caught mid-run). Returns true when it will call
+// `capture` itself.
 bool prepareStartupPanels(MainWindow& window, const StartupOptions& options, const std::function<void()>& capture);
+
+// The window for `options`: opens the subject and the model, shows the panel;
+// with --screenshot renders it once and quits. Returns the exit code.
+[[nodiscard]] int runWorkbench(const StartupOptions& options);
 
 }  // namespace stepfis::ui

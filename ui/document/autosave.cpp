@@ -1,4 +1,4 @@
-#include "app/autosave.h"
+#include "document/autosave.h"
 
 #include <QCoreApplication>
 #include <QDateTime>
@@ -7,7 +7,7 @@
 #include <QFileInfo>
 #include <QStandardPaths>
 
-#include "app/model_document.h"
+#include "document/model_document.h"
 #include "io/atomic_file.h"
 #include "io/model_file.h"
 

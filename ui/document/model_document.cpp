@@ -1,4 +1,4 @@
-#include "app/model_document.h"
+#include "document/model_document.h"
 
 #include <QFileInfo>
 #include <QUndoCommand>

@@ -1,4 +1,4 @@
-#include "app/subject_session.h"
+#include "document/subject_session.h"
 
 #include <QDir>
 #include <QElapsedTimer>

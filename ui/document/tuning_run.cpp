@@ -1,4 +1,4 @@
-#include "app/tuning_run.h"
+#include "document/tuning_run.h"
 
 #include <QElapsedTimer>
 #include <QMetaObject>

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/model_document.h"
+#include "document/model_document.h"
 #include "models/term_colors.h"
 
 namespace stepfis::ui {

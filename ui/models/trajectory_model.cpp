@@ -5,8 +5,8 @@
 #include <exception>
 #include <utility>
 
-#include "app/model_document.h"
-#include "app/subject_session.h"
+#include "document/model_document.h"
+#include "document/subject_session.h"
 #include "io/recording_reader.h"
 #include "signal/mounting.h"
 

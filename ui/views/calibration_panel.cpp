@@ -13,7 +13,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "app/subject_session.h"
+#include "document/subject_session.h"
 #include "io/recording_reader.h"
 #include "signal/calibrate_recording.h"
 #include "signal/calibration_model.h"

@@ -14,7 +14,7 @@
 #include <optional>
 #include <vector>
 
-#include "app/subject_session.h"
+#include "document/subject_session.h"
 #include "signal/calibration_fit.h"
 #include "signal/sensor_calibration.h"
 

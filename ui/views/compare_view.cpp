@@ -15,8 +15,8 @@
 #include <array>
 #include <cmath>
 
-#include "app/model_document.h"
-#include "app/subject_session.h"
+#include "document/model_document.h"
+#include "document/subject_session.h"
 #include "fis/evaluator.h"
 #include "fis/validation.h"
 #include "io/atomic_file.h"

@@ -1,5 +1,5 @@
 #pragma once
-// Compare two models (issue 7): A is the current document (every edit
+// Compare two models: A is the current document (every edit
 // updates the tab), B a model loaded from a file, the model before the last
 // applied tuning, or a snapshot of A. Side by side: both surfaces as heat
 // maps on one colour scale, the difference B - A (diverging colours, its

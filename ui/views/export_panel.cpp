@@ -13,7 +13,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
-#include "app/model_document.h"
+#include "document/model_document.h"
 #include "export/fnv1a.h"
 #include "io/model_file.h"
 

@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/model_document.h"
-#include "app/subject_session.h"
+#include "document/model_document.h"
+#include "document/subject_session.h"
 #include "models/model_comparison.h"
 #include "models/surface_grid.h"
 #include "views/heat_map_view.h"

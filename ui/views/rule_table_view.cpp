@@ -10,7 +10,7 @@
 #include <QStyledItemDelegate>
 #include <QVBoxLayout>
 
-#include "app/model_document.h"
+#include "document/model_document.h"
 #include "models/rule_table_model.h"
 #include "models/term_colors.h"
 

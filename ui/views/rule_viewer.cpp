@@ -12,7 +12,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "app/model_document.h"
+#include "document/model_document.h"
 #include "fis/centroid.h"
 #include "models/term_colors.h"
 #include "views/heat_map_view.h"

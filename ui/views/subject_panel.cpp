@@ -16,7 +16,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "app/subject_session.h"
+#include "document/subject_session.h"
 #include "views/calibration_panel.h"
 
 namespace stepfis::ui {

@@ -9,8 +9,8 @@
 
 #include <cmath>
 
-#include "app/model_document.h"
-#include "app/subject_session.h"
+#include "document/model_document.h"
+#include "document/subject_session.h"
 #include "views/error_legend.h"
 #include "views/heat_map_view.h"
 #include "views/surface_3d_view.h"

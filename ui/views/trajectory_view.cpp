@@ -15,8 +15,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/model_document.h"
-#include "app/subject_session.h"
+#include "document/model_document.h"
+#include "document/subject_session.h"
 #include "models/term_colors.h"
 #include "models/trajectory_model.h"
 #include "views/time_series_chart.h"

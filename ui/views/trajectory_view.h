@@ -1,5 +1,5 @@
 #pragma once
-// The trajectory view (issue 8): for the selected recording of the subject,
+// The trajectory view: for the selected recording of the subject,
 // the PDR track (pdr::runPdr under the current model) in the plane with equal
 // scales — the path, one marker per step coloured by step length or by time,
 // the start and the end, steps whose gyro saturated ringed in red, the

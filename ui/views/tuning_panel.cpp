@@ -17,11 +17,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/model_document.h"
-#include "app/subject_session.h"
-#include "app/tuning_run.h"
+#include "document/model_document.h"
+#include "document/subject_session.h"
+#include "document/tuning_run.h"
 #include "tuning/algorithms.h"
 #include "tuning/recommended_options.h"
+#include "tuning/tune_options_check.h"
 #include "views/time_series_chart.h"
 
 namespace stepfis::ui {
@@ -42,7 +43,44 @@ class HandlerTimer {
   QElapsedTimer clock_;
 };
 QString fixed(double v, int digits = 2) { return std::isnan(v) ? QStringLiteral("-") : QString::number(v, 'f', digits); }
+
+void setLimits(QSpinBox* box, tuning::IntegerLimits limits) {
+  box->setRange(static_cast<int>(limits.min), static_cast<int>(limits.max));
+}
+
+// An excluded end moves in by the box's last decimal.
+void setLimits(QDoubleSpinBox* box, tuning::NumberLimits limits, int decimals) {
+  box->setDecimals(decimals);
+  const double step = std::pow(10.0, -decimals);
+  box->setRange(limits.minIncluded ? limits.min : limits.min + step, limits.maxIncluded ? limits.max : limits.max - step);
+}
+
+QString qstring(const std::string& s) { return QString::fromStdString(s); }
 }  // namespace
+
+QString TuningPanel::fieldLabel(tuning::TuneOptionField field) {
+  using F = tuning::TuneOptionField;
+  switch (field) {
+    case F::Algorithm: return tr("NLopt algorithm");
+    case F::MaxEvaluations: return tr("max. evaluations");
+    case F::MaxTime: return tr("max. time");
+    case F::Seed: return tr("seed");
+    case F::MinWidth: return tr("min. peak spacing (of range)");
+    case F::HuberDelta: return tr("Huber delta");
+    case F::Pull: return tr("pull to start (cm²)");
+    case F::TransientWeight: return tr("transient-step weight");
+    case F::Smoothness: return tr("surface smoothness");
+    case F::SearchRules: return tr("search the rule consequents too");
+    case F::Monotone: return tr("rule search keeps the table monotone");
+    case F::Starts: return tr("starts");
+    case F::Ensemble: return tr("ensemble members");
+    case F::Rounds:
+    case F::StartSpread:
+    case F::MemberSpread:
+    case F::DistillGrid: break;  // not on the panel
+  }
+  return qstring(tuning::tuneOptionName(field));
+}
 
 TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* parent)
     : QWidget(parent), doc_(doc), session_(session) {
@@ -55,18 +93,20 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   freeFeet_ = new QCheckBox(tr("feet move too (else peaks only, Ruspini partitions)"), freeBox);
   for (QCheckBox* c : {freeFrequency_, freeStrength_, freeOutput_, freeFeet_}) c->setChecked(true);
   minWidth_ = new QDoubleSpinBox(freeBox);
-  minWidth_->setRange(0.0, 0.2);
+  setLimits(minWidth_, tuning::kMinWidthLimits, 3);
   minWidth_->setSingleStep(0.01);
-  minWidth_->setDecimals(3);
   minWidth_->setValue(defaults.map.minWidth);
-  rules_ = new QCheckBox(tr("search the rule consequents too"), freeBox);
-  monotone_ = new QCheckBox(tr("rule search keeps the table monotone"), freeBox);
+  rules_ = new QCheckBox(fieldLabel(tuning::TuneOptionField::SearchRules), freeBox);
+  monotone_ = new QCheckBox(fieldLabel(tuning::TuneOptionField::Monotone), freeBox);
+  rules_->setObjectName(QStringLiteral("rules"));
+  monotone_->setObjectName(QStringLiteral("monotone"));
+  minWidth_->setObjectName(QStringLiteral("minWidth"));
   auto* freeLayout = new QFormLayout(freeBox);
   freeLayout->addRow(freeFrequency_);
   freeLayout->addRow(freeStrength_);
   freeLayout->addRow(freeOutput_);
   freeLayout->addRow(freeFeet_);
-  freeLayout->addRow(tr("min. peak spacing (of range)"), minWidth_);
+  freeLayout->addRow(fieldLabel(tuning::TuneOptionField::MinWidth), minWidth_);
   freeLayout->addRow(rules_);
   freeLayout->addRow(monotone_);
 
@@ -80,34 +120,33 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   }
   algorithm_->setCurrentText(QString::fromStdString(defaults.algorithm));
   huber_ = new QDoubleSpinBox(algoBox);
-  huber_->setRange(0.0, 100.0);
+  // 0 stands for "no Huber delta" (kHuberDeltaLimitsCm excludes it).
+  huber_->setRange(0.0, tuning::kHuberDeltaLimitsCm.max);
   huber_->setSuffix(tr(" cm"));
   huber_->setSpecialValueText(tr("off (squared error)"));
   pull_ = new QDoubleSpinBox(algoBox);
-  pull_->setRange(0.0, 1e6);
-  pull_->setDecimals(1);
+  setLimits(pull_, tuning::kPullLimits, 1);
   pull_->setValue(defaults.objective.pullWeight);
   transientWeight_ = new QDoubleSpinBox(algoBox);
-  transientWeight_->setRange(0.0, 1.0);
+  setLimits(transientWeight_, tuning::kTransientWeightLimits, 2);
   transientWeight_->setSingleStep(0.1);
   transientWeight_->setValue(defaults.objective.transientWeight);
   transientWeight_->setToolTip(tr("Weight of each walk's first 2 and last detected step (gait initiation and "
                                   "termination) in the per-step loss; 1: like any step"));
   smoothness_ = new QDoubleSpinBox(algoBox);
-  smoothness_->setRange(0.0, 1000.0);
-  smoothness_->setDecimals(1);
+  setLimits(smoothness_, tuning::kSmoothnessLimits, 1);
   smoothness_->setSpecialValueText(tr("off"));
   smoothness_->setValue(defaults.objective.smoothnessWeight);
   smoothness_->setToolTip(tr("Weight of the surface's roughness (mean squared second difference on a 12 x 12 grid "
                              "over the steps' inputs): between the design walks the surface bends least "
                              "(docs/tuning.md)"));
   starts_ = new QSpinBox(algoBox);
-  starts_->setRange(1, 100);
+  setLimits(starts_, tuning::kStartsLimits);
   starts_->setValue(defaults.starts);
   starts_->setToolTip(tr("Multi-start: the whole search from the start and from N-1 random moves of it; the lowest "
                          "objective wins (limits are per start)"));
   ensemble_ = new QSpinBox(algoBox);
-  ensemble_->setRange(1, 100);
+  setLimits(ensemble_, tuning::kEnsembleLimits);
   ensemble_->setSpecialValueText(tr("off"));
   ensemble_->setValue(defaults.ensemble);
   ensemble_->setToolTip(tr("Ensemble: tune N members from the start and from small random moves of it, take their "
@@ -122,34 +161,36 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   starts_->setObjectName(QStringLiteral("starts"));
   recommended_ = new QPushButton(tr("Recommended"), algoBox);
   recommended_->setObjectName(QStringLiteral("recommended"));
-  recommended_->setToolTip(tr("The options recommended for design walks: rule search, monotone, pull 5, "
-                              "smoothness 3, transient weight 0.36, ensemble of 8 (stepfis tune --recommended)"));
+  recommended_->setToolTip(
+      tr("The options recommended for design walks: %1 (stepfis tune --recommended)")
+          .arg(qstring(tuning::joinSettings(tuning::recommendedSettings(), tuning::tuneOptionName, ", "))));
   connect(recommended_, &QPushButton::clicked, this, &TuningPanel::setRecommended);
   auto* algoLayout = new QFormLayout(algoBox);
-  algoLayout->addRow(tr("NLopt algorithm"), algorithm_);
-  algoLayout->addRow(tr("Huber delta"), huber_);
-  algoLayout->addRow(tr("pull to start (cm²)"), pull_);
-  algoLayout->addRow(tr("transient-step weight"), transientWeight_);
-  algoLayout->addRow(tr("surface smoothness"), smoothness_);
-  algoLayout->addRow(tr("starts"), starts_);
-  algoLayout->addRow(tr("ensemble members"), ensemble_);
+  using F = tuning::TuneOptionField;
+  algoLayout->addRow(fieldLabel(F::Algorithm), algorithm_);
+  algoLayout->addRow(fieldLabel(F::HuberDelta), huber_);
+  algoLayout->addRow(fieldLabel(F::Pull), pull_);
+  algoLayout->addRow(fieldLabel(F::TransientWeight), transientWeight_);
+  algoLayout->addRow(fieldLabel(F::Smoothness), smoothness_);
+  algoLayout->addRow(fieldLabel(F::Starts), starts_);
+  algoLayout->addRow(fieldLabel(F::Ensemble), ensemble_);
   algoLayout->addRow(recommended_);
 
   auto* limitBox = new QGroupBox(tr("Limits"), this);
   maxEvals_ = new QSpinBox(limitBox);
-  maxEvals_->setRange(10, 1000000);
+  setLimits(maxEvals_, tuning::kMaxEvaluationsLimits);
   maxEvals_->setValue(static_cast<int>(defaults.maxEvaluations));
   maxTime_ = new QDoubleSpinBox(limitBox);
-  maxTime_->setRange(0.0, 86400.0);
+  setLimits(maxTime_, tuning::kMaxTimeLimitsS, 2);
   maxTime_->setSuffix(tr(" s"));
   maxTime_->setSpecialValueText(tr("none"));
   seed_ = new QSpinBox(limitBox);
-  seed_->setRange(0, 1000000);
+  setLimits(seed_, tuning::kSeedLimits);
   seed_->setValue(static_cast<int>(defaults.seed));
   auto* limitLayout = new QFormLayout(limitBox);
-  limitLayout->addRow(tr("max. evaluations"), maxEvals_);
-  limitLayout->addRow(tr("max. time"), maxTime_);
-  limitLayout->addRow(tr("seed"), seed_);
+  limitLayout->addRow(fieldLabel(F::MaxEvaluations), maxEvals_);
+  limitLayout->addRow(fieldLabel(F::MaxTime), maxTime_);
+  limitLayout->addRow(fieldLabel(F::Seed), seed_);
 
   run_ = new QPushButton(tr("Run"), this);
   cancel_ = new QPushButton(tr("Cancel"), this);
@@ -268,13 +309,20 @@ bool TuningPanel::startTuning() {
     status_->setText(tr("The model is not valid; fix it first (see the Validation panel)."));
     return false;
   }
+  const tuning::TuneOptions chosen = options();
+  if (const auto problem = tuning::validateTuneOptions(chosen, [](tuning::TuneOptionField f) {
+        return QStringLiteral("'%1'").arg(fieldLabel(f)).toStdString();
+      })) {
+    status_->setText(tr("Cannot tune: %1.").arg(qstring(problem->message)));
+    return false;
+  }
   result_.reset();
   objective_.clear();
   plot_->setSeriesPoints(0, {});
   progress_->setValue(0);
   reports_ = 0;
   const auto walks = trials.size();
-  runner_ = std::make_unique<TuningRun>(doc_->engine(), std::move(trials), options(), session_->weinbergK());
+  runner_ = std::make_unique<TuningRun>(doc_->engine(), std::move(trials), chosen, session_->weinbergK());
   connect(runner_.get(), &TuningRun::progress, this, &TuningPanel::onProgress);
   connect(runner_.get(), &TuningRun::finished, this, &TuningPanel::onFinished);
   runner_->start();

@@ -9,6 +9,7 @@
 #include <QWidget>
 #include <memory>
 
+#include "tuning/tune_options_check.h"
 #include "tuning/tuner.h"
 
 class QCheckBox;
@@ -36,6 +37,8 @@ class TuningPanel : public QWidget {
 
   // The options as the controls set them.
   [[nodiscard]] tuning::TuneOptions options() const;
+  // The label the panel shows for an option (its problems are reported by it).
+  [[nodiscard]] static QString fieldLabel(tuning::TuneOptionField field);
   // Controls tests and the screenshot set directly.
   [[nodiscard]] QSpinBox* maxEvaluationsBox() const noexcept { return maxEvals_; }
   [[nodiscard]] QComboBox* algorithmBox() const noexcept { return algorithm_; }

@@ -6,7 +6,7 @@
 #include <QStyle>
 #include <QVBoxLayout>
 
-#include "app/model_document.h"
+#include "document/model_document.h"
 
 namespace stepfis::ui {
 

@@ -8,7 +8,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "app/model_document.h"
+#include "document/model_document.h"
 #include "models/term_table_model.h"
 #include "views/membership_chart.h"
 

@@ -1,0 +1,25 @@
+# Fails when a ui/ folder includes a header of a layer above it. The link
+# graph (ui/*/CMakeLists.txt) only catches uses that need a symbol; this also
+# catches header-only ones. Run: cmake -DUI_DIR=<repo>/ui -P check_ui_layers.cmake
+set(layers document models views app)  # bottom to top
+set(problems "")
+foreach(layer IN LISTS layers)
+  list(FIND layers ${layer} level)
+  file(GLOB sources "${UI_DIR}/${layer}/*.h" "${UI_DIR}/${layer}/*.cpp")
+  foreach(source IN LISTS sources)
+    file(STRINGS "${source}" includes REGEX "^#include \"[a-z_]+/")
+    foreach(line IN LISTS includes)
+      string(REGEX REPLACE "^#include \"([a-z_]+)/.*" "\\1" folder "${line}")
+      list(FIND layers ${folder} used)
+      if(used GREATER level)
+        file(RELATIVE_PATH where "${UI_DIR}" "${source}")
+        list(APPEND problems "${where}: ${line} (${layer} is below ${folder})")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+if(problems)
+  list(JOIN problems "\n  " text)
+  message(FATAL_ERROR "ui layers included from below:\n  ${text}")
+endif()
+message(STATUS "ui layers: every include goes down (document < models < views < app)")
