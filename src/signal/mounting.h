@@ -97,6 +97,15 @@ struct MountingEstimate {
   std::vector<std::string> notes;  // human-readable remarks (e.g. "little walking found")
 };
 
+// Below this confidence an estimated mounting is flagged to the user (the
+// workbench marks the recording). 0.5 falls in the gap between the
+// movingreality-lumbar walks whose forward axis is unclear (confidence 0 to
+// 0.17) and the clear ones (0.72 to 0.94).
+inline constexpr double kLowMountingConfidence = 0.5;
+[[nodiscard]] inline bool isLowMountingConfidence(const MountingEstimate& estimate) {
+  return estimate.confidence < kLowMountingConfidence;
+}
+
 // Estimates the sensor-to-body rotation from raw samples (accel in g, gyro in
 // deg/s) at sampleRateHz. Throws std::invalid_argument when there are too few
 // samples (< 2 s) or no usable gravity.

@@ -40,6 +40,7 @@
 #include "io/recording_reader.h"
 #include "io/subject_profile.h"
 #include "scripted_sink.h"
+#include "signal/mounting.h"
 #include "signal/sensor_calibration.h"
 #include "tuning/recommended_options.h"
 #include "tuning/table_report.h"
@@ -274,6 +275,34 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     dropFiles(window_->subjectPanel(), {path(QStringLiteral("extra-61cm.csv"))});
     QCOMPARE(log_.errors.size(), 1);
     QCOMPARE(window_->session()->entries().size(), entries + 1);
+  }
+
+  // Two real walks whose mounting is estimated (their sidecars give none, nor
+  // does the demo profile): one whose forward axis is unclear and one clear.
+  void lowMountingConfidenceIsMarkedInTheListAndTheRecordingView() {
+    const QString dir = QStringLiteral(STEPFIS_SHARED_DIR) + QStringLiteral("/datasets/movingreality-lumbar/");
+    const QString unclear = dir + QStringLiteral("mr-pp01-FBIC04.json");
+    const QString clear = dir + QStringLiteral("mr-pp05-FBPO.json");
+    if (!QFileInfo::exists(unclear) || !QFileInfo::exists(clear)) QSKIP("no movingreality-lumbar recordings in STEPFIS_SHARED_DIR");
+    openDemo();
+    const int first = static_cast<int>(window_->session()->entries().size());
+    QCOMPARE(window_->addRecordings({unclear, clear}), 2);
+    window_->showPanel(MainWindow::Panel::Recording);
+    for (int k = first; k < first + 2; ++k) {
+      const RecordingEntry& e = window_->session()->entries()[static_cast<std::size_t>(k)];
+      QVERIFY2(e.processedOk, qPrintable(e.processError));
+      const signal::MountingEstimate* estimate = e.mountingEstimate();
+      QVERIFY(estimate != nullptr);
+      const bool low = signal::isLowMountingConfidence(*estimate);
+      QCOMPARE(low, k == first);  // measured: confidence 0.00 and 0.94
+      const QTableWidgetItem* name = window_->subjectPanel()->table()->item(k, SubjectPanel::Name);
+      QCOMPARE(!name->icon().isNull(), low);
+      QCOMPARE(name->toolTip().contains(QStringLiteral("low confidence")), low);
+      window_->recordingView()->showRecording(k);
+      QLabel* warning = window_->recordingView()->mountingWarning();
+      QCOMPARE(!warning->isHidden(), low);
+      if (low) QVERIFY2(warning->text().contains(QString::number(estimate->confidence, 'f', 2)), qPrintable(warning->text()));
+    }
   }
 
   void reloadRereadsChangedFilesAndKeepsTheSelection() {

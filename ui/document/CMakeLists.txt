@@ -3,6 +3,7 @@
 stepfis_ui_library(stepfis_ui_document
   model_document.cpp
   subject_session.cpp
+  recording_entry.cpp
   tuning_run.cpp
   autosave.cpp
 )

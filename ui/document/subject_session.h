@@ -46,6 +46,12 @@ struct RecordingEntry {
   QDateTime csvModified, jsonModified;
 
   [[nodiscard]] bool isWalk() const { return info.kind == "marker" || info.kind == "free"; }
+  // The mounting estimate the chain used; nullptr when the mounting was given.
+  [[nodiscard]] const signal::MountingEstimate* mountingEstimate() const;
+  // Empty unless the mounting was estimated with low confidence
+  // (signal::isLowMountingConfidence); then one line saying so, for the
+  // subject panel's tooltip and the recording view.
+  [[nodiscard]] QString lowMountingConfidenceText() const;
 };
 
 class SubjectSession : public QObject {

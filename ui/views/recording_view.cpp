@@ -34,6 +34,11 @@ RecordingView::RecordingView(ModelDocument* doc, SubjectSession* session, QWidge
   box_->setMinimumContentsLength(28);
   info_ = new QLabel(this);
   info_->setWordWrap(true);
+  mountingWarning_ = new QLabel(this);
+  mountingWarning_->setObjectName(QStringLiteral("mountingWarning"));
+  mountingWarning_->setWordWrap(true);
+  mountingWarning_->setStyleSheet(QStringLiteral("color: rgb(170, 90, 0);"));
+  mountingWarning_->hide();
   auto* reset = new QPushButton(tr("Reset zoom (Home)"), this);
   connect(reset, &QPushButton::clicked, this, &RecordingView::resetZoom);
   connect(box_, &QComboBox::activated, this, [this](int i) { showRecording(box_->itemData(i).toInt()); });
@@ -97,6 +102,7 @@ RecordingView::RecordingView(ModelDocument* doc, SubjectSession* session, QWidge
 
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(top);
+  layout->addWidget(mountingWarning_);
   layout->addWidget(split, 1);
 
   connect(session_, &SubjectSession::recordingsChanged, this, &RecordingView::onRecordingsChanged);
@@ -161,6 +167,7 @@ void RecordingView::showRecording(int index) {
 void RecordingView::fillCharts() {
   for (TimeSeriesChart* c : charts_) c->clear();
   steps_->setRowCount(0);
+  mountingWarning_->hide();
   if (current_ < 0) {
     info_->setText(session_->isOpen() ? tr("Pick a recording.") : tr("No subject open (File > Open Subject)."));
     return;
@@ -171,6 +178,9 @@ void RecordingView::fillCharts() {
                                             : tr("%1: the signal chain refused it: %2").arg(e.name, e.processError));
     return;
   }
+  const QString lowMounting = e.lowMountingConfidenceText();
+  mountingWarning_->setText(lowMounting);
+  mountingWarning_->setVisible(!lowMounting.isEmpty());
   const auto& tr_ = e.processed.traces;
   const qsizetype n = static_cast<qsizetype>(tr_.size());
   std::array<QList<QPointF>, 3> acc, gyr;

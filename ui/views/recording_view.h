@@ -35,6 +35,8 @@ class RecordingView : public QWidget {
   [[nodiscard]] TimeSeriesChart* chart(Chart c) const noexcept { return charts_[static_cast<std::size_t>(c)]; }
   [[nodiscard]] QTableWidget* stepTable() const noexcept { return steps_; }
   [[nodiscard]] QComboBox* recordingBox() const noexcept { return box_; }
+  // Shown when the recording's mounting was estimated with low confidence.
+  [[nodiscard]] QLabel* mountingWarning() const noexcept { return mountingWarning_; }
   void resetZoom();
   // The charts wait to be shown (the session changed while the view was hidden).
   [[nodiscard]] bool isStale() const noexcept { return stale_; }
@@ -52,6 +54,7 @@ class RecordingView : public QWidget {
   SubjectSession* session_;
   QComboBox* box_;
   QLabel* info_;
+  QLabel* mountingWarning_;
   std::array<TimeSeriesChart*, ChartCount> charts_{};
   QTableWidget* steps_;
   int current_ = -1;

@@ -12,6 +12,7 @@
 #include <QGroupBox>
 #include <QScrollBar>
 #include <QSplitter>
+#include <QStyle>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
@@ -132,6 +133,11 @@ void SubjectPanel::refreshRecordings() {
       table_->setItem(r, col, item);
     };
     set(Name, e.name + (e.fromProfile ? QString() : tr(" (added)")), QDir::toNativeSeparators(e.path));
+    if (const QString lowMounting = e.lowMountingConfidenceText(); !lowMounting.isEmpty()) {
+      QTableWidgetItem* name = table_->item(r, Name);
+      name->setIcon(style()->standardIcon(QStyle::SP_MessageBoxWarning));
+      name->setToolTip(name->toolTip() + QLatin1Char('\n') + lowMounting);
+    }
     set(Kind, qs(e.info.kind));
     set(Marker, num(e.info.markerStepLengthCm, 1));
     set(Cadence, num(e.info.cadenceHz, 2));
