@@ -26,6 +26,7 @@
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTextStream>
 #include <QtTest>
 #include <cmath>
 #include <filesystem>
@@ -277,16 +278,38 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(window_->session()->entries().size(), entries + 1);
   }
 
-  // Two real walks whose mounting is estimated (their sidecars give none, nor
-  // does the demo profile): one whose forward axis is unclear and one clear.
+  // Two recordings whose mounting is estimated (their sidecars give none, nor
+  // does the demo profile): 10 s of standing, where no walking says which way
+  // is forward (measured confidence 0.00), and a demo walk (0.72).
   void lowMountingConfidenceIsMarkedInTheListAndTheRecordingView() {
-    const QString dir = QStringLiteral(STEPFIS_SHARED_DIR) + QStringLiteral("/datasets/movingreality-lumbar/");
-    const QString unclear = dir + QStringLiteral("mr-pp01-FBIC04.json");
-    const QString clear = dir + QStringLiteral("mr-pp05-FBPO.json");
-    if (!QFileInfo::exists(unclear) || !QFileInfo::exists(clear)) QSKIP("no movingreality-lumbar recordings in STEPFIS_SHARED_DIR");
     openDemo();
+    {
+      QFile csv(path(QStringLiteral("standing.csv")));
+      QVERIFY(csv.open(QIODevice::WriteOnly | QIODevice::Text));
+      QTextStream out(&csv);
+      out << "t,ax,ay,az,gx,gy,gz\n";
+      for (int i = 0; i < 1000; ++i) {
+        const double n = 0.002 * std::sin(0.7 * i);  // a little sensor noise
+        out << QString::number(i / 100.0, 'f', 2) << ',' << 1.0 + n << ',' << n << ',' << -n << ",0,0,0\n";
+      }
+      QFile json(path(QStringLiteral("standing.json")));
+      QVERIFY(json.open(QIODevice::WriteOnly | QIODevice::Text));
+      json.write(R"({"format": "stepfis-trial/1", "subject": "demo-subject", "kind": "free", "sample_rate_hz": 100.0,
+                     "accel_unit": "g", "gyro_unit": "deg/s"})");
+    }
+    QVERIFY(QFile::copy(demoRecording(QStringLiteral("validation-61cm-1.csv")), path(QStringLiteral("walk.csv"))));
+    QFile sidecar(demoRecording(QStringLiteral("validation-61cm-1.json")));
+    QVERIFY(sidecar.open(QIODevice::ReadOnly));
+    QJsonObject walk = QJsonDocument::fromJson(sidecar.readAll()).object();
+    QVERIFY(walk.contains(QStringLiteral("sensor_to_body")));
+    walk.remove(QStringLiteral("sensor_to_body"));
+    QFile walkJson(path(QStringLiteral("walk.json")));
+    QVERIFY(walkJson.open(QIODevice::WriteOnly));
+    walkJson.write(QJsonDocument(walk).toJson());
+    walkJson.close();
+
     const int first = static_cast<int>(window_->session()->entries().size());
-    QCOMPARE(window_->addRecordings({unclear, clear}), 2);
+    QCOMPARE(window_->addRecordings({path(QStringLiteral("standing.json")), path(QStringLiteral("walk.json"))}), 2);
     window_->showPanel(MainWindow::Panel::Recording);
     for (int k = first; k < first + 2; ++k) {
       const RecordingEntry& e = window_->session()->entries()[static_cast<std::size_t>(k)];
@@ -294,7 +317,7 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
       const signal::MountingEstimate* estimate = e.mountingEstimate();
       QVERIFY(estimate != nullptr);
       const bool low = signal::isLowMountingConfidence(*estimate);
-      QCOMPARE(low, k == first);  // measured: confidence 0.00 and 0.94
+      QCOMPARE(low, k == first);
       const QTableWidgetItem* name = window_->subjectPanel()->table()->item(k, SubjectPanel::Name);
       QCOMPARE(!name->icon().isNull(), low);
       QCOMPARE(name->toolTip().contains(QStringLiteral("low confidence")), low);
