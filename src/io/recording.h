@@ -11,17 +11,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/recording_kind.h"
 #include "signal/imu_sample.h"
+#include "signal/mounting.h"
+#include "signal/true_step.h"
 
 namespace stepfis::io {
 
 inline constexpr std::string_view kTrialFormat = "stepfis-trial/1";
 
-struct TrueStep {
-  double tStart = 0.0;  // s
-  double tEnd = 0.0;    // s
-  double lengthCm = 0.0;
-};
+using TrueStep = signal::TrueStep;
 
 // What the reader found and did not "fix": gaps, saturation, rate off nominal...
 struct RecordingWarning {
@@ -33,11 +32,11 @@ struct RecordingWarning {
 // unknown fields survive a rewrite.
 struct TrialInfo {
   std::string subject;
-  std::string kind;  // marker | free | static | accel-calibration | gyro-calibration
+  RecordingKind kind = RecordingKind::Free;
   std::optional<double> sampleRateHz;
   std::string accelUnit = "g";      // g | m/s^2 (samples are converted to g on read)
   std::string gyroUnit = "deg/s";   // deg/s | rad/s (converted to deg/s on read)
-  std::optional<std::string> sensorToBody;  // e.g. "+z,-y,+x"
+  std::optional<signal::Rotation> sensorToBody;  // parsed from e.g. "+z,-y,+x"; nullopt: not given
   std::optional<double> markerStepLengthCm;
   std::optional<double> cadenceHz;
   std::optional<int> referenceStepCount;
@@ -59,6 +58,10 @@ struct Recording {
   std::filesystem::path jsonPath;
   TrialInfo info;
   std::vector<signal::ImuSample> samples;  // raw sensor axes; accel in g, gyro in deg/s
+  // False for an accelerometer-only sensor (e.g. Axivity AX3): gyro is then
+  // zero and means nothing; the sidecar says "gyroscope": false and the CSV
+  // has no gx, gy, gz columns.
+  bool hasGyroscope = true;
   bool hasMagnetometer = false;
   std::vector<signal::Vec3> magnetometer;  // one per sample when hasMagnetometer (unit as in the file)
   std::vector<RecordingWarning> warnings;

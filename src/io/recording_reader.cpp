@@ -133,11 +133,10 @@ TrialInfo parseTrialInfo(const nlohmann::json& j, const std::string& file) {
   if (subject->empty()) sc.fail("subject", "must not be empty");
   info.subject = *subject;
 
-  static const std::set<std::string> kKinds = {"marker", "free", "static", "accel-calibration", "gyro-calibration"};
-  const auto kind = sc.string("kind");
-  if (!kind) sc.fail("kind", "missing required field (marker, free, static, accel-calibration or gyro-calibration)");
-  if (!kKinds.count(*kind))
-    sc.fail("kind", "is \"" + *kind + "\"; expected marker, free, static, accel-calibration or gyro-calibration");
+  const auto kindText = sc.string("kind");
+  if (!kindText) sc.fail("kind", "missing required field (" + std::string(recordingKindList()) + ")");
+  const std::optional<RecordingKind> kind = parseRecordingKind(*kindText);
+  if (!kind) sc.fail("kind", "is \"" + *kindText + "\"; expected " + std::string(recordingKindList()));
   info.kind = *kind;
 
   info.sampleRateHz = sc.number("sample_rate_hz", true);
@@ -151,14 +150,13 @@ TrialInfo parseTrialInfo(const nlohmann::json& j, const std::string& file) {
   }
   if (auto m = sc.string("sensor_to_body")) {
     try {
-      (void)signal::parseSensorToBody(*m);
+      info.sensorToBody = signal::parseSensorToBody(*m);
     } catch (const signal::MountingError& e) {
       sc.fail("sensor_to_body", e.what());
     }
-    info.sensorToBody = *m;
   }
   info.markerStepLengthCm = sc.number("marker_step_length_cm", true);
-  if (info.kind == "marker" && !info.markerStepLengthCm)
+  if (info.kind == RecordingKind::Marker && !info.markerStepLengthCm)
     sc.fail("marker_step_length_cm", "missing: required for kind \"marker\" (the step length the floor markers impose)");
   info.cadenceHz = sc.number("cadence_hz", true);
   if (const auto* v = sc.find("reference_step_count")) {
@@ -195,7 +193,7 @@ TrialInfo parseTrialInfo(const nlohmann::json& j, const std::string& file) {
   }
   info.trueStepsComplete = sc.boolean("true_steps_complete");
   info.turntableRateDps = sc.number("turntable_rate_dps");
-  if (info.kind == "gyro-calibration" && !info.turntableRateDps)
+  if (info.kind == RecordingKind::GyroCalibration && !info.turntableRateDps)
     sc.fail("turntable_rate_dps", "missing: required for kind \"gyro-calibration\" (the known rotation rate)");
   info.subjectHeightCm = sc.number("subject_height_cm", true);
   info.subjectMassKg = sc.number("subject_mass_kg", true);
@@ -236,9 +234,14 @@ Recording parseRecording(std::string_view csvText, std::string_view jsonText, co
     if (name.empty()) continue;
     if (!column.emplace(name, i).second) throw IoError(file, headerLine, "", "column '" + name + "' appears twice in the header");
   }
+  // An accelerometer-only trial says so in its sidecar ("gyroscope": false) and has no gx, gy, gz.
+  const auto gyroField = rec.info.raw.find("gyroscope");
+  if (gyroField != rec.info.raw.end() && !gyroField->is_boolean())
+    throw IoError(jsonName.string(), 0, "gyroscope", "must be true or false");
+  rec.hasGyroscope = gyroField == rec.info.raw.end() || gyroField->get<bool>();
   std::vector<std::string> missing;
   for (const char* c : {"ax", "ay", "az", "gx", "gy", "gz"})
-    if (!column.count(c)) missing.push_back(c);
+    if (!column.count(c) && (rec.hasGyroscope || c[0] == 'a')) missing.push_back(c);
   const bool hasT = column.count("t") > 0;
   if (!hasT && !rec.info.sampleRateHz) missing.insert(missing.begin(), "t");
   if (!missing.empty()) {
@@ -272,7 +275,7 @@ Recording parseRecording(std::string_view csvText, std::string_view jsonText, co
   std::array<std::size_t, 3> colA{}, colG{}, colM{};
   for (std::size_t i = 0; i < 3; ++i) {
     colA[i] = column.at(kAccel[i]);
-    colG[i] = column.at(kGyro[i]);
+    if (rec.hasGyroscope) colG[i] = column.at(kGyro[i]);
     if (rec.hasMagnetometer) colM[i] = column.at(kMag[i]);
   }
 
@@ -299,7 +302,7 @@ Recording parseRecording(std::string_view csvText, std::string_view jsonText, co
     s.t = hasT ? parseCell(cells[colT], file, line.number, "t") : static_cast<double>(k) / *rec.info.sampleRateHz;
     for (std::size_t i = 0; i < 3; ++i) {
       s.accel[i] = parseCell(cells[colA[i]], file, line.number, kAccel[i]) * accelScale;
-      s.gyro[i] = parseCell(cells[colG[i]], file, line.number, kGyro[i]) * gyroScale;
+      if (rec.hasGyroscope) s.gyro[i] = parseCell(cells[colG[i]], file, line.number, kGyro[i]) * gyroScale;
     }
     if (rec.hasMagnetometer) {
       signal::Vec3 m{};
@@ -336,7 +339,7 @@ Recording parseRecording(std::string_view csvText, std::string_view jsonText, co
   if (magMissing > 0)
     rec.warnings.push_back({file + ":" + std::to_string(firstMagMissingLine),
                             std::to_string(magMissing) + " empty or NaN magnetometer cells (kept as NaN; the magnetometer is not used by the method)"});
-  auto checks = checkSamples(rec.samples, hasT ? rec.info.sampleRateHz : std::nullopt, file, sampleLines);
+  auto checks = checkSamples(rec.samples, hasT ? rec.info.sampleRateHz : std::nullopt, file, sampleLines, {}, rec.hasGyroscope);
   rec.warnings.insert(rec.warnings.end(), checks.begin(), checks.end());
 
   // Sidecar consistency that is suspicious but not wrong.

@@ -24,12 +24,12 @@ nlohmann::json trialInfoToJson(const TrialInfo& info) {
   nlohmann::json j = info.raw.is_object() ? info.raw : nlohmann::json::object();
   j["format"] = kTrialFormat;
   j["subject"] = info.subject;
-  j["kind"] = info.kind;
+  j["kind"] = std::string(recordingKindName(info.kind));
   setOrErase(j, "sample_rate_hz", info.sampleRateHz);
   // The samples are held (and written) in g and deg/s.
   j["accel_unit"] = "g";
   j["gyro_unit"] = "deg/s";
-  setOrErase(j, "sensor_to_body", info.sensorToBody);
+  setMountingOrErase(j, "sensor_to_body", info.sensorToBody, "sidecar");
   setOrErase(j, "marker_step_length_cm", info.markerStepLengthCm);
   setOrErase(j, "cadence_hz", info.cadenceHz);
   setOrErase(j, "reference_step_count", info.referenceStepCount);
@@ -57,13 +57,14 @@ nlohmann::json trialInfoToJson(const TrialInfo& info) {
 
 std::string samplesToCsv(const Recording& rec) {
   const bool mag = rec.hasMagnetometer && rec.magnetometer.size() == rec.samples.size();
-  std::string out = mag ? "t,ax,ay,az,gx,gy,gz,mx,my,mz\n" : "t,ax,ay,az,gx,gy,gz\n";
+  std::string out = std::string(rec.hasGyroscope ? "t,ax,ay,az,gx,gy,gz" : "t,ax,ay,az") + (mag ? ",mx,my,mz\n" : "\n");
   out.reserve(out.size() + rec.samples.size() * (mag ? 96 : 64));
   for (std::size_t k = 0; k < rec.samples.size(); ++k) {
     const auto& s = rec.samples[k];
     appendNumber(out, s.t, 9);  // time needs more digits than the values: 1234.56 s at 100 Hz
     for (double v : s.accel) out.push_back(','), appendNumber(out, v, 6);
-    for (double v : s.gyro) out.push_back(','), appendNumber(out, v, 6);
+    if (rec.hasGyroscope)
+      for (double v : s.gyro) out.push_back(','), appendNumber(out, v, 6);
     if (mag)
       for (double v : rec.magnetometer[k]) {
         out.push_back(',');
@@ -81,7 +82,6 @@ void writeRecording(const Recording& rec, const std::filesystem::path& stemIn) {
   csv += ".csv";
   json += ".json";
   if (rec.info.subject.empty()) throw IoError(json.string(), 0, "subject", "cannot write a recording without a subject");
-  if (rec.info.kind.empty()) throw IoError(json.string(), 0, "kind", "cannot write a recording without a kind");
   for (std::size_t k = 0; k < rec.samples.size(); ++k) {
     const auto& s = rec.samples[k];
     bool finite = std::isfinite(s.t);
@@ -93,7 +93,9 @@ void writeRecording(const Recording& rec, const std::filesystem::path& stemIn) {
   }
   // Compose both files before touching either, so that only an I/O failure can leave half a pair.
   const std::string csvText = samplesToCsv(rec);
-  const std::string jsonText = trialInfoToJson(rec.info).dump(1) + "\n";
+  nlohmann::json sidecar = trialInfoToJson(rec.info);
+  if (rec.hasGyroscope) sidecar.erase("gyroscope"); else sidecar["gyroscope"] = false;
+  const std::string jsonText = sidecar.dump(1) + "\n";
   writeFileAtomically(csv, csvText);
   writeFileAtomically(json, jsonText);
 }

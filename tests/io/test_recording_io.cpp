@@ -89,7 +89,7 @@ TEST(RecordingReader, BomCrlfCommentsColumnOrderUnknownColumnsAndSiUnits) {
   EXPECT_NEAR(r.samples[0].gyro[1], -0.2 * 180.0 / std::numbers::pi, 1e-9);
   EXPECT_NEAR(r.samples[2].t, 0.02, 1e-12);
   EXPECT_EQ(r.info.accelUnit, "m/s^2");
-  EXPECT_EQ(r.info.kind, "static");
+  EXPECT_EQ(r.info.kind, stepfis::io::RecordingKind::Static);
   EXPECT_EQ(r.info.raw.at("lab_temperature_c"), 21.5);
   // gz is 0.1 rad/s in every row: reported, not hidden.
   EXPECT_TRUE(anyWarningContains(r, "column gz is constant")) << r.warnings.size();
@@ -290,7 +290,7 @@ TEST(RecordingWriter, RoundTripKeepsSamplesAndEverySidecarField) {
 TEST(RecordingWriter, CompactNumbersAndRefusesBadSamplesWithoutWriting) {
   Recording r;
   r.info.subject = "s";
-  r.info.kind = "free";
+  r.info.kind = stepfis::io::RecordingKind::Free;
   r.info.sampleRateHz = 100.0;
   for (int k = 0; k < 3; ++k) {
     stepfis::signal::ImuSample s;
@@ -322,9 +322,25 @@ TEST(RecordingReaderRealData, MobgapLabRecordingsLoadCleanly) {
                 r.samples.back().t - r.samples.front().t, r.warnings.size());
     for (const auto& w : r.warnings) std::printf("    %s: %s\n", w.where.c_str(), w.message.c_str());
     EXPECT_TRUE(r.warnings.empty()) << r.stem();
-    EXPECT_EQ(r.info.sensorToBody.value_or(""), "+z,-y,+x");
+    ASSERT_TRUE(r.info.sensorToBody);
+    EXPECT_EQ(stepfis::signal::formatSensorToBody(*r.info.sensorToBody), "+z,-y,+x");
     EXPECT_GT(r.samples.size(), 700u);
     EXPECT_FALSE(r.info.trueSteps.empty());
   }
   EXPECT_EQ(count, 8);
+}
+
+TEST(RecordingReader, AccelerometerOnlyTrialNeedsTheSidecarToSaySo) {
+  const std::string accelOnly = "t,ax,ay,az\n0,0,0,1\n0.01,0,0,1\n0.02,0,0,1.01\n";
+  const IoError e = parseError(accelOnly);
+  EXPECT_NE(e.problem().find("missing columns gx, gy, gz"), std::string::npos) << e.what();
+  const std::string sidecar = R"({"format": "stepfis-trial/1", "subject": "s1", "kind": "free", "gyroscope": false})";
+  const Recording r = parse(accelOnly, sidecar);
+  EXPECT_FALSE(r.hasGyroscope);
+  ASSERT_EQ(r.samples.size(), 3u);
+  EXPECT_DOUBLE_EQ(r.samples[2].accel[2], 1.01);
+  EXPECT_FALSE(anyWarningContains(r, "column gx"));
+  const IoError bad = parseError(accelOnly, R"({"format": "stepfis-trial/1", "subject": "s1", "kind": "free", "gyroscope": "no"})");
+  EXPECT_EQ(bad.field(), "gyroscope");
+  EXPECT_TRUE(parse(csvRows(5)).hasGyroscope);
 }

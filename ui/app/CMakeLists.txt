@@ -7,7 +7,7 @@ stepfis_ui_library(stepfis_ui_app
   main_window.cpp
 )
 target_link_libraries(stepfis_ui_app
-  PUBLIC stepfis_ui_views stepfis_ui_models stepfis_ui_document stepfis_core Qt6::Widgets)
+  PUBLIC stepfis_ui_views stepfis_ui_models stepfis_ui_document stepfis_fis stepfis_io Qt6::Widgets)
 
 add_executable(stepfis-workbench main.cpp)
 target_link_libraries(stepfis-workbench PRIVATE stepfis_ui_app stepfis_warnings)

@@ -7,4 +7,4 @@ stepfis_ui_library(stepfis_ui_document
   tuning_run.cpp
   autosave.cpp
 )
-target_link_libraries(stepfis_ui_document PUBLIC stepfis_core Qt6::Gui)
+target_link_libraries(stepfis_ui_document PUBLIC stepfis_fis stepfis_io stepfis_signal stepfis_subject stepfis_tuning Qt6::Gui)

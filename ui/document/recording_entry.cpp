@@ -8,7 +8,8 @@
 namespace stepfis::ui {
 
 const signal::MountingEstimate* RecordingEntry::mountingEstimate() const {
-  return processed.mountingEstimate ? &*processed.mountingEstimate : nullptr;
+  const auto& estimate = processed.mounting().estimate;
+  return estimate ? &*estimate : nullptr;
 }
 
 QString RecordingEntry::lowMountingConfidenceText() const {

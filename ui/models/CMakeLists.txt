@@ -11,4 +11,5 @@ stepfis_ui_library(stepfis_ui_models
   table4_model.cpp
   model_comparison.cpp
 )
-target_link_libraries(stepfis_ui_models PUBLIC stepfis_ui_document stepfis_core Qt6::Gui)
+target_link_libraries(stepfis_ui_models
+  PUBLIC stepfis_ui_document stepfis_fis stepfis_io stepfis_pdr stepfis_signal stepfis_sim stepfis_tuning Qt6::Gui)

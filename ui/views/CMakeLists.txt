@@ -24,4 +24,5 @@ stepfis_ui_library(stepfis_ui_views
   export_panel.cpp
 )
 target_link_libraries(stepfis_ui_views
-  PUBLIC stepfis_ui_models stepfis_ui_document stepfis_core Qt6::Widgets Qt6::Charts Qt6::DataVisualization)
+  PUBLIC stepfis_ui_models stepfis_ui_document stepfis_export stepfis_fis stepfis_io stepfis_pdr stepfis_signal
+         stepfis_subject stepfis_tuning Qt6::Widgets Qt6::Charts Qt6::DataVisualization)
