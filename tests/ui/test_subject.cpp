@@ -653,7 +653,9 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     auto* ensemble = panel->findChild<QSpinBox*>(QStringLiteral("ensemble"));
     QVERIFY(ensemble);
     ensemble->setValue(3);
-    panel->maxEvaluationsBox()->setValue(200);
+    // Long enough per member that each outlasts the run's 40 ms report throttle
+    // (with 200 a member could finish unreported on an idle machine).
+    panel->maxEvaluationsBox()->setValue(1000);
     QCOMPARE(panel->options().ensemble, 3);
     QStringList seen;
     connect(panel, &TuningPanel::progressReported, this, [&] { seen.append(panel->statusLabel()->text()); });
