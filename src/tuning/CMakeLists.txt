@@ -12,6 +12,7 @@ stepfis_add_library(stepfis_tuning SOURCES
   trial_data.cpp
   trial_estimate.cpp
   trial_loader.cpp
+  tune_options_check.cpp
   tuner.cpp
   weinberg.cpp
   PUBLIC stepfis_subject

@@ -1,10 +1,11 @@
-// Workbench part 2 driven like a user: the demo subject opened (the live
+// The subject side of the workbench driven like a user: the demo subject opened (the live
 // table must show what `stepfis report` prints), recordings dropped on the
 // subject panel (a malformed one changes nothing), F5, the recording view,
 // a tuning run to completion, a cancelled one, apply + undo, and a C header
 // exported from the panel and compiled with gcc -std=c99.
 // Offscreen (QT_QPA_PLATFORM=offscreen, STEPFIS_NO_GL=1).
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDropEvent>
 #include <QElapsedTimer>
@@ -25,6 +26,7 @@
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTextStream>
 #include <QtTest>
 #include <cmath>
 #include <filesystem>
@@ -32,18 +34,19 @@
 
 #include "app/main_window.h"
 #include "app/message_sink.h"
+#include "document/model_document.h"
+#include "document/subject_session.h"
 #include "gap_probe.h"
-#include "scripted_sink.h"
-#include "workbench_fixture.h"
-#include "app/model_document.h"
-#include "app/subject_session.h"
 #include "io/model_file.h"
 #include "io/recording_reader.h"
 #include "io/subject_profile.h"
+#include "scripted_sink.h"
+#include "signal/mounting.h"
 #include "signal/sensor_calibration.h"
 #include "tuning/recommended_options.h"
 #include "tuning/table_report.h"
 #include "tuning/trial_loader.h"
+#include "tuning/tune_options_check.h"
 #include "tuning/weinberg.h"
 #include "views/export_panel.h"
 #include "views/heat_map_view.h"
@@ -52,6 +55,7 @@
 #include "views/subject_panel.h"
 #include "views/time_series_chart.h"
 #include "views/tuning_panel.h"
+#include "workbench_fixture.h"
 
 using namespace stepfis;
 using namespace stepfis::ui;
@@ -272,6 +276,56 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     dropFiles(window_->subjectPanel(), {path(QStringLiteral("extra-61cm.csv"))});
     QCOMPARE(log_.errors.size(), 1);
     QCOMPARE(window_->session()->entries().size(), entries + 1);
+  }
+
+  // Two recordings whose mounting is estimated (their sidecars give none, nor
+  // does the demo profile): 10 s of standing, where no walking says which way
+  // is forward (measured confidence 0.00), and a demo walk (0.72).
+  void lowMountingConfidenceIsMarkedInTheListAndTheRecordingView() {
+    openDemo();
+    {
+      QFile csv(path(QStringLiteral("standing.csv")));
+      QVERIFY(csv.open(QIODevice::WriteOnly | QIODevice::Text));
+      QTextStream out(&csv);
+      out << "t,ax,ay,az,gx,gy,gz\n";
+      for (int i = 0; i < 1000; ++i) {
+        const double n = 0.002 * std::sin(0.7 * i);  // a little sensor noise
+        out << QString::number(i / 100.0, 'f', 2) << ',' << 1.0 + n << ',' << n << ',' << -n << ",0,0,0\n";
+      }
+      QFile json(path(QStringLiteral("standing.json")));
+      QVERIFY(json.open(QIODevice::WriteOnly | QIODevice::Text));
+      json.write(R"({"format": "stepfis-trial/1", "subject": "demo-subject", "kind": "free", "sample_rate_hz": 100.0,
+                     "accel_unit": "g", "gyro_unit": "deg/s"})");
+    }
+    QVERIFY(QFile::copy(demoRecording(QStringLiteral("validation-61cm-1.csv")), path(QStringLiteral("walk.csv"))));
+    QFile sidecar(demoRecording(QStringLiteral("validation-61cm-1.json")));
+    QVERIFY(sidecar.open(QIODevice::ReadOnly));
+    QJsonObject walk = QJsonDocument::fromJson(sidecar.readAll()).object();
+    QVERIFY(walk.contains(QStringLiteral("sensor_to_body")));
+    walk.remove(QStringLiteral("sensor_to_body"));
+    QFile walkJson(path(QStringLiteral("walk.json")));
+    QVERIFY(walkJson.open(QIODevice::WriteOnly));
+    walkJson.write(QJsonDocument(walk).toJson());
+    walkJson.close();
+
+    const int first = static_cast<int>(window_->session()->entries().size());
+    QCOMPARE(window_->addRecordings({path(QStringLiteral("standing.json")), path(QStringLiteral("walk.json"))}), 2);
+    window_->showPanel(MainWindow::Panel::Recording);
+    for (int k = first; k < first + 2; ++k) {
+      const RecordingEntry& e = window_->session()->entries()[static_cast<std::size_t>(k)];
+      QVERIFY2(e.processedOk, qPrintable(e.processError));
+      const signal::MountingEstimate* estimate = e.mountingEstimate();
+      QVERIFY(estimate != nullptr);
+      const bool low = signal::isLowMountingConfidence(*estimate);
+      QCOMPARE(low, k == first);
+      const QTableWidgetItem* name = window_->subjectPanel()->table()->item(k, SubjectPanel::Name);
+      QCOMPARE(!name->icon().isNull(), low);
+      QCOMPARE(name->toolTip().contains(QStringLiteral("low confidence")), low);
+      window_->recordingView()->showRecording(k);
+      QLabel* warning = window_->recordingView()->mountingWarning();
+      QCOMPARE(!warning->isHidden(), low);
+      if (low) QVERIFY2(warning->text().contains(QString::number(estimate->confidence, 'f', 2)), qPrintable(warning->text()));
+    }
   }
 
   void reloadRereadsChangedFilesAndKeepsTheSelection() {
@@ -562,13 +616,46 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(o.seed, r.seed);
   }
 
+  void tuningPanelTakesItsLimitsAndChecksFromTheTuningOptions() {
+    TuningPanel* panel = window_->tuningPanel();
+    auto* starts = panel->findChild<QSpinBox*>(QStringLiteral("starts"));
+    auto* ensemble = panel->findChild<QSpinBox*>(QStringLiteral("ensemble"));
+    auto* minWidth = panel->findChild<QDoubleSpinBox*>(QStringLiteral("minWidth"));
+    auto* rules = panel->findChild<QCheckBox*>(QStringLiteral("rules"));
+    auto* monotone = panel->findChild<QCheckBox*>(QStringLiteral("monotone"));
+    auto* recommended = panel->findChild<QPushButton*>(QStringLiteral("recommended"));
+    QVERIFY(starts && ensemble && minWidth && rules && monotone && recommended);
+    QCOMPARE(starts->maximum(), static_cast<int>(tuning::kStartsLimits.max));
+    QCOMPARE(ensemble->maximum(), static_cast<int>(tuning::kEnsembleLimits.max));
+    // The excluded end of [0, 0.5) is one step of the box's last decimal inside.
+    QVERIFY(minWidth->maximum() < tuning::kMinWidthLimits.max);
+    QVERIFY(tuning::withinLimits(minWidth->maximum(), tuning::kMinWidthLimits));
+    QVERIFY(minWidth->maximum() > 0.49);
+    // The Recommended tooltip lists what recommendedOptions() sets.
+    for (const tuning::OptionSetting& s : tuning::recommendedSettings())
+      QVERIFY2(recommended->toolTip().contains(QString::fromStdString(tuning::tuneOptionName(s.field))),
+               qPrintable(recommended->toolTip()));
+    QVERIFY(recommended->toolTip().contains(QStringLiteral("pull 5")));
+    // Options that do not combine are refused before a run, naming the panel's labels.
+    openDemo();
+    rules->setChecked(false);
+    monotone->setChecked(true);
+    QVERIFY(!panel->startTuning());
+    QVERIFY(!panel->isRunning());
+    const QString status = panel->statusLabel()->text();
+    QVERIFY2(status.contains(TuningPanel::fieldLabel(tuning::TuneOptionField::Monotone)), qPrintable(status));
+    QVERIFY2(status.contains(TuningPanel::fieldLabel(tuning::TuneOptionField::SearchRules)), qPrintable(status));
+  }
+
   void ensembleRunShowsItsMembersAndTheirMedian() {
     openDemo();
     TuningPanel* panel = window_->tuningPanel();
     auto* ensemble = panel->findChild<QSpinBox*>(QStringLiteral("ensemble"));
     QVERIFY(ensemble);
     ensemble->setValue(3);
-    panel->maxEvaluationsBox()->setValue(200);
+    // Long enough per member that each outlasts the run's 40 ms report throttle
+    // (with 200 a member could finish unreported on an idle machine).
+    panel->maxEvaluationsBox()->setValue(1000);
     QCOMPARE(panel->options().ensemble, 3);
     QStringList seen;
     connect(panel, &TuningPanel::progressReported, this, [&] { seen.append(panel->statusLabel()->text()); });
