@@ -15,5 +15,7 @@ add_executable(stepfis
   cmd_steps.cpp
   cmd_calibrate.cpp
   cmd_pdr.cpp
+  cmd_evaluate.cpp
+  default_model.cpp
 )
 target_link_libraries(stepfis PRIVATE stepfis_core stepfis_warnings stepfis_sanitizers)

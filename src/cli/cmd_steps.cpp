@@ -6,13 +6,13 @@
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/default_model.h"
 #include "fis/evaluator.h"
 #include "io/model_file.h"
 #include "io/recording_reader.h"
@@ -55,20 +55,6 @@ constexpr const char* kStepsHelp =
     "  --sensor-to-body S mounting, e.g. +z,-y,+x (overrides sidecar and profile)\n"
     "  --json             one JSON object: step_count, distance_m,\n"
     "                     weinberg_distance_m, mounting, warnings, steps[...]\n";
-
-// fis_models/ beside the program: <prefix>/bin/stepfis -> <prefix>/../fis_models
-// (the build tree: build/bin/../../fis_models) or an installed share folder.
-std::optional<fs::path> defaultModelPath() {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return std::nullopt;
-  const fs::path bin = exe.parent_path();
-  for (const fs::path& candidate : {bin / ".." / ".." / "fis_models" / "paper-target-subject.json",
-                                    bin / ".." / "share" / "stepfis" / "fis_models" / "paper-target-subject.json"}) {
-    if (fs::exists(candidate, ec)) return fs::weakly_canonical(candidate, ec);
-  }
-  return std::nullopt;
-}
 
 }  // namespace
 

@@ -21,6 +21,7 @@ static const Command kCommands[] = {
     {"export-c", "write a model as a self-contained C99 header for firmware (exact, lut or q15)", cmdExportC},
     {"steps", "detect the steps of a recording: features, fuzzy and Weinberg lengths, totals", cmdSteps},
     {"calibrate", "estimate the accel or gyro calibration (Eq. 1-3) from a calibration recording into a profile", cmdCalibrate},
+    {"evaluate", "score the step chain on recordings with references: steps, mounting, distance; per folder", cmdEvaluate},
     {"pdr", "pedestrian dead reckoning: heading, track, distance and loop-closure error (Tables 6, 7)", cmdPdr},
 };
 

@@ -35,4 +35,5 @@ int cmdExportC(const std::vector<std::string>& args);
 int cmdSteps(const std::vector<std::string>& args);
 int cmdCalibrate(const std::vector<std::string>& args);
 int cmdPdr(const std::vector<std::string>& args);
+int cmdEvaluate(const std::vector<std::string>& args);
 }
