@@ -84,6 +84,20 @@ struct SignalConfig {
   // step is more likely than a slow one.
   double splitLongStepRatio = 1.5;
   int maxStepsPerInterval = 4;
+  // Within a walk, a long interval is judged against the same foot's
+  // previous interval (the one before the last) when the last two strides
+  // each held a long interval followed by a short one, both as found and at
+  // least splitLongStepRatio apart: an asymmetric (hemiparetic) gait
+  // alternates short and long steps, and its long step is one step. Measured
+  // on movingreality-lumbar (docs/signal-chain.md); false: the last one-step
+  // interval always.
+  bool splitJudgedByBothFeet = true;
+  // A rhythm that no longer fits is dropped: when two intervals in a row
+  // were split and this one is about as long as the last (within
+  // splitLongStepRatio either way), it is one step and the new rhythm.
+  // Otherwise one short interval (a noise valley) makes every later step
+  // look like two (movingreality-lumbar, docs/signal-chain.md).
+  bool splitRhythmRecovers = true;
   // Where the pieces of a split interval (within a walk) end. true: always
   // at the rhythm: every piece but the last is as long as the
   // previous one-step interval (the rhythm), counted from the opening valley,

@@ -68,6 +68,8 @@ void StepPipeline::reset() noexcept {
   firstInterval_ = false;
   pending_.reset();
   previousStepS_ = 0.0;
+  recentIntervalsS_ = {};
+  splitsInRow_ = 0;
   queueHead_ = queueSize_ = 0;
   index_ = 0;
   vx_ = 0.0;
@@ -83,6 +85,18 @@ void StepPipeline::restartSearch(double t, double vx) noexcept {
   lastValley_ = VxExtremum{t, vx, false, index_};
   firstInterval_ = true;
   previousStepS_ = 0.0;
+  recentIntervalsS_ = {};
+  splitsInRow_ = 0;
+}
+
+// Whether the last two strides each held a long interval followed by a short
+// one (long >= splitLongStepRatio x short): a limping gait, whose long step
+// after a short one is one step, not two (SignalConfig::splitJudgedByBothFeet).
+// Judged on the intervals as found, so a wrong split cannot hide the pattern.
+bool StepPipeline::limpingAlternation() const noexcept {
+  const auto& d = recentIntervalsS_;  // d[0] the last interval
+  const double r = config_.splitLongStepRatio;
+  return d[3] > 0.0 && d[1] >= r * d[0] && d[3] >= r * d[2];
 }
 
 StepFeatures StepPipeline::features(const Interval& iv) const noexcept {
@@ -192,6 +206,17 @@ void StepPipeline::onInterval(const Interval& iv) noexcept {
     emitPart(iv, 0.0, 1.0);
     return;
   }
+  // Judged against the same foot's previous interval in a limping gait,
+  // else against the last one-step interval.
+  const bool limping = config_.splitJudgedByBothFeet && limpingAlternation();
+  const double judge = limping ? recentIntervalsS_[1] : previousStepS_;
+  // A stale rhythm: when the intervals keep being split, each about as long
+  // as the last, the rhythm they are judged by is the wrong one (a short
+  // noise interval became the reference), not one valley lost after another.
+  const bool stale = config_.splitRhythmRecovers && splitsInRow_ >= 3 && recentIntervalsS_[0] > 0.0 &&
+                     iv.duration() < ratio * recentIntervalsS_[0] && recentIntervalsS_[0] < ratio * iv.duration();
+  std::copy_backward(recentIntervalsS_.begin(), recentIntervalsS_.end() - 1, recentIntervalsS_.end());
+  recentIntervalsS_[0] = iv.duration();
   // The rhythm a long interval is judged by: the last interval that was one
   // step (split pieces do not count, or one wrong split would cascade).
   const auto whole = [&](const Interval& one) {
@@ -227,11 +252,13 @@ void StepPipeline::onInterval(const Interval& iv) noexcept {
     whole(iv);  // this interval is judged by its own length, not split
     return;
   }
-  if (previousStepS_ > 0.0 && iv.duration() >= ratio * previousStepS_) {
+  if (previousStepS_ > 0.0 && iv.duration() >= ratio * judge && !stale) {
     const int pieces = std::clamp(stepsIn(iv.duration(), previousStepS_), 2, config_.maxStepsPerInterval);
     emitSplit(iv, pieces);
+    ++splitsInRow_;
     return;
   }
+  splitsInRow_ = 0;
   whole(iv);
 }
 
@@ -328,6 +355,7 @@ ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
             flushPending();
             firstInterval_ = false;
             previousStepS_ = 0.0;
+            recentIntervalsS_ = {};
           } else {
             onInterval(Interval{lastValley_->t, e->t, lastValley_->index, e->index});
           }

@@ -94,6 +94,7 @@ class StepPipeline {
     [[nodiscard]] double duration() const noexcept { return tEnd - tStart; }
   };
   void restartSearch(double t, double vx) noexcept;
+  [[nodiscard]] bool limpingAlternation() const noexcept;
   void onInterval(const Interval& iv) noexcept;
   void flushPending() noexcept;
   void emitSplit(const Interval& iv, int pieces) noexcept;
@@ -125,6 +126,10 @@ class StepPipeline {
   bool firstInterval_ = false;      // the next interval is the first after a (re)start
   std::optional<Interval> pending_; // the first interval of a walk, held for the split
   double previousStepS_ = 0.0;      // duration of the last step handed out; 0: none yet
+  // The last valley-to-valley intervals as found (before any split), newest
+  // first; 0: none. For the alternation of a limping gait.
+  std::array<double, 4> recentIntervalsS_{};
+  int splitsInRow_ = 0;             // intervals split since the last whole one
   struct ReadyStep {
     StepFeatures features;
     bool initiation = false;
