@@ -87,11 +87,12 @@ struct SignalConfig {
   // Within a walk, a long interval is judged against the same foot's
   // previous interval (the one before the last) when the last two strides
   // each held a long interval followed by a short one, both as found and at
-  // least splitLongStepRatio apart: an asymmetric (hemiparetic) gait
+  // least limpingAlternationRatio apart: an asymmetric (hemiparetic) gait
   // alternates short and long steps, and its long step is one step. Measured
   // on movingreality-lumbar (docs/signal-chain.md); false: the last one-step
   // interval always.
   bool splitJudgedByBothFeet = true;
+  double limpingAlternationRatio = 1.05;
   // A rhythm that no longer fits is dropped: when two intervals in a row
   // were split and this one is about as long as the last (within
   // splitLongStepRatio either way), it is one step and the new rhythm.

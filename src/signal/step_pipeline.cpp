@@ -90,13 +90,13 @@ void StepPipeline::restartSearch(double t, double vx) noexcept {
 }
 
 // Whether the last two strides each held a long interval followed by a short
-// one (long >= splitLongStepRatio x short): a limping gait, whose long step
+// one (long >= limpingAlternationRatio x short): a limping gait, whose long step
 // after a short one is one step, not two (SignalConfig::splitJudgedByBothFeet).
 // Judged on the intervals as found, so a wrong split cannot hide the pattern.
 bool StepPipeline::limpingAlternation() const noexcept {
   const auto& d = recentIntervalsS_;  // d[0] the last interval
-  const double r = config_.splitLongStepRatio;
-  return d[3] > 0.0 && d[1] >= r * d[0] && d[3] >= r * d[2];
+  const double r = config_.limpingAlternationRatio;
+  return d[5] > 0.0 && d[1] >= r * d[0] && d[3] >= r * d[2] && d[5] >= r * d[4];
 }
 
 StepFeatures StepPipeline::features(const Interval& iv) const noexcept {

@@ -128,7 +128,7 @@ class StepPipeline {
   double previousStepS_ = 0.0;      // duration of the last step handed out; 0: none yet
   // The last valley-to-valley intervals as found (before any split), newest
   // first; 0: none. For the alternation of a limping gait.
-  std::array<double, 4> recentIntervalsS_{};
+  std::array<double, 6> recentIntervalsS_{};
   int splitsInRow_ = 0;             // intervals split since the last whole one
   struct ReadyStep {
     StepFeatures features;
