@@ -8,3 +8,4 @@ stepfis_add_gtest(test_step_pipeline test_step_pipeline.cpp)
 stepfis_add_gtest(test_fast_math test_fast_math.cpp)
 # The front end's fast path against reference code (helper e2).
 stepfis_add_gtest(test_attitude_fast_path test_attitude_fast_path.cpp)
+stepfis_add_gtest(test_real_walks test_real_walks.cpp)

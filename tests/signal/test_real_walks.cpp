@@ -1,0 +1,114 @@
+// Step counting on real walks, scored by the evaluate library as `stepfis
+// evaluate` scores them: movingreality-lumbar (28 treadmill walks of 7
+// people after stroke, mounting not given) per person, and mobgap-lab.
+// Floors are the measured figures less a margin (docs/signal-chain.md); the
+// issue's target (>= 98 % for every person) is not met by all yet.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "evaluate/evaluate_recording.h"
+#include "evaluate/evaluate_summary.h"
+#include "io/recording_reader.h"
+#include "signal/mounting.h"
+
+namespace fs = std::filesystem;
+using namespace stepfis;
+
+namespace {
+
+fs::path datasetDir(const std::string& name) { return fs::path(STEPFIS_SHARED_DIR) / "datasets" / name; }
+
+std::vector<io::Recording> readAll(const fs::path& dir) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".csv") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::vector<io::Recording> out;
+  for (const auto& f : files) out.push_back(io::readRecording(f));
+  return out;
+}
+
+std::vector<evaluate::EvaluationSummary> perPerson(const std::vector<io::Recording>& recs,
+                                                   const evaluate::EvaluateOptions& options) {
+  std::vector<evaluate::RecordingEvaluation> rows;
+  for (const auto& r : recs) rows.push_back(evaluate::evaluateRecording(r, nullptr, options));
+  return evaluate::summarize(rows, evaluate::GroupBy::Subject);
+}
+
+void checkFloors(const std::vector<evaluate::EvaluationSummary>& people, const std::map<std::string, double>& floor) {
+  int reference = 0, error = 0;
+  for (const auto& p : people) {
+    ASSERT_TRUE(p.countAccuracyPercent()) << p.group;
+    std::printf("  %-8s reference %5d  in windows %5d  count %.1f %%\n", p.group.c_str(), p.reference,
+                p.detectedInWindow, *p.countAccuracyPercent());
+    ASSERT_TRUE(floor.count(p.group)) << "unexpected person " << p.group;
+    EXPECT_GE(*p.countAccuracyPercent(), floor.at(p.group)) << p.group;
+    reference += p.reference;
+    error += p.countError;
+  }
+  EXPECT_EQ(people.size(), floor.size());
+  std::printf("  all: %.1f %%\n", 100.0 * (1.0 - static_cast<double>(error) / reference));
+}
+
+}  // namespace
+
+TEST(RealWalksMovingReality, EstimatedMountingCountsPerPerson) {
+  const fs::path dir = datasetDir("movingreality-lumbar");
+  if (!fs::is_directory(dir)) GTEST_SKIP() << "no movingreality-lumbar under " << dir;
+  // Measured (estimated mounting): pp01 81.0, pp02 92.0, pp05 97.0, pp06 97.5,
+  // pp07 99.2, pp08 98.2, pp09 86.8 %; before the limping and stale-rhythm
+  // rules 61.6, 69.0, 91.1, 40.1, 97.7, 97.8, 37.6 %. Floors 2 points lower:
+  // the mounting estimate may still move them.
+  checkFloors(perPerson(readAll(dir), {}), {{"mr-pp01", 79.0},
+                                            {"mr-pp02", 90.0},
+                                            {"mr-pp05", 95.0},
+                                            {"mr-pp06", 95.5},
+                                            {"mr-pp07", 97.0},
+                                            {"mr-pp08", 96.0},
+                                            {"mr-pp09", 84.5}});
+}
+
+TEST(RealWalksMovingReality, HandMountingCountsPerPerson) {
+  const fs::path dir = datasetDir("movingreality-lumbar");
+  if (!fs::is_directory(dir)) GTEST_SKIP() << "no movingreality-lumbar under " << dir;
+  // Every walk's sensor: x up, forward along -z (checked by eye on the
+  // signals of two walks per person: Vx swings once per step, its valleys at
+  // the other foot's mid-swing). Measured: pp01 81.8, pp02 99.9, pp05 98.1,
+  // pp06 95.3, pp07 99.2, pp08 97.9, pp09 84.1 %. What is left below 98 %
+  // here is the step detector's, not the mounting's.
+  evaluate::EvaluateOptions hand;
+  hand.mounting = signal::parseSensorToBody("-z,+y,+x");
+  checkFloors(perPerson(readAll(dir), hand), {{"mr-pp01", 80.0},
+                                              {"mr-pp02", 98.5},
+                                              {"mr-pp05", 96.5},
+                                              {"mr-pp06", 93.5},
+                                              {"mr-pp07", 97.5},
+                                              {"mr-pp08", 96.0},
+                                              {"mr-pp09", 82.0}});
+}
+
+TEST(RealWalksMobgap, Test5WithinOneStepTest11Matched) {
+  const fs::path dir = datasetDir("mobgap-lab");
+  if (!fs::is_directory(dir)) GTEST_SKIP() << "no mobgap-lab under " << dir;
+  int matched = 0, total = 0, inBouts = 0;
+  for (const auto& rec : readAll(dir)) {
+    const auto e = evaluate::evaluateRecording(rec, nullptr, {});
+    if (rec.stem().find("-test5-") != std::string::npos) {
+      ASSERT_TRUE(e.steps.reference && e.steps.detectedInWindow) << rec.stem();
+      EXPECT_LE(std::abs(*e.steps.detectedInWindow - *e.steps.reference), 1) << rec.stem();
+    } else {
+      matched += e.steps.matched;
+      total += e.steps.referenceSteps;
+      inBouts += e.steps.detectedInReferenced;
+    }
+  }
+  std::printf("  test11: %d of %d matched, %d detected inside the bouts\n", matched, total, inBouts);
+  EXPECT_GE(matched, 116);
+  EXPECT_LE(inBouts, total + total / 10);
+}
