@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "evaluate/evaluate_recording.h"
 #include "io/recording_reader.h"
 #include "signal/calibration_fit.h"
 #include "signal/process_recording.h"
@@ -19,7 +20,6 @@
 namespace fs = std::filesystem;
 using namespace stepfis;
 using signal::testing::countInWindow;
-using signal::testing::matchedTrueSteps;
 
 namespace {
 
@@ -56,24 +56,6 @@ TEST(StepCountingMobgap, Test5StraightWalksWithinOneStep) {
 }
 
 namespace {
-// Detected steps whose closing valley lies inside a referenced bout (a run of
-// contiguous true steps): matching alone cannot see over-counting.
-int detectedInBouts(const std::vector<signal::StepFeatures>& steps, const std::vector<io::TrueStep>& truth) {
-  int n = 0;
-  for (const auto& s : steps) {
-    for (std::size_t k = 0; k < truth.size(); ++k) {
-      std::size_t last = k;
-      while (last + 1 < truth.size() && std::abs(truth[last + 1].tStart - truth[last].tEnd) < 0.01) ++last;
-      if (s.tEnd >= truth[k].tStart && s.tEnd < truth[last].tEnd) {
-        ++n;
-        break;
-      }
-      k = last;
-    }
-  }
-  return n;
-}
-
 // The test11 recordings through the chain with `config`: referenced true
 // steps, those matched by a detected step, detections inside the bouts
 // (per recording printed when `perRecording`).
@@ -86,8 +68,11 @@ Test11Tally tallyTest11(const std::vector<std::filesystem::path>& files, const s
   for (const auto& f : files) {
     const io::Recording rec = io::readRecording(f);
     const auto steps = signal::processRecording(rec, {}, std::nullopt, config).steps;
-    const int m = matchedTrueSteps(steps, rec.info.trueSteps);
-    const int b = detectedInBouts(steps, rec.info.trueSteps);
+    // Matched true steps, and detections inside a referenced bout (a run of
+    // contiguous true steps): matching alone cannot see over-counting.
+    const evaluate::StepEvaluation e = evaluate::scoreSteps(steps, rec);
+    const int m = e.matched;
+    const int b = e.detectedInReferenced;
     if (perRecording)
       std::printf("  %-24s true steps %3zu  matched %3d (%.1f %%)  detected in bouts %3d  detected %3zu\n",
                   rec.stem().c_str(), rec.info.trueSteps.size(), m,
@@ -117,7 +102,7 @@ TEST(StepCountingMobgap, Test11ReferencedStepsMatched) {
   // falls 0.01 s before the step), the first step out of a slow turn on the
   // spot, and the last step of a bout whose valley comes after the last heel
   // strike. The second check: not bought by counting steps that are not
-  // there (measured: 129 detected inside the bouts for 122 true steps).
+  // there (measured: 127 detected inside the bouts for 122 true steps; 129 before the limping and stale-rhythm rules).
   EXPECT_GE(matched, 116);
   EXPECT_GE(100.0 * matched / total, 95.0);
   EXPECT_LE(inBouts, total + total / 10);
