@@ -85,7 +85,7 @@ struct SignalConfig {
   double splitLongStepRatio = 1.5;
   int maxStepsPerInterval = 4;
   // Within a walk, a long interval is judged against the same foot's
-  // previous interval (the one before the last) when the last two strides
+  // previous interval (the one before the last) when the last three strides
   // each held a long interval followed by a short one, both as found and at
   // least limpingAlternationRatio apart: an asymmetric (hemiparetic) gait
   // alternates short and long steps, and its long step is one step. Measured
@@ -93,7 +93,7 @@ struct SignalConfig {
   // interval always.
   bool splitJudgedByBothFeet = true;
   double limpingAlternationRatio = 1.05;
-  // A rhythm that no longer fits is dropped: when two intervals in a row
+  // A rhythm that no longer fits is dropped: when three intervals in a row
   // were split and this one is about as long as the last (within
   // splitLongStepRatio either way), it is one step and the new rhythm.
   // Otherwise one short interval (a noise valley) makes every later step

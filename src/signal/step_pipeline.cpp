@@ -47,6 +47,8 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
     throw std::invalid_argument("signal config: splitLongStepRatio must be 0 (off) or above 1, maxStepsPerInterval 1..6");
   if (!(config.weakValleyMinSwingMps >= 0.0) || !std::isfinite(config.weakValleyMinSwingMps))
     throw std::invalid_argument("signal config: weakValleyMinSwingMps must not be negative");
+  if (!(config.limpingAlternationRatio >= 1.0) || !std::isfinite(config.limpingAlternationRatio))
+    throw std::invalid_argument("signal config: limpingAlternationRatio must be at least 1");
   if (!(config.maxSplitIntervalS >= 0.0 && config.maxSplitIntervalS <= 60.0))
     throw std::invalid_argument("signal config: maxSplitIntervalS must be within 0..60 s");
   // The longest interval and one more step: the first interval of a walk is
@@ -89,7 +91,7 @@ void StepPipeline::restartSearch(double t, double vx) noexcept {
   splitsInRow_ = 0;
 }
 
-// Whether the last two strides each held a long interval followed by a short
+// Whether the last three strides each held a long interval followed by a short
 // one (long >= limpingAlternationRatio x short): a limping gait, whose long step
 // after a short one is one step, not two (SignalConfig::splitJudgedByBothFeet).
 // Judged on the intervals as found, so a wrong split cannot hide the pattern.
