@@ -29,10 +29,12 @@ add_subdirectory(pdr)
 add_subdirectory(tuning)
 add_subdirectory(export)
 add_subdirectory(sim)
+add_subdirectory(evaluate)
 
 # Everything above, for the consumers that use all of it (tests, benchmarks, the workbench).
 add_library(stepfis_core INTERFACE)
 target_link_libraries(stepfis_core INTERFACE
-  stepfis_fis stepfis_signal stepfis_io stepfis_subject stepfis_pdr stepfis_tuning stepfis_export stepfis_sim)
+  stepfis_fis stepfis_signal stepfis_io stepfis_subject stepfis_pdr stepfis_tuning stepfis_export stepfis_sim
+  stepfis_evaluate)
 
 add_subdirectory(cli)

@@ -36,4 +36,5 @@ int cmdSteps(const std::vector<std::string>& args);
 int cmdCalibrate(const std::vector<std::string>& args);
 int cmdPdr(const std::vector<std::string>& args);
 int cmdImport(const std::vector<std::string>& args);
+int cmdEvaluate(const std::vector<std::string>& args);
 }

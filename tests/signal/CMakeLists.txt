@@ -14,3 +14,4 @@ stepfis_add_gtest(test_resample test_resample.cpp)
 # axes of movingreality-lumbar, the confidence threshold leave-one-person-out.
 stepfis_add_gtest(test_mounting_real test_mounting_rotation.cpp test_mounting_confidence.cpp)
 stepfis_add_gtest(test_plausibility test_plausibility.cpp)
+stepfis_add_gtest(test_real_walks test_real_walks.cpp)
