@@ -8,6 +8,9 @@ endfunction()
 stepfis_add_benchmark(bench_eval bench_eval.cpp)
 stepfis_add_benchmark(bench_tuning bench_tuning.cpp)
 stepfis_add_benchmark(bench_signal bench_signal.cpp)
+# A population study (minutes): prints figures, times nothing (docs/tuning.md).
+add_executable(study_population study_population.cpp)
+target_link_libraries(study_population PRIVATE stepfis_core stepfis_warnings)
 # The same model in fuzzylite (Debian libfuzzylite-dev), for the issue's speed ratio.
 find_path(FUZZYLITE_INCLUDE_DIR fl/Headers.h)
 find_library(FUZZYLITE_LIBRARY fuzzylite)

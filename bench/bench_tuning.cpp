@@ -68,8 +68,14 @@ void run(benchmark::State& state, const TuneOptions& options) {
 void BM_TuneDefault(benchmark::State& state) { run(state, TuneOptions{}); }
 
 // docs/tuning.md's recommendation for design walks (stepfis tune --recommended):
-// eight members and the fit to their median.
+// eight members and the fit to their median; the members on one thread per
+// core (the default) and all on the calling thread. The target: <= 5 s on 2 cores.
 void BM_TuneRecommended(benchmark::State& state) { run(state, recommendedOptions()); }
+void BM_TuneRecommendedSequential(benchmark::State& state) {
+  TuneOptions o = recommendedOptions();
+  o.workers = 1;
+  run(state, o);
+}
 
 // One member of it (--recommended --ensemble 1): the baseline of the ensemble's cost.
 void BM_TuneRecommendedOneMember(benchmark::State& state) {
@@ -99,7 +105,8 @@ void BM_ObjectiveEvaluation(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_TuneDefault)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_TuneRecommended)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_TuneRecommended)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_TuneRecommendedSequential)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 BENCHMARK(BM_TuneRecommendedOneMember)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_TuneRecommendedFourStarts)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_ObjectiveEvaluation)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);

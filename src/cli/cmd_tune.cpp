@@ -35,7 +35,7 @@ constexpr const char* kTuneHelp =
     "                    [--seed S] [--free frequency,strength,length] [--fixed-feet] [--min-width F]\n"
     "                    [--recommended] [--rules] [--monotone] [--huber DELTA] [--pull W]\n"
     "                    [--transient-weight W] [--smoothness W] [--starts N] [--ensemble N]\n"
-    "                    [--no-cv]\n"
+    "                    [--workers N] [--no-cv]\n"
     "                    [--update-profile] [--quiet]\n"
     "\n"
     "Tunes the subject's fuzzy step-length model on its trials: the step features are\n"
@@ -79,6 +79,8 @@ constexpr const char* kTuneHelp =
     "                     1 % of each parameter's range), take their median surface and\n"
     "                     fit one model to it (1: off); the result moves much less with\n"
     "                     small changes than one run does\n"
+    "  --workers N        threads the members (or starts) run on, each on one; 0: one\n"
+    "                     per core (default). The result is the same for any N\n"
     "  --no-cv            skip the leave-one-trial-out cross-validation (it tunes once per trial)\n"
     "  --update-profile   store the fitted Weinberg K in the profile (atomic rewrite)\n"
     "  --quiet            no progress bar\n"
@@ -172,7 +174,8 @@ std::vector<tuning::TrialData> loadTuningTrials(const io::SubjectProfile& profil
 int cmdTune(const std::vector<std::string>& argv) {
   const Args args(argv,
                   {"profile", "trials", "model", "out", "report", "algorithm", "max-evals", "max-time", "seed", "free",
-                   "min-width", "huber", "pull", "transient-weight", "smoothness", "starts", "ensemble"},
+                   "min-width", "huber", "pull", "transient-weight", "smoothness", "starts", "ensemble",
+                   "workers"},
                   {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended"});
   if (args.help()) {
     std::fputs(kTuneHelp, stdout);
@@ -234,18 +237,18 @@ int cmdTune(const std::vector<std::string>& argv) {
     options.objective.smoothnessWeight = *m;
   }
   if (auto n = args.optionalInteger("starts")) {
-    if (*n < 1 || *n > 1000) throw UsageError("--starts must be an integer in [1, 1000]");
-    options.starts = static_cast<int>(*n);
+    options.starts = static_cast<int>(std::clamp<long>(*n, -1, tuning::kMaxStarts + 1));
     if (options.starts > 1) options.ensemble = 1;  // replaces --recommended's ensemble (an explicit --ensemble is checked below)
   }
-  if (auto n = args.optionalInteger("ensemble")) {
-    if (*n < 1 || *n > 100) throw UsageError("--ensemble must be an integer in [1, 100]");
-    options.ensemble = static_cast<int>(*n);
-  }
-  if (options.ensemble > 1 && options.starts > 1) throw UsageError("--ensemble and --starts do not combine: give one");
+  if (auto n = args.optionalInteger("ensemble")) options.ensemble = static_cast<int>(std::clamp<long>(*n, -1, tuning::kMaxEnsemble + 1));
+  if (auto n = args.optionalInteger("workers")) options.workers = static_cast<int>(std::clamp<long>(*n, -1, tuning::kMaxWorkers + 1));
   if (args.flag("rules")) options.searchRules = true;
   if (args.flag("monotone")) options.monotone = true;
-  if (options.monotone && !options.searchRules) throw UsageError("--monotone constrains the rule search: give --rules too");
+  try {
+    tuning::checkTuneOptions(options);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
   const bool quiet = args.flag("quiet");
 
   io::SubjectProfile profile = io::loadProfile(profileFile);

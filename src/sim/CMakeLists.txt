@@ -8,4 +8,5 @@ target_sources(stepfis_core PRIVATE
   sensor_model.cpp
   calibration_motion.cpp
   simulate.cpp
+  population.cpp
 )

@@ -3,7 +3,9 @@ target_sources(stepfis_core PRIVATE
   algorithms.cpp
   cross_validation.cpp
   objective.cpp
+  parallel_runs.cpp
   recommended_options.cpp
+  scale_fit.cpp
   parameter_map.cpp
   step_predictor.cpp
   synthetic_trials.cpp

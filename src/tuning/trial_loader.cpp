@@ -18,15 +18,20 @@ LoadOptions loadOptionsFor(const io::SubjectProfile& profile) {
 }
 
 TrialData loadTrial(const std::filesystem::path& recording, const LoadOptions& options, std::vector<std::string>* warnings) {
-  const io::Recording rec = io::readRecording(recording);
-  const std::string name = rec.stem();
+  return trialFromRecording(io::readRecording(recording), options, warnings);
+}
+
+TrialData trialFromRecording(const io::Recording& rec, const LoadOptions& options, std::vector<std::string>* warnings,
+                             const std::string& givenName) {
+  const std::string name = givenName.empty() ? rec.stem() : givenName;
+  const std::string where = rec.csvPath.empty() ? std::string("in memory") : rec.csvPath.string();
   std::optional<signal::Rotation> mounting;
   if (!rec.info.sensorToBody && options.sensorToBody) mounting = signal::parseSensorToBody(*options.sensorToBody);
   signal::ProcessResult processed;
   try {
     processed = signal::processRecording(rec, options.calibration, mounting, options.signal);
   } catch (const std::invalid_argument& e) {
-    throw TrainingDataError("trial '" + name + "' (" + rec.csvPath.string() + "): " + e.what());
+    throw TrainingDataError("trial '" + name + "' (" + where + "): " + e.what());
   }
   if (warnings)
     for (const std::string& w : processed.warnings) warnings->push_back(name + ": " + w);
@@ -39,7 +44,7 @@ TrialData loadTrial(const std::filesystem::path& recording, const LoadOptions& o
   try {
     return makeTrialData(name, rec.info, std::move(steps), options.referenceTolerance);
   } catch (const TrainingDataError& e) {
-    throw TrainingDataError(std::string(e.what()) + " [" + rec.jsonPath.string() + "]");
+    throw TrainingDataError(std::string(e.what()) + (rec.jsonPath.empty() ? "" : " [" + rec.jsonPath.string() + "]"));
   }
 }
 

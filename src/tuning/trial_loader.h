@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "io/recording.h"
 #include "io/subject_profile.h"
 #include "signal/sensor_calibration.h"
 #include "signal/signal_config.h"
@@ -32,6 +33,11 @@ struct LoadOptions {
 // the file); `warnings` receives the reader's and the chain's warnings.
 [[nodiscard]] TrialData loadTrial(const std::filesystem::path& recording, const LoadOptions& options,
                                   std::vector<std::string>* warnings = nullptr);
+
+// The same for a recording already in memory (a simulated one); the
+// messages name it by its stem, or by `name` when given.
+[[nodiscard]] TrialData trialFromRecording(const io::Recording& recording, const LoadOptions& options,
+                                           std::vector<std::string>* warnings = nullptr, const std::string& name = {});
 
 // The recordings of a folder: every <stem>.json with a matching .csv whose
 // kind is a walk (marker or free), in name order.

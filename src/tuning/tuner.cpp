@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <deque>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -18,6 +17,8 @@
 #include "fis/rule_table.h"
 #include "fis/validation.h"
 #include "tuning/algorithms.h"
+#include "tuning/parallel_runs.h"
+#include "tuning/scale_fit.h"
 
 namespace stepfis::tuning {
 
@@ -272,7 +273,20 @@ struct Run {
   int ruleChanges = 0;
   std::string stopReason;
   long evaluations = 0;
+  double startObjective = 0.0;  // J where the run began
 };
+
+// One run of the search: from the start (index 0) or a seeded move of it.
+Run searchRun(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options, ProgressSink& sink,
+              int index) {
+  Search search(start, trials, options, sink, index);
+  search.report("start", true);
+  const int changes = runRounds(search, options, sink);
+  fis::Engine model = search.model();
+  search.map().applyTo(search.x(), model);
+  return Run{std::move(model), search.x(), search.best(), changes, search.stopReason(), search.objective().evaluations(),
+             search.startObjective()};
+}
 
 // A model's step length at each point.
 std::vector<double> predict(const fis::Engine& model, const std::vector<std::pair<double, double>>& points) {
@@ -347,72 +361,184 @@ Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, cons
   Search search(start, {target}, fit, progress, members[closest].x, members[closest].model);
   search.report("fit to the members' median", true);
   (void)runRounds(search, fit, progress);
-  Run out{search.model(), search.x(), 0.0, members[closest].ruleChanges, search.stopReason(), search.objective().evaluations()};
+  Run out{search.model(), search.x(), 0.0, members[closest].ruleChanges, search.stopReason(), search.objective().evaluations(),
+          search.startObjective()};
   error = rms(predict(out.model, points), target.targetCm);
   return out;
 }
 
+// TuneOptions::pullCandidates: each candidate's leave-one-trial-out score,
+// the left-out trial's data term of J under the model tuned without it (one
+// member per fold; folds on the worker threads).
+std::vector<double> pullScores(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
+                               ProgressSink& progress) {
+  const auto& candidates = options.pullCandidates;
+  const int folds = static_cast<int>(trials.size());
+  const int jobs = static_cast<int>(candidates.size()) * folds;
+  std::vector<double> loss(static_cast<std::size_t>(jobs), 0.0);
+  std::vector<double> weight(static_cast<std::size_t>(folds), 0.0);
+  ParallelProgress shares(progress, 0.0, 1.0, jobs);
+  const int threads = workerCount(options.workers, jobs);
+  runParallel(jobs, threads, [&](int job) {
+    if (progress.cancelled()) return;
+    const int c = job / folds, out = job % folds;
+    TuneOptions fold = options;
+    fold.pullCandidates.clear();
+    fold.objective.pullWeight = candidates[static_cast<std::size_t>(c)];
+    fold.ensemble = 1;
+    fold.workers = 1;
+    if (threads > 1) fold.objective.threads = 1;
+    std::vector<TrialData> train;
+    for (int i = 0; i < folds; ++i)
+      if (i != out) train.push_back(trials[static_cast<std::size_t>(i)]);
+    const TuneResult tuned = tune(start, train, fold, shares.slot(job, "pull CV: "));
+    ObjectiveOptions judge = options.objective;
+    judge.smoothnessWeight = 0.0;
+    judge.threads = 1;
+    Objective left({trials[static_cast<std::size_t>(out)]}, judge);
+    loss[static_cast<std::size_t>(job)] = left.dataLoss(tuned.model);
+    weight[static_cast<std::size_t>(out)] = static_cast<double>(trials[static_cast<std::size_t>(out)].stepCount());
+  });
+  std::vector<double> scores(candidates.size(), 0.0);
+  double total = 0.0;
+  for (double w : weight) total += w;
+  for (int job = 0; job < jobs; ++job)
+    scores[static_cast<std::size_t>(job / folds)] += loss[static_cast<std::size_t>(job)] * weight[static_cast<std::size_t>(job % folds)] / total;
+  return scores;
+}
+
+// TuneOptions::scalesOnly: the scaled prior as the result, nothing else moved.
+TuneResult scaledPriorResult(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
+                             TuneResult result, Clock::time_point began, ProgressSink& progress) {
+  const ParameterMap map(start, options.map);
+  Objective j(trials, options.objective);
+  result.model = start;
+  result.parameters = map.initial();
+  result.parameterNames = map.names();
+  result.startObjective = j.dataLoss(start);
+  result.finalObjective = result.startObjective;
+  result.evaluations = j.evaluations();
+  result.stopReason = "scales only";
+  result.seconds = std::chrono::duration<double>(Clock::now() - began).count();
+  std::ostringstream note;
+  note.precision(4);
+  note << "scaled by stepfis (step length x " << result.lengthScale << ", strength x " << result.strengthScale << ", J "
+       << result.finalObjective << " cm^2) on " << trials.size() << " trial(s)";
+  result.model.metadata.provenance =
+      start.metadata.provenance.empty() ? note.str() : start.metadata.provenance + "; " + note.str();
+  progress.report(1.0, "done: scales fitted", result.finalObjective);
+  return result;
+}
+
 }  // namespace
 
-TuneResult tune(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
-                ProgressSink& progress) {
-  (void)findAlgorithm(options.algorithm);  // a clear error before any work
-  if (options.maxEvaluations <= 0) throw std::invalid_argument("the evaluation limit must be > 0");
-  if (options.maxTimeS < 0.0 || !std::isfinite(options.maxTimeS)) throw std::invalid_argument("the time limit must be >= 0 s");
-  if (options.rounds < 1) throw std::invalid_argument("rounds must be >= 1");
-  if (options.starts < 1) throw std::invalid_argument("starts must be >= 1");
-  if (!(options.startSpread >= 0.0 && options.startSpread <= 1.0)) throw std::invalid_argument("the start spread must be in [0, 1]");
-  if (options.ensemble < 1) throw std::invalid_argument("the ensemble size must be >= 1");
+void checkTuneOptions(const TuneOptions& options) {
+  (void)findAlgorithm(options.algorithm);
+  const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (options.maxEvaluations <= 0) fail("the evaluation limit (--max-evals) must be > 0");
+  if (options.maxTimeS < 0.0 || !std::isfinite(options.maxTimeS)) fail("the time limit (--max-time) must be >= 0 s");
+  if (options.rounds < 1) fail("rounds must be >= 1");
+  if (options.starts < 1 || options.starts > kMaxStarts)
+    fail("the number of starts (--starts) must be in [1, " + std::to_string(kMaxStarts) + "], got " + std::to_string(options.starts));
+  if (!(options.startSpread >= 0.0 && options.startSpread <= 1.0)) fail("the start spread must be in [0, 1]");
+  if (options.workers < 0 || options.workers > kMaxWorkers)
+    fail("the number of worker threads (--workers) must be in [0, " + std::to_string(kMaxWorkers) + "] (0: one per core)");
+  if (options.ensemble < 1 || options.ensemble > kMaxEnsemble)
+    fail("the ensemble size (--ensemble) must be in [1, " + std::to_string(kMaxEnsemble) + "], got " +
+         std::to_string(options.ensemble));
   if (options.ensemble > 1 && options.starts > 1)
-    throw std::invalid_argument("an ensemble and multi-start do not combine: choose ensemble > 1 or starts > 1");
-  if (!(options.memberSpread >= 0.0 && options.memberSpread <= 1.0)) throw std::invalid_argument("the member spread must be in [0, 1]");
+    fail("an ensemble and multi-start do not combine (--ensemble and --starts): choose ensemble > 1 or starts > 1");
+  if (!(options.memberSpread >= 0.0 && options.memberSpread <= 1.0)) fail("the member spread must be in [0, 1]");
   if (options.ensemble > 1 && (options.distillGrid < 3 || options.distillGrid > 200))
-    throw std::invalid_argument("the ensemble's grid must have 3 to 200 points a side, got " + std::to_string(options.distillGrid));
+    fail("the ensemble's grid must have 3 to 200 points a side, got " + std::to_string(options.distillGrid));
+  if (options.scalesOnly && !options.fitScales) fail("scalesOnly needs fitScales");
+  for (double p : options.pullCandidates)
+    if (!(p >= 0.0 && std::isfinite(p))) fail("every pull candidate must be a number >= 0");
+  if (options.monotone && !options.searchRules) fail("monotone consequents (--monotone) constrain the rule search: turn it on (--rules)");
+  const ObjectiveOptions& o = options.objective;
+  if (!(o.pullWeight >= 0.0 && std::isfinite(o.pullWeight))) fail("the pull (--pull) must be a number >= 0");
+  if (!(o.smoothnessWeight >= 0.0 && std::isfinite(o.smoothnessWeight))) fail("the smoothness (--smoothness) must be a number >= 0");
+  if (!(o.transientWeight >= 0.0 && o.transientWeight <= 1.0)) fail("the transient-step weight (--transient-weight) must be in [0, 1]");
+  if (o.huberDeltaCm && !(*o.huberDeltaCm > 0.0 && std::isfinite(*o.huberDeltaCm))) fail("the Huber delta (--huber) must be > 0 cm");
+}
+
+TuneResult tune(const fis::Engine& given, const std::vector<TrialData>& trials, const TuneOptions& options,
+                ProgressSink& progress) {
+  checkTuneOptions(options);  // a clear error before any work
   if (trials.empty()) throw TrainingDataError("no trials to tune on");
-  const fis::ValidationReport report = fis::validate(start);
+  const fis::ValidationReport report = fis::validate(given);
   if (!report.ok()) throw std::invalid_argument("the starting model is invalid:\n" + report.summary());
-  if (start.inputCount() != 2)
+  if (given.inputCount() != 2)
     throw std::invalid_argument("the tuner needs a two-input model (frequency, strength); this one has " +
-                                std::to_string(start.inputCount()) + " inputs");
-  if (options.searchRules && !fis::ruleTableOf(start))
+                                std::to_string(given.inputCount()) + " inputs");
+  if (options.searchRules && !fis::ruleTableOf(given))
     throw std::invalid_argument("the rule search needs rules that form a frequency x strength table (plain AND rules, weight 1, "
                                 "one per cell); this model's rules do not");
 
   TuneResult result;
   const auto began = Clock::now();
-  std::deque<SubProgress> sinks;  // outlive the searches that report to them
+  // The search starts from (and is pulled towards) the prior, or the prior
+  // scaled to the subject.
+  fis::Engine start = given;
+  if (options.fitScales) {
+    const ScaleFit fit = fitScales(given, trials, options.objective);
+    start = scaledModel(given, fit.scales);
+    result.lengthScale = fit.scales.length;
+    result.strengthScale = fit.scales.strength;
+  }
+  if (options.scalesOnly) return scaledPriorResult(start, trials, options, result, began, progress);
+  if (!options.pullCandidates.empty() && trials.size() >= 2) {
+    SubProgress cvSink(progress, 0.0, 0.5, "");
+    result.pullScores = pullScores(given, trials, options, cvSink);  // each fold fits its own scales
+    TuneOptions chosen = options;
+    chosen.pullCandidates.clear();
+    chosen.fitScales = false;  // the start is already scaled
+    const auto best = std::min_element(result.pullScores.begin(), result.pullScores.end()) - result.pullScores.begin();
+    chosen.objective.pullWeight = options.pullCandidates[static_cast<std::size_t>(best)];
+    SubProgress rest(progress, 0.5, 1.0, "");
+    TuneResult out = tune(start, trials, chosen, rest);
+    out.lengthScale = result.lengthScale;
+    out.strengthScale = result.strengthScale;
+    out.pullWeight = chosen.objective.pullWeight;
+    out.pullScores = std::move(result.pullScores);
+    out.seconds = std::chrono::duration<double>(Clock::now() - began).count();
+    return out;
+  }
+  result.pullWeight = options.objective.pullWeight;
   const bool isEnsemble = options.ensemble > 1;
   const int runs = isEnsemble ? options.ensemble : options.starts;
   const int slots = runs + (isEnsemble ? 1 : 0);  // progress: the ensemble's fit takes one more
-  const auto subSink = [&](int s, const std::string& prefix) -> ProgressSink& {
-    if (slots == 1) return progress;
-    return sinks.emplace_back(progress, static_cast<double>(s) / slots, static_cast<double>(s + 1) / slots, prefix);
-  };
+  std::vector<std::optional<Run>> finished(static_cast<std::size_t>(runs));
+  double startObjective = 0.0;
+  {
+    const int threads = workerCount(options.workers, runs);
+    // Runs on several threads each evaluate on one: the cores are taken.
+    TuneOptions runOptions = options;
+    if (threads > 1) runOptions.objective.threads = 1;
+    ParallelProgress shares(progress, 0.0, static_cast<double>(runs) / slots, runs);
+    const std::string kind = isEnsemble ? "member " : "start ";
+    runParallel(runs, threads, [&](int s) {
+      if (s > 0 && progress.cancelled()) return;
+      ProgressSink& sink = runs == 1 ? progress : shares.slot(s, kind + std::to_string(s + 1) + "/" + std::to_string(runs) + ": ");
+      finished[static_cast<std::size_t>(s)] = searchRun(start, trials, runOptions, sink, s);
+    });
+    startObjective = finished.front() ? finished.front()->startObjective : 0.0;
+  }
   std::vector<Run> done;
   long evaluations = 0;
-  double startObjective = 0.0;
-  for (int s = 0; s < runs; ++s) {
-    if (s > 0 && progress.cancelled()) break;
-    ProgressSink& sink =
-        subSink(s, (isEnsemble ? "member " : "start ") + std::to_string(s + 1) + "/" + std::to_string(runs) + ": ");
-    Search search(start, trials, options, sink, s);
-    if (s == 0) startObjective = search.startObjective();
-    search.report("start", true);
-    const int changes = runRounds(search, options, sink);
-    evaluations += search.objective().evaluations();
-    fis::Engine model = search.model();
-    search.map().applyTo(search.x(), model);
-    Run run{std::move(model), search.x(), search.best(), changes, search.stopReason(), search.objective().evaluations()};
+  for (std::optional<Run>& run : finished) {  // in start order, whichever finished first
+    if (!run) continue;
+    evaluations += run->evaluations;
     if (isEnsemble)
-      done.push_back(std::move(run));
-    else if (done.empty() || run.objective < done.front().objective)
-      done.assign(1, std::move(run));
+      done.push_back(std::move(*run));
+    else if (done.empty() || run->objective < done.front().objective)
+      done.assign(1, std::move(*run));
   }
   // Multi-start (and a cancelled ensemble) keeps the lowest J found.
   Run best = *std::min_element(done.begin(), done.end(), [](const Run& a, const Run& b) { return a.objective < b.objective; });
   const ParameterMap map(start, options.map);
   if (isEnsemble && done.size() > 1 && !progress.cancelled()) {
-    ProgressSink& sink = subSink(runs, "");
+    SubProgress sink(progress, static_cast<double>(runs) / slots, 1.0, "");
     best = distill(start, trials, done, options, sink, result.ensembleSpreadCm, result.distillationErrorCm);
     Objective j(trials, options.objective);  // J of the fit on the subject's own trials
     best.objective = j.dataLoss(best.model) + j.pull(best.x, map.initial(), map.lowerBounds(), map.upperBounds());
@@ -436,7 +562,11 @@ TuneResult tune(const fis::Engine& start, const std::vector<TrialData>& trials, 
   std::ostringstream note;
   note.precision(4);
   note << "tuned by stepfis (" << options.algorithm << (options.searchRules ? " + rule search" : "")
-       << (isEnsemble ? ", fitted to the median of " + std::to_string(options.ensemble) + " members" : "") << ", "
+       << (isEnsemble ? ", fitted to the median of " + std::to_string(options.ensemble) + " members" : "")
+       << (options.fitScales ? ", from the start scaled (step length x " + std::to_string(result.lengthScale).substr(0, 5) +
+                                   ", strength x " + std::to_string(result.strengthScale).substr(0, 5) + ")"
+                             : "")
+       << ", "
        << result.evaluations << " evaluations, J " << result.startObjective << " -> " << result.finalObjective
        << " cm^2) on " << trials.size() << " trial(s)";
   result.model.metadata.provenance =

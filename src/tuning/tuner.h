@@ -13,6 +13,11 @@
 
 namespace stepfis::tuning {
 
+// Limits of the options (the CLI and the workbench offer the same ranges).
+inline constexpr int kMaxStarts = 1000;
+inline constexpr int kMaxEnsemble = 100;
+inline constexpr int kMaxWorkers = 256;
+
 struct TuneOptions {
   std::string algorithm = "LN_BOBYQA";  // see availableAlgorithms()
   long maxEvaluations = 3000;           // objective evaluations in all (NLopt and rule search)
@@ -42,6 +47,22 @@ struct TuneOptions {
   int ensemble = 1;
   double memberSpread = 0.01;
   int distillGrid = 16;
+  // Threads the starts or the ensemble's members run on (each member on one
+  // thread, its objective then on one too); 0: one per hardware thread.
+  // The members are independent and seeded by their index, so the result is
+  // the same for any number (byte for byte in the model file).
+  int workers = 0;
+  // A departure from a prior (a population model as the start): first the
+  // length and strength scales (tuning/scale_fit.h) are fitted and the search
+  // starts from, and is pulled towards, the scaled prior. With scalesOnly the
+  // scaled prior is the result (no term moves): for very few walks.
+  bool fitScales = false;
+  bool scalesOnly = false;
+  // The pull chosen by cross-validation: when not empty, each candidate
+  // weight is scored by leave-one-trial-out on the trials (each fold one
+  // member, the same options otherwise; the left-out trial's data term of J),
+  // and the lowest score's weight replaces objective.pullWeight.
+  std::vector<double> pullCandidates;
 };
 
 struct TuneResult {
@@ -61,7 +82,18 @@ struct TuneResult {
   // model's deviation from it (how well one model holds it), cm.
   double ensembleSpreadCm = 0.0;
   double distillationErrorCm = 0.0;
+  // With fitScales: the fitted length and strength scales (else 1).
+  double lengthScale = 1.0;
+  double strengthScale = 1.0;
+  // With pullCandidates: the pull used and each candidate's CV score (cm^2).
+  double pullWeight = 0.0;
+  std::vector<double> pullScores;
 };
+
+// The one check of a TuneOptions (tune() calls it; the CLI and the workbench
+// call it before starting, to report bad options at once). Throws
+// std::invalid_argument naming the option (and its CLI flag).
+void checkTuneOptions(const TuneOptions& options);
 
 // Throws std::invalid_argument for an invalid starting model, a model that is
 // not a two-input table model when the rule search is on, an unknown

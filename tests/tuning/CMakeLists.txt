@@ -5,6 +5,7 @@ stepfis_add_gtest(test_tuning
   test_tuner.cpp
   test_smoothness.cpp
   test_ensemble.cpp
+  test_scale_fit.cpp
   test_demo_subject.cpp
 )
 stepfis_add_gtest(test_tuning_cli test_cli_tune.cpp)

@@ -2,13 +2,18 @@
 // surface, one model fitted to it.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 #include "synthetic_fixture.h"
 
 #include "fis/paper_model.h"
 #include "fis/validation.h"
+#include "io/model_file.h"
 #include "tuning/objective.h"
+#include "tuning/parallel_runs.h"
 #include "tuning/parameter_map.h"
 #include "tuning/progress.h"
 #include "tuning/tuner.h"
@@ -103,4 +108,87 @@ TEST(Ensemble, BadEnsembleOptionsAreRefused) {
   o.distillGrid = 16;
   o.memberSpread = 1.5;
   EXPECT_THROW((void)tune(start, trials(), o, quiet), std::invalid_argument);
+  o.memberSpread = 0.01;
+  o.workers = -1;
+  EXPECT_THROW((void)tune(start, trials(), o, quiet), std::invalid_argument);
+}
+
+// The members run on several threads; each is seeded by its index and writes
+// only its own slot, so the model (its file, byte for byte) is the one the
+// sequential run gives.
+TEST(Ensemble, SameModelOnAnyNumberOfWorkers) {
+  TuneOptions o = smallEnsemble();
+  o.searchRules = true;
+  o.monotone = true;
+  o.objective.smoothnessWeight = 3.0;
+  NullProgress quiet;
+  o.workers = 1;
+  const TuneResult sequential = tune(fis::paperTargetSubjectModel(), trials(), o, quiet);
+  for (int workers : {2, 3, 0}) {
+    o.workers = workers;
+    const TuneResult parallel = tune(fis::paperTargetSubjectModel(), trials(), o, quiet);
+    EXPECT_EQ(io::modelToJson(parallel.model), io::modelToJson(sequential.model)) << workers << " workers";
+    EXPECT_EQ(parallel.parameters, sequential.parameters);
+    EXPECT_EQ(parallel.evaluations, sequential.evaluations);
+    EXPECT_EQ(parallel.finalObjective, sequential.finalObjective);
+    EXPECT_EQ(parallel.ensembleSpreadCm, sequential.ensembleSpreadCm);
+  }
+}
+
+// Multi-start with a stochastic algorithm: NLopt's generator is per thread and
+// seeded before every run, so the starts do not depend on the threads either.
+TEST(Ensemble, MultiStartWithAStochasticAlgorithmIsTheSameOnAnyNumberOfWorkers) {
+  TuneOptions o;
+  o.algorithm = "GN_CRS2_LM";
+  o.maxEvaluations = 300;
+  o.starts = 3;
+  NullProgress quiet;
+  o.workers = 1;
+  const TuneResult sequential = tune(fis::paperTargetSubjectModel(), trials(), o, quiet);
+  o.workers = 3;
+  const TuneResult parallel = tune(fis::paperTargetSubjectModel(), trials(), o, quiet);
+  EXPECT_EQ(parallel.parameters, sequential.parameters);
+  EXPECT_EQ(parallel.finalObjective, sequential.finalObjective);
+}
+
+// The progress callback of a parallel ensemble is never entered by two threads
+// at once, and its fraction stays in [0, 1] and never goes back.
+TEST(Ensemble, ParallelMembersReportOneAtATime) {
+  TuneOptions o = smallEnsemble();
+  o.workers = 4;
+  std::atomic<int> inside{0};
+  std::atomic<bool> overlapped{false};
+  double last = 0.0;
+  bool backwards = false;
+  bool outOfRange = false;
+  CallbackProgress sink([&](double fraction, std::string_view, double) {
+    if (inside.fetch_add(1) != 0) overlapped = true;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));  // widen the window a race would need
+    if (fraction < last - 1e-12) backwards = true;
+    if (fraction < 0.0 || fraction > 1.0) outOfRange = true;
+    last = fraction;
+    inside.fetch_sub(1);
+  });
+  const TuneResult r = tune(fis::paperTargetSubjectModel(), trials(), o, sink);
+  EXPECT_TRUE(fis::validate(r.model).ok());
+  EXPECT_FALSE(overlapped);
+  EXPECT_FALSE(backwards);
+  EXPECT_FALSE(outOfRange);
+  EXPECT_DOUBLE_EQ(last, 1.0);
+}
+
+TEST(ParallelRuns, EveryJobRunsOnceAndTheFirstErrorIsRethrown) {
+  std::vector<int> hits(50, 0);
+  runParallel(50, 3, [&](int i) { ++hits[static_cast<std::size_t>(i)]; });
+  for (int h : hits) EXPECT_EQ(h, 1);
+  EXPECT_EQ(workerCount(0, 1), 1);
+  EXPECT_EQ(workerCount(8, 3), 3);
+  try {
+    runParallel(6, 2, [](int i) {
+      if (i == 2 || i == 4) throw std::runtime_error("job " + std::to_string(i));
+    });
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "job 2");
+  }
 }

@@ -1,0 +1,319 @@
+// A population study of per-subject tuning: N simulated people
+// (sim/population.h), each tuned on their own marker walks, each judged on
+// their own free walks through the PDR (as `stepfis pdr` reports it: summed
+// step lengths against the sidecar's reference distance). Weinberg's K is
+// fitted on the same marker walks; "3-walk" tunes on one marker walk per
+// length (the one nearest the person's natural cadence for it).
+//
+//   study_population [--population development|held-out] [--people N] [--first K]
+//                    [--options recommended|default] [--workers W] [--no-three] [--csv FILE]
+//                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only]
+//   study_population --fit-prior OUT.json [--population development] [--people N] [--options ...]
+//
+// --start: the model every person's tuning starts from (and is pulled to);
+// default the paper-structure model. --fit-prior: one model tuned on all the
+// walks (marker and free) of the population's people together, written to OUT.
+//
+// A program, not a Google Benchmark and not a stepfis command: it is a long
+// measurement (minutes) that prints figures for docs/tuning.md, not a speed
+// target and not something a user of one subject runs.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "fis/paper_model.h"
+#include "io/model_file.h"
+#include "pdr/run_pdr.h"
+#include "sim/population.h"
+#include "tuning/recommended_options.h"
+#include "tuning/trial_loader.h"
+#include "tuning/tuner.h"
+#include "tuning/weinberg.h"
+
+using namespace stepfis;
+
+namespace {
+
+struct Settings {
+  sim::PopulationKind population = sim::PopulationKind::HeldOut;
+  int people = 20;
+  int first = 0;
+  bool recommended = true;
+  int workers = 0;
+  bool three = true;
+  std::string csv;
+  std::string start;     // starting model file; empty: the paper-structure model
+  std::string fitPrior;  // write a model fitted on the whole population here
+  double pull = -1.0;    // < 0: the options' own
+  bool scales = false;      // fit the length and strength scales first
+  bool scalesOnly = false;  // ... and nothing else
+  std::vector<double> pullCandidates;  // the pull chosen by leave-one-walk-out among these
+};
+
+[[noreturn]] void usage(const std::string& problem) {
+  std::fprintf(stderr,
+               "study_population: %s\nusage: study_population [--population development|held-out] [--people N] "
+               "[--first K] [--options recommended|default] [--workers W] [--no-three] [--csv FILE] [--start MODEL] "
+               "[--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only] [--fit-prior OUT.json]\n",
+               problem.c_str());
+  std::exit(2);
+}
+
+Settings parse(int argc, char** argv) {
+  Settings s;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--population") {
+      const std::string v = value();
+      if (v == "development") s.population = sim::PopulationKind::Development;
+      else if (v == "held-out") s.population = sim::PopulationKind::HeldOut;
+      else usage("--population is development or held-out, not '" + v + "'");
+    } else if (a == "--people") {
+      s.people = std::atoi(value().c_str());
+      if (s.people < 1 || s.people > 1000) usage("--people must be in 1..1000");
+    } else if (a == "--first") {
+      s.first = std::atoi(value().c_str());
+      if (s.first < 0) usage("--first must be >= 0");
+    } else if (a == "--options") {
+      const std::string v = value();
+      if (v == "recommended") s.recommended = true;
+      else if (v == "default") s.recommended = false;
+      else usage("--options is recommended or default, not '" + v + "'");
+    } else if (a == "--workers") {
+      s.workers = std::atoi(value().c_str());
+    } else if (a == "--no-three") {
+      s.three = false;
+    } else if (a == "--csv") {
+      s.csv = value();
+    } else if (a == "--start") {
+      s.start = value();
+    } else if (a == "--fit-prior") {
+      s.fitPrior = value();
+    } else if (a == "--scales") {
+      s.scales = true;
+    } else if (a == "--scales-only") {
+      s.scales = s.scalesOnly = true;
+    } else if (a == "--pull-cv") {
+      const std::string v = value();
+      for (std::size_t at = 0; at < v.size();) {
+        const std::size_t comma = std::min(v.find(',', at), v.size());
+        s.pullCandidates.push_back(std::atof(v.substr(at, comma - at).c_str()));
+        at = comma + 1;
+      }
+    } else if (a == "--pull") {
+      s.pull = std::atof(value().c_str());
+    } else {
+      usage("unknown argument '" + a + "'");
+    }
+  }
+  return s;
+}
+
+struct Walk {
+  sim::PlannedWalk plan;
+  io::Recording recording;
+  tuning::TrialData trial;
+};
+
+std::vector<Walk> simulateWalks(const std::vector<sim::PlannedWalk>& plans) {
+  std::vector<Walk> out;
+  for (const sim::PlannedWalk& p : plans) {
+    Walk w{p, sim::simulate(p.options).recording, {}};
+    w.trial = tuning::trialFromRecording(w.recording, tuning::LoadOptions{}, nullptr, p.name);
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
+// Signed PDR distance error (%) of each free walk under a step-length model.
+std::vector<double> freeErrors(const std::vector<Walk>& free, const pdr::StepLengthModel& model) {
+  std::vector<double> out;
+  pdr::PdrOptions po;
+  po.keepHeadingTrace = false;
+  for (const Walk& w : free) {
+    const pdr::PdrResult r = pdr::runPdr(w.recording, model, po);
+    out.push_back(100.0 * *r.distanceErrorM / *r.referenceDistanceM);
+  }
+  return out;
+}
+
+double meanAbs(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += std::abs(x);
+  return v.empty() ? std::numeric_limits<double>::quiet_NaN() : s / static_cast<double>(v.size());
+}
+
+// One marker walk per design length: the one whose metronome is nearest the
+// person's natural cadence for that length.
+std::vector<tuning::TrialData> threeWalks(const sim::Person& person, const std::vector<Walk>& markers) {
+  std::vector<tuning::TrialData> out;
+  for (double len : {30.0, 60.0, 90.0}) {
+    const double natural = sim::naturalCadenceHz(person.body, len / 100.0);
+    const Walk* best = nullptr;
+    for (const Walk& w : markers)
+      if (w.plan.markerStepLengthCm == len &&
+          (!best || std::abs(w.plan.cadenceHz - natural) < std::abs(best->plan.cadenceHz - natural)))
+        best = &w;
+    out.push_back(best->trial);
+  }
+  return out;
+}
+
+tuning::TuneOptions optionsFor(const Settings& s) {
+  tuning::TuneOptions options = s.recommended ? tuning::recommendedOptions() : tuning::TuneOptions{};
+  options.workers = s.workers;
+  if (s.pull >= 0.0) options.objective.pullWeight = s.pull;
+  options.fitScales = s.scales;
+  options.scalesOnly = s.scalesOnly;
+  options.pullCandidates = s.pullCandidates;
+  return options;
+}
+
+fis::Engine startModel(const Settings& s) { return s.start.empty() ? fis::paperTargetSubjectModel() : io::loadModel(s.start); }
+
+// One model on every walk of the population's people (the prior).
+int fitPrior(const Settings& s) {
+  std::vector<tuning::TrialData> all;
+  for (int i = s.first; i < s.first + s.people; ++i) {
+    const sim::Person person = sim::drawPerson(s.population, i);
+    for (const auto& plans : {sim::markerWalks(person), sim::freeWalks(person)})
+      for (Walk& w : simulateWalks(plans)) {
+        w.trial.name = person.id + "/" + w.trial.name;
+        all.push_back(std::move(w.trial));
+      }
+  }
+  tuning::TuneOptions options = optionsFor(s);
+  options.maxEvaluations = 6000;
+  tuning::NullProgress quiet;
+  const auto began = std::chrono::steady_clock::now();
+  tuning::TuneResult r = tuning::tune(startModel(s), all, options, quiet);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  char note[512];
+  std::snprintf(note, sizeof note,
+                "Population prior: tuned (%s options, from %s) on all %zu walks (11 marker walks and 2 free walks each) of "
+                "simulated people %d..%d of the %s population (sim::drawPerson, bench/study_population --fit-prior); "
+                "J %.3g -> %.3g cm^2, %ld evaluations, %.0f s.",
+                s.recommended ? "recommended" : "default", s.start.empty() ? "the paper-structure model" : s.start.c_str(),
+                all.size(), s.first + 1, s.first + s.people, sim::populationName(s.population), r.startObjective,
+                r.finalObjective, r.evaluations, secs);
+  r.model.metadata.name = "population-prior";
+  r.model.metadata.subject.clear();
+  r.model.metadata.notes = note;
+  io::saveModel(r.model, s.fitPrior);
+  std::printf("%s\nwrote %s\n", note, s.fitPrior.c_str());
+  return 0;
+}
+
+struct PersonResult {
+  sim::Person person;
+  std::vector<double> fuzzy, weinberg, fuzzyThree;  // per free walk, signed %
+  double k = 0.0;
+  double seconds = 0.0;
+  double lengthScale = 1.0, strengthScale = 1.0, pull = 0.0;
+};
+
+PersonResult study(const sim::Person& person, const Settings& s) {
+  PersonResult r{person, {}, {}, {}, 0.0, 0.0, 1.0, 1.0, 0.0};
+  const std::vector<Walk> markers = simulateWalks(sim::markerWalks(person));
+  const std::vector<Walk> free = simulateWalks(sim::freeWalks(person));
+  std::vector<tuning::TrialData> design;
+  for (const Walk& w : markers) design.push_back(w.trial);
+  const tuning::TuneOptions options = optionsFor(s);
+  const fis::Engine start = startModel(s);
+  tuning::NullProgress quiet;
+  const auto began = std::chrono::steady_clock::now();
+  const tuning::TuneResult tuned = tuning::tune(start, design, options, quiet);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  r.fuzzy = freeErrors(free, pdr::StepLengthModel::fuzzy(tuned.model, "tuned"));
+  r.lengthScale = tuned.lengthScale;
+  r.strengthScale = tuned.strengthScale;
+  r.pull = tuned.pullWeight;
+  r.k = tuning::fitWeinberg(design).k;
+  r.weinberg = freeErrors(free, pdr::StepLengthModel::weinberg(r.k, "Weinberg"));
+  if (s.three) {
+    const tuning::TuneResult three = tuning::tune(start, threeWalks(person, markers), options, quiet);
+    r.fuzzyThree = freeErrors(free, pdr::StepLengthModel::fuzzy(three.model, "tuned on 3 walks"));
+  }
+  return r;
+}
+
+std::string list(const std::vector<double>& v) {
+  std::string out;
+  char buf[32];
+  for (double x : v) {
+    std::snprintf(buf, sizeof buf, "%s%+.2f", out.empty() ? "" : " / ", x);
+    out += buf;
+  }
+  return out.empty() ? "-" : out;
+}
+
+void summary(const std::vector<PersonResult>& results, const Settings& s) {
+  const auto n = static_cast<double>(results.size());
+  double fl = 0, w = 0, three = 0, secs = 0;
+  int flIn = 0, wIn = 0, threeIn = 0, ahead = 0;
+  for (const PersonResult& r : results) {
+    fl += meanAbs(r.fuzzy);
+    w += meanAbs(r.weinberg);
+    secs += r.seconds;
+    flIn += meanAbs(r.fuzzy) <= 1.4;
+    wIn += meanAbs(r.weinberg) <= 1.4;
+    ahead += meanAbs(r.fuzzy) < meanAbs(r.weinberg);
+    if (s.three) {
+      three += meanAbs(r.fuzzyThree);
+      threeIn += meanAbs(r.fuzzyThree) <= 2.0;
+    }
+  }
+  std::printf("\n%s population, people %d..%d, options %s%s%s, start %s:\n", sim::populationName(s.population), s.first + 1,
+              s.first + s.people, s.recommended ? "recommended" : "default", s.scalesOnly ? " + scales only" : (s.scales ? " + scales" : ""),
+              s.pull >= 0.0 ? (", pull " + std::to_string(s.pull)).c_str() : "",
+              s.start.empty() ? "paper-structure model" : s.start.c_str());
+  std::printf("- fuzzy (11 marker walks): mean |free-walk distance error| %.2f %%, <= 1.4 %% for %d / %zu (%.0f %%)\n", fl / n,
+              flIn, results.size(), 100.0 * flIn / n);
+  std::printf("- Weinberg, K fitted on the same walks: mean %.2f %%, <= 1.4 %% for %d / %zu; fuzzy ahead for %d / %zu\n", w / n,
+              wIn, results.size(), ahead, results.size());
+  if (s.three)
+    std::printf("- fuzzy (3 marker walks): mean %.2f %%, <= 2 %% for %d / %zu (%.0f %%)\n", three / n, threeIn, results.size(),
+                100.0 * threeIn / n);
+  std::printf("- tuning time (11 walks) mean %.2f s\n", secs / n);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Settings s = parse(argc, argv);
+  if (!s.fitPrior.empty()) return fitPrior(s);
+  std::vector<PersonResult> results;
+  std::printf("| person | height cm | sensor height cm | free step cm | cadence Hz | K | fuzzy free err %% | Weinberg %% | "
+              "fuzzy 3-walk %% | scales s / c | pull | tune s |\n|---|---:|---:|---:|---:|---:|---|---|---|---|---:|---:|\n");
+  for (int i = s.first; i < s.first + s.people; ++i) {
+    const sim::Person person = sim::drawPerson(s.population, i);
+    const PersonResult r = study(person, s);
+    std::printf("| %s | %.1f | %.1f | %.1f | %.2f | %.2f | %s | %s | %s | %.3f / %.3f | %.3g | %.2f |\n", person.id.c_str(),
+                person.body.heightCm, 100.0 * person.body.legM(), 100.0 * person.freeStepLengthM, person.freeCadenceHz, r.k,
+                list(r.fuzzy).c_str(), list(r.weinberg).c_str(), list(r.fuzzyThree).c_str(), r.lengthScale, r.strengthScale,
+                r.pull, r.seconds);
+    std::fflush(stdout);
+    results.push_back(r);
+  }
+  summary(results, s);
+  if (!s.csv.empty()) {
+    std::ofstream csv(s.csv);
+    csv << "person,height_cm,sensor_height_cm,free_step_cm,cadence_hz,k,walk,fuzzy_pct,weinberg_pct,fuzzy3_pct\n";
+    for (const PersonResult& r : results)
+      for (std::size_t w = 0; w < r.fuzzy.size(); ++w)
+        csv << r.person.id << ',' << r.person.body.heightCm << ',' << 100.0 * r.person.body.legM() << ','
+            << 100.0 * r.person.freeStepLengthM << ',' << r.person.freeCadenceHz << ',' << r.k << ',' << w << ','
+            << r.fuzzy[w] << ',' << r.weinberg[w] << ',' << (w < r.fuzzyThree.size() ? r.fuzzyThree[w] : NAN) << '\n';
+  }
+  return 0;
+}

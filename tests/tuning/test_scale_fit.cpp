@@ -1,0 +1,69 @@
+// The prior's two scales (tuning/scale_fit.h): step length and strength.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "synthetic_fixture.h"
+
+#include "fis/evaluator.h"
+#include "fis/paper_model.h"
+#include "fis/validation.h"
+#include "tuning/progress.h"
+#include "tuning/scale_fit.h"
+#include "tuning/tuner.h"
+
+using namespace stepfis;
+using namespace stepfis::tuning;
+
+namespace {
+
+// The trials with every target (per step) replaced by `model`'s length at the step.
+std::vector<TrialData> labelledBy(const fis::Engine& model) {
+  std::vector<TrialData> out = trials();
+  fis::Evaluator ev(model);
+  for (TrialData& t : out) {
+    t.truth = TruthKind::TrueSteps;
+    t.targetCm.clear();
+    for (const auto& s : t.steps) t.targetCm.push_back(ev.stepLength(s.frequencyHz, s.strengthG));
+    t.matchedSteps = t.stepCount();
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(ScaleFit, ScalesActExactlyOnLengthAndStrength) {
+  const fis::Engine prior = fis::paperTargetSubjectModel();
+  const fis::Engine scaled = scaledModel(prior, {1.25, 2.0});
+  ASSERT_TRUE(fis::validate(scaled).ok());
+  fis::Evaluator a(prior), b(scaled);
+  for (double f : {1.1, 1.6, 2.2})
+    for (double g : {2.0, 6.0, 11.0})  // inside the prior's strength universe, so nothing clamps differently
+      EXPECT_NEAR(b.stepLength(f, 2.0 * g), 1.25 * a.stepLength(f, g), 1e-9) << f << " " << g;
+  EXPECT_THROW((void)scaledModel(prior, {0.0, 1.0}), std::invalid_argument);
+}
+
+TEST(ScaleFit, RecoversKnownScales) {
+  const fis::Engine prior = fis::paperTargetSubjectModel();
+  const std::vector<TrialData> data = labelledBy(scaledModel(prior, {1.15, 0.8}));
+  const ScaleFit fit = fitScales(prior, data, ObjectiveOptions{});
+  EXPECT_NEAR(fit.scales.length, 1.15, 0.01);
+  EXPECT_NEAR(fit.scales.strength, 0.8, 0.02);
+  EXPECT_LT(fit.objective, 0.01 * fit.priorObjective);
+}
+
+TEST(ScaleFit, ScalesOnlyReturnsTheScaledPrior) {
+  const fis::Engine prior = fis::paperTargetSubjectModel();
+  const std::vector<TrialData> data = labelledBy(scaledModel(prior, {0.9, 1.3}));
+  TuneOptions o;
+  o.fitScales = true;
+  o.scalesOnly = true;
+  NullProgress quiet;
+  const TuneResult r = tune(prior, data, o, quiet);
+  EXPECT_NEAR(r.lengthScale, 0.9, 0.01);
+  EXPECT_NEAR(r.strengthScale, 1.3, 0.03);
+  EXPECT_TRUE(fis::validate(r.model).ok());
+  o.fitScales = false;
+  EXPECT_THROW((void)tune(prior, data, o, quiet), std::invalid_argument);  // scalesOnly without fitScales
+}
