@@ -244,6 +244,7 @@ int cmdTune(const std::vector<std::string>& argv) {
   if (auto n = args.optionalInteger("workers")) options.workers = static_cast<int>(std::clamp<long>(*n, -1, tuning::kMaxWorkers + 1));
   if (args.flag("rules")) options.searchRules = true;
   if (args.flag("monotone")) options.monotone = true;
+  if (options.monotone && !options.searchRules) throw UsageError("--monotone constrains the rule search: give --rules too");
   try {
     tuning::checkTuneOptions(options);
   } catch (const std::invalid_argument& e) {

@@ -454,7 +454,6 @@ void checkTuneOptions(const TuneOptions& options) {
   if (options.scalesOnly && !options.fitScales) fail("scalesOnly needs fitScales");
   for (double p : options.pullCandidates)
     if (!(p >= 0.0 && std::isfinite(p))) fail("every pull candidate must be a number >= 0");
-  if (options.monotone && !options.searchRules) fail("monotone consequents (--monotone) constrain the rule search: turn it on (--rules)");
   const ObjectiveOptions& o = options.objective;
   if (!(o.pullWeight >= 0.0 && std::isfinite(o.pullWeight))) fail("the pull (--pull) must be a number >= 0");
   if (!(o.smoothnessWeight >= 0.0 && std::isfinite(o.smoothnessWeight))) fail("the smoothness (--smoothness) must be a number >= 0");
