@@ -193,7 +193,8 @@ int fitPrior(const Settings& s) {
       }
   }
   tuning::TuneOptions options = optionsFor(s);
-  options.maxEvaluations = 6000;
+  options.maxEvaluations = 4000;
+  options.ensemble = 1;  // thousands of steps from many people: one run does not scatter as on 220
   tuning::NullProgress quiet;
   const auto began = std::chrono::steady_clock::now();
   tuning::TuneResult r = tuning::tune(startModel(s), all, options, quiet);
@@ -202,7 +203,7 @@ int fitPrior(const Settings& s) {
   std::snprintf(note, sizeof note,
                 "Population prior: tuned (%s options, from %s) on all %zu walks (11 marker walks and 2 free walks each) of "
                 "simulated people %d..%d of the %s population (sim::drawPerson, bench/study_population --fit-prior); "
-                "J %.3g -> %.3g cm^2, %ld evaluations, %.0f s.",
+                "one run (no ensemble), J %.3g -> %.3g cm^2, %ld evaluations, %.0f s.",
                 s.recommended ? "recommended" : "default", s.start.empty() ? "the paper-structure model" : s.start.c_str(),
                 all.size(), s.first + 1, s.first + s.people, sim::populationName(s.population), r.startObjective,
                 r.finalObjective, r.evaluations, secs);
@@ -297,7 +298,14 @@ int main(int argc, char** argv) {
               "fuzzy 3-walk %% | scales s / c | pull | tune s |\n|---|---:|---:|---:|---:|---:|---|---|---|---|---:|---:|\n");
   for (int i = s.first; i < s.first + s.people; ++i) {
     const sim::Person person = sim::drawPerson(s.population, i);
-    const PersonResult r = study(person, s);
+    PersonResult r;
+    try {
+      r = study(person, s);
+    } catch (const std::exception& e) {  // counted as a failure, the study goes on
+      std::printf("| %s | failed: %s |\n", person.id.c_str(), e.what());
+      r.person = person;
+      r.fuzzy = r.weinberg = r.fuzzyThree = {std::numeric_limits<double>::infinity()};
+    }
     std::printf("| %s | %.1f | %.1f | %.1f | %.2f | %.2f | %s | %s | %s | %.3f / %.3f | %.3g | %.2f |\n", person.id.c_str(),
                 person.body.heightCm, 100.0 * person.body.legM(), 100.0 * person.freeStepLengthM, person.freeCadenceHz, r.k,
                 list(r.fuzzy).c_str(), list(r.weinberg).c_str(), list(r.fuzzyThree).c_str(), r.lengthScale, r.strengthScale,

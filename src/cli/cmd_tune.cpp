@@ -35,7 +35,8 @@ constexpr const char* kTuneHelp =
     "                    [--seed S] [--free frequency,strength,length] [--fixed-feet] [--min-width F]\n"
     "                    [--recommended] [--rules] [--monotone] [--huber DELTA] [--pull W]\n"
     "                    [--transient-weight W] [--smoothness W] [--starts N] [--ensemble N]\n"
-    "                    [--workers N] [--no-cv]\n"
+    "                    [--workers N] [--fit-scales] [--scales-only] [--pull-cv W1,W2,...]\n"
+    "                    [--no-cv]\n"
     "                    [--update-profile] [--quiet]\n"
     "\n"
     "Tunes the subject's fuzzy step-length model on its trials: the step features are\n"
@@ -81,6 +82,12 @@ constexpr const char* kTuneHelp =
     "                     small changes than one run does\n"
     "  --workers N        threads the members (or starts) run on, each on one; 0: one\n"
     "                     per core (default). The result is the same for any N\n"
+    "  --fit-scales       first fit a step-length scale and a strength scale of the\n"
+    "                     starting model (a prior, e.g. fis_models/population-prior.json)\n"
+    "                     to the trials; tune from, and pull towards, the scaled model\n"
+    "  --scales-only      --fit-scales and nothing else: the scaled starting model\n"
+    "  --pull-cv LIST     choose the pull among these weights by leave-one-trial-out\n"
+    "                     cross-validation on the trials (one member per fold)\n"
     "  --no-cv            skip the leave-one-trial-out cross-validation (it tunes once per trial)\n"
     "  --update-profile   store the fitted Weinberg K in the profile (atomic rewrite)\n"
     "  --quiet            no progress bar\n"
@@ -175,8 +182,9 @@ int cmdTune(const std::vector<std::string>& argv) {
   const Args args(argv,
                   {"profile", "trials", "model", "out", "report", "algorithm", "max-evals", "max-time", "seed", "free",
                    "min-width", "huber", "pull", "transient-weight", "smoothness", "starts", "ensemble",
-                   "workers"},
-                  {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended"});
+                   "workers", "pull-cv"},
+                  {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended", "fit-scales",
+                   "scales-only"});
   if (args.help()) {
     std::fputs(kTuneHelp, stdout);
     std::printf("\nalgorithms:\n");
@@ -244,6 +252,14 @@ int cmdTune(const std::vector<std::string>& argv) {
   if (auto n = args.optionalInteger("workers")) options.workers = static_cast<int>(std::clamp<long>(*n, -1, tuning::kMaxWorkers + 1));
   if (args.flag("rules")) options.searchRules = true;
   if (args.flag("monotone")) options.monotone = true;
+  if (args.flag("fit-scales")) options.fitScales = true;
+  if (args.flag("scales-only")) options.fitScales = options.scalesOnly = true;
+  if (auto list = args.get("pull-cv")) {
+    std::stringstream ss(*list);
+    std::string item;
+    while (std::getline(ss, item, ',')) options.pullCandidates.push_back(parseNumber("--pull-cv", item));
+    if (options.pullCandidates.empty()) throw UsageError("--pull-cv needs a comma-separated list of weights");
+  }
   if (options.monotone && !options.searchRules) throw UsageError("--monotone constrains the rule search: give --rules too");
   try {
     tuning::checkTuneOptions(options);
@@ -314,6 +330,21 @@ int cmdTune(const std::vector<std::string>& argv) {
     if (result.projectionError > 1e-9)
       report.notes.push_back("The starting model's terms were projected onto the tuner's parametrisation (largest change " +
                              std::to_string(result.projectionError * 100.0) + " % of a range).");
+    if (options.fitScales) {
+      std::ostringstream e;
+      e.precision(4);
+      e << "Scaled the starting model first: step length x " << result.lengthScale << ", strength x " << result.strengthScale
+        << ".";
+      report.notes.push_back(e.str());
+    }
+    if (!result.pullScores.empty()) {
+      std::ostringstream e;
+      e.precision(4);
+      e << "Pull chosen by leave-one-trial-out: " << result.pullWeight << " (CV data term per candidate:";
+      for (std::size_t i = 0; i < result.pullScores.size(); ++i)
+        e << ' ' << options.pullCandidates[i] << " -> " << result.pullScores[i] << " cm^2" << (i + 1 < result.pullScores.size() ? "," : ")");
+      report.notes.push_back(e.str());
+    }
     if (options.ensemble > 1) {
       std::ostringstream e;
       e.precision(3);

@@ -9,11 +9,17 @@ namespace stepfis::tuning {
 
 namespace {
 
+// Scaled values on a binary grid (2^-20 of the unit): the validator's
+// coverage grid, min + (max - min) * i / n, then lands exactly on max again,
+// where a shoulder ends; with arbitrary products it can land one ulp beyond
+// and report a hole at the range end.
+double onGrid(double x) { return std::ldexp(std::round(std::ldexp(x, 20)), -20); }
+
 void scaleVariable(fis::Variable& v, double factor) {
-  v.min *= factor;
-  v.max *= factor;
+  v.min = onGrid(v.min * factor);
+  v.max = onGrid(v.max * factor);
   for (fis::Term& t : v.terms)
-    for (std::size_t i = 0; i < t.params.size(); ++i) t.params[i] *= factor;
+    for (std::size_t i = 0; i < t.params.size(); ++i) t.params[i] = onGrid(t.params[i] * factor);
 }
 
 struct FitState {

@@ -40,8 +40,11 @@ TEST(ScaleFit, ScalesActExactlyOnLengthAndStrength) {
   fis::Evaluator a(prior), b(scaled);
   for (double f : {1.1, 1.6, 2.2})
     for (double g : {2.0, 6.0, 11.0})  // inside the prior's strength universe, so nothing clamps differently
-      EXPECT_NEAR(b.stepLength(f, 2.0 * g), 1.25 * a.stepLength(f, g), 1e-9) << f << " " << g;
+      EXPECT_NEAR(b.stepLength(f, 2.0 * g), 1.25 * a.stepLength(f, g), 1e-4) << f << " " << g;
   EXPECT_THROW((void)scaledModel(prior, {0.0, 1.0}), std::invalid_argument);
+  // Any scale gives a valid model (the range ends stay covered to the last ulp).
+  for (double s = 0.5; s <= 2.0; s += 0.0137)
+    EXPECT_TRUE(fis::validate(scaledModel(prior, {s, 2.5 - s})).ok()) << s;
 }
 
 TEST(ScaleFit, RecoversKnownScales) {
