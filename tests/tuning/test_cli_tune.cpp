@@ -199,3 +199,25 @@ TEST_F(CliTune, RecommendedIsTheDocumentedOptionSetAndSmoothnessIsChecked) {
   EXPECT_NE(r.err.find("--smoothness"), std::string::npos) << r.err;
   EXPECT_EQ(snapshot(), before);
 }
+
+// --workers changes how long, not what: the model file is byte-identical.
+// --fit-scales reaches the report; bad worker counts are refused.
+TEST_F(CliTune, WorkersGiveTheSameFileAndScalesReachTheReport) {
+  if (!fs::exists(kDemo)) GTEST_SKIP() << "no demo-subject recordings";
+  copyDemo("design-30cm-1.5hz", "a");
+  copyDemo("design-90cm-1.5hz", "b");
+  const std::string base = "tune --quiet --no-cv --profile " + (dir_ / "profile.json").string() + " --trials " +
+                           (dir_ / "a").string() + " " + (dir_ / "b").string() + " --max-evals 200 --recommended --ensemble 3 --out ";
+  CliRun r = runStepfis(base + (dir_ / "one.json").string() + " --workers 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = runStepfis(base + (dir_ / "two.json").string() + " --workers 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(dir_ / "one.json"), slurp(dir_ / "two.json"));
+  r = runStepfis(base + (dir_ / "scaled.json").string() + " --fit-scales --report " + (dir_ / "scaled.md").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(slurp(dir_ / "scaled.md").find("Scaled the starting model first"), std::string::npos);
+  r = runStepfis(base + (dir_ / "bad.json").string() + " --workers -1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--workers"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad.json"));
+}
