@@ -407,6 +407,28 @@ std::vector<double> pullScores(const fis::Engine& start, const std::vector<Trial
   return scores;
 }
 
+// TuneOptions::pullCandidates: the pull with the lowest leave-one-trial-out
+// score (each fold from the unscaled prior, fitting its own scales), then the
+// tuning from `start` (already scaled when fitScales) with that pull.
+TuneResult tuneWithChosenPull(const fis::Engine& given, const fis::Engine& start, const std::vector<TrialData>& trials,
+                              const TuneOptions& options, TuneResult scaled, Clock::time_point began, ProgressSink& progress) {
+  SubProgress cvSink(progress, 0.0, 0.5, "");
+  std::vector<double> scores = pullScores(given, trials, options, cvSink);
+  TuneOptions chosen = options;
+  chosen.pullCandidates.clear();
+  chosen.fitScales = false;  // the start is already scaled
+  const auto best = std::min_element(scores.begin(), scores.end()) - scores.begin();
+  chosen.objective.pullWeight = options.pullCandidates[static_cast<std::size_t>(best)];
+  SubProgress rest(progress, 0.5, 1.0, "");
+  TuneResult out = tune(start, trials, chosen, rest);
+  out.lengthScale = scaled.lengthScale;
+  out.strengthScale = scaled.strengthScale;
+  out.pullWeight = chosen.objective.pullWeight;
+  out.pullScores = std::move(scores);
+  out.seconds = std::chrono::duration<double>(Clock::now() - began).count();
+  return out;
+}
+
 // TuneOptions::scalesOnly: the scaled prior as the result, nothing else moved.
 TuneResult scaledPriorResult(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
                              TuneResult result, Clock::time_point began, ProgressSink& progress) {
@@ -486,23 +508,8 @@ TuneResult tune(const fis::Engine& given, const std::vector<TrialData>& trials, 
     result.strengthScale = fit.scales.strength;
   }
   if (options.scalesOnly) return scaledPriorResult(start, trials, options, result, began, progress);
-  if (!options.pullCandidates.empty() && trials.size() >= 2) {
-    SubProgress cvSink(progress, 0.0, 0.5, "");
-    result.pullScores = pullScores(given, trials, options, cvSink);  // each fold fits its own scales
-    TuneOptions chosen = options;
-    chosen.pullCandidates.clear();
-    chosen.fitScales = false;  // the start is already scaled
-    const auto best = std::min_element(result.pullScores.begin(), result.pullScores.end()) - result.pullScores.begin();
-    chosen.objective.pullWeight = options.pullCandidates[static_cast<std::size_t>(best)];
-    SubProgress rest(progress, 0.5, 1.0, "");
-    TuneResult out = tune(start, trials, chosen, rest);
-    out.lengthScale = result.lengthScale;
-    out.strengthScale = result.strengthScale;
-    out.pullWeight = chosen.objective.pullWeight;
-    out.pullScores = std::move(result.pullScores);
-    out.seconds = std::chrono::duration<double>(Clock::now() - began).count();
-    return out;
-  }
+  if (!options.pullCandidates.empty() && trials.size() >= 2)
+    return tuneWithChosenPull(given, start, trials, options, std::move(result), began, progress);
   result.pullWeight = options.objective.pullWeight;
   const bool isEnsemble = options.ensemble > 1;
   const int runs = isEnsemble ? options.ensemble : options.starts;

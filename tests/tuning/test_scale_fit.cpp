@@ -70,3 +70,21 @@ TEST(ScaleFit, ScalesOnlyReturnsTheScaledPrior) {
   o.fitScales = false;
   EXPECT_THROW((void)tune(prior, data, o, quiet), std::invalid_argument);  // scalesOnly without fitScales
 }
+
+// TuneOptions::pullCandidates: every candidate is scored by leave-one-trial-out
+// and the lowest score's pull is the one used.
+TEST(PullByCrossValidation, TheLowestScoringCandidateIsUsed) {
+  std::vector<TrialData> few(trials().begin(), trials().begin() + 4);
+  TuneOptions o;
+  o.maxEvaluations = 150;
+  o.pullCandidates = {0.0, 1000.0};
+  NullProgress quiet;
+  const TuneResult r = tune(fis::paperTargetSubjectModel(), few, o, quiet);
+  ASSERT_EQ(r.pullScores.size(), 2u);
+  for (double s : r.pullScores) EXPECT_TRUE(std::isfinite(s) && s > 0.0);
+  const double expected = r.pullScores[0] <= r.pullScores[1] ? 0.0 : 1000.0;
+  EXPECT_EQ(r.pullWeight, expected);
+  EXPECT_TRUE(fis::validate(r.model).ok());
+  o.pullCandidates = {-1.0};
+  EXPECT_THROW((void)tune(fis::paperTargetSubjectModel(), few, o, quiet), std::invalid_argument);
+}
