@@ -44,6 +44,7 @@ constexpr const char* kTuneHelp =
     "                    [--seed S] [--free frequency,strength,length] [--fixed-feet] [--min-width F]\n"
     "                    [--recommended] [--rules] [--monotone] [--huber DELTA] [--pull W]\n"
     "                    [--transient-weight W] [--smoothness W] [--starts N] [--ensemble N]\n"
+    "                    [--workers N] [--fit-scales] [--scales-only] [--pull-cv W1,W2,...]\n"
     "                    [--no-cv]\n"
     "                    [--update-profile] [--quiet]\n"
     "\n"
@@ -88,6 +89,14 @@ constexpr const char* kTuneHelp =
     "                     1 % of each parameter's range), take their median surface and\n"
     "                     fit one model to it (1: off); the result moves much less with\n"
     "                     small changes than one run does\n"
+    "  --workers N        threads the members (or starts) run on, each on one; 0: one\n"
+    "                     per core (default). The result is the same for any N\n"
+    "  --fit-scales       first fit a step-length scale and a strength scale of the\n"
+    "                     starting model (a prior, e.g. fis_models/population-prior.json)\n"
+    "                     to the trials; tune from, and pull towards, the scaled model\n"
+    "  --scales-only      --fit-scales and nothing else: the scaled starting model\n"
+    "  --pull-cv LIST     choose the pull among these weights by leave-one-trial-out\n"
+    "                     cross-validation on the trials (one member per fold)\n"
     "  --no-cv            skip the leave-one-trial-out cross-validation (it tunes once per trial)\n"
     "  --update-profile   store the fitted Weinberg K in the profile (atomic rewrite)\n"
     "  --quiet            no progress bar\n"
@@ -190,8 +199,10 @@ void parseFree(const std::string& text, tuning::ParameterMapOptions& map) {
 int cmdTune(const std::vector<std::string>& argv) {
   const Args args(argv,
                   {"profile", "sensor-to-body", "trials", "model", "out", "report", "algorithm", "max-evals", "max-time", "seed", "free",
-                   "min-width", "huber", "pull", "transient-weight", "smoothness", "starts", "ensemble"},
-                  {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended"});
+                   "min-width", "huber", "pull", "transient-weight", "smoothness", "starts", "ensemble",
+                   "workers", "pull-cv"},
+                  {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended", "fit-scales",
+                   "scales-only"});
   if (args.help()) {
     std::string help = kTuneHelp;
     const std::string marker = "{recommended}";
@@ -236,8 +247,17 @@ int cmdTune(const std::vector<std::string>& argv) {
     if (options.starts > 1) options.ensemble = 1;  // replaces --recommended's ensemble (an explicit --ensemble is checked below)
   }
   if (auto n = args.optionalInteger("ensemble")) options.ensemble = clampToInt(*n);
+  if (auto n = args.optionalInteger("workers")) options.workers = clampToInt(*n);
   if (args.flag("rules")) options.searchRules = true;
   if (args.flag("monotone")) options.monotone = true;
+  if (args.flag("fit-scales")) options.fitScales = true;
+  if (args.flag("scales-only")) options.fitScales = options.scalesOnly = true;
+  if (auto list = args.get("pull-cv")) {
+    std::stringstream ss(*list);
+    std::string item;
+    while (std::getline(ss, item, ',')) options.pullCandidates.push_back(parseNumber("--pull-cv", item));
+    if (options.pullCandidates.empty()) throw UsageError("--pull-cv needs a comma-separated list of weights");
+  }
   if (const auto problem = tuning::validateTuneOptions(options)) throw UsageError(problem->message);
   const bool quiet = args.flag("quiet");
 
@@ -303,6 +323,21 @@ int cmdTune(const std::vector<std::string>& argv) {
     if (result.projectionError > 1e-9)
       report.notes.push_back("The starting model's terms were projected onto the tuner's parametrisation (largest change " +
                              std::to_string(result.projectionError * 100.0) + " % of a range).");
+    if (options.fitScales) {
+      std::ostringstream e;
+      e.precision(4);
+      e << "Scaled the starting model first: step length x " << result.lengthScale << ", strength x " << result.strengthScale
+        << ".";
+      report.notes.push_back(e.str());
+    }
+    if (!result.pullScores.empty()) {
+      std::ostringstream e;
+      e.precision(4);
+      e << "Pull chosen by leave-one-trial-out: " << result.pullWeight << " (CV data term per candidate:";
+      for (std::size_t i = 0; i < result.pullScores.size(); ++i)
+        e << ' ' << options.pullCandidates[i] << " -> " << result.pullScores[i] << " cm^2" << (i + 1 < result.pullScores.size() ? "," : ")");
+      report.notes.push_back(e.str());
+    }
     if (options.ensemble > 1) {
       std::ostringstream e;
       e.precision(3);

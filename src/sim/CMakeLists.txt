@@ -8,5 +8,6 @@ stepfis_add_library(stepfis_sim SOURCES
   sensor_model.cpp
   calibration_motion.cpp
   simulate.cpp
+  population.cpp
   PUBLIC stepfis_io stepfis_signal
 )

@@ -4,7 +4,9 @@ stepfis_add_library(stepfis_tuning SOURCES
   algorithms.cpp
   cross_validation.cpp
   objective.cpp
+  parallel_runs.cpp
   recommended_options.cpp
+  scale_fit.cpp
   parameter_map.cpp
   step_predictor.cpp
   synthetic_trials.cpp

@@ -15,36 +15,42 @@ LoadOptions loadOptionsFor(const io::SubjectProfile& profile, const std::filesys
 }
 
 TrialData trialFromProcessed(const io::Recording& recording, const subject::ProcessedRecording& processed,
-                             double referenceTolerance) {
+                             double referenceTolerance, const std::string& givenName) {
+  const std::string name = givenName.empty() ? recording.stem() : givenName;
   // A low-confidence mounting estimate is never tuned on: a wrong forward
   // axis gives wrong steps, and the model would learn them.
   if (processed.mounting().lowConfidence())
-    throw TrainingDataError("trial '" + recording.stem() + "' (" + recording.csvPath.string() + "): not tuned on: " +
+    throw TrainingDataError("trial '" + name + "' (" + recording.csvPath.string() + "): not tuned on: " +
                             signal::lowMountingConfidenceWarning(*processed.mounting().estimate) +
                             " (for tune: --sensor-to-body AXES, or the profile's sensor_to_body, set with 'stepfis "
                             "profile ... --sensor-to-body AXES')");
   try {
-    return makeTrialData(recording.stem(), recording.info, subject::stepsInWalkWindow(processed.steps, recording.info),
+    return makeTrialData(name, recording.info, subject::stepsInWalkWindow(processed.steps, recording.info),
                          referenceTolerance);
   } catch (const TrainingDataError& e) {
-    throw TrainingDataError(std::string(e.what()) + " [" + recording.jsonPath.string() + "]");
+    throw TrainingDataError(std::string(e.what()) + (recording.jsonPath.empty() ? "" : " [" + recording.jsonPath.string() + "]"));
   }
 }
 
 TrialData loadTrial(const std::filesystem::path& recording, const LoadOptions& options, std::vector<std::string>* warnings) {
-  const io::Recording rec = io::readRecording(recording);
-  const std::string name = rec.stem();
+  return trialFromRecording(io::readRecording(recording), options, warnings);
+}
+
+TrialData trialFromRecording(const io::Recording& rec, const LoadOptions& options, std::vector<std::string>* warnings,
+                             const std::string& givenName) {
+  const std::string name = givenName.empty() ? rec.stem() : givenName;
+  const std::string where = rec.csvPath.empty() ? std::string("in memory") : rec.csvPath.string();
   subject::ProcessedRecording processed;
   try {
     subject::ProcessOptions po;
     po.signal = options.signal;
     processed = subject::processRecording(rec, options.subject, po);
   } catch (const std::invalid_argument& e) {
-    throw TrainingDataError("trial '" + name + "' (" + rec.csvPath.string() + "): " + e.what());
+    throw TrainingDataError("trial '" + name + "' (" + where + "): " + e.what());
   }
   if (warnings)
     for (const std::string& w : processed.warnings) warnings->push_back(name + ": " + w);
-  return trialFromProcessed(rec, processed, options.referenceTolerance);
+  return trialFromProcessed(rec, processed, options.referenceTolerance, name);
 }
 
 std::vector<std::filesystem::path> walkRecordingsIn(const std::filesystem::path& folder) {

@@ -31,7 +31,7 @@ struct LoadOptions {
 // walk window. Throws TrainingDataError naming the sidecar, and for a
 // low-confidence mounting estimate (it says how to give the mounting).
 [[nodiscard]] TrialData trialFromProcessed(const io::Recording& recording, const subject::ProcessedRecording& processed,
-                                           double referenceTolerance);
+                                           double referenceTolerance, const std::string& name = {});
 
 // One recording (stem, .csv or .json). Steps whose middle lies outside the
 // sidecar's walk_window_s are dropped. Throws io::IoError for an unreadable
@@ -39,6 +39,11 @@ struct LoadOptions {
 // the file); `warnings` receives the reader's and the chain's warnings.
 [[nodiscard]] TrialData loadTrial(const std::filesystem::path& recording, const LoadOptions& options,
                                   std::vector<std::string>* warnings = nullptr);
+
+// The same for a recording already in memory (a simulated one); the
+// messages name it by its stem, or by `name` when given.
+[[nodiscard]] TrialData trialFromRecording(const io::Recording& recording, const LoadOptions& options,
+                                           std::vector<std::string>* warnings = nullptr, const std::string& name = {});
 
 // The recordings of a folder: every <stem>.json with a matching .csv whose
 // kind is a walk (marker or free), in name order.

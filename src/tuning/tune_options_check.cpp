@@ -61,6 +61,9 @@ Problem checkFields(const TuneOptions& o, const TuneOptionNamer& name) {
   if (auto p = checkNumber(o.memberSpread, kSpreadLimits, F::MemberSpread, name)) return p;
   if (o.ensemble > 1)
     if (auto p = checkInteger(o.distillGrid, kDistillGridLimits, F::DistillGrid, name)) return p;
+  if (auto p = checkInteger(o.workers, kWorkersLimits, F::Workers, name)) return p;
+  for (double w : o.pullCandidates)
+    if (auto p = checkNumber(w, kPullLimits, F::PullCandidates, name)) return p;
   return std::nullopt;
 }
 
@@ -69,6 +72,8 @@ Problem checkCombinations(const TuneOptions& o, const TuneOptionNamer& name) {
   using F = TuneOptionField;
   if (o.ensemble > 1 && o.starts > 1)
     return TuneOptionProblem{F::Ensemble, name(F::Ensemble) + " and " + name(F::Starts) + " do not combine: give one"};
+  if (o.scalesOnly && !o.fitScales)
+    return TuneOptionProblem{F::ScalesOnly, name(F::ScalesOnly) + " needs the scales fitted (--fit-scales)"};
   if (o.monotone && !o.searchRules)
     return TuneOptionProblem{F::Monotone,
                              name(F::Monotone) + " needs " + name(F::SearchRules) + " (it constrains the rule search)"};
@@ -96,6 +101,9 @@ std::string tuneOptionName(TuneOptionField field) {
     case TuneOptionField::Ensemble: return "ensemble";
     case TuneOptionField::MemberSpread: return "member spread";
     case TuneOptionField::DistillGrid: return "ensemble grid";
+    case TuneOptionField::Workers: return "worker threads";
+    case TuneOptionField::ScalesOnly: return "scales only";
+    case TuneOptionField::PullCandidates: return "pull candidates";
   }
   return "option";
 }
@@ -115,6 +123,9 @@ std::string cliOptionName(TuneOptionField field) {
     case TuneOptionField::Monotone: return "--monotone";
     case TuneOptionField::Starts: return "--starts";
     case TuneOptionField::Ensemble: return "--ensemble";
+    case TuneOptionField::Workers: return "--workers";
+    case TuneOptionField::ScalesOnly: return "--scales-only";
+    case TuneOptionField::PullCandidates: return "--pull-cv";
     case TuneOptionField::Rounds:
     case TuneOptionField::StartSpread:
     case TuneOptionField::MemberSpread:

@@ -33,6 +33,9 @@ enum class TuneOptionField {
   Ensemble,
   MemberSpread,
   DistillGrid,
+  Workers,
+  ScalesOnly,
+  PullCandidates,
 };
 
 struct IntegerLimits {
@@ -63,6 +66,7 @@ inline constexpr IntegerLimits kStartsLimits{1, 1000};
 inline constexpr NumberLimits kSpreadLimits{0.0, 1.0};  // startSpread and memberSpread
 inline constexpr IntegerLimits kEnsembleLimits{1, 100};
 inline constexpr IntegerLimits kDistillGridLimits{3, 200};  // checked only with an ensemble
+inline constexpr IntegerLimits kWorkersLimits{0, 256};      // 0: one thread per core
 
 struct TuneOptionProblem {
   TuneOptionField field;

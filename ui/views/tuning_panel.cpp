@@ -77,7 +77,10 @@ QString TuningPanel::fieldLabel(tuning::TuneOptionField field) {
     case F::Rounds:
     case F::StartSpread:
     case F::MemberSpread:
-    case F::DistillGrid: break;  // not on the panel
+    case F::DistillGrid:
+    case F::Workers:
+    case F::ScalesOnly:
+    case F::PullCandidates: break;  // not on the panel
   }
   return qstring(tuning::tuneOptionName(field));
 }
