@@ -21,5 +21,5 @@ add_executable(stepfis
   cmd_evaluate.cpp
 )
 target_link_libraries(stepfis PRIVATE
-  stepfis_fis stepfis_signal stepfis_io stepfis_subject stepfis_pdr stepfis_tuning stepfis_export stepfis_sim
+  stepfis_fis stepfis_signal stepfis_io stepfis_subject stepfis_pdr stepfis_tuning stepfis_evaluate stepfis_export stepfis_sim
   stepfis_warnings stepfis_sanitizers)

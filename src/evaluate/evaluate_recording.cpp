@@ -9,9 +9,6 @@
 
 namespace stepfis::evaluate {
 
-  return "?";
-}
-
 const char* toString(ReferenceKind k) noexcept {
   switch (k) {
     case ReferenceKind::None: return "none";

@@ -22,7 +22,6 @@ struct RecordingCalibration {
   double sampleRateHz = 0.0;  // measured from the time column
   double reference = 1.0;     // |u| the fit aims at: 1 g, or the turntable rate in deg/s
   std::vector<std::string> warnings;  // unit plausibility (checkRecordingUnits)
-  std::vector<std::string> warnings;  // unit plausibility (checkRecordingUnits)
 };
 
 // Throws std::runtime_error naming the file when the recording is not of the

@@ -219,6 +219,7 @@ TEST_F(CliTune, LowConfidenceMountingIsRefused) {
   ASSERT_EQ(runStepfis("profile new --id tester --sensor-to-body " + mounting + " --out " + (dir_ / "given.json").string()).code, 0);
   const CliRun given = runStepfis("tune --quiet --profile " + (dir_ / "given.json").string() + args);
   EXPECT_EQ(given.err.find("low confidence"), std::string::npos) << given.err;
+}
 
 // --workers changes how long, not what: the model file is byte-identical.
 // --fit-scales reaches the report; bad worker counts are refused.
