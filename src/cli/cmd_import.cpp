@@ -7,6 +7,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "io/import/import_target.h"
 #include "io/import/read_any.h"
 #include "io/recording_writer.h"
 
@@ -71,11 +72,6 @@ io::ImportOptions importOptions(const Args& args) {
 }
 
 // <stem> of the trial written for one input: the file's stem, or the folder's name.
-std::string trialStem(const fs::path& input) {
-  const fs::path p = input.has_filename() ? input : input.parent_path();
-  return fs::is_directory(p) ? p.filename().string() : p.stem().string();
-}
-
 struct Planned {
   fs::path input;
   fs::path stem;  // DIR/<stem>
@@ -83,11 +79,7 @@ struct Planned {
 };
 
 void refuseExisting(const fs::path& stem, std::set<fs::path>& seen) {
-  for (const char* ext : {".csv", ".json"}) {
-    fs::path target = stem;
-    target += ext;
-    if (fs::exists(target)) throw std::runtime_error(target.string() + ": exists; nothing was written (import into another --out or remove it)");
-  }
+  io::refuseExistingTrial(stem);
   if (!seen.insert(stem).second) throw std::runtime_error(stem.string() + ": two inputs would write the same trial; nothing was written");
 }
 
@@ -125,7 +117,7 @@ int cmdImport(const std::vector<std::string>& argv) {
     if (!options.columns && io::detectFormat(in) == io::VendorFormat::StepfisTrial)
       throw std::runtime_error(in + ": already a stepfis trial; copy it instead of importing it");
     Planned p{in, {}, io::readAnyRecording(in, options)};
-    p.stem = out / trialStem(p.rec.csvPath);  // a phone logger's folder, not one of its files
+    p.stem = io::importTarget(out, p.rec);
     refuseExisting(p.stem, seen);
     p.rec.info.subject = args.get("subject").value_or("unknown");
     p.rec.info.kind = *kind;

@@ -28,6 +28,7 @@ stepfis_add_library(stepfis_io SOURCES
   import/axivity_cwa.cpp
   import/apdm_h5.cpp
   import/read_any.cpp
+  import/import_target.cpp
   PUBLIC stepfis_fis stepfis_signal nlohmann_json::nlohmann_json
   PRIVATE HDF5::HDF5
 )

@@ -500,6 +500,9 @@ TuneResult tune(const fis::Engine& given, const std::vector<TrialData>& trials, 
       if (s > 0 && progress.cancelled()) return;
       ProgressSink& sink = runs == 1 ? progress : shares.slot(s, kind + std::to_string(s + 1) + "/" + std::to_string(runs) + ": ");
       finished[static_cast<std::size_t>(s)] = searchRun(start, trials, runOptions, sink, s);
+      // A finished run is a full share of the bar, whatever its last report said
+      // (an early stop reports less; ParallelProgress forwards a slot's 1.0 at once).
+      if (runs > 1) sink.report(1.0, "done", finished[static_cast<std::size_t>(s)]->objective);
     });
     startObjective = finished.front() ? finished.front()->startObjective : 0.0;
   }

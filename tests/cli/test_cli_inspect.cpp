@@ -74,3 +74,27 @@ TEST(CliInspect, EstimatedMountingShowsBothForwardCues) {
   ASSERT_EQ(text.code, 0);
   EXPECT_NE(text.out.find("cues: accelerometer ["), std::string::npos) << text.out;
 }
+
+// The measured rate is 1 / the median time step, the one definition the chain
+// uses: a 5 s gap in a 100 Hz walk does not pull it down (a mean over the
+// whole recording would read 85.7 Hz), and the gap is a warning of its own.
+TEST(CliInspect, MeasuredRateIgnoresAGapAndMatchesTheChain) {
+  if (!fs::exists(stepfisBinary())) GTEST_SKIP() << stepfisBinary() << " not built";
+  const fs::path dir = scratch();
+  sim::SimulationResult s = walk();
+  auto& samples = s.recording.samples;
+  const std::size_t half = samples.size() / 2;
+  for (std::size_t k = half; k < samples.size(); ++k) samples[k].t += 5.0;
+  io::writeRecording(s.recording, dir / "gap");
+  const CliRun r = runStepfis("inspect " + (dir / "gap.csv").string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j.at("measured_rate_hz").get<double>(), 100.0, 1e-6);
+  bool gapWarned = false;
+  for (const auto& w : j.at("warnings")) gapWarned = gapWarned || w.at("message").get<std::string>().find("gap of") != std::string::npos;
+  EXPECT_TRUE(gapWarned) << r.out;
+  const CliRun steps = runStepfis("steps " + (dir / "gap.csv").string() + " --json");
+  ASSERT_EQ(steps.code, 0) << steps.err;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(steps.out).at("sample_rate_hz").get<double>(),
+                   j.at("measured_rate_hz").get<double>());
+}

@@ -86,6 +86,7 @@ TEST(Tuner, RuleSearchWithMonotonicityKeepsTheTableMonotone) {
   // Without the rule search, from the same budget, the objective is no better.
   TuneOptions plain = o;
   plain.searchRules = false;
+  plain.monotone = false;  // monotone constrains the rule search: without it, it is refused
   const TuneResult p = tune(start, trials(), plain, quiet);
   EXPECT_LE(r.finalObjective, p.finalObjective * 1.05);
 }

@@ -8,7 +8,7 @@ function(stepfis_add_qttest name)
   cmake_parse_arguments(T "" "" "LIBS;SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} stepfis_warnings Qt6::Test)
-  target_compile_definitions(${name} PRIVATE STEPFIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE STEPFIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STEPFIS_SHARED_DIR="${STEPFIS_SHARED_DIR}")
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT 120

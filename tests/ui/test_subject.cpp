@@ -278,6 +278,35 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(window_->session()->entries().size(), entries + 1);
   }
 
+  // A vendor file dropped onto the subject panel is imported into the
+  // subject's folder (the same readers as `stepfis import`) and added; the
+  // same file again is refused and nothing is overwritten.
+  void droppedVendorFileIsImportedIntoTheSubjectFolder() {
+    const QString vendor = QStringLiteral(STEPFIS_SHARED_DIR) +
+                           QStringLiteral("/datasets/vendor-samples/xsens_mtmanager_csv/S02-Trial-Walk-1-000_00B40B91.txt");
+    if (!QFileInfo::exists(vendor)) QSKIP("no ../shared/datasets/vendor-samples");
+    QDir().mkpath(path(QStringLiteral("vsubj")));
+    io::SubjectProfile profile;
+    profile.id = "vendor-test";
+    const QString profilePath = path(QStringLiteral("vsubj/profile.json"));
+    io::saveProfile(profile, profilePath.toStdString());
+    QVERIFY(window_->openSubject(profilePath));
+    const auto entries = window_->session()->entries().size();
+    dropFiles(window_->subjectPanel(), {vendor});
+    QVERIFY2(log_.errors.isEmpty(), qPrintable(log_.errors.join('\n')));
+    QCOMPARE(window_->session()->entries().size(), entries + 1);
+    const QString sidecar = path(QStringLiteral("vsubj/S02-Trial-Walk-1-000_00B40B91.json"));
+    QVERIFY(QFileInfo::exists(sidecar));
+    QVERIFY(QFileInfo::exists(path(QStringLiteral("vsubj/S02-Trial-Walk-1-000_00B40B91.csv"))));
+    QCOMPARE(io::readRecording(sidecar.toStdString()).info.subject, std::string("vendor-test"));
+    const QDateTime written = QFileInfo(sidecar).lastModified();
+    dropFiles(window_->subjectPanel(), {vendor});
+    QCOMPARE(log_.errors.size(), 1);
+    QVERIFY2(log_.errors.front().contains(QStringLiteral("exists")), qPrintable(log_.errors.front()));
+    QCOMPARE(window_->session()->entries().size(), entries + 1);
+    QCOMPARE(QFileInfo(sidecar).lastModified(), written);
+  }
+
   // Two recordings whose mounting is estimated (their sidecars give none, nor
   // does the demo profile): 10 s of standing, where no walking says which way
   // is forward (measured confidence 0.00), and a demo walk (0.72).

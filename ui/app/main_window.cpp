@@ -27,6 +27,7 @@
 #include "fis/paper_model.h"
 #include "io/atomic_file.h"
 #include "io/fis_file.h"
+#include "io/import/read_any.h"
 #include "io/io_error.h"
 #include "io/model_file.h"
 #include "views/compare_view.h"
@@ -437,7 +438,14 @@ int MainWindow::addRecordings(const QStringList& paths) {
   QStringList stems;
   for (const QString& p : paths) {
     const QFileInfo fi(p);
-    const QString stem = fi.dir().filePath(fi.completeBaseName());
+    // A vendor file (or a phone logger's folder) is imported as it is; only a trial's pair folds into its stem.
+    bool trial = true;
+    try {
+      trial = io::detectFormat(p.toStdString()) == io::VendorFormat::StepfisTrial;
+    } catch (const std::exception&) {
+      // unreadable: addRecording names the problem
+    }
+    const QString stem = trial ? fi.dir().filePath(fi.completeBaseName()) : p;
     if (!stems.contains(stem)) stems << stem;
   }
   int added = 0;

@@ -7,7 +7,10 @@
 #include <filesystem>
 
 #include "io/io_error.h"
+#include "io/import/import_target.h"
+#include "io/import/read_any.h"
 #include "io/recording_reader.h"
+#include "io/recording_writer.h"
 #include "tuning/weinberg.h"
 
 namespace stepfis::ui {
@@ -101,10 +104,21 @@ bool SubjectSession::open(const QString& profilePath, QString* error) {
   return true;
 }
 
+QString SubjectSession::importIntoSubjectFolder(const QString& path) const {
+  const std::filesystem::path file = fsPath(path);
+  if (io::detectFormat(file) == io::VendorFormat::StepfisTrial) return path;
+  io::Recording rec = io::readAnyRecording(file);  // the same readers as `stepfis import`
+  const std::filesystem::path stem = io::importTarget(fsPath(QFileInfo(profilePath_).absolutePath()), rec);
+  io::refuseExistingTrial(stem);
+  rec.info.subject = profile_.id.empty() ? std::string("unknown") : profile_.id;
+  io::writeRecording(rec, stem, io::SampleDigits::RoundTrip);
+  return qs(stem.string() + ".json");
+}
+
 bool SubjectSession::addRecording(const QString& path, QString* error) {
   RecordingEntry e;
   try {
-    e = loadEntry(path, options_);
+    e = loadEntry(open_ ? importIntoSubjectFolder(path) : path, options_);
   } catch (const std::exception& ex) {
     if (error) *error = qs(ex.what());
     return false;

@@ -64,7 +64,9 @@ class SubjectSession : public QObject {
   // Loads a profile and every recording it lists. On failure returns false,
   // sets *error (file and field or line) and keeps the previous subject.
   bool open(const QString& profilePath, QString* error);
-  // One recording (stem, .csv or .json). False with *error: nothing changed.
+  // One recording (stem, .csv or .json), or a vendor file `stepfis import`
+  // reads: that is imported into the profile's folder first (never over an
+  // existing trial). False with *error: nothing changed.
   bool addRecording(const QString& path, QString* error);
   // Re-reads files changed on disk since they were read; returns how many.
   // A changed file that no longer reads keeps its old entry and adds a line to *errors.
@@ -141,6 +143,8 @@ class SubjectSession : public QObject {
   // Throws io::IoError (unreadable) or std::exception.
   [[nodiscard]] static RecordingEntry loadEntry(const QString& path, const tuning::LoadOptions& options);
   void updateWeinberg();
+  // A vendor file imported into the profile's folder (its new sidecar); a stepfis trial as it is.
+  [[nodiscard]] QString importIntoSubjectFolder(const QString& path) const;
   [[nodiscard]] QStringList entryPaths() const;
   void launchReprocess();
   void onReprocessDone();

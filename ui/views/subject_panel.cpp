@@ -59,7 +59,7 @@ SubjectPanel::SubjectPanel(SubjectSession* session, QWidget* parent) : QWidget(p
   buttons->addWidget(add);
   buttons->addWidget(reload);
   buttons->addStretch();
-  auto* hint = new QLabel(tr("Drop recordings (.csv + .json) here to add them. Double-click one to plot it."), this);
+  auto* hint = new QLabel(tr("Drop recordings (.csv + .json, or a vendor file: Xsens, APDM, Axivity, Shimmer, phone loggers; imported into the subject's folder) here to add them. Double-click one to plot it."), this);
   buttons->addWidget(hint);
 
   calibration_ = new CalibrationPanel(session_, this);
