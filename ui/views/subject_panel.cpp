@@ -59,7 +59,10 @@ SubjectPanel::SubjectPanel(SubjectSession* session, QWidget* parent) : QWidget(p
   buttons->addWidget(add);
   buttons->addWidget(reload);
   buttons->addStretch();
-  auto* hint = new QLabel(tr("Drop recordings (.csv + .json, or a vendor file: Xsens, APDM, Axivity, Shimmer, phone loggers; imported into the subject's folder) here to add them. Double-click one to plot it."), this);
+  auto* hint = new QLabel(tr("Drop recordings or vendor files here to add them. Double-click one to plot it."), this);
+  hint->setToolTip(tr("A stepfis recording (.csv + .json) is added as it is. A vendor file (Xsens, Movella DOT, APDM, "
+                      "Axivity, Shimmer, Sensor Logger, phyphox) is first imported into the subject's folder, as "
+                      "'stepfis import' does; an existing recording is never overwritten."));
   buttons->addWidget(hint);
 
   calibration_ = new CalibrationPanel(session_, this);
