@@ -28,7 +28,7 @@ constexpr const char* kImportHelp =
     "resampled). The sidecar's imported_from names the vendor, device, firmware,\n"
     "original files, columns, and the rate with where it came from. Formats: Xsens\n"
     "MT Manager .txt, Movella DOT, APDM CSV, Shimmer Consensys CSV, Sensor Logger,\n"
-    "phyphox, Axivity .cwa and APDM .h5 when built in, any CSV with --columns\n"
+    "phyphox, Axivity .cwa, APDM .h5, any CSV with --columns\n"
     "(docs/import/). Nothing is overwritten: an existing target is refused. Every\n"
     "input is read before anything is written, so a failed import writes nothing.\n"
     "\n"
