@@ -35,15 +35,18 @@ std::string ModelChoice::label() const {
   return file.empty() ? std::string("built-in paper-target-subject") : file.filename().string();
 }
 
+Sourced<std::filesystem::path> resolveModelFile(const Subject& subject) {
+  if (subject.overrides.model) return {*subject.overrides.model, ValueSource::Option};
+  if (subject.profile && !subject.profile->model.empty())
+    return {io::resolveProfilePath(subject.profileFile, subject.profile->model), ValueSource::Profile};
+  return {{}, ValueSource::Default};
+}
+
 ModelChoice resolveModel(const Subject& subject) {
   ModelChoice m;
-  if (subject.overrides.model) {
-    m.file = *subject.overrides.model;
-    m.source = ValueSource::Option;
-  } else if (subject.profile && !subject.profile->model.empty()) {
-    m.file = io::resolveProfilePath(subject.profileFile, subject.profile->model);
-    m.source = ValueSource::Profile;
-  }
+  const Sourced<std::filesystem::path> file = resolveModelFile(subject);
+  m.file = file.value;
+  m.source = file.source;
   m.engine = m.file.empty() ? fis::paperTargetSubjectModel() : io::loadModel(m.file);
   return m;
 }

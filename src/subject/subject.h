@@ -51,6 +51,8 @@ struct ModelChoice {
 };
 // Throws io::IoError for a model file that cannot be read.
 [[nodiscard]] ModelChoice resolveModel(const Subject& subject);
+// The same rule without reading the file: the path (empty for the built-in model) and its source.
+[[nodiscard]] Sourced<std::filesystem::path> resolveModelFile(const Subject& subject);
 
 // Weinberg's K (Eq. 5) when neither the user nor the profile gives one: the
 // least-squares K over the mobgap-lab test5 walks (3 adults, lower-back

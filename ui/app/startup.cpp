@@ -1,5 +1,7 @@
 #include "app/startup.h"
 
+#include "subject/subject.h"
+
 #include <QApplication>
 #include <QComboBox>
 #include <QCommandLineParser>
@@ -84,18 +86,6 @@ std::optional<StartupOptions> parseStartupOptions(const QStringList& arguments, 
     o.screenshotPanel = spec->id;
   }
   return o;
-}
-
-QString findDefaultModelFile() {
-  const QString rel = QStringLiteral("fis_models/paper-target-subject.json");
-  const QStringList candidates{
-      QDir(QCoreApplication::applicationDirPath()).filePath(QStringLiteral("../../") + rel),
-      QDir(QCoreApplication::applicationDirPath()).filePath(QStringLiteral("../") + rel),
-      QDir::current().filePath(rel),
-  };
-  for (const QString& c : candidates)
-    if (QFileInfo::exists(c)) return QFileInfo(c).canonicalFilePath();
-  return {};
 }
 
 namespace {
@@ -191,17 +181,19 @@ bool prepareStartupPanels(MainWindow& window, const StartupOptions& options, con
 
 namespace {
 
-// The subject, then the model: --model, else the one the profile names, else
-// the default. A file that cannot be opened ends an unattended run (1).
+// The subject, then the model by the CLI's rule (subject::resolveModelFile):
+// --model, else the one the profile names, else the built-in model the window
+// starts with. A file that cannot be opened ends an unattended run (1).
 std::optional<int> openStartupFiles(MainWindow& window, const StartupOptions& options) {
   const bool unattended = !options.screenshot.isEmpty();
   if (!options.profile.isEmpty() && !window.openSubject(options.profile) && unattended) {
     std::fprintf(stderr, "stepfis-workbench: cannot open the subject %s\n", qPrintable(options.profile));
     return 1;
   }
-  QString model = options.model;
-  if (model.isEmpty() && window.session()->isOpen()) model = window.session()->modelPath();
-  if (model.isEmpty()) model = findDefaultModelFile();
+  subject::Subject who;
+  if (window.session()->isOpen()) who = window.session()->loadOptions().subject;
+  if (!options.model.isEmpty()) who.overrides.model = options.model.toStdString();
+  const QString model = QString::fromStdString(subject::resolveModelFile(who).value.string());
   if (!model.isEmpty() && !window.openFile(model) && !options.model.isEmpty() && unattended) {
     std::fprintf(stderr, "stepfis-workbench: cannot open %s\n", qPrintable(model));
     return 1;

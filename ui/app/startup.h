@@ -27,10 +27,6 @@ class MainWindow;
 // prints and returns nullopt with `exitCode` set.
 [[nodiscard]] std::optional<StartupOptions> parseStartupOptions(const QStringList& arguments, int& exitCode);
 
-// fis_models/paper-target-subject.json next to the build tree (../../fis_models
-// from the executable) or in the current directory; empty if neither exists
-// (then the built-in fis::paperTargetSubjectModel() is used).
-[[nodiscard]] QString findDefaultModelFile();
 
 // After the window is set up: loads --compare-with as model B. For a
 // --screenshot of the compare, trajectory or tuning tab, also prepares what the
