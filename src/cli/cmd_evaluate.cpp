@@ -129,6 +129,7 @@ nlohmann::json rowJson(const RecordingEvaluation& r) {
             {"confidence", orNull(m.confidence)},
             {"error_deg", orNull(m.errorDeg)},
             {"forward_error_deg", orNull(m.forwardErrorDeg)},
+            {"heading_error_deg", orNull(m.headingErrorDeg)},
             {"truth", m.truth}}},
           {"distance",
            {{"reference_m", orNull(r.distance.referenceM)},
@@ -189,7 +190,7 @@ void printSummaryLine(const EvaluationSummary& s, const char* by) {
               fmt(s.countAccuracyPercent(), "%.1f").c_str(), s.detected, s.matched, s.referenceSteps,
               fmt(s.matchedPercent(), "%.1f").c_str(), s.detectedInReferenced);
   if (s.mountingKnown > 0)
-    std::printf("; mounting known in %d, forward within 5 deg in %d, worst %.1f deg", s.mountingKnown,
+    std::printf("; mounting known in %d, heading within 5 deg in %d, worst 3-D angle %.1f deg", s.mountingKnown,
                 s.forwardWithin5Deg, *s.worstMountingErrorDeg);
   if (s.distanceRecordings > 0)
     std::printf("; distance error %s %% over %d", fmt(s.distanceErrorPercent(), "%+.1f").c_str(), s.distanceRecordings);

@@ -25,6 +25,16 @@ std::optional<double> DistanceEvaluation::errorPercent() const {
 
 namespace {
 
+// The angle between a and b seen from above: both projected onto the plane
+// normal to `up` (unit), degrees.
+double horizontalAngleDeg(const signal::Vec3& a, const signal::Vec3& b, const signal::Vec3& up) {
+  const auto flat = [&](const signal::Vec3& v) {
+    const double d = v[0] * up[0] + v[1] * up[1] + v[2] * up[2];
+    return signal::Vec3{v[0] - d * up[0], v[1] - d * up[1], v[2] - d * up[2]};
+  };
+  return signal::angleBetweenDeg(flat(a), flat(b));
+}
+
 std::string sidecarName(const io::Recording& r) { return r.jsonPath.empty() ? r.stem() : r.jsonPath.string(); }
 
 // The mid-swing times of both feet, sorted; empty without foot_midswing_s.
@@ -153,6 +163,7 @@ RecordingEvaluation evaluateRecording(const io::Recording& rec, fis::Evaluator* 
     m.truth = truth->field;
     m.errorDeg = signal::angleBetweenDeg(truth->rotation, used);
     m.forwardErrorDeg = signal::angleBetweenDeg(truth->rotation.row(0), used.row(0));
+    m.headingErrorDeg = horizontalAngleDeg(truth->rotation.row(0), used.row(0), used.row(2));
   }
 
   DistanceEvaluation& d = ev.distance;

@@ -53,7 +53,11 @@ struct MountingEvaluation {
   std::string sensorToBody;            // the nearest axis-aligned text of the mounting used
   std::optional<double> confidence;    // when estimated
   std::optional<double> errorDeg;      // angle to the known mounting
-  std::optional<double> forwardErrorDeg;  // angle between the forward axes
+  std::optional<double> forwardErrorDeg;  // 3-D angle between the forward axes (a sensor's real tilt counts)
+  // Heading error: the angle between the forward axes in the horizontal plane
+  // (about the mounting's up): what decides where a step goes; a tilt of the
+  // sensor on the body that the known mounting does not spell is not counted.
+  std::optional<double> headingErrorDeg;
   std::string truth;                   // where the known mounting came from ("sensor_to_body", "true_sensor_to_body")
 };
 

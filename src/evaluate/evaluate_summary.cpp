@@ -35,7 +35,7 @@ void add(EvaluationSummary& s, const RecordingEvaluation& r) {
   s.detectedInReferenced += st.detectedInReferenced;
   if (r.mounting.errorDeg) {
     ++s.mountingKnown;
-    if (r.mounting.forwardErrorDeg && *r.mounting.forwardErrorDeg <= 5.0) ++s.forwardWithin5Deg;
+    if (r.mounting.headingErrorDeg && *r.mounting.headingErrorDeg <= 5.0) ++s.forwardWithin5Deg;
     s.worstMountingErrorDeg = std::max(s.worstMountingErrorDeg.value_or(0.0), *r.mounting.errorDeg);
   }
   if (r.distance.referenceM && r.distance.estimatedM) {

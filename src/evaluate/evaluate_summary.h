@@ -20,7 +20,7 @@ struct EvaluationSummary {
   int detected = 0;  // every detection, every recording
   int referenceSteps = 0, matched = 0, detectedInReferenced = 0;
   // Mounting: recordings with a known mounting, the worst error, how many
-  // within 5 degrees (forward axis).
+  // within 5 degrees (the heading error: forward in the horizontal plane).
   int mountingKnown = 0, forwardWithin5Deg = 0;
   std::optional<double> worstMountingErrorDeg;
   // Distance: recordings with both figures, their sums.

@@ -119,6 +119,8 @@ TEST(EvaluateRecording, SimulatedWalkScoresItsOwnTruth) {
   EXPECT_EQ(est.mounting.source, evaluate::MountingSource::Estimated);
   ASSERT_TRUE(est.mounting.confidence && est.mounting.forwardErrorDeg);
   EXPECT_LT(*est.mounting.forwardErrorDeg, 10.0);
+  ASSERT_TRUE(est.mounting.headingErrorDeg);
+  EXPECT_LE(*est.mounting.headingErrorDeg, *est.mounting.forwardErrorDeg + 1e-9);  // the tilt does not count
 }
 
 TEST(EvaluateSummary, CountErrorsAddUpInBothDirections) {
@@ -132,6 +134,7 @@ TEST(EvaluateSummary, CountErrorsAddUpInBothDirections) {
   b.steps.detectedInWindow = 97;
   a.mounting.errorDeg = 2.0;
   a.mounting.forwardErrorDeg = 1.0;
+  a.mounting.headingErrorDeg = 1.0;
   const auto byFolder = evaluate::summarize({a, b}, evaluate::GroupBy::Folder);
   ASSERT_EQ(byFolder.size(), 1U);
   EXPECT_EQ(byFolder[0].countError, 6);  // an extra step is as wrong as a missed one
