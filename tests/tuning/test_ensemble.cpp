@@ -82,7 +82,6 @@ TEST(Ensemble, IdenticalMembersGiveTheSingleRun) {
 TEST(Ensemble, CancelledEnsembleReturnsAValidMember) {
   TuneOptions o = smallEnsemble();
   o.maxEvaluations = 200;
-  o.workers = 1;  // members one after another: a cancel between them skips the rest
   // Cancel when the third of the four members starts (the fit is the fifth slot of the bar).
   CallbackProgress cancelling([&](double fraction, std::string_view, double) {
     if (fraction > 0.3) cancelling.requestCancel();
