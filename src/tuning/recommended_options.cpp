@@ -52,6 +52,14 @@ std::optional<std::string> valueText(const TuneOptions& o, TuneOptionField field
     case F::Ensemble: return std::to_string(o.ensemble);
     case F::MemberSpread: return number(o.memberSpread);
     case F::DistillGrid: return std::to_string(o.distillGrid);
+    case F::Workers: return std::to_string(o.workers);
+    case F::ScalesOnly: return o.scalesOnly ? std::optional<std::string>("") : std::nullopt;
+    case F::PullCandidates: {
+      if (o.pullCandidates.empty()) return std::nullopt;
+      std::string list;
+      for (double w : o.pullCandidates) list += (list.empty() ? "" : ",") + number(w);
+      return list;
+    }
   }
   return std::nullopt;
 }
