@@ -230,12 +230,11 @@ int cmdEvaluate(const std::vector<std::string>& argv) {
     throw UsageError("--estimate-mounting and --sensor-to-body exclude each other");
   subject::ModelChoice choice = subject::resolveModel(who);
   const std::string modelName = choice.file.empty() ? choice.label() : choice.file.string();
-  std::optional<fis::Evaluator> model;
-  model.emplace(std::move(choice.engine));
+  fis::Evaluator model(std::move(choice.engine));
 
   std::vector<RecordingEvaluation> rows;
   for (const io::Recording& rec : gather(args.positionals()))
-    rows.push_back(evaluate::evaluateRecording(rec, model ? &*model : nullptr, options));
+    rows.push_back(evaluate::evaluateRecording(rec, &model, options));
 
   if (args.flag("csv")) {
     printCsv(rows);

@@ -9,12 +9,12 @@
 #include <optional>
 
 #include "io/io_error.h"
+#include "io/units.h"
 
 namespace stepfis::io {
 
 namespace {
 
-constexpr double kStandardGravity = 9.80665;  // m/s^2 per g
 
 // An HDF5 id closed when it goes out of scope.
 class Handle {
@@ -228,8 +228,8 @@ Recording readApdmH5(const std::filesystem::path& path, const ImportOptions& opt
     auto& smp = rec.samples[k];
     smp.t = options.rateHz ? static_cast<double>(k) / *options.rateHz : (time.values[k] - t0us) * 1e-6;
     for (std::size_t i = 0; i < 3; ++i) {
-      smp.accel[i] = acc.values[3 * k + i] / kStandardGravity;
-      smp.gyro[i] = gyr.values[3 * k + i] * 180.0 / std::numbers::pi;
+      smp.accel[i] = acc.values[3 * k + i] / kStandardGravityMps2;
+      smp.gyro[i] = gyr.values[3 * k + i] * kDegPerRad;
     }
     if (k > 0 && !(smp.t > rec.samples[k - 1].t))
       throw IoError(fileName, 0, s.time, "time does not increase at sample " + std::to_string(k));
