@@ -33,4 +33,11 @@ if(STEPFIS_BUILD_BENCHMARKS)
   add_executable(bench_ui_update ${PROJECT_SOURCE_DIR}/bench/bench_ui_update.cpp)
   target_link_libraries(bench_ui_update PRIVATE stepfis_ui_models stepfis_warnings benchmark::benchmark)
   target_compile_definitions(bench_ui_update PRIVATE STEPFIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The GUI thread's latency during long work and the time a cancel takes
+  # (prints figures; the GUI tests only assert that the work is off the GUI thread).
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  add_executable(gui_latency ${PROJECT_SOURCE_DIR}/bench/gui_latency.cpp)
+  target_link_libraries(gui_latency PRIVATE stepfis_ui_app stepfis_warnings Qt6::Test)
+  target_include_directories(gui_latency PRIVATE ${PROJECT_SOURCE_DIR}/tests/ui)  # the tests' timer-gap probe and message sink
+  target_compile_definitions(gui_latency PRIVATE STEPFIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -66,7 +66,6 @@ constexpr double kMinWalkS = 4.0;
 // fitted to the reference; on the 8 mobgap recordings the spread of the
 // accelerometer cue's window headings is smallest at 0.05-0.1 m; see the docs).
 constexpr double kYawLeverArmM = 0.10;
-constexpr double kStandardGravity = 9.80665;  // m/s^2 per g
 constexpr double kPlentyWalkS = 30.0;    // walking that counts as plenty for the forward estimate
 // Cues within this angle agree and are averaged; farther apart they conflict.
 constexpr double kCuesAgreeDeg = 45.0;

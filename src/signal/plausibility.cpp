@@ -81,7 +81,7 @@ void checkGravity(double quiet, AccelUnit declared, std::vector<PlausibilityIssu
     out.push_back({Severity::Error, "the quiet periods read " + fmt("%.3g", quiet) +
                                         " g, not about 1 g: are these m/s^2? (set \"accel_unit\": \"m/s^2\" in the sidecar)"});
   } else if (declared == AccelUnit::MetersPerSecond2 && quiet >= kGAsMs2Low && quiet <= kGAsMs2High) {
-    out.push_back({Severity::Error, "the quiet periods read " + fmt("%.3g", quiet * 9.80665) +
+    out.push_back({Severity::Error, "the quiet periods read " + fmt("%.3g", quiet * kStandardGravity) +
                                         " m/s^2, not about 9.8 m/s^2: are these in g? (set \"accel_unit\": \"g\" in the sidecar)"});
   } else {
     out.push_back({Severity::Warning, "the quiet periods read " + fmt("%.3g", quiet) +

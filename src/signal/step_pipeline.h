@@ -34,8 +34,6 @@
 
 namespace stepfis::signal {
 
-inline constexpr double kStandardGravity = 9.80665;  // m/s^2 per g
-
 // The intermediate signals of one sample (for plots, heading, debugging).
 struct ChainSample {
   double t = 0.0;              // s

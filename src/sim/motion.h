@@ -13,7 +13,7 @@
 
 namespace stepfis::sim {
 
-inline constexpr double kStandardGravity = 9.80665;  // m/s^2 per g
+using signal::kStandardGravity;
 
 struct Pose {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();       // world, m (z up)

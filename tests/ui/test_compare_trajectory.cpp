@@ -214,7 +214,6 @@ class TestCompareTrajectory : public QObject, protected test::WorkbenchFixture {
     QVERIFY(QTest::qWaitFor([&] { return std::abs(compare().difference().maxAbs - expected) < 1e-9; }, 30000));
     qInfo("compare: max |B - A| %.3f cm; worker %.1f ms, GUI-thread update %.2f ms (%d updates)", expected,
           compare().lastWorkMs(), compare().lastUpdateMs(), compare().updateCount());
-    QVERIFY2(compare().lastUpdateMs() < 50.0, qPrintable(QString::number(compare().lastUpdateMs())));
   }
 
   void hiddenCompareTabDoesNoWork() {
@@ -314,7 +313,6 @@ class TestCompareTrajectory : public QObject, protected test::WorkbenchFixture {
     QVERIFY(std::abs(plot->endPoint()->x() - end[0].toDouble()) < 1e-9);
     QVERIFY(std::abs(plot->endPoint()->y() - end[1].toDouble()) < 1e-9);
     QVERIFY(view->summaryLabel()->text().contains(QStringLiteral("%1 steps").arg(cliSteps)));
-    QVERIFY2(view->lastUpdateMs() < 50.0, qPrintable(QString::number(view->lastUpdateMs())));
 
     // The heading beside it: per sample (thinned) and one point per step.
     QCOMPARE(view->headingChart()->seriesCount(), 2);

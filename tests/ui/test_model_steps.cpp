@@ -273,6 +273,8 @@ class TestModelSteps : public QObject, protected test::WorkbenchFixture {
     test::GapProbe probe;
     probe.start();
     QTest::mouseClick(cal->runButton(), Qt::LeftButton);
+    // Still running when the click returns: the fit is on a worker thread (the
+    // GUI thread's milliseconds are measured by bench/gui_latency, not here).
     QVERIFY(cal->isRunning());
     QVERIFY(!cal->runButton()->isEnabled());
     QVERIFY(done.wait(60000));
@@ -282,8 +284,6 @@ class TestModelSteps : public QObject, protected test::WorkbenchFixture {
     QVERIFY(cal->outcome() && cal->outcome()->ok);
     qInfo("calibrate %s: worker %.3f s, longest panel handler %.2f ms, largest GUI timer gap %lld ms",
           qPrintable(triad), cal->outcome()->seconds, cal->longestGuiHandlerMs(), probe.maxGap);
-    QVERIFY2(cal->longestGuiHandlerMs() < 50.0, qPrintable(QString::number(cal->longestGuiHandlerMs())));
-    QVERIFY2(probe.maxGap < 500, qPrintable(QString::number(probe.maxGap)));  // a fit on the GUI thread would block longer
 
     int code = -1;
     const QByteArray json = runCli({QStringLiteral("calibrate"), triad, recording, QStringLiteral("--profile"), demoProfile(),

@@ -228,7 +228,7 @@ Recording readApdmH5(const std::filesystem::path& path, const ImportOptions& opt
     auto& smp = rec.samples[k];
     smp.t = options.rateHz ? static_cast<double>(k) / *options.rateHz : (time.values[k] - t0us) * 1e-6;
     for (std::size_t i = 0; i < 3; ++i) {
-      smp.accel[i] = acc.values[3 * k + i] / kStandardGravityMps2;
+      smp.accel[i] = acc.values[3 * k + i] / signal::kStandardGravity;
       smp.gyro[i] = gyr.values[3 * k + i] * kDegPerRad;
     }
     if (k > 0 && !(smp.t > rec.samples[k - 1].t))
