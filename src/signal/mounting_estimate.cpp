@@ -337,8 +337,7 @@ MountingEstimate estimateMounting(std::span<const ImuSample> samples, double rat
   if (!(rate > 0.0)) throw std::invalid_argument("estimateMounting: the sample rate must be > 0");
   const auto n = static_cast<std::size_t>(std::lround(kWindowS * rate));
   if (samples.size() < static_cast<std::size_t>(2.0 * rate) || samples.size() < 8)
-    throw std::invalid_argument("estimateMounting: too few samples (" + std::to_string(samples.size()) +
-                                "); at least 2 s are needed");
+    throw std::invalid_argument("too few samples (" + std::to_string(samples.size()) + "); at least 2 s are needed");
   MountingEstimate est;
 
   // Quiet standing (1 s windows with little motion).
@@ -398,7 +397,8 @@ MountingEstimate estimateMounting(std::span<const ImuSample> samples, double rat
     est.gravitySource = "long-run mean";
   }
   const double g = norm(gravity);
-  if (g < 0.5) throw std::invalid_argument("estimateMounting: no usable gravity (mean specific force " + fmt("%.3f", g) + " g)");
+  if (g < 0.5)  // moving or shaking throughout, or the accelerometer is not in g
+    throw std::invalid_argument("no usable gravity: the mean specific force is " + fmt("%.3f", g) + " g, not about 1 g");
   const Vec3 up = scaled(gravity, 1.0 / g);
   est.upInSensor = up;
   est.gravityQuality = std::exp(-std::pow((g - 1.0) / 0.1, 2) / 2.0);  // uncalibrated accelerometers read 0.9-1.1 g

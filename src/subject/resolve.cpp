@@ -29,7 +29,9 @@ signal::MountingEstimate estimateOnCalibrated(const io::Recording& recording, st
   try {
     return signal::estimateMounting(calibrated, rateHz);
   } catch (const std::invalid_argument& e) {
-    throw SubjectError(SubjectError::Kind::TooFewSamples, recording.stem() + ": " + e.what());
+    throw SubjectError(SubjectError::Kind::NoMountingEstimate,
+                       recording.stem() + ": the mounting cannot be estimated (" + e.what() +
+                           "); give it: sensor_to_body in the sidecar or the subject profile, or --sensor-to-body AXES");
   }
 }
 

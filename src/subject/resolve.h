@@ -29,7 +29,8 @@ namespace stepfis::subject {
 struct SubjectError : std::invalid_argument {
   enum class Kind {
     NoSampleRate,       // fewer than 3 samples and no sample_rate_hz
-    TooFewSamples,      // too short to estimate a mounting or detect steps
+    TooFewSamples,      // too short to detect steps
+    NoMountingEstimate, // no mounting given and none can be estimated (too short, no gravity)
     CalibrationRecording,  // poses or rotations, no gait: nothing to detect
     NoGyroscope,        // an accelerometer-only recording: the attitude filter needs a gyroscope
     ImplausibleUnits,   // the numbers cannot be in the units the sidecar declares (9.8 g at rest, ...)
