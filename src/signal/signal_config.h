@@ -56,6 +56,8 @@ struct SignalConfig {
   // passed since the previous extremum was detected.
   double extremumMinDeltaMps = 0.05;
   double extremumMinIntervalS = 0.15;
+  double extremumSwingFraction = 0.0;
+  int extremumSwingCount = 5;
 
   // A valley-to-valley interval longer than this is not a step (standing
   // sway, a pause): 2.5 s is 0.4 Hz, below the model's 0.6 Hz range.
@@ -99,6 +101,11 @@ struct SignalConfig {
   // Otherwise one short interval (a noise valley) makes every later step
   // look like two (movingreality-lumbar, docs/signal-chain.md).
   bool splitRhythmRecovers = true;
+  int splitRhythmSteps = 1;
+  bool splitWeakValleyVsLast = false;
+  double mergeShortIntervalRatio = 0.0;
+  double mergePairMaxRatio = 1.3;
+  double mergeValleyDepthRatio = 0.35;
   // Where the pieces of a split interval (within a walk) end. true: always
   // at the rhythm: every piece but the last is as long as the
   // previous one-step interval (the rhythm), counted from the opening valley,

@@ -33,7 +33,7 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
       lowPass_(butterworthLowPass(config.accelCutoffHz, sampleRateHz)),
       attitude_(config.attitudeCrossoverHz, config.attitudeDamping),
       static_(config.staticThresholdG, config.staticHoldS, config.staticGyroThresholdDps),
-      extrema_(config.extremumMinDeltaMps, config.extremumMinIntervalS) {
+      extrema_(config.extremumMinDeltaMps, config.extremumMinIntervalS, config.extremumSwingFraction, config.extremumSwingCount) {
   requirePositive(sampleRateHz, "sample rate");
   requirePositive(config.staticThresholdG, "staticThresholdG");
   requirePositive(config.velocityLeakTimeConstantS, "velocityLeakTimeConstantS");
@@ -69,7 +69,9 @@ void StepPipeline::reset() noexcept {
   lastValley_.reset();
   firstInterval_ = false;
   pending_.reset();
+  short_.reset();
   previousStepS_ = 0.0;
+  wholeStepsS_ = {};
   recentIntervalsS_ = {};
   splitsInRow_ = 0;
   queueHead_ = queueSize_ = 0;
@@ -87,6 +89,7 @@ void StepPipeline::restartSearch(double t, double vx) noexcept {
   lastValley_ = VxExtremum{t, vx, false, index_};
   firstInterval_ = true;
   previousStepS_ = 0.0;
+  wholeStepsS_ = {};
   recentIntervalsS_ = {};
   splitsInRow_ = 0;
 }
@@ -99,6 +102,13 @@ bool StepPipeline::limpingAlternation() const noexcept {
   const auto& d = recentIntervalsS_;  // d[0] the last interval
   const double r = config_.limpingAlternationRatio;
   return d[5] > 0.0 && d[1] >= r * d[0] && d[3] >= r * d[2] && d[5] >= r * d[4];
+}
+
+double StepPipeline::rhythmS() const noexcept {
+  const int mode = config_.splitRhythmSteps;
+  if (mode == 2 && wholeStepsS_[1] > 0.0) return 0.5 * (wholeStepsS_[0] + wholeStepsS_[1]);
+  if (mode == 3) return std::max(previousStepS_, wholeStepsS_[1]);
+  return previousStepS_;
 }
 
 StepFeatures StepPipeline::features(const Interval& iv) const noexcept {
@@ -145,6 +155,7 @@ std::optional<StepFeatures> StepPipeline::popReady(bool* initiation) noexcept {
 }
 
 std::optional<StepFeatures> StepPipeline::drain(bool* initiation) noexcept {
+  releaseShort();
   flushPending();
   return popReady(initiation);
 }
@@ -211,7 +222,10 @@ void StepPipeline::onInterval(const Interval& iv) noexcept {
   // Judged against the same foot's previous interval in a limping gait,
   // else against the last one-step interval.
   const bool limping = config_.splitJudgedByBothFeet && limpingAlternation();
-  const double judge = limping ? recentIntervalsS_[1] : previousStepS_;
+  double judge = limping ? recentIntervalsS_[1] : rhythmS();
+  if (!limping && config_.splitWeakValleyVsLast && iv.duration() >= ratio * previousStepS_ && iv.duration() < ratio * judge &&
+      hasWeakValley(iv))
+    judge = previousStepS_;
   // A stale rhythm: when the intervals keep being split, each about as long
   // as the last, the rhythm they are judged by is the wrong one (a short
   // noise interval became the reference), not one valley lost after another.
@@ -224,6 +238,8 @@ void StepPipeline::onInterval(const Interval& iv) noexcept {
   const auto whole = [&](const Interval& one) {
     emitPart(one, 0.0, 1.0);
     previousStepS_ = one.duration();
+    std::copy_backward(wholeStepsS_.begin(), wholeStepsS_.end() - 1, wholeStepsS_.end());
+    wholeStepsS_[0] = one.duration();
   };
   if (firstInterval_) {
     firstInterval_ = false;
@@ -262,6 +278,46 @@ void StepPipeline::onInterval(const Interval& iv) noexcept {
   }
   splitsInRow_ = 0;
   whole(iv);
+}
+
+void StepPipeline::releaseShort() noexcept {
+  if (!short_) return;
+  const Interval held = *short_;
+  short_.reset();
+  onInterval(held);
+}
+
+bool StepPipeline::oneStepWith(const Interval& held, const Interval& next) const noexcept {
+  const double rhythm = rhythmS();
+  if (held.duration() + next.duration() > config_.mergePairMaxRatio * rhythm) return false;
+  const auto peak = [&](const Interval& iv) {
+    double p = ringVx_[iv.iStart & ringMask_];
+    for (std::uint64_t k = iv.iStart; k <= iv.iEnd; ++k) p = std::max(p, ringVx_[k & ringMask_]);
+    return p;
+  };
+  const double v0 = ringVx_[held.iStart & ringMask_], v1 = ringVx_[held.iEnd & ringMask_], v2 = ringVx_[next.iEnd & ringMask_];
+  const double p1 = peak(held), p2 = peak(next);
+  const double depth = std::min(p1 - v1, p2 - v1);
+  const double swing = std::max(p1 - v0, p2 - v2);
+  return depth < config_.mergeValleyDepthRatio * swing;
+}
+
+void StepPipeline::onValleyToValley(const Interval& iv) noexcept {
+  if (short_) {
+    const Interval held = *short_;
+    short_.reset();
+    if (oneStepWith(held, iv)) {
+      onInterval(Interval{held.tStart, iv.tEnd, held.iStart, iv.iEnd});
+      return;
+    }
+    onInterval(held);
+  }
+  if (config_.mergeShortIntervalRatio > 0.0 && config_.splitLongStepRatio > 0.0 && !firstInterval_ && !pending_ &&
+      previousStepS_ > 0.0 && iv.duration() < config_.mergeShortIntervalRatio * rhythmS()) {
+    short_ = iv;
+    return;
+  }
+  onInterval(iv);
 }
 
 ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
@@ -310,6 +366,7 @@ ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
     vx_ = 0.0;
     extrema_.stop();
     lastValley_.reset();
+    releaseShort();
     flushPending();
   } else {
     // exp(-dt/tau) for this dt: recomputed when dt moves by more than 1e-4 of
@@ -354,12 +411,14 @@ ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
           if (stepTime > limit || n == 0 || index_ - lastValley_->index > ringMask_) {
             ++rejectedLong_;
             // Not a step (a pause): what follows starts afresh.
+            releaseShort();
             flushPending();
             firstInterval_ = false;
             previousStepS_ = 0.0;
+            wholeStepsS_ = {};
             recentIntervalsS_ = {};
           } else {
-            onInterval(Interval{lastValley_->t, e->t, lastValley_->index, e->index});
+            onValleyToValley(Interval{lastValley_->t, e->t, lastValley_->index, e->index});
           }
         }
         lastValley_ = e;

@@ -95,7 +95,11 @@ class StepPipeline {
   };
   void restartSearch(double t, double vx) noexcept;
   [[nodiscard]] bool limpingAlternation() const noexcept;
+  [[nodiscard]] double rhythmS() const noexcept;
   void onInterval(const Interval& iv) noexcept;
+  void onValleyToValley(const Interval& iv) noexcept;
+  [[nodiscard]] bool oneStepWith(const Interval& held, const Interval& next) const noexcept;
+  void releaseShort() noexcept;
   void flushPending() noexcept;
   void emitSplit(const Interval& iv, int pieces) noexcept;
   void emitPart(const Interval& iv, double fromFrac, double toFrac, bool initiation = false) noexcept;
@@ -125,7 +129,10 @@ class StepPipeline {
   std::optional<VxExtremum> lastValley_;
   bool firstInterval_ = false;      // the next interval is the first after a (re)start
   std::optional<Interval> pending_; // the first interval of a walk, held for the split
+  std::optional<Interval> short_;   // a short interval held until the next one (SignalConfig::mergeShortIntervalRatio)
   double previousStepS_ = 0.0;      // duration of the last step handed out; 0: none yet
+  // The last whole (unsplit) intervals handed out, newest first; 0: none.
+  std::array<double, 4> wholeStepsS_{};
   // The last valley-to-valley intervals as found (before any split), newest
   // first; 0: none. For the alternation of a limping gait.
   std::array<double, 6> recentIntervalsS_{};
