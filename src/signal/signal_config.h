@@ -56,8 +56,6 @@ struct SignalConfig {
   // passed since the previous extremum was detected.
   double extremumMinDeltaMps = 0.05;
   double extremumMinIntervalS = 0.15;
-  double extremumSwingFraction = 0.0;
-  int extremumSwingCount = 5;
 
   // A valley-to-valley interval longer than this is not a step (standing
   // sway, a pause): 2.5 s is 0.4 Hz, below the model's 0.6 Hz range.
@@ -101,11 +99,31 @@ struct SignalConfig {
   // Otherwise one short interval (a noise valley) makes every later step
   // look like two (movingreality-lumbar, docs/signal-chain.md).
   bool splitRhythmRecovers = true;
-  int splitRhythmSteps = 1;
-  bool splitWeakValleyVsLast = false;
-  double mergeShortIntervalRatio = 0.0;
-  double mergePairMaxRatio = 1.3;
-  double mergeValleyDepthRatio = 0.35;
+  // The rhythm a long interval is judged by (outside a limping pattern): the
+  // mean of the last two one-step intervals, not the last one alone. An
+  // irregular gait (stroke, treadmill) puts a short step before a long one
+  // now and then without the three-stride pattern above; against the short
+  // one alone the long one looked like two (movingreality-lumbar: 218 of 232
+  // splits there were wrong). false: the last one-step interval.
+  bool splitJudgedByTwoSteps = true;
+  // ... but an interval that holds a weak valley (see
+  // weakValleyMinSwingMps: the step oscillation went on under the extremum
+  // threshold, the trace of a lost valley) is still judged against the last
+  // one-step interval alone: after a turn the gait speeds up and the mean of
+  // two lags the new rhythm (mobgap test11: 113 instead of 116 matched
+  // without this).
+  bool splitWeakValleyJudgedByLastStep = true;
+  // Extra valleys: an interval shorter than mergeShortIntervalRatio x the
+  // rhythm is held until the next valley. The two are one step when together
+  // they are shorter than splitLongStepRatio x the rhythm (as one interval
+  // they would not be split) and the valley between them is shallow: Vx
+  // rises out of it, or falls into it, by less than mergeValleyDepthRatio of
+  // the larger of the pair's outer swings (a small bump of Vx inside a step;
+  // the valley of a real step is as deep as its neighbours'). Chosen
+  // leave-one-person-out on movingreality-lumbar with mobgap-lab as a
+  // constraint (docs/signal-chain.md). 0 disables the merge.
+  double mergeShortIntervalRatio = 0.8;
+  double mergeValleyDepthRatio = 0.3;
   // Where the pieces of a split interval (within a walk) end. true: always
   // at the rhythm: every piece but the last is as long as the
   // previous one-step interval (the rhythm), counted from the opening valley,

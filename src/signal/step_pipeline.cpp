@@ -33,7 +33,7 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
       lowPass_(butterworthLowPass(config.accelCutoffHz, sampleRateHz)),
       attitude_(config.attitudeCrossoverHz, config.attitudeDamping),
       static_(config.staticThresholdG, config.staticHoldS, config.staticGyroThresholdDps),
-      extrema_(config.extremumMinDeltaMps, config.extremumMinIntervalS, config.extremumSwingFraction, config.extremumSwingCount) {
+      extrema_(config.extremumMinDeltaMps, config.extremumMinIntervalS) {
   requirePositive(sampleRateHz, "sample rate");
   requirePositive(config.staticThresholdG, "staticThresholdG");
   requirePositive(config.velocityLeakTimeConstantS, "velocityLeakTimeConstantS");
@@ -49,6 +49,9 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
     throw std::invalid_argument("signal config: weakValleyMinSwingMps must not be negative");
   if (!(config.limpingAlternationRatio >= 1.0) || !std::isfinite(config.limpingAlternationRatio))
     throw std::invalid_argument("signal config: limpingAlternationRatio must be at least 1");
+  if (!(config.mergeShortIntervalRatio >= 0.0 && config.mergeShortIntervalRatio < 1.0) ||
+      !(config.mergeValleyDepthRatio >= 0.0 && config.mergeValleyDepthRatio <= 1.0))
+    throw std::invalid_argument("signal config: mergeShortIntervalRatio must be within 0..1 (0: off), mergeValleyDepthRatio within 0..1");
   if (!(config.maxSplitIntervalS >= 0.0 && config.maxSplitIntervalS <= 60.0))
     throw std::invalid_argument("signal config: maxSplitIntervalS must be within 0..60 s");
   // The longest interval and one more step: the first interval of a walk is
@@ -104,10 +107,9 @@ bool StepPipeline::limpingAlternation() const noexcept {
   return d[5] > 0.0 && d[1] >= r * d[0] && d[3] >= r * d[2] && d[5] >= r * d[4];
 }
 
+// The rhythm a long interval is judged by (SignalConfig::splitJudgedByTwoSteps).
 double StepPipeline::rhythmS() const noexcept {
-  const int mode = config_.splitRhythmSteps;
-  if (mode == 2 && wholeStepsS_[1] > 0.0) return 0.5 * (wholeStepsS_[0] + wholeStepsS_[1]);
-  if (mode == 3) return std::max(previousStepS_, wholeStepsS_[1]);
+  if (config_.splitJudgedByTwoSteps && wholeStepsS_[1] > 0.0) return 0.5 * (wholeStepsS_[0] + wholeStepsS_[1]);
   return previousStepS_;
 }
 
@@ -223,8 +225,9 @@ void StepPipeline::onInterval(const Interval& iv) noexcept {
   // else against the last one-step interval.
   const bool limping = config_.splitJudgedByBothFeet && limpingAlternation();
   double judge = limping ? recentIntervalsS_[1] : rhythmS();
-  if (!limping && config_.splitWeakValleyVsLast && iv.duration() >= ratio * previousStepS_ && iv.duration() < ratio * judge &&
-      hasWeakValley(iv))
+  // A weak valley inside (a lost valley's trace): the last step decides.
+  if (!limping && config_.splitWeakValleyJudgedByLastStep && iv.duration() >= ratio * previousStepS_ &&
+      iv.duration() < ratio * judge && hasWeakValley(iv))
     judge = previousStepS_;
   // A stale rhythm: when the intervals keep being split, each about as long
   // as the last, the rhythm they are judged by is the wrong one (a short
@@ -280,6 +283,7 @@ void StepPipeline::onInterval(const Interval& iv) noexcept {
   whole(iv);
 }
 
+// A held short interval, when no next one will come (a stop, a pause, the end).
 void StepPipeline::releaseShort() noexcept {
   if (!short_) return;
   const Interval held = *short_;
@@ -287,9 +291,11 @@ void StepPipeline::releaseShort() noexcept {
   onInterval(held);
 }
 
+// Whether a held short interval and the next are one step
+// (SignalConfig::mergeShortIntervalRatio): together not long enough to be
+// split, and the valley between them shallow against the pair's outer swings.
 bool StepPipeline::oneStepWith(const Interval& held, const Interval& next) const noexcept {
-  const double rhythm = rhythmS();
-  if (held.duration() + next.duration() > config_.mergePairMaxRatio * rhythm) return false;
+  if (held.duration() + next.duration() >= config_.splitLongStepRatio * rhythmS()) return false;
   const auto peak = [&](const Interval& iv) {
     double p = ringVx_[iv.iStart & ringMask_];
     for (std::uint64_t k = iv.iStart; k <= iv.iEnd; ++k) p = std::max(p, ringVx_[k & ringMask_]);
@@ -302,6 +308,8 @@ bool StepPipeline::oneStepWith(const Interval& held, const Interval& next) const
   return depth < config_.mergeValleyDepthRatio * swing;
 }
 
+// A valley-to-valley interval as found: merged with a held short one before
+// it when the two are one step, held itself when short, else judged.
 void StepPipeline::onValleyToValley(const Interval& iv) noexcept {
   if (short_) {
     const Interval held = *short_;
