@@ -1,8 +1,8 @@
 // Step counting on real walks, scored by the evaluate library as `stepfis
 // evaluate` scores them: movingreality-lumbar (28 treadmill walks of 7
 // people after stroke, mounting not given) per person, and mobgap-lab.
-// Floors are the measured figures less a margin (docs/signal-chain.md); the
-// issue's target (>= 98 % for every person) is not met by all yet.
+// Floors are the measured figures less a few steps (docs/signal-chain.md); the
+// issue's target (>= 98 % for every person) is not met by mr-pp01 and mr-pp09 yet.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -61,17 +61,19 @@ void checkFloors(const std::vector<evaluate::EvaluationSummary>& people, const s
 TEST(RealWalksMovingReality, EstimatedMountingCountsPerPerson) {
   const fs::path dir = datasetDir("movingreality-lumbar");
   if (!fs::is_directory(dir)) GTEST_SKIP() << "no movingreality-lumbar under " << dir;
-  // Measured (estimated mounting): pp01 81.0, pp02 92.0, pp05 97.0, pp06 97.5,
-  // pp07 99.2, pp08 98.2, pp09 86.8 %; before the limping and stale-rhythm
-  // rules 61.6, 69.0, 91.1, 40.1, 97.7, 97.8, 37.6 %. Floors 2 points lower:
-  // the mounting estimate may still move them.
-  checkFloors(perPerson(readAll(dir), {}), {{"mr-pp01", 79.0},
-                                            {"mr-pp02", 90.0},
-                                            {"mr-pp05", 95.0},
-                                            {"mr-pp06", 95.5},
-                                            {"mr-pp07", 97.0},
-                                            {"mr-pp08", 96.0},
-                                            {"mr-pp09", 84.5}});
+  // Measured (estimated mounting, default chain): pp01 88.4, pp02 100.0,
+  // pp05 98.7, pp06 99.7, pp07 99.7, pp08 99.6, pp09 97.0 %; before the
+  // two-step rhythm and the merge of short intervals 81.2, 99.9, 97.0, 97.4,
+  // 99.2, 98.2, 86.8 %; before the limping and stale-rhythm rules 61.6, 69.0,
+  // 91.1, 40.1, 97.7, 97.8, 37.6 %. Floors a few steps below the measured
+  // figures, so a regression of the step detector fails here.
+  checkFloors(perPerson(readAll(dir), {}), {{"mr-pp01", 87.5},
+                                            {"mr-pp02", 99.5},
+                                            {"mr-pp05", 98.3},
+                                            {"mr-pp06", 99.3},
+                                            {"mr-pp07", 99.3},
+                                            {"mr-pp08", 99.2},
+                                            {"mr-pp09", 96.5}});
 }
 
 TEST(RealWalksMovingReality, HandMountingCountsPerPerson) {
@@ -79,18 +81,19 @@ TEST(RealWalksMovingReality, HandMountingCountsPerPerson) {
   if (!fs::is_directory(dir)) GTEST_SKIP() << "no movingreality-lumbar under " << dir;
   // Every walk's sensor: x up, forward along -z (checked by eye on the
   // signals of two walks per person: Vx swings once per step, its valleys at
-  // the other foot's mid-swing). Measured: pp01 81.8, pp02 99.9, pp05 98.1,
-  // pp06 95.3, pp07 99.2, pp08 97.9, pp09 84.1 %. What is left below 98 %
-  // here is the step detector's, not the mounting's.
+  // the other foot's mid-swing). Measured: pp01 89.2, pp02 100.0, pp05 98.9,
+  // pp06 99.6, pp07 99.2, pp08 99.5, pp09 96.3 % (before the two-step rhythm
+  // and the merge: 81.8, 99.9, 98.1, 95.3, 99.2, 97.9, 84.1 %). What is left
+  // below 98 % here is the step detector's, not the mounting's.
   evaluate::EvaluateOptions hand;
   hand.subject.overrides.sensorToBody = signal::parseSensorToBody("-z,+y,+x");
-  checkFloors(perPerson(readAll(dir), hand), {{"mr-pp01", 80.0},
-                                              {"mr-pp02", 98.5},
-                                              {"mr-pp05", 96.5},
-                                              {"mr-pp06", 93.5},
-                                              {"mr-pp07", 97.5},
-                                              {"mr-pp08", 96.0},
-                                              {"mr-pp09", 82.0}});
+  checkFloors(perPerson(readAll(dir), hand), {{"mr-pp01", 88.5},
+                                              {"mr-pp02", 99.5},
+                                              {"mr-pp05", 98.5},
+                                              {"mr-pp06", 99.2},
+                                              {"mr-pp07", 98.8},
+                                              {"mr-pp08", 99.1},
+                                              {"mr-pp09", 95.8}});
 }
 
 TEST(RealWalksMobgap, Test5WithinOneStepTest11Matched) {

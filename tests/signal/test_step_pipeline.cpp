@@ -402,6 +402,12 @@ TEST(StepPipeline, RefusesABadSplitConfiguration) {
   c.maxStepsPerInterval = 4;
   c.weakValleyMinSwingMps = -0.01;
   EXPECT_THROW(StepPipeline(100.0, {}, Rotation::identity(), c), std::invalid_argument);
+  c.weakValleyMinSwingMps = 0.02;
+  c.mergeShortIntervalRatio = 1.0;  // every interval would be held
+  EXPECT_THROW(StepPipeline(100.0, {}, Rotation::identity(), c), std::invalid_argument);
+  c.mergeShortIntervalRatio = 0.8;
+  c.mergeValleyDepthRatio = -0.1;
+  EXPECT_THROW(StepPipeline(100.0, {}, Rotation::identity(), c), std::invalid_argument);
 }
 
 TEST(StepPipeline, MarksTheInitiationStepAndDrainsWhatItHolds) {
