@@ -15,7 +15,10 @@
 #include "evaluate/evaluate_recording.h"
 #include "evaluate/evaluate_summary.h"
 #include "io/recording_reader.h"
+#include "io/recording_kind.h"
 #include "signal/mounting.h"
+#include "subject/process.h"
+#include "subject/subject.h"
 
 namespace fs = std::filesystem;
 using namespace stepfis;
@@ -114,4 +117,87 @@ TEST(RealWalksMobgap, Test5WithinOneStepTest11Matched) {
   std::printf("  test11: %d of %d matched, %d detected inside the bouts\n", matched, total, inBouts);
   EXPECT_GE(matched, 116);
   EXPECT_LE(inBouts, total + total / 10);
+}
+
+namespace {
+
+// One configuration of the short-interval merge, scored on every person and
+// checked against the constraints every fold keeps: mobgap-lab test5 every walk
+// within one step, test11 >= 116 true steps matched, the demo subject's walks
+// every one exact.
+struct MergeCandidate {
+  double shortRatio = 0.0, depthRatio = 0.0;
+  std::map<std::string, std::pair<int, int>> person;  // count error, reference
+  bool keepsConstraints = true;
+};
+
+MergeCandidate scoreMerge(double shortRatio, double depthRatio, const std::vector<io::Recording>& mr,
+                          const std::vector<io::Recording>& mobgap, const std::vector<io::Recording>& demo,
+                          const subject::Subject& demoSubject) {
+  MergeCandidate c{shortRatio, depthRatio, {}, true};
+  evaluate::EvaluateOptions o;
+  o.config.mergeShortIntervalRatio = shortRatio;
+  o.config.mergeValleyDepthRatio = depthRatio;
+  for (const auto& p : perPerson(mr, o)) c.person[p.group] = {p.countError, p.reference};
+  int matched = 0;
+  for (const auto& rec : mobgap) {
+    const auto e = evaluate::evaluateRecording(rec, nullptr, o);
+    if (rec.stem().find("-test5-") != std::string::npos)
+      c.keepsConstraints = c.keepsConstraints && std::abs(*e.steps.detectedInWindow - *e.steps.reference) <= 1;
+    else
+      matched += e.steps.matched;
+  }
+  c.keepsConstraints = c.keepsConstraints && matched >= 116;
+  subject::ProcessOptions po;
+  po.signal = o.config;
+  for (const auto& rec : demo)
+    c.keepsConstraints = c.keepsConstraints &&
+                         static_cast<int>(subject::processRecording(rec, demoSubject, po).steps.size()) == *rec.info.referenceStepCount;
+  return c;
+}
+
+double percent(std::pair<int, int> errorAndReference) {
+  return 100.0 * (1.0 - static_cast<double>(errorAndReference.first) / errorAndReference.second);
+}
+
+}  // namespace
+
+TEST(RealWalksMovingReality, MergeChosenLeaveOnePersonOut) {
+  // The merge's two fractions chosen on six people (least count error, subject
+  // to the constraints above), counted on the seventh, for each of the seven
+  // folds. The held-out figure must reach the in-sample floor of
+  // EstimatedMountingCountsPerPerson for every person: a choice that only
+  // fits the people it was chosen on fails here.
+  const fs::path dir = datasetDir("movingreality-lumbar"), mob = datasetDir("mobgap-lab");
+  const fs::path demoDir = fs::path(STEPFIS_SOURCE_DIR) / "recordings" / "demo-subject";
+  if (!fs::is_directory(dir) || !fs::is_directory(mob)) GTEST_SKIP() << "no movingreality-lumbar or mobgap-lab under " << dir.parent_path();
+  const auto mr = readAll(dir), mobgap = readAll(mob);
+  std::vector<io::Recording> demo;
+  for (auto& r : readAll(demoDir))
+    if (r.info.referenceStepCount && io::isWalk(r.info.kind)) demo.push_back(std::move(r));
+  const subject::Subject demoSubject = subject::loadSubject(fs::path(STEPFIS_SOURCE_DIR) / "subject_profiles" / "demo-subject.json");
+  std::vector<MergeCandidate> grid;
+  grid.push_back(scoreMerge(0.0, 0.3, mr, mobgap, demo, demoSubject));  // the merge off
+  for (double f : {0.7, 0.8})
+    for (double d : {0.2, 0.25, 0.3, 0.35, 0.4}) grid.push_back(scoreMerge(f, d, mr, mobgap, demo, demoSubject));
+  const std::map<std::string, double> floor = {{"mr-pp01", 87.5}, {"mr-pp02", 99.5}, {"mr-pp05", 98.3}, {"mr-pp06", 99.3},
+                                               {"mr-pp07", 99.3}, {"mr-pp08", 99.2}, {"mr-pp09", 96.0}};
+  for (const auto& [out, unused] : grid.front().person) {
+    const MergeCandidate* best = nullptr;
+    long bestError = 0;
+    for (const auto& c : grid) {
+      if (!c.keepsConstraints) continue;
+      long error = 0;
+      for (const auto& [who, e] : c.person)
+        if (who != out) error += e.first;
+      if (!best || error < bestError) best = &c, bestError = error;
+    }
+    ASSERT_NE(best, nullptr);
+    std::printf("  held out %s: chosen F %.2f D %.2f, held-out %.1f %%; in-sample", out.c_str(), best->shortRatio,
+                best->depthRatio, percent(best->person.at(out)));
+    for (const auto& [who, e] : best->person)
+      if (who != out) std::printf(" %s %.1f", who.c_str() + 3, percent(e));
+    std::printf("\n");
+    EXPECT_GE(percent(best->person.at(out)), floor.at(out)) << out;
+  }
 }
