@@ -103,8 +103,9 @@ struct SignalConfig {
   // mean of the last two one-step intervals, not the last one alone. An
   // irregular gait (stroke, treadmill) puts a short step before a long one
   // now and then without the three-stride pattern above; against the short
-  // one alone the long one looked like two (movingreality-lumbar: 218 of 232
-  // splits there were wrong). false: the last one-step interval.
+  // one alone the long one looked like two (movingreality-lumbar: 218 of the
+  // 235 splits inside the reference held one heel strike). false: the last
+  // one-step interval.
   bool splitJudgedByTwoSteps = true;
   // ... but an interval that holds a weak valley (see
   // weakValleyMinSwingMps: the step oscillation went on under the extremum
