@@ -1,8 +1,8 @@
 // Step counting on real walks, scored by the evaluate library as `stepfis
 // evaluate` scores them: movingreality-lumbar (28 treadmill walks of 7
 // people after stroke, mounting not given) per person, and mobgap-lab.
-// Floors are the measured figures less a margin (docs/signal-chain.md); the
-// issue's target (>= 98 % for every person) is not met by all yet.
+// Floors are the measured figures less a few steps (docs/signal-chain.md); the
+// issue's target (>= 98 % for every person) is not met by mr-pp01 and mr-pp09 yet.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,7 +15,10 @@
 #include "evaluate/evaluate_recording.h"
 #include "evaluate/evaluate_summary.h"
 #include "io/recording_reader.h"
+#include "io/recording_kind.h"
 #include "signal/mounting.h"
+#include "subject/process.h"
+#include "subject/subject.h"
 
 namespace fs = std::filesystem;
 using namespace stepfis;
@@ -61,17 +64,19 @@ void checkFloors(const std::vector<evaluate::EvaluationSummary>& people, const s
 TEST(RealWalksMovingReality, EstimatedMountingCountsPerPerson) {
   const fs::path dir = datasetDir("movingreality-lumbar");
   if (!fs::is_directory(dir)) GTEST_SKIP() << "no movingreality-lumbar under " << dir;
-  // Measured (estimated mounting): pp01 81.0, pp02 92.0, pp05 97.0, pp06 97.5,
-  // pp07 99.2, pp08 98.2, pp09 86.8 %; before the limping and stale-rhythm
-  // rules 61.6, 69.0, 91.1, 40.1, 97.7, 97.8, 37.6 %. Floors 2 points lower:
-  // the mounting estimate may still move them.
-  checkFloors(perPerson(readAll(dir), {}), {{"mr-pp01", 79.0},
-                                            {"mr-pp02", 90.0},
-                                            {"mr-pp05", 95.0},
-                                            {"mr-pp06", 95.5},
-                                            {"mr-pp07", 97.0},
-                                            {"mr-pp08", 96.0},
-                                            {"mr-pp09", 84.5}});
+  // Measured (estimated mounting, default chain): pp01 88.4, pp02 100.0,
+  // pp05 98.7, pp06 99.7, pp07 99.7, pp08 99.6, pp09 97.0 %; before the
+  // two-step rhythm and the merge of short intervals 81.2, 99.9, 97.0, 97.4,
+  // 99.2, 98.2, 86.8 %; before the limping and stale-rhythm rules 61.6, 69.0,
+  // 91.1, 40.1, 97.7, 97.8, 37.6 %. Floors a few steps below the measured
+  // figures, so a regression of the step detector fails here.
+  checkFloors(perPerson(readAll(dir), {}), {{"mr-pp01", 87.5},
+                                            {"mr-pp02", 99.5},
+                                            {"mr-pp05", 98.3},
+                                            {"mr-pp06", 99.3},
+                                            {"mr-pp07", 99.3},
+                                            {"mr-pp08", 99.2},
+                                            {"mr-pp09", 96.5}});
 }
 
 TEST(RealWalksMovingReality, HandMountingCountsPerPerson) {
@@ -79,18 +84,19 @@ TEST(RealWalksMovingReality, HandMountingCountsPerPerson) {
   if (!fs::is_directory(dir)) GTEST_SKIP() << "no movingreality-lumbar under " << dir;
   // Every walk's sensor: x up, forward along -z (checked by eye on the
   // signals of two walks per person: Vx swings once per step, its valleys at
-  // the other foot's mid-swing). Measured: pp01 81.8, pp02 99.9, pp05 98.1,
-  // pp06 95.3, pp07 99.2, pp08 97.9, pp09 84.1 %. What is left below 98 %
-  // here is the step detector's, not the mounting's.
+  // the other foot's mid-swing). Measured: pp01 89.2, pp02 100.0, pp05 98.9,
+  // pp06 99.6, pp07 99.2, pp08 99.5, pp09 96.3 % (before the two-step rhythm
+  // and the merge: 81.8, 99.9, 98.1, 95.3, 99.2, 97.9, 84.1 %). What is left
+  // below 98 % here is the step detector's, not the mounting's.
   evaluate::EvaluateOptions hand;
   hand.subject.overrides.sensorToBody = signal::parseSensorToBody("-z,+y,+x");
-  checkFloors(perPerson(readAll(dir), hand), {{"mr-pp01", 80.0},
-                                              {"mr-pp02", 98.5},
-                                              {"mr-pp05", 96.5},
-                                              {"mr-pp06", 93.5},
-                                              {"mr-pp07", 97.5},
-                                              {"mr-pp08", 96.0},
-                                              {"mr-pp09", 82.0}});
+  checkFloors(perPerson(readAll(dir), hand), {{"mr-pp01", 88.5},
+                                              {"mr-pp02", 99.5},
+                                              {"mr-pp05", 98.5},
+                                              {"mr-pp06", 99.2},
+                                              {"mr-pp07", 98.8},
+                                              {"mr-pp08", 99.1},
+                                              {"mr-pp09", 95.8}});
 }
 
 TEST(RealWalksMobgap, Test5WithinOneStepTest11Matched) {
@@ -111,4 +117,87 @@ TEST(RealWalksMobgap, Test5WithinOneStepTest11Matched) {
   std::printf("  test11: %d of %d matched, %d detected inside the bouts\n", matched, total, inBouts);
   EXPECT_GE(matched, 116);
   EXPECT_LE(inBouts, total + total / 10);
+}
+
+namespace {
+
+// One configuration of the short-interval merge, scored on every person and
+// checked against the constraints every fold keeps: mobgap-lab test5 every walk
+// within one step, test11 >= 116 true steps matched, the demo subject's walks
+// every one exact.
+struct MergeCandidate {
+  double shortRatio = 0.0, depthRatio = 0.0;
+  std::map<std::string, std::pair<int, int>> person;  // count error, reference
+  bool keepsConstraints = true;
+};
+
+MergeCandidate scoreMerge(double shortRatio, double depthRatio, const std::vector<io::Recording>& mr,
+                          const std::vector<io::Recording>& mobgap, const std::vector<io::Recording>& demo,
+                          const subject::Subject& demoSubject) {
+  MergeCandidate c{shortRatio, depthRatio, {}, true};
+  evaluate::EvaluateOptions o;
+  o.config.mergeShortIntervalRatio = shortRatio;
+  o.config.mergeValleyDepthRatio = depthRatio;
+  for (const auto& p : perPerson(mr, o)) c.person[p.group] = {p.countError, p.reference};
+  int matched = 0;
+  for (const auto& rec : mobgap) {
+    const auto e = evaluate::evaluateRecording(rec, nullptr, o);
+    if (rec.stem().find("-test5-") != std::string::npos)
+      c.keepsConstraints = c.keepsConstraints && std::abs(*e.steps.detectedInWindow - *e.steps.reference) <= 1;
+    else
+      matched += e.steps.matched;
+  }
+  c.keepsConstraints = c.keepsConstraints && matched >= 116;
+  subject::ProcessOptions po;
+  po.signal = o.config;
+  for (const auto& rec : demo)
+    c.keepsConstraints = c.keepsConstraints &&
+                         static_cast<int>(subject::processRecording(rec, demoSubject, po).steps.size()) == *rec.info.referenceStepCount;
+  return c;
+}
+
+double percent(std::pair<int, int> errorAndReference) {
+  return 100.0 * (1.0 - static_cast<double>(errorAndReference.first) / errorAndReference.second);
+}
+
+}  // namespace
+
+TEST(RealWalksMovingReality, MergeChosenLeaveOnePersonOut) {
+  // The merge's two fractions chosen on six people (least count error, subject
+  // to the constraints above), counted on the seventh, for each of the seven
+  // folds. The held-out figure must reach the in-sample floor of
+  // EstimatedMountingCountsPerPerson for every person: a choice that only
+  // fits the people it was chosen on fails here.
+  const fs::path dir = datasetDir("movingreality-lumbar"), mob = datasetDir("mobgap-lab");
+  const fs::path demoDir = fs::path(STEPFIS_SOURCE_DIR) / "recordings" / "demo-subject";
+  if (!fs::is_directory(dir) || !fs::is_directory(mob)) GTEST_SKIP() << "no movingreality-lumbar or mobgap-lab under " << dir.parent_path();
+  const auto mr = readAll(dir), mobgap = readAll(mob);
+  std::vector<io::Recording> demo;
+  for (auto& r : readAll(demoDir))
+    if (r.info.referenceStepCount && io::isWalk(r.info.kind)) demo.push_back(std::move(r));
+  const subject::Subject demoSubject = subject::loadSubject(fs::path(STEPFIS_SOURCE_DIR) / "subject_profiles" / "demo-subject.json");
+  std::vector<MergeCandidate> grid;
+  grid.push_back(scoreMerge(0.0, 0.3, mr, mobgap, demo, demoSubject));  // the merge off
+  for (double f : {0.7, 0.8})
+    for (double d : {0.2, 0.25, 0.3, 0.35, 0.4}) grid.push_back(scoreMerge(f, d, mr, mobgap, demo, demoSubject));
+  const std::map<std::string, double> floor = {{"mr-pp01", 87.5}, {"mr-pp02", 99.5}, {"mr-pp05", 98.3}, {"mr-pp06", 99.3},
+                                               {"mr-pp07", 99.3}, {"mr-pp08", 99.2}, {"mr-pp09", 96.0}};
+  for (const auto& [out, unused] : grid.front().person) {
+    const MergeCandidate* best = nullptr;
+    long bestError = 0;
+    for (const auto& c : grid) {
+      if (!c.keepsConstraints) continue;
+      long error = 0;
+      for (const auto& [who, e] : c.person)
+        if (who != out) error += e.first;
+      if (!best || error < bestError) best = &c, bestError = error;
+    }
+    ASSERT_NE(best, nullptr);
+    std::printf("  held out %s: chosen F %.2f D %.2f, held-out %.1f %%; in-sample", out.c_str(), best->shortRatio,
+                best->depthRatio, percent(best->person.at(out)));
+    for (const auto& [who, e] : best->person)
+      if (who != out) std::printf(" %s %.1f", who.c_str() + 3, percent(e));
+    std::printf("\n");
+    EXPECT_GE(percent(best->person.at(out)), floor.at(out)) << out;
+  }
 }
