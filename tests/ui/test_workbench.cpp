@@ -12,6 +12,8 @@
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "app/main_window.h"
@@ -511,6 +513,44 @@ class TestWorkbench : public QObject {
                                  exitCode));
     QCOMPARE(exitCode, 2);
     QVERIFY(!window_->showPanel(QStringLiteral("nosuch")));
+  }
+
+  // Without a display: --help, --version and --screenshot go offscreen; a
+  // window start refuses with exit code 2 (and says what to run instead).
+  void withoutADisplayOnlyTextAndScreenshotsStart() {
+    const QByteArray saved[] = {qgetenv("QT_QPA_PLATFORM"), qgetenv("DISPLAY"), qgetenv("WAYLAND_DISPLAY")};
+    const char* names[] = {"QT_QPA_PLATFORM", "DISPLAY", "WAYLAND_DISPLAY"};
+    const auto clear = [&] {
+      for (const char* n : names) qunsetenv(n);
+    };
+    const auto run = [](std::vector<std::string> args) {
+      std::vector<char*> argv;
+      for (std::string& a : args) argv.push_back(a.data());
+      return chooseDisplayPlatform(static_cast<int>(argv.size()), argv.data());
+    };
+    clear();
+    const auto interactive = run({"stepfis-workbench", "--profile", "p.json"});
+    const bool interactiveSetPlatform = qEnvironmentVariableIsSet("QT_QPA_PLATFORM");
+    std::vector<std::optional<int>> textOnly;
+    std::vector<QByteArray> platforms;
+    for (const char* flag : {"--help", "--version", "--screenshot", "--screenshot=a.png"}) {
+      clear();
+      textOnly.push_back(run({"stepfis-workbench", flag, "x.png"}));
+      platforms.push_back(qgetenv("QT_QPA_PLATFORM"));
+    }
+    qputenv("DISPLAY", ":99");
+    const auto withDisplay = run({"stepfis-workbench"});
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (saved[i].isNull()) qunsetenv(names[i]);
+      else qputenv(names[i], saved[i]);
+    }
+    QCOMPARE(interactive, std::optional<int>(2));
+    QVERIFY(!interactiveSetPlatform);
+    for (std::size_t i = 0; i < textOnly.size(); ++i) {
+      QVERIFY(!textOnly[i]);
+      QCOMPARE(platforms[i], QByteArray("offscreen"));
+    }
+    QVERIFY(!withDisplay);
   }
 
   void shortcutsAndScreenshot() {

@@ -5,6 +5,7 @@
 #include "app/startup.h"
 
 int main(int argc, char** argv) {
+  if (const auto cannotStart = stepfis::ui::chooseDisplayPlatform(argc, argv)) return *cannotStart;
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("stepfis"));
   QApplication::setApplicationName(QStringLiteral("stepfis-workbench"));

@@ -25,6 +25,26 @@
 
 namespace stepfis::ui {
 
+std::optional<int> chooseDisplayPlatform(int argc, char** argv) {
+  if (!qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") || !qEnvironmentVariableIsEmpty("DISPLAY") ||
+      !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+    return std::nullopt;
+  for (int i = 1; i < argc; ++i) {
+    const QString a = QString::fromLocal8Bit(argv[i]);
+    if (a == QLatin1String("-h") || a == QLatin1String("--help") || a == QLatin1String("-v") ||
+        a == QLatin1String("--version") || a == QLatin1String("--screenshot") || a.startsWith(QLatin1String("--screenshot="))) {
+      qputenv("QT_QPA_PLATFORM", "offscreen");
+      return std::nullopt;
+    }
+  }
+  std::fprintf(stderr,
+               "stepfis-workbench: no display (DISPLAY and WAYLAND_DISPLAY are not set), so no window can open.\n"
+               "  Run it on a desktop, or under a virtual one: xvfb-run -a build/bin/stepfis-workbench ...\n"
+               "  A picture without a display: build/bin/stepfis-workbench --screenshot FILE.png [--profile P]\n"
+               "  Everything without a window: build/bin/stepfis (the CLI), or ./scripts/run --headless\n");
+  return 2;
+}
+
 std::optional<StartupOptions> parseStartupOptions(const QStringList& arguments, int& exitCode) {
   QCommandLineParser p;
   p.setApplicationDescription(QStringLiteral("stepfis workbench: edit, see and check a fuzzy step-length model."));

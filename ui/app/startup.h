@@ -23,6 +23,12 @@ struct StartupOptions {
 
 class MainWindow;
 
+// Before the QApplication exists: without a display (no DISPLAY or
+// WAYLAND_DISPLAY, no QT_QPA_PLATFORM), --help, --version and --screenshot
+// run on Qt's offscreen platform; an interactive start prints why it cannot
+// open a window and what to run instead, and returns the exit code.
+[[nodiscard]] std::optional<int> chooseDisplayPlatform(int argc, char** argv);
+
 // Parses QCoreApplication::arguments(); on --help/--version or an error,
 // prints and returns nullopt with `exitCode` set.
 [[nodiscard]] std::optional<StartupOptions> parseStartupOptions(const QStringList& arguments, int& exitCode);
