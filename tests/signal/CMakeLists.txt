@@ -12,6 +12,6 @@ stepfis_add_gtest(test_attitude_fast_path test_attitude_fast_path.cpp)
 stepfis_add_gtest(test_resample test_resample.cpp)
 # The mounting estimate on real recordings: re-mountings, the by-eye forward
 # axes of movingreality-lumbar, the confidence threshold leave-one-person-out.
-stepfis_add_gtest(test_mounting_real test_mounting_rotation.cpp test_mounting_confidence.cpp)
+stepfis_add_gtest(test_mounting_real test_mounting_rotation.cpp test_mounting_confidence.cpp test_mounting_standing.cpp)
 stepfis_add_gtest(test_plausibility test_plausibility.cpp)
 stepfis_add_gtest(test_real_walks test_real_walks.cpp)
