@@ -9,6 +9,7 @@ stepfis_add_library(stepfis_signal SOURCES
   butterworth.cpp
   attitude_filter.cpp
   step_pipeline.cpp
+  stride_autocorrelation.cpp
   plausibility.cpp
   step_matching.cpp
   sample_rate.cpp

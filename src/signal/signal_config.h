@@ -125,6 +125,24 @@ struct SignalConfig {
   // constraint (docs/signal-chain.md). 0 disables the merge.
   double mergeShortIntervalRatio = 0.8;
   double mergeValleyDepthRatio = 0.3;
+  // ... or, where the valley between them is deeper, when the gait's own
+  // rhythm says the two are too short to be steps: the autocorrelation of
+  // the vertical acceleration over the last strideWindowS
+  // (signal/stride_autocorrelation.h) has a clear stride peak (coefficient
+  // at least strideMinCoefficient) and each of the two intervals is shorter
+  // than mergeStrideStepRatio x half that stride. A very slow gait dips in Vx
+  // within a step (the vertical's second harmonic); the stride rhythm is
+  // slow there, while after a turn the real short steps come with a fast
+  // one. Computed only for a held pair the depth test did not merge.
+  // 0 disables.
+  double mergeStrideStepRatio = 0.0;
+  // The same rhythm against splitting: an interval that the rules above
+  // would split is one step when the stride peak is clear and the interval
+  // is shorter than splitStrideStepRatio x half the stride (a rhythm gone
+  // short after extra valleys, not a lost valley). 0 disables.
+  double splitStrideStepRatio = 0.0;
+  double strideMinCoefficient = 0.5;
+  double strideWindowS = 4.0;
   // Where the pieces of a split interval (within a walk) end. true: always
   // at the rhythm: every piece but the last is as long as the
   // previous one-step interval (the rhythm), counted from the opening valley,

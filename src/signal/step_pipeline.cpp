@@ -1,5 +1,7 @@
 #include "signal/step_pipeline.h"
 
+#include "signal/stride_autocorrelation.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -50,14 +52,22 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
   if (!(config.limpingAlternationRatio >= 1.0) || !std::isfinite(config.limpingAlternationRatio))
     throw std::invalid_argument("signal config: limpingAlternationRatio must be at least 1");
   if (!(config.mergeShortIntervalRatio >= 0.0 && config.mergeShortIntervalRatio < 1.0) ||
-      !(config.mergeValleyDepthRatio >= 0.0 && config.mergeValleyDepthRatio <= 1.0))
-    throw std::invalid_argument("signal config: mergeShortIntervalRatio must be within 0..1 (0: off), mergeValleyDepthRatio within 0..1");
+      !(config.mergeValleyDepthRatio >= 0.0 && config.mergeValleyDepthRatio <= 1.0) ||
+      !(config.mergeStrideStepRatio >= 0.0 && config.mergeStrideStepRatio <= 1.0) ||
+      !(config.splitStrideStepRatio >= 0.0 && config.splitStrideStepRatio <= 4.0) ||
+      !(config.strideMinCoefficient >= 0.0 && config.strideMinCoefficient <= 1.0) ||
+      !(config.strideWindowS >= 1.0 && config.strideWindowS <= 10.0))
+    throw std::invalid_argument(
+        "signal config: mergeShortIntervalRatio must be within 0..1 (0: off), mergeValleyDepthRatio, mergeStrideStepRatio "
+        "and strideMinCoefficient within 0..1, splitStrideStepRatio within 0..4, strideWindowS within 1..10 s");
   if (!(config.maxSplitIntervalS >= 0.0 && config.maxSplitIntervalS <= 60.0))
     throw std::invalid_argument("signal config: maxSplitIntervalS must be within 0..60 s");
   // The longest interval and one more step: the first interval of a walk is
   // held until the next one closes, and its features are computed then.
   const double longest = std::max(config.maxStepTimeS, config.maxSplitIntervalS);
-  const auto ringSize = std::bit_ceil(static_cast<std::uint64_t>(std::ceil((longest + config.maxStepTimeS) * sampleRateHz)) + 4U);
+  // It also holds the stride autocorrelation's window and longest lag.
+  const double ringS = std::max(longest + config.maxStepTimeS, config.strideWindowS + StrideSearch{}.maxLagS + 0.1);
+  const auto ringSize = std::bit_ceil(static_cast<std::uint64_t>(std::ceil(ringS * sampleRateHz)) + 4U);
   ringDev_.assign(ringSize, 0.0);
   ringVert_.assign(ringSize, 0.0);
   ringVx_.assign(ringSize, 0.0);
@@ -273,7 +283,7 @@ void StepPipeline::onInterval(const Interval& iv) noexcept {
     whole(iv);  // this interval is judged by its own length, not split
     return;
   }
-  if (previousStepS_ > 0.0 && iv.duration() >= ratio * judge && !stale) {
+  if (previousStepS_ > 0.0 && iv.duration() >= ratio * judge && !stale && !oneStrideStep(iv)) {
     const int pieces = std::clamp(stepsIn(iv.duration(), previousStepS_), 2, config_.maxStepsPerInterval);
     emitSplit(iv, pieces);
     ++splitsInRow_;
@@ -305,7 +315,34 @@ bool StepPipeline::oneStepWith(const Interval& held, const Interval& next) const
   const double p1 = peak(held), p2 = peak(next);
   const double depth = std::min(p1 - v1, p2 - v1);
   const double swing = std::max(p1 - v0, p2 - v2);
-  return depth < config_.mergeValleyDepthRatio * swing;
+  if (depth < config_.mergeValleyDepthRatio * swing) return true;
+  return config_.mergeStrideStepRatio > 0.0 && shorterThanStrideSteps(held, next);
+}
+
+// Whether both intervals are shorter than mergeStrideStepRatio x half the
+// stride the vertical acceleration's autocorrelation shows (when its peak is
+// clear): a dip within one step of a slow gait, not two steps.
+bool StepPipeline::shorterThanStrideSteps(const Interval& held, const Interval& next) const noexcept {
+  const double step = strideStepS();
+  const double limit = config_.mergeStrideStepRatio * step;
+  return step > 0.0 && held.duration() < limit && next.duration() < limit;
+}
+
+// Half the stride of the vertical acceleration's autocorrelation when its
+// peak is clear (SignalConfig::strideMinCoefficient), else 0.
+double StepPipeline::strideStepS() const noexcept {
+  StrideSearch search;
+  search.windowS = config_.strideWindowS;
+  const StrideEstimate e = estimateStride(ringVert_, ringMask_, index_, rate_, search);
+  return e.strideS > 0.0 && e.coefficient >= config_.strideMinCoefficient ? 0.5 * e.strideS : 0.0;
+}
+
+// An interval the split rules would split that the stride rhythm says is one
+// step (SignalConfig::splitStrideStepRatio).
+bool StepPipeline::oneStrideStep(const Interval& iv) const noexcept {
+  if (config_.splitStrideStepRatio <= 0.0) return false;
+  const double step = strideStepS();
+  return step > 0.0 && iv.duration() < config_.splitStrideStepRatio * step;
 }
 
 // A valley-to-valley interval as found: merged with a held short one before

@@ -97,6 +97,9 @@ class StepPipeline {
   void onInterval(const Interval& iv) noexcept;
   void onValleyToValley(const Interval& iv) noexcept;
   [[nodiscard]] bool oneStepWith(const Interval& held, const Interval& next) const noexcept;
+  [[nodiscard]] bool shorterThanStrideSteps(const Interval& held, const Interval& next) const noexcept;
+  [[nodiscard]] double strideStepS() const noexcept;
+  [[nodiscard]] bool oneStrideStep(const Interval& iv) const noexcept;
   void releaseShort() noexcept;
   void flushPending() noexcept;
   void emitSplit(const Interval& iv, int pieces) noexcept;
