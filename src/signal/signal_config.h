@@ -125,23 +125,27 @@ struct SignalConfig {
   // constraint (docs/signal-chain.md). 0 disables the merge.
   double mergeShortIntervalRatio = 0.8;
   double mergeValleyDepthRatio = 0.3;
-  // ... or, where the valley between them is deeper, when the gait's own
-  // rhythm says the two are too short to be steps: the autocorrelation of
-  // the vertical acceleration over the last strideWindowS
-  // (signal/stride_autocorrelation.h) has a clear stride peak (coefficient
-  // at least strideMinCoefficient) and each of the two intervals is shorter
-  // than mergeStrideStepRatio x half that stride. A very slow gait dips in Vx
-  // within a step (the vertical's second harmonic); the stride rhythm is
-  // slow there, while after a turn the real short steps come with a fast
-  // one. Computed only for a held pair the depth test did not merge.
-  // 0 disables.
-  double mergeStrideStepRatio = 0.0;
-  // The same rhythm against splitting: an interval that the rules above
-  // would split is one step when the stride peak is clear and the interval
-  // is shorter than splitStrideStepRatio x half the stride (a rhythm gone
-  // short after extra valleys, not a lost valley). 0 disables.
-  double splitStrideStepRatio = 0.0;
-  double strideMinCoefficient = 0.5;
+  // The gait's own rhythm against extra valleys: the stride from the
+  // autocorrelation of the vertical acceleration over about the last
+  // strideWindowS (signal/stride_autocorrelation.h; the trunk's vertical
+  // motion repeats every stride even in an asymmetric gait), trusted when
+  // its peak's coefficient is at least strideMinCoefficient. A very slow
+  // gait dips in Vx within a step (the vertical's second harmonic: mr-pp01,
+  // 0.94 steps/s, dips 0.32-0.45 of the swing deep, too deep for the depth
+  // test); its stride rhythm is slow, while the real short steps after a
+  // turn (mobgap test11) come with a fast one.
+  //  - mergeStrideStepRatio: an interval shorter than this x half the
+  //    stride is held like a short one; a held pair whose two intervals are
+  //    both that short is one step, whatever the depth of the valley between
+  //    (still together shorter than splitLongStepRatio x the rhythm).
+  //  - splitStrideStepRatio: an interval the split rules would split is one
+  //    step when it is shorter than this x half the stride (a rhythm gone
+  //    short after extra valleys, not a lost valley).
+  // Chosen leave-one-person-out on movingreality-lumbar with mobgap-lab and
+  // the demo subject as constraints (docs/signal-chain.md). 0 disables each.
+  double mergeStrideStepRatio = 0.8;
+  double splitStrideStepRatio = 1.3;
+  double strideMinCoefficient = 0.35;
   double strideWindowS = 4.0;
   // Where the pieces of a split interval (within a walk) end. true: always
   // at the rhythm: every piece but the last is as long as the

@@ -23,6 +23,14 @@ int stepsIn(double duration, double rhythm) noexcept {
 void requirePositive(double v, const char* what) {
   if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string("signal config: ") + what + " must be positive");
 }
+
+StrideSearch strideSearch(double sampleRateHz, const SignalConfig& config) {
+  requirePositive(sampleRateHz, "sample rate");  // before the members that need it
+  StrideSearch search;
+  search.windowS = config.strideWindowS;
+  return search;
+}
+
 }  // namespace
 
 StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibration, const Rotation& sensorToBody,
@@ -35,8 +43,10 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
       lowPass_(butterworthLowPass(config.accelCutoffHz, sampleRateHz)),
       attitude_(config.attitudeCrossoverHz, config.attitudeDamping),
       static_(config.staticThresholdG, config.staticHoldS, config.staticGyroThresholdDps),
-      extrema_(config.extremumMinDeltaMps, config.extremumMinIntervalS) {
+      extrema_(config.extremumMinDeltaMps, config.extremumMinIntervalS),
+      stride_(sampleRateHz, strideSearch(sampleRateHz, config)) {
   requirePositive(sampleRateHz, "sample rate");
+  strideOn_ = config.mergeStrideStepRatio > 0.0 || config.splitStrideStepRatio > 0.0;
   requirePositive(config.staticThresholdG, "staticThresholdG");
   requirePositive(config.velocityLeakTimeConstantS, "velocityLeakTimeConstantS");
   requirePositive(config.maxStepTimeS, "maxStepTimeS");
@@ -65,9 +75,7 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
   // The longest interval and one more step: the first interval of a walk is
   // held until the next one closes, and its features are computed then.
   const double longest = std::max(config.maxStepTimeS, config.maxSplitIntervalS);
-  // It also holds the stride autocorrelation's window and longest lag.
-  const double ringS = std::max(longest + config.maxStepTimeS, config.strideWindowS + StrideSearch{}.maxLagS + 0.1);
-  const auto ringSize = std::bit_ceil(static_cast<std::uint64_t>(std::ceil(ringS * sampleRateHz)) + 4U);
+  const auto ringSize = std::bit_ceil(static_cast<std::uint64_t>(std::ceil((longest + config.maxStepTimeS) * sampleRateHz)) + 4U);
   ringDev_.assign(ringSize, 0.0);
   ringVert_.assign(ringSize, 0.0);
   ringVx_.assign(ringSize, 0.0);
@@ -75,6 +83,7 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
 }
 
 void StepPipeline::reset() noexcept {
+  stride_.reset();
   lowPass_.reset();
   attitude_.reset();
   static_.reset();
@@ -331,9 +340,7 @@ bool StepPipeline::shorterThanStrideSteps(const Interval& held, const Interval& 
 // Half the stride of the vertical acceleration's autocorrelation when its
 // peak is clear (SignalConfig::strideMinCoefficient), else 0.
 double StepPipeline::strideStepS() const noexcept {
-  StrideSearch search;
-  search.windowS = config_.strideWindowS;
-  const StrideEstimate e = estimateStride(ringVert_, ringMask_, index_, rate_, search);
+  const StrideEstimate e = stride_.estimate();
   return e.strideS > 0.0 && e.coefficient >= config_.strideMinCoefficient ? 0.5 * e.strideS : 0.0;
 }
 
@@ -358,7 +365,9 @@ void StepPipeline::onValleyToValley(const Interval& iv) noexcept {
     onInterval(held);
   }
   if (config_.mergeShortIntervalRatio > 0.0 && config_.splitLongStepRatio > 0.0 && !firstInterval_ && !pending_ &&
-      previousStepS_ > 0.0 && iv.duration() < config_.mergeShortIntervalRatio * rhythmS()) {
+      previousStepS_ > 0.0 &&
+      (iv.duration() < config_.mergeShortIntervalRatio * rhythmS() ||
+       (config_.mergeStrideStepRatio > 0.0 && iv.duration() < config_.mergeStrideStepRatio * strideStepS()))) {
     short_ = iv;
     return;
   }
@@ -432,6 +441,7 @@ ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
   ringDev_[index_ & ringMask_] = std::abs(s.svmG - 1.0);
   ringVert_[index_ & ringMask_] = s.verticalAccelG;
   ringVx_[index_ & ringMask_] = vx_;
+  if (strideOn_) stride_.push(s.verticalAccelG);
 
   if (!hold && !s.isStatic) {
     if (!extrema_.active()) {

@@ -31,6 +31,7 @@
 #include "signal/signal_config.h"
 #include "signal/static_detector.h"
 #include "signal/step_features.h"
+#include "signal/stride_autocorrelation.h"
 
 namespace stepfis::signal {
 
@@ -117,6 +118,9 @@ class StepPipeline {
   AttitudeFilter attitude_;
   StaticDetector static_;
   ExtremumDetector extrema_;
+  // The stride rhythm (SignalConfig::mergeStrideStepRatio, splitStrideStepRatio).
+  StrideAutocorrelation stride_;
+  bool strideOn_ = false;
 
   // Per-sample |SVM - 1| and vertical acceleration for the features of the
   // step in progress; a power-of-two ring longer than the longest step.

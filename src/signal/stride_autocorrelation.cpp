@@ -2,49 +2,65 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <stdexcept>
 
 namespace stepfis::signal {
 
-StrideEstimate estimateStride(std::span<const double> ring, std::uint64_t mask, std::uint64_t newest, double rateHz,
-                              const StrideSearch& search) noexcept {
-  const auto samples = [&](double s) { return static_cast<std::uint64_t>(std::llround(s * rateHz)); };
-  const std::uint64_t dec = static_cast<std::uint64_t>(std::max(search.decimation, 1));
-  const std::uint64_t w = samples(search.windowS), k0 = samples(search.minLagS), k1 = samples(search.maxLagS);
-  const std::uint64_t longest = k1 + dec;  // the last lag read (to see whether k1 is a peak)
-  if (w < 4 * dec || k0 < 2 * dec || k1 <= k0 || w + longest > mask + 1 || newest + 1 < w + longest) return {};
-  const std::uint64_t first = newest + 1 - w - longest;  // the oldest sample any lag reads
-  const auto at = [&](std::uint64_t k) { return ring[k & mask]; };
-  double mean = 0.0;
-  for (std::uint64_t i = first; i <= newest; i += dec) mean += at(i);
-  mean /= static_cast<double>((newest - first) / dec + 1);
-  // The normalised coefficient at lag k over the window (both stretches' own energies).
-  const auto coefficient = [&](std::uint64_t k) {
-    double s = 0.0, e0 = 0.0, e1 = 0.0;
-    for (std::uint64_t i = newest + 1 - w; i <= newest; i += dec) {
-      const double u = at(i) - mean, v = at(i - k) - mean;
-      s += u * v;
-      e0 += u * u;
-      e1 += v * v;
-    }
-    return e0 > 0.0 && e1 > 0.0 ? s / std::sqrt(e0 * e1) : 0.0;
-  };
-  // Local maxima of the coefficient over the lags, decimated.
+StrideAutocorrelation::StrideAutocorrelation(double sampleRateHz, const StrideSearch& search)
+    : search_(search),
+      decimation_(std::max(1, static_cast<int>(std::lround(sampleRateHz / search.rateHz)))),
+      rate_(sampleRateHz / decimation_),
+      lambda_(std::exp(-1.0 / (rate_ * search.windowS))),
+      lags_(static_cast<std::size_t>(std::ceil(search.maxLagS * rate_)) + 2U) {
+  if (!(sampleRateHz > 0.0) || !(search.windowS > 0.0) || !(search.minLagS > 0.0) || !(search.maxLagS > search.minLagS))
+    throw std::invalid_argument("stride autocorrelation: rate, window and lags must be positive, maxLagS above minLagS");
+  const auto size = std::bit_ceil(static_cast<std::uint64_t>(lags_));
+  history_.assign(size, 0.0);
+  sums_.assign(lags_, 0.0);
+  mask_ = size - 1U;
+}
+
+void StrideAutocorrelation::reset() noexcept {
+  std::fill(history_.begin(), history_.end(), 0.0);
+  std::fill(sums_.begin(), sums_.end(), 0.0);
+  count_ = 0;
+  accumulated_ = mean_ = 0.0;
+  inBlock_ = 0;
+}
+
+void StrideAutocorrelation::push(double x) noexcept {
+  accumulated_ += x;
+  if (++inBlock_ < decimation_) return;
+  const double y = accumulated_ / decimation_;
+  accumulated_ = 0.0;
+  inBlock_ = 0;
+  // The window's mean removed (an offset from a residual tilt would lift every lag alike).
+  mean_ = count_ == 0 ? y : lambda_ * mean_ + (1.0 - lambda_) * y;
+  const double u = y - mean_;
+  history_[count_ & mask_] = u;
+  for (std::size_t k = 0; k < lags_; ++k) sums_[k] = lambda_ * sums_[k] + u * history_[(count_ - k) & mask_];
+  ++count_;
+}
+
+StrideEstimate StrideAutocorrelation::estimate() const noexcept {
+  // Enough history for the longest lag and one window.
+  if (count_ < lags_ + static_cast<std::uint64_t>(search_.windowS * rate_) || !(sums_[0] > 0.0)) return {};
+  const std::size_t k0 = std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(search_.minLagS * rate_)));
+  const std::size_t k1 = std::min(lags_ - 2, static_cast<std::size_t>(std::lround(search_.maxLagS * rate_)));
   constexpr std::size_t kMaxPeaks = 16;
   std::array<StrideEstimate, kMaxPeaks> peaks{};
   std::size_t n = 0;
-  double before = coefficient(k0 - dec), here = coefficient(k0), best = -1.0;
-  for (std::uint64_t k = k0; k <= k1 && n < kMaxPeaks; k += dec) {
-    const double after = coefficient(k + dec);
-    if (here > before && here >= after) {
-      peaks[n++] = {static_cast<double>(k) / rateHz, here};
-      best = std::max(best, here);
+  double best = -1.0;
+  for (std::size_t k = k0; k <= k1 && n < kMaxPeaks; ++k) {
+    if (sums_[k] > sums_[k - 1] && sums_[k] >= sums_[k + 1]) {
+      peaks[n++] = {static_cast<double>(k) / rate_, sums_[k] / sums_[0]};
+      best = std::max(best, sums_[k] / sums_[0]);
     }
-    before = here;
-    here = after;
   }
   for (std::size_t i = 0; i < n; ++i)
-    if (peaks[i].coefficient >= search.shortestPeakFraction * best) return peaks[i];
+    if (peaks[i].coefficient >= search_.shortestPeakFraction * best) return peaks[i];
   return {};
 }
 

@@ -2,12 +2,16 @@
 // The stride period from the autocorrelation of the vertical acceleration
 // (Moe-Nilssen & Helbostad 2004): the trunk's vertical motion repeats every
 // stride even when the two steps of a stride differ (asymmetric gait), so the
-// stride peak of the autocorrelation is a robust rhythm where the step peak
-// and the valleys of Vx are not. Computed over a fixed window of a
-// power-of-two ring of samples; no allocation.
+// stride peak of the autocorrelation is a rhythm that holds where the step
+// peak and the valleys of Vx do not.
+//
+// Streaming and allocation-free after construction: the signal is averaged
+// down to about 25 Hz, and the products at every lag up to the longest
+// stride are summed with an exponential window (time constant windowS), one
+// multiply-add per lag per decimated sample. estimate() reads the sums.
 
 #include <cstdint>
-#include <span>
+#include <vector>
 
 namespace stepfis::signal {
 
@@ -17,20 +21,33 @@ struct StrideEstimate {
 };
 
 struct StrideSearch {
-  double windowS = 4.0;       // the correlated stretch, ending at the newest sample
-  double minLagS = 0.8;       // strides searched (steps of 0.4-1.6 s)
+  double windowS = 4.0;    // time constant of the exponential window
+  double minLagS = 0.8;    // strides searched (steps of 0.4-1.6 s)
   double maxLagS = 3.2;
-  int decimation = 2;         // every n-th sample and lag (50 Hz at 100 Hz)
+  double rateHz = 25.0;    // the rate the signal is averaged down to
   // Of the local maxima at least this fraction of the highest, the shortest
   // lag is the stride: a very regular gait repeats at two strides nearly as
-  // well as at one, and an asymmetric one's step peak stays far lower.
+  // well as at one, while an asymmetric gait's step peak stays far lower.
   double shortestPeakFraction = 0.8;
 };
 
-// ring: samples at rateHz, index k stored at ring[k & mask]; newest: the
-// index of the newest sample. The window and the longest lag must fit in the
-// ring (else no estimate).
-[[nodiscard]] StrideEstimate estimateStride(std::span<const double> ring, std::uint64_t mask, std::uint64_t newest,
-                                            double rateHz, const StrideSearch& search = {}) noexcept;
+class StrideAutocorrelation {
+ public:
+  StrideAutocorrelation(double sampleRateHz, const StrideSearch& search = {});
+  void push(double x) noexcept;
+  [[nodiscard]] StrideEstimate estimate() const noexcept;
+  void reset() noexcept;
+
+ private:
+  StrideSearch search_;
+  int decimation_;
+  double rate_;        // of the decimated signal
+  double lambda_;      // exp(-1 / (rate_ windowS))
+  std::size_t lags_;   // sums kept: lags 0 .. lags_ - 1
+  std::vector<double> history_, sums_;  // decimated, mean-removed samples (ring); the lagged products' sums
+  std::uint64_t mask_ = 0, count_ = 0;
+  double accumulated_ = 0.0, mean_ = 0.0;
+  int inBlock_ = 0;
+};
 
 }  // namespace stepfis::signal
