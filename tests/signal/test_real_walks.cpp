@@ -2,13 +2,15 @@
 // evaluate` scores them: movingreality-lumbar (28 treadmill walks of 7
 // people after stroke, mounting not given) per person, and mobgap-lab.
 // Floors are the measured figures less a few steps (docs/signal-chain.md); the
-// issue's target (>= 98 % for every person) is not met by mr-pp01 and mr-pp09 yet.
+// issue's target is >= 98 % for every person.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -64,19 +66,20 @@ void checkFloors(const std::vector<evaluate::EvaluationSummary>& people, const s
 TEST(RealWalksMovingReality, EstimatedMountingCountsPerPerson) {
   const fs::path dir = datasetDir("movingreality-lumbar");
   if (!fs::is_directory(dir)) GTEST_SKIP() << "no movingreality-lumbar under " << dir;
-  // Measured (estimated mounting, default chain): pp01 88.4, pp02 100.0,
-  // pp05 98.7, pp06 99.7, pp07 99.7, pp08 99.6, pp09 97.0 %; before the
-  // two-step rhythm and the merge of short intervals 81.2, 99.9, 97.0, 97.4,
+  // Measured (estimated mounting, default chain): pp01 98.6, pp02 100.0,
+  // pp05 99.1, pp06 99.7, pp07 99.7, pp08 99.8, pp09 98.7 %; before the
+  // stride rhythm (signal/stride_autocorrelation.h) 88.4, 100.0, 98.7, 99.7,
+  // 99.7, 99.6, 97.0 %; before the two-step rhythm and the merge of short intervals 81.2, 99.9, 97.0, 97.4,
   // 99.2, 98.2, 86.8 %; before the limping and stale-rhythm rules 61.6, 69.0,
   // 91.1, 40.1, 97.7, 97.8, 37.6 %. Floors a few steps below the measured
   // figures, so a regression of the step detector fails here.
-  checkFloors(perPerson(readAll(dir), {}), {{"mr-pp01", 87.5},
-                                            {"mr-pp02", 99.5},
-                                            {"mr-pp05", 98.3},
-                                            {"mr-pp06", 99.3},
-                                            {"mr-pp07", 99.3},
-                                            {"mr-pp08", 99.2},
-                                            {"mr-pp09", 96.5}});
+  checkFloors(perPerson(readAll(dir), {}), {{"mr-pp01", 98.0},
+                                            {"mr-pp02", 99.8},
+                                            {"mr-pp05", 98.8},
+                                            {"mr-pp06", 99.4},
+                                            {"mr-pp07", 99.4},
+                                            {"mr-pp08", 99.5},
+                                            {"mr-pp09", 98.3}});
 }
 
 TEST(RealWalksMovingReality, HandMountingCountsPerPerson) {
@@ -84,19 +87,19 @@ TEST(RealWalksMovingReality, HandMountingCountsPerPerson) {
   if (!fs::is_directory(dir)) GTEST_SKIP() << "no movingreality-lumbar under " << dir;
   // Every walk's sensor: x up, forward along -z (checked by eye on the
   // signals of two walks per person: Vx swings once per step, its valleys at
-  // the other foot's mid-swing). Measured: pp01 89.2, pp02 100.0, pp05 98.9,
-  // pp06 99.6, pp07 99.2, pp08 99.5, pp09 96.3 % (before the two-step rhythm
-  // and the merge: 81.8, 99.9, 98.1, 95.3, 99.2, 97.9, 84.1 %). What is left
-  // below 98 % here is the step detector's, not the mounting's.
+  // the other foot's mid-swing). Measured: pp01 98.6, pp02 100.0, pp05 99.4,
+  // pp06 99.6, pp07 99.2, pp08 99.8, pp09 98.5 % (before the stride rhythm
+  // 89.2, 100.0, 98.9, 99.6, 99.2, 99.5, 96.3 %; before the two-step rhythm
+  // and the merge: 81.8, 99.9, 98.1, 95.3, 99.2, 97.9, 84.1 %).
   evaluate::EvaluateOptions hand;
   hand.subject.overrides.sensorToBody = signal::parseSensorToBody("-z,+y,+x");
-  checkFloors(perPerson(readAll(dir), hand), {{"mr-pp01", 88.5},
-                                              {"mr-pp02", 99.5},
-                                              {"mr-pp05", 98.5},
-                                              {"mr-pp06", 99.2},
-                                              {"mr-pp07", 98.8},
-                                              {"mr-pp08", 99.1},
-                                              {"mr-pp09", 95.8}});
+  checkFloors(perPerson(readAll(dir), hand), {{"mr-pp01", 98.0},
+                                              {"mr-pp02", 99.8},
+                                              {"mr-pp05", 99.0},
+                                              {"mr-pp06", 99.3},
+                                              {"mr-pp07", 98.9},
+                                              {"mr-pp08", 99.5},
+                                              {"mr-pp09", 98.1}});
 }
 
 TEST(RealWalksMobgap, Test5WithinOneStepTest11Matched) {
@@ -125,20 +128,21 @@ namespace {
 // checked against the constraints every fold keeps: mobgap-lab test5 every walk
 // within one step, test11 >= 116 true steps matched, the demo subject's walks
 // every one exact.
-struct MergeCandidate {
-  double shortRatio = 0.0, depthRatio = 0.0;
+struct Candidate {
+  signal::SignalConfig config;
   std::map<std::string, std::pair<int, int>> person;  // count error, reference
   bool keepsConstraints = true;
 };
 
-MergeCandidate scoreMerge(double shortRatio, double depthRatio, const std::vector<io::Recording>& mr,
-                          const std::vector<io::Recording>& mobgap, const std::vector<io::Recording>& demo,
-                          const subject::Subject& demoSubject) {
-  MergeCandidate c{shortRatio, depthRatio, {}, true};
+// The constraints alone when mr is empty.
+Candidate score(const signal::SignalConfig& config, const std::vector<io::Recording>& mr,
+                const std::vector<io::Recording>& mobgap, const std::vector<io::Recording>& demo,
+                const subject::Subject& demoSubject) {
+  Candidate c{config, {}, true};
   evaluate::EvaluateOptions o;
-  o.config.mergeShortIntervalRatio = shortRatio;
-  o.config.mergeValleyDepthRatio = depthRatio;
-  for (const auto& p : perPerson(mr, o)) c.person[p.group] = {p.countError, p.reference};
+  o.config = config;
+  if (!mr.empty())
+    for (const auto& p : perPerson(mr, o)) c.person[p.group] = {p.countError, p.reference};
   int matched = 0;
   for (const auto& rec : mobgap) {
     const auto e = evaluate::evaluateRecording(rec, nullptr, o);
@@ -160,30 +164,29 @@ double percent(std::pair<int, int> errorAndReference) {
   return 100.0 * (1.0 - static_cast<double>(errorAndReference.first) / errorAndReference.second);
 }
 
-}  // namespace
+struct RealSets {
+  std::vector<io::Recording> mr, mobgap, demo;
+  subject::Subject demoSubject;
+};
 
-TEST(RealWalksMovingReality, MergeChosenLeaveOnePersonOut) {
-  // The merge's two fractions chosen on six people (least count error, subject
-  // to the constraints above), counted on the seventh, for each of the seven
-  // folds. The held-out figure must reach the in-sample floor of
-  // EstimatedMountingCountsPerPerson for every person: a choice that only
-  // fits the people it was chosen on fails here.
+// nullopt when the datasets are absent.
+std::optional<RealSets> readRealSets() {
   const fs::path dir = datasetDir("movingreality-lumbar"), mob = datasetDir("mobgap-lab");
   const fs::path demoDir = fs::path(STEPFIS_SOURCE_DIR) / "recordings" / "demo-subject";
-  if (!fs::is_directory(dir) || !fs::is_directory(mob)) GTEST_SKIP() << "no movingreality-lumbar or mobgap-lab under " << dir.parent_path();
-  const auto mr = readAll(dir), mobgap = readAll(mob);
-  std::vector<io::Recording> demo;
+  if (!fs::is_directory(dir) || !fs::is_directory(mob)) return std::nullopt;
+  RealSets sets{readAll(dir), readAll(mob), {}, subject::loadSubject(fs::path(STEPFIS_SOURCE_DIR) / "subject_profiles" / "demo-subject.json")};
   for (auto& r : readAll(demoDir))
-    if (r.info.referenceStepCount && io::isWalk(r.info.kind)) demo.push_back(std::move(r));
-  const subject::Subject demoSubject = subject::loadSubject(fs::path(STEPFIS_SOURCE_DIR) / "subject_profiles" / "demo-subject.json");
-  std::vector<MergeCandidate> grid;
-  grid.push_back(scoreMerge(0.0, 0.3, mr, mobgap, demo, demoSubject));  // the merge off
-  for (double f : {0.7, 0.8})
-    for (double d : {0.2, 0.25, 0.3, 0.35, 0.4}) grid.push_back(scoreMerge(f, d, mr, mobgap, demo, demoSubject));
-  const std::map<std::string, double> floor = {{"mr-pp01", 87.5}, {"mr-pp02", 99.5}, {"mr-pp05", 98.3}, {"mr-pp06", 99.3},
-                                               {"mr-pp07", 99.3}, {"mr-pp08", 99.2}, {"mr-pp09", 96.0}};
+    if (r.info.referenceStepCount && io::isWalk(r.info.kind)) sets.demo.push_back(std::move(r));
+  return sets;
+}
+
+// Each fold: the candidate with the least count error on the six others
+// (among those keeping the constraints), its held-out figure against the floor.
+template <typename Describe>
+void checkLeaveOnePersonOut(const std::vector<Candidate>& grid, const std::map<std::string, double>& floor,
+                            Describe describe) {
   for (const auto& [out, unused] : grid.front().person) {
-    const MergeCandidate* best = nullptr;
+    const Candidate* best = nullptr;
     long bestError = 0;
     for (const auto& c : grid) {
       if (!c.keepsConstraints) continue;
@@ -193,11 +196,86 @@ TEST(RealWalksMovingReality, MergeChosenLeaveOnePersonOut) {
       if (!best || error < bestError) best = &c, bestError = error;
     }
     ASSERT_NE(best, nullptr);
-    std::printf("  held out %s: chosen F %.2f D %.2f, held-out %.1f %%; in-sample", out.c_str(), best->shortRatio,
-                best->depthRatio, percent(best->person.at(out)));
+    std::printf("  held out %s: chosen %s, held-out %.1f %%; in-sample", out.c_str(), describe(best->config).c_str(),
+                percent(best->person.at(out)));
     for (const auto& [who, e] : best->person)
       if (who != out) std::printf(" %s %.1f", who.c_str() + 3, percent(e));
     std::printf("\n");
     EXPECT_GE(percent(best->person.at(out)), floor.at(out)) << out;
   }
+}
+
+}  // namespace
+
+TEST(RealWalksMovingReality, MergeChosenLeaveOnePersonOut) {
+  // The merge's two fractions chosen on six people (least count error, subject
+  // to the constraints above), counted on the seventh, for each of the seven
+  // folds (the rest of the chain at its defaults). The held-out figure must
+  // reach the floor for every person: a choice that only fits the people it
+  // was chosen on fails here.
+  const auto sets = readRealSets();
+  if (!sets) GTEST_SKIP() << "no movingreality-lumbar or mobgap-lab under " << datasetDir("");
+  std::vector<Candidate> grid;
+  const auto merge = [&](double f, double d) {
+    signal::SignalConfig c;
+    c.mergeShortIntervalRatio = f;
+    c.mergeValleyDepthRatio = d;
+    grid.push_back(score(c, sets->mr, sets->mobgap, sets->demo, sets->demoSubject));
+  };
+  merge(0.0, 0.3);  // the merge off
+  for (double f : {0.7, 0.8})
+    for (double d : {0.2, 0.25, 0.3, 0.35, 0.4}) merge(f, d);
+  checkLeaveOnePersonOut(grid,
+                         {{"mr-pp01", 98.0}, {"mr-pp02", 99.8}, {"mr-pp05", 98.8}, {"mr-pp06", 99.4},
+                          {"mr-pp07", 99.4}, {"mr-pp08", 99.5}, {"mr-pp09", 98.3}},
+                         [](const signal::SignalConfig& c) {
+                           char text[64];
+                           std::snprintf(text, sizeof text, "F %.2f D %.2f", c.mergeShortIntervalRatio, c.mergeValleyDepthRatio);
+                           return std::string(text);
+                         });
+}
+
+TEST(RealWalksMovingReality, StrideRhythmChosenLeaveOnePersonOut) {
+  // The stride rhythm's three constants (SignalConfig::mergeStrideStepRatio G,
+  // splitStrideStepRatio S, strideMinCoefficient C). The full study
+  // (docs/signal-chain.md) admitted only points whose grid neighbours also
+  // keep the constraints: mobgap test11 falls to 115 at G 0.9, at S 1.5 and
+  // at C 0.25, so G <= 0.85 with S <= 1.4 and C >= 0.3 keep them, and the
+  // robust points are G <= 0.8, S <= 1.3, C >= 0.35. Here: the shipped
+  // defaults' six neighbours keep the constraints, and the choice among the
+  // robust points is repeated per fold.
+  const auto sets = readRealSets();
+  if (!sets) GTEST_SKIP() << "no movingreality-lumbar or mobgap-lab under " << datasetDir("");
+  const signal::SignalConfig shipped;
+  for (const auto& [dg, ds, dc] : std::vector<std::tuple<double, double, double>>{
+           {0.05, 0, 0}, {-0.05, 0, 0}, {0, 0.1, 0}, {0, -0.1, 0}, {0, 0, 0.05}, {0, 0, -0.05}}) {
+    signal::SignalConfig c = shipped;
+    c.mergeStrideStepRatio += dg;
+    c.splitStrideStepRatio += ds;
+    c.strideMinCoefficient += dc;
+    EXPECT_TRUE(score(c, {}, sets->mobgap, sets->demo, sets->demoSubject).keepsConstraints)
+        << "G " << c.mergeStrideStepRatio << " S " << c.splitStrideStepRatio << " C " << c.strideMinCoefficient;
+  }
+  std::vector<Candidate> grid;
+  signal::SignalConfig off = shipped;
+  off.mergeStrideStepRatio = off.splitStrideStepRatio = 0.0;
+  grid.push_back(score(off, sets->mr, sets->mobgap, sets->demo, sets->demoSubject));
+  for (double g : {0.75, 0.8})
+    for (double sr : {1.2, 1.3})
+      for (double cf : {0.35, 0.4}) {
+        signal::SignalConfig c = shipped;
+        c.mergeStrideStepRatio = g;
+        c.splitStrideStepRatio = sr;
+        c.strideMinCoefficient = cf;
+        grid.push_back(score(c, sets->mr, sets->mobgap, sets->demo, sets->demoSubject));
+      }
+  checkLeaveOnePersonOut(grid,
+                         {{"mr-pp01", 98.0}, {"mr-pp02", 99.8}, {"mr-pp05", 98.8}, {"mr-pp06", 99.4},
+                          {"mr-pp07", 99.4}, {"mr-pp08", 99.5}, {"mr-pp09", 98.3}},
+                         [](const signal::SignalConfig& c) {
+                           char text[64];
+                           std::snprintf(text, sizeof text, "G %.2f S %.2f C %.2f", c.mergeStrideStepRatio,
+                                         c.splitStrideStepRatio, c.strideMinCoefficient);
+                           return std::string(text);
+                         });
 }
