@@ -11,6 +11,7 @@
 #include "signal/extremum_detector.h"
 #include "signal/static_detector.h"
 #include "signal/step_pipeline.h"
+#include "signal/stride_autocorrelation.h"
 
 using namespace stepfis::signal;
 constexpr double kPi = std::numbers::pi;
@@ -441,4 +442,28 @@ TEST(StepPipeline, MarksTheInitiationStepAndDrainsWhatItHolds) {
   while (q.drain()) ++drained;
   EXPECT_EQ(seen, 0);
   EXPECT_EQ(drained, 1);
+}
+
+TEST(StrideAutocorrelation, FindsTheStrideOfAnAsymmetricGait) {
+  // Steps of 0.6 and 0.5 s alternating (stride 1.1 s), the second foot's
+  // vertical swing half as large: the stride, not the step, is the peak.
+  StrideAutocorrelation acf(100.0);
+  EXPECT_EQ(acf.estimate().strideS, 0.0);  // nothing before a window and the longest lag
+  for (int k = 0; k < 1200; ++k) {
+    const double phase = std::fmod(k / 100.0, 1.1);
+    const bool first = phase < 0.6;
+    const double local = first ? phase / 0.6 : (phase - 0.6) / 0.5;
+    acf.push((first ? 0.3 : 0.15) * std::sin(2.0 * std::numbers::pi * local));
+  }
+  const StrideEstimate e = acf.estimate();
+  EXPECT_NEAR(e.strideS, 1.1, 0.041);  // one lag at 25 Hz
+  EXPECT_GT(e.coefficient, 0.8);
+}
+
+TEST(StrideAutocorrelation, NoClearStrideInNoise) {
+  StrideAutocorrelation acf(100.0);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.1);
+  for (int k = 0; k < 1500; ++k) acf.push(noise(rng));
+  EXPECT_LT(acf.estimate().coefficient, 0.35);  // below SignalConfig::strideMinCoefficient
 }
