@@ -17,7 +17,7 @@ StrideAutocorrelation::StrideAutocorrelation(double sampleRateHz, const StrideSe
   if (!(sampleRateHz > 0.0) || !(search.windowS > 0.0) || !(search.minLagS > 0.0) || !(search.maxLagS > search.minLagS))
     throw std::invalid_argument("stride autocorrelation: rate, window and lags must be positive, maxLagS above minLagS");
   const auto size = std::bit_ceil(static_cast<std::uint64_t>(lags_));
-  history_.assign(size, 0.0);
+  history_.assign(2 * size, 0.0);  // every sample stored twice: the lagged ones are contiguous
   sums_.assign(lags_, 0.0);
   mask_ = size - 1U;
 }
@@ -30,23 +30,26 @@ void StrideAutocorrelation::reset() noexcept {
   inBlock_ = 0;
 }
 
-void StrideAutocorrelation::push(double x) noexcept {
-  accumulated_ += x;
-  if (++inBlock_ < decimation_) return;
+void StrideAutocorrelation::update() noexcept {
   const double y = accumulated_ / decimation_;
   accumulated_ = 0.0;
   inBlock_ = 0;
   // The window's mean removed (an offset from a residual tilt would lift every lag alike).
   mean_ = count_ == 0 ? y : lambda_ * mean_ + (1.0 - lambda_) * y;
   const double u = y - mean_;
-  history_[count_ & mask_] = u;
-  for (std::size_t k = 0; k < lags_; ++k) sums_[k] = lambda_ * sums_[k] + u * history_[(count_ - k) & mask_];
+  const std::size_t at = static_cast<std::size_t>(count_ & mask_), size = static_cast<std::size_t>(mask_ + 1);
+  history_[at] = history_[at + size] = u;
+  // sums_[j] holds lag lags_ - 1 - j, so the loop reads the history forwards
+  // (it vectorises): the sample lags_ - 1 - j before the newest.
+  const double* lagged = history_.data() + at + size - (lags_ - 1);
+  for (std::size_t j = 0; j < lags_; ++j) sums_[j] = lambda_ * sums_[j] + u * lagged[j];
   ++count_;
 }
 
 StrideEstimate StrideAutocorrelation::estimate() const noexcept {
+  const auto sum = [&](std::size_t lag) { return sums_[lags_ - 1 - lag]; };
   // Enough history for the longest lag and one window.
-  if (count_ < lags_ + static_cast<std::uint64_t>(search_.windowS * rate_) || !(sums_[0] > 0.0)) return {};
+  if (count_ < lags_ + static_cast<std::uint64_t>(search_.windowS * rate_) || !(sum(0) > 0.0)) return {};
   const std::size_t k0 = std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(search_.minLagS * rate_)));
   const std::size_t k1 = std::min(lags_ - 2, static_cast<std::size_t>(std::lround(search_.maxLagS * rate_)));
   constexpr std::size_t kMaxPeaks = 16;
@@ -54,9 +57,9 @@ StrideEstimate StrideAutocorrelation::estimate() const noexcept {
   std::size_t n = 0;
   double best = -1.0;
   for (std::size_t k = k0; k <= k1 && n < kMaxPeaks; ++k) {
-    if (sums_[k] > sums_[k - 1] && sums_[k] >= sums_[k + 1]) {
-      peaks[n++] = {static_cast<double>(k) / rate_, sums_[k] / sums_[0]};
-      best = std::max(best, sums_[k] / sums_[0]);
+    if (sum(k) > sum(k - 1) && sum(k) >= sum(k + 1)) {
+      peaks[n++] = {static_cast<double>(k) / rate_, sum(k) / sum(0)};
+      best = std::max(best, peaks[n - 1].coefficient);
     }
   }
   for (std::size_t i = 0; i < n; ++i)

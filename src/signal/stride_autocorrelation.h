@@ -34,17 +34,23 @@ struct StrideSearch {
 class StrideAutocorrelation {
  public:
   StrideAutocorrelation(double sampleRateHz, const StrideSearch& search = {});
-  void push(double x) noexcept;
+  // One sample; the sums are updated once per decimated sample.
+  void push(double x) noexcept {
+    accumulated_ += x;
+    if (++inBlock_ == decimation_) update();
+  }
   [[nodiscard]] StrideEstimate estimate() const noexcept;
   void reset() noexcept;
 
  private:
+  void update() noexcept;
+
   StrideSearch search_;
   int decimation_;
   double rate_;        // of the decimated signal
   double lambda_;      // exp(-1 / (rate_ windowS))
   std::size_t lags_;   // sums kept: lags 0 .. lags_ - 1
-  std::vector<double> history_, sums_;  // decimated, mean-removed samples (ring); the lagged products' sums
+  std::vector<double> history_, sums_;  // decimated, mean-removed samples (a ring, stored twice); the lagged products' sums, longest lag first
   std::uint64_t mask_ = 0, count_ = 0;
   double accumulated_ = 0.0, mean_ = 0.0;
   int inBlock_ = 0;
