@@ -409,6 +409,17 @@ TEST(StepPipeline, RefusesABadSplitConfiguration) {
   c.mergeShortIntervalRatio = 0.8;
   c.mergeValleyDepthRatio = -0.1;
   EXPECT_THROW(StepPipeline(100.0, {}, Rotation::identity(), c), std::invalid_argument);
+  c.mergeValleyDepthRatio = 0.3;
+  c.mergeStrideStepRatio = 1.2;  // every interval of a regular gait would be held
+  EXPECT_THROW(StepPipeline(100.0, {}, Rotation::identity(), c), std::invalid_argument);
+  c.mergeStrideStepRatio = 0.8;
+  c.strideMinCoefficient = 1.5;
+  EXPECT_THROW(StepPipeline(100.0, {}, Rotation::identity(), c), std::invalid_argument);
+  c.strideMinCoefficient = 0.35;
+  c.strideWindowS = 0.0;
+  EXPECT_THROW(StepPipeline(100.0, {}, Rotation::identity(), c), std::invalid_argument);
+  c.strideWindowS = 4.0;
+  EXPECT_NO_THROW(StepPipeline(100.0, {}, Rotation::identity(), c));
 }
 
 TEST(StepPipeline, MarksTheInitiationStepAndDrainsWhatItHolds) {
