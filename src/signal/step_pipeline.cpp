@@ -1,5 +1,7 @@
 #include "signal/step_pipeline.h"
 
+#include "signal/stride_autocorrelation.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -21,6 +23,14 @@ int stepsIn(double duration, double rhythm) noexcept {
 void requirePositive(double v, const char* what) {
   if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string("signal config: ") + what + " must be positive");
 }
+
+StrideSearch strideSearch(double sampleRateHz, const SignalConfig& config) {
+  requirePositive(sampleRateHz, "sample rate");  // before the members that need it
+  StrideSearch search;
+  search.windowS = config.strideWindowS;
+  return search;
+}
+
 }  // namespace
 
 StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibration, const Rotation& sensorToBody,
@@ -33,8 +43,10 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
       lowPass_(butterworthLowPass(config.accelCutoffHz, sampleRateHz)),
       attitude_(config.attitudeCrossoverHz, config.attitudeDamping),
       static_(config.staticThresholdG, config.staticHoldS, config.staticGyroThresholdDps),
-      extrema_(config.extremumMinDeltaMps, config.extremumMinIntervalS) {
+      extrema_(config.extremumMinDeltaMps, config.extremumMinIntervalS),
+      stride_(sampleRateHz, strideSearch(sampleRateHz, config)) {
   requirePositive(sampleRateHz, "sample rate");
+  strideOn_ = config.mergeStrideStepRatio > 0.0 || config.splitStrideStepRatio > 0.0;
   requirePositive(config.staticThresholdG, "staticThresholdG");
   requirePositive(config.velocityLeakTimeConstantS, "velocityLeakTimeConstantS");
   requirePositive(config.maxStepTimeS, "maxStepTimeS");
@@ -50,8 +62,14 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
   if (!(config.limpingAlternationRatio >= 1.0) || !std::isfinite(config.limpingAlternationRatio))
     throw std::invalid_argument("signal config: limpingAlternationRatio must be at least 1");
   if (!(config.mergeShortIntervalRatio >= 0.0 && config.mergeShortIntervalRatio < 1.0) ||
-      !(config.mergeValleyDepthRatio >= 0.0 && config.mergeValleyDepthRatio <= 1.0))
-    throw std::invalid_argument("signal config: mergeShortIntervalRatio must be within 0..1 (0: off), mergeValleyDepthRatio within 0..1");
+      !(config.mergeValleyDepthRatio >= 0.0 && config.mergeValleyDepthRatio <= 1.0) ||
+      !(config.mergeStrideStepRatio >= 0.0 && config.mergeStrideStepRatio <= 1.0) ||
+      !(config.splitStrideStepRatio >= 0.0 && config.splitStrideStepRatio <= 4.0) ||
+      !(config.strideMinCoefficient >= 0.0 && config.strideMinCoefficient <= 1.0) ||
+      !(config.strideWindowS >= 1.0 && config.strideWindowS <= 10.0))
+    throw std::invalid_argument(
+        "signal config: mergeShortIntervalRatio must be within 0..1 (0: off), mergeValleyDepthRatio, mergeStrideStepRatio "
+        "and strideMinCoefficient within 0..1, splitStrideStepRatio within 0..4, strideWindowS within 1..10 s");
   if (!(config.maxSplitIntervalS >= 0.0 && config.maxSplitIntervalS <= 60.0))
     throw std::invalid_argument("signal config: maxSplitIntervalS must be within 0..60 s");
   // The longest interval and one more step: the first interval of a walk is
@@ -65,6 +83,7 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
 }
 
 void StepPipeline::reset() noexcept {
+  stride_.reset();
   lowPass_.reset();
   attitude_.reset();
   static_.reset();
@@ -273,7 +292,7 @@ void StepPipeline::onInterval(const Interval& iv) noexcept {
     whole(iv);  // this interval is judged by its own length, not split
     return;
   }
-  if (previousStepS_ > 0.0 && iv.duration() >= ratio * judge && !stale) {
+  if (previousStepS_ > 0.0 && iv.duration() >= ratio * judge && !stale && !oneStrideStep(iv)) {
     const int pieces = std::clamp(stepsIn(iv.duration(), previousStepS_), 2, config_.maxStepsPerInterval);
     emitSplit(iv, pieces);
     ++splitsInRow_;
@@ -305,7 +324,32 @@ bool StepPipeline::oneStepWith(const Interval& held, const Interval& next) const
   const double p1 = peak(held), p2 = peak(next);
   const double depth = std::min(p1 - v1, p2 - v1);
   const double swing = std::max(p1 - v0, p2 - v2);
-  return depth < config_.mergeValleyDepthRatio * swing;
+  if (depth < config_.mergeValleyDepthRatio * swing) return true;
+  return config_.mergeStrideStepRatio > 0.0 && shorterThanStrideSteps(held, next);
+}
+
+// Whether both intervals are shorter than mergeStrideStepRatio x half the
+// stride the vertical acceleration's autocorrelation shows (when its peak is
+// clear): a dip within one step of a slow gait, not two steps.
+bool StepPipeline::shorterThanStrideSteps(const Interval& held, const Interval& next) const noexcept {
+  const double step = strideStepS();
+  const double limit = config_.mergeStrideStepRatio * step;
+  return step > 0.0 && held.duration() < limit && next.duration() < limit;
+}
+
+// Half the stride of the vertical acceleration's autocorrelation when its
+// peak is clear (SignalConfig::strideMinCoefficient), else 0.
+double StepPipeline::strideStepS() const noexcept {
+  const StrideEstimate e = stride_.estimate();
+  return e.strideS > 0.0 && e.coefficient >= config_.strideMinCoefficient ? 0.5 * e.strideS : 0.0;
+}
+
+// An interval the split rules would split that the stride rhythm says is one
+// step (SignalConfig::splitStrideStepRatio).
+bool StepPipeline::oneStrideStep(const Interval& iv) const noexcept {
+  if (config_.splitStrideStepRatio <= 0.0) return false;
+  const double step = strideStepS();
+  return step > 0.0 && iv.duration() < config_.splitStrideStepRatio * step;
 }
 
 // A valley-to-valley interval as found: merged with a held short one before
@@ -321,7 +365,9 @@ void StepPipeline::onValleyToValley(const Interval& iv) noexcept {
     onInterval(held);
   }
   if (config_.mergeShortIntervalRatio > 0.0 && config_.splitLongStepRatio > 0.0 && !firstInterval_ && !pending_ &&
-      previousStepS_ > 0.0 && iv.duration() < config_.mergeShortIntervalRatio * rhythmS()) {
+      previousStepS_ > 0.0 &&
+      (iv.duration() < config_.mergeShortIntervalRatio * rhythmS() ||
+       (config_.mergeStrideStepRatio > 0.0 && iv.duration() < config_.mergeStrideStepRatio * strideStepS()))) {
     short_ = iv;
     return;
   }
@@ -395,6 +441,7 @@ ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
   ringDev_[index_ & ringMask_] = std::abs(s.svmG - 1.0);
   ringVert_[index_ & ringMask_] = s.verticalAccelG;
   ringVx_[index_ & ringMask_] = vx_;
+  if (strideOn_) stride_.push(s.verticalAccelG);
 
   if (!hold && !s.isStatic) {
     if (!extrema_.active()) {

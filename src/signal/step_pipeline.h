@@ -31,6 +31,7 @@
 #include "signal/signal_config.h"
 #include "signal/static_detector.h"
 #include "signal/step_features.h"
+#include "signal/stride_autocorrelation.h"
 
 namespace stepfis::signal {
 
@@ -97,6 +98,9 @@ class StepPipeline {
   void onInterval(const Interval& iv) noexcept;
   void onValleyToValley(const Interval& iv) noexcept;
   [[nodiscard]] bool oneStepWith(const Interval& held, const Interval& next) const noexcept;
+  [[nodiscard]] bool shorterThanStrideSteps(const Interval& held, const Interval& next) const noexcept;
+  [[nodiscard]] double strideStepS() const noexcept;
+  [[nodiscard]] bool oneStrideStep(const Interval& iv) const noexcept;
   void releaseShort() noexcept;
   void flushPending() noexcept;
   void emitSplit(const Interval& iv, int pieces) noexcept;
@@ -114,6 +118,9 @@ class StepPipeline {
   AttitudeFilter attitude_;
   StaticDetector static_;
   ExtremumDetector extrema_;
+  // The stride rhythm (SignalConfig::mergeStrideStepRatio, splitStrideStepRatio).
+  StrideAutocorrelation stride_;
+  bool strideOn_ = false;
 
   // Per-sample |SVM - 1| and vertical acceleration for the features of the
   // step in progress; a power-of-two ring longer than the longest step.
