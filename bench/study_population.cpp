@@ -8,6 +8,7 @@
 //   study_population [--population development|held-out] [--people N] [--first K]
 //                    [--options recommended|default] [--workers W] [--no-three] [--csv FILE]
 //                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only]
+//                    [--steps-csv FILE]
 //   study_population --fit-prior OUT.json [--population development] [--people N] [--options ...]
 //
 // --start: the model every person's tuning starts from (and is pulled to);
@@ -24,9 +25,11 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "fis/evaluator.h"
 #include "fis/paper_model.h"
 #include "io/model_file.h"
 #include "pdr/run_pdr.h"
@@ -54,13 +57,17 @@ struct Settings {
   bool scales = false;      // fit the length and strength scales first
   bool scalesOnly = false;  // ... and nothing else
   std::vector<double> pullCandidates;  // the pull chosen by leave-one-walk-out among these
+  double anchor = -1.0;         // < 0: the options' own anchor weight
+  double smoothness = -1.0;     // < 0: the options' own smoothness weight
+  double strengthPower = -1.0;  // < 0: the options' own smoothness-grid spacing
+  std::string stepsCsv;  // every step of every walk: inputs, target, tuned estimates
 };
 
 [[noreturn]] void usage(const std::string& problem) {
   std::fprintf(stderr,
                "study_population: %s\nusage: study_population [--population development|held-out] [--people N] "
                "[--first K] [--options recommended|default] [--workers W] [--no-three] [--csv FILE] [--start MODEL] "
-               "[--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only] [--fit-prior OUT.json]\n",
+               "[--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only] [--steps-csv FILE] [--fit-prior OUT.json]\n",
                problem.c_str());
   std::exit(2);
 }
@@ -95,6 +102,14 @@ Settings parse(int argc, char** argv) {
       s.three = false;
     } else if (a == "--csv") {
       s.csv = value();
+    } else if (a == "--anchor") {
+      s.anchor = std::atof(value().c_str());
+    } else if (a == "--smoothness") {
+      s.smoothness = std::atof(value().c_str());
+    } else if (a == "--strength-power") {
+      s.strengthPower = std::atof(value().c_str());
+    } else if (a == "--steps-csv") {
+      s.stepsCsv = value();
     } else if (a == "--start") {
       s.start = value();
     } else if (a == "--fit-prior") {
@@ -173,6 +188,9 @@ tuning::TuneOptions optionsFor(const Settings& s) {
   tuning::TuneOptions options = s.recommended ? tuning::recommendedOptions() : tuning::TuneOptions{};
   options.workers = s.workers;
   if (s.pull >= 0.0) options.objective.pullWeight = s.pull;
+  if (s.strengthPower >= 0.0) options.objective.smoothnessStrengthPower = s.strengthPower;
+  if (s.anchor >= 0.0) options.objective.anchorWeight = s.anchor;
+  if (s.smoothness >= 0.0) options.objective.smoothnessWeight = s.smoothness;
   options.fitScales = s.scales;
   options.scalesOnly = s.scalesOnly;
   options.pullCandidates = s.pullCandidates;
@@ -221,10 +239,36 @@ struct PersonResult {
   double k = 0.0;
   double seconds = 0.0;
   double lengthScale = 1.0, strengthScale = 1.0, pull = 0.0;
+  std::string stepRows;  // --steps-csv lines
 };
 
+// CSV lines: every step of the walks with its inputs, target and the tuned
+// models' estimates (the three-walk model's column empty without it).
+std::string stepRows(const sim::Person& person, const std::vector<Walk>& walks, const fis::Engine& model,
+                     const fis::Engine* three, double k, const std::vector<tuning::TrialData>& threeTrials) {
+  fis::Evaluator eval(model);
+  std::optional<fis::Evaluator> eval3;
+  if (three) eval3.emplace(*three);
+  std::string out;
+  char buf[320];
+  for (const Walk& w : walks)
+    for (std::size_t i = 0; i < w.trial.steps.size(); ++i) {
+      const signal::StepFeatures& st = w.trial.steps[i];
+      const double target = i < w.trial.targetCm.size() ? w.trial.targetCm[i] : NAN;
+      const double in[2] = {st.frequencyHz, st.strengthG};
+      const double l3 = eval3 ? eval3->evaluate(in) : NAN;
+      const bool inThree = std::any_of(threeTrials.begin(), threeTrials.end(),
+                                       [&](const tuning::TrialData& t) { return t.name == w.trial.name; });
+      std::snprintf(buf, sizeof buf, "%s,%s,%d,%d,%zu,%zu,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f\n", person.id.c_str(),
+                    w.plan.name.c_str(), w.plan.marker ? 1 : 0, inThree ? 1 : 0, i, w.trial.steps.size(), st.frequencyHz, st.strengthG,
+                    st.weinbergFeature(), target, eval.evaluate(in), l3, k * st.weinbergFeature());
+      out += buf;
+    }
+  return out;
+}
+
 PersonResult study(const sim::Person& person, const Settings& s) {
-  PersonResult r{person, {}, {}, {}, 0.0, 0.0, 1.0, 1.0, 0.0};
+  PersonResult r{person, {}, {}, {}, 0.0, 0.0, 1.0, 1.0, 0.0, {}};
   const std::vector<Walk> markers = simulateWalks(sim::markerWalks(person));
   const std::vector<Walk> free = simulateWalks(sim::freeWalks(person));
   std::vector<tuning::TrialData> design;
@@ -241,9 +285,16 @@ PersonResult study(const sim::Person& person, const Settings& s) {
   r.pull = tuned.pullWeight;
   r.k = tuning::fitWeinberg(design).k;
   r.weinberg = freeErrors(free, pdr::StepLengthModel::weinberg(r.k, "Weinberg"));
+  const std::vector<tuning::TrialData> threeTrials = threeWalks(person, markers);
   if (s.three) {
-    const tuning::TuneResult three = tuning::tune(start, threeWalks(person, markers), options, quiet);
+    const tuning::TuneResult three = tuning::tune(start, threeTrials, options, quiet);
     r.fuzzyThree = freeErrors(free, pdr::StepLengthModel::fuzzy(three.model, "tuned on 3 walks"));
+    if (!s.stepsCsv.empty())
+      r.stepRows = stepRows(person, markers, tuned.model, &three.model, r.k, threeTrials) +
+                   stepRows(person, free, tuned.model, &three.model, r.k, threeTrials);
+  } else if (!s.stepsCsv.empty()) {
+    r.stepRows = stepRows(person, markers, tuned.model, nullptr, r.k, threeTrials) +
+                   stepRows(person, free, tuned.model, nullptr, r.k, threeTrials);
   }
   return r;
 }
@@ -314,6 +365,11 @@ int main(int argc, char** argv) {
     results.push_back(r);
   }
   summary(results, s);
+  if (!s.stepsCsv.empty()) {
+    std::ofstream steps(s.stepsCsv);
+    steps << "person,walk,marker,three,step,steps,frequency_hz,strength_g,weinberg_feature,target_cm,fuzzy_cm,fuzzy3_cm,weinberg_cm\n";
+    for (const PersonResult& r : results) steps << r.stepRows;
+  }
   if (!s.csv.empty()) {
     std::ofstream csv(s.csv);
     csv << "person,height_cm,sensor_height_cm,free_step_cm,cadence_hz,k,walk,fuzzy_pct,weinberg_pct,fuzzy3_pct\n";

@@ -43,8 +43,8 @@ constexpr const char* kTuneHelp =
     "                    [--report R.md|R.json|R.csv] [--algorithm NAME] [--max-evals N] [--max-time S]\n"
     "                    [--seed S] [--free frequency,strength,length] [--fixed-feet] [--min-width F]\n"
     "                    [--recommended] [--rules] [--monotone] [--huber DELTA] [--pull W]\n"
-    "                    [--transient-weight W] [--smoothness W] [--starts N] [--ensemble N]\n"
-    "                    [--workers N] [--fit-scales] [--scales-only] [--pull-cv W1,W2,...]\n"
+    "                    [--transient-weight W] [--smoothness W] [--strength-power P] [--anchor W]\n"
+    "                    [--starts N] [--ensemble N] [--workers N] [--fit-scales] [--scales-only] [--pull-cv W1,W2,...]\n"
     "                    [--no-cv]\n"
     "                    [--update-profile] [--quiet]\n"
     "\n"
@@ -82,7 +82,12 @@ constexpr const char* kTuneHelp =
     "                     step (gait initiation and termination) in the per-step loss (1)\n"
     "  --smoothness W     weight W of the surface's roughness: the mean squared second\n"
     "                     difference of the step length on a 12 x 12 grid over the steps'\n"
-    "                     frequencies and (log-spaced) strengths, cm^2 (0)\n"
+    "                     frequencies and strengths (spaced by --strength-power), cm^2 (0)\n"
+    "  --strength-power P  space the smoothness grid's strengths evenly in g^P (0: in\n"
+    "                     log g); a surface linear along the grid has no roughness (0)\n"
+    "  --anchor W         weight W of the surface's mean squared departure, on that grid,\n"
+    "                     from the subject's own bilinear model of step length in\n"
+    "                     frequency and g^P fitted on the same steps, cm^2 (0)\n"
     "  --starts N         multi-start: tune N times (the start, then N-1 random moves of\n"
     "                     it, seeded by --seed), keep the lowest objective (1)\n"
     "  --ensemble N       tune N members (the start, then N-1 random moves of it by up to\n"
@@ -199,7 +204,7 @@ void parseFree(const std::string& text, tuning::ParameterMapOptions& map) {
 int cmdTune(const std::vector<std::string>& argv) {
   const Args args(argv,
                   {"profile", "sensor-to-body", "trials", "model", "out", "report", "algorithm", "max-evals", "max-time", "seed", "free",
-                   "min-width", "huber", "pull", "transient-weight", "smoothness", "starts", "ensemble",
+                   "min-width", "huber", "pull", "transient-weight", "smoothness", "strength-power", "anchor", "starts", "ensemble",
                    "workers", "pull-cv"},
                   {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended", "fit-scales",
                    "scales-only"});
@@ -242,6 +247,8 @@ int cmdTune(const std::vector<std::string>& argv) {
   if (auto p = args.optionalNumber("pull")) options.objective.pullWeight = *p;
   if (auto w = args.optionalNumber("transient-weight")) options.objective.transientWeight = *w;
   if (auto m = args.optionalNumber("smoothness")) options.objective.smoothnessWeight = *m;
+  if (auto m = args.optionalNumber("strength-power")) options.objective.smoothnessStrengthPower = *m;
+  if (auto m = args.optionalNumber("anchor")) options.objective.anchorWeight = *m;
   if (auto n = args.optionalInteger("starts")) {
     options.starts = clampToInt(*n);
     if (options.starts > 1) options.ensemble = 1;  // replaces --recommended's ensemble (an explicit --ensemble is checked below)

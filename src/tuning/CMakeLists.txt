@@ -2,6 +2,7 @@
 # cross-validation and the Table-4 report.
 stepfis_add_library(stepfis_tuning SOURCES
   algorithms.cpp
+  anchor_surface.cpp
   cross_validation.cpp
   objective.cpp
   parallel_runs.cpp

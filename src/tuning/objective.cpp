@@ -1,5 +1,7 @@
 #include "tuning/objective.h"
 
+#include "tuning/anchor_surface.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -26,14 +28,14 @@ std::vector<std::pair<double, double>> Objective::gather(const std::vector<Trial
   std::vector<std::pair<double, double>> in;
   for (const TrialData& t : trials)
     for (const signal::StepFeatures& s : t.steps) in.emplace_back(s.frequencyHz, s.strengthG);
-  if (options.smoothnessWeight > 0.0) {
-    const auto grid = inputGrid(trials, options.smoothnessGrid);
+  if (options.smoothnessWeight > 0.0 || options.anchorWeight > 0.0) {
+    const auto grid = inputGrid(trials, options.smoothnessGrid, options.smoothnessStrengthPower);
     in.insert(in.end(), grid.begin(), grid.end());
   }
   return in;
 }
 
-std::vector<std::pair<double, double>> Objective::inputGrid(const std::vector<TrialData>& trials, int n) {
+std::vector<std::pair<double, double>> Objective::inputGrid(const std::vector<TrialData>& trials, int n, double strengthPower) {
   if (n < 3 || n > 200)  // checked before the grid is allocated
     throw TrainingDataError("the smoothness grid must have 3 to 200 points a side, got " + std::to_string(n));
   std::vector<double> f;
@@ -51,10 +53,15 @@ std::vector<std::pair<double, double>> Objective::inputGrid(const std::vector<Tr
   const double f0 = quantile(f, 0.02), f1 = quantile(f, 0.98);
   const double g1 = quantile(g, 0.98);
   const double g0 = std::max(quantile(g, 0.02), 1e-3 * g1);  // geometric spacing needs g0 > 0
+  const auto strengthAt = [&](double t) {  // t in [0, 1]
+    if (strengthPower <= 0.0) return g0 * std::pow(g1 / g0, t);
+    const double u0 = std::pow(g0, strengthPower), u1 = std::pow(g1, strengthPower);
+    return std::pow(u0 + (u1 - u0) * t, 1.0 / strengthPower);
+  };
   grid.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i)
-      grid.emplace_back(f0 + (f1 - f0) * i / (n - 1), g0 * std::pow(g1 / g0, static_cast<double>(j) / (n - 1)));
+      grid.emplace_back(f0 + (f1 - f0) * i / (n - 1), strengthAt(static_cast<double>(j) / (n - 1)));
   return grid;
 }
 
@@ -75,6 +82,25 @@ double Objective::roughness(std::span<const double> grid) const noexcept {
       sum += d * d;
     }
   return count > 0 ? sum / count : 0.0;
+}
+
+double Objective::anchorDeparture(std::span<const double> grid) const noexcept {
+  if (anchor_.empty() || grid.size() != anchor_.size()) return 0.0;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < grid.size(); ++i) sum += (grid[i] - anchor_[i]) * (grid[i] - anchor_[i]);
+  return sum / static_cast<double>(grid.size());
+}
+
+// The anchor surface on the steps with a per-step target, weighted as in J,
+// evaluated once at the grid points. Distance-only trials do not enter it.
+void Objective::fitAnchor(const std::vector<TrialData>& trials) {
+  std::vector<std::pair<double, double>> inputs;
+  for (const TrialData& t : trials)
+    for (const signal::StepFeatures& s : t.steps) inputs.emplace_back(s.frequencyHz, s.strengthG);
+  const auto anchor = fitAnchorSurface(inputs, target_, weight_, options_.smoothnessStrengthPower);
+  if (!anchor) return;
+  for (const auto& [f, g] : inputGrid(trials, options_.smoothnessGrid, options_.smoothnessStrengthPower))
+    anchor_.push_back(anchor->lengthCm(f, g));
 }
 
 Objective::Objective(const std::vector<TrialData>& trials, ObjectiveOptions options)
@@ -107,6 +133,9 @@ Objective::Objective(const std::vector<TrialData>& trials, ObjectiveOptions opti
   }
   if (terms_ == 0.0)
     throw TrainingDataError("no trial has a step-length or distance reference to tune against (or every step with one has weight 0)");
+  if (!(options_.anchorWeight >= 0.0 && std::isfinite(options_.anchorWeight)))
+    throw TrainingDataError("the anchor weight must be >= 0, got " + std::to_string(options_.anchorWeight));
+  if (options_.anchorWeight > 0.0) fitAnchor(trials);
 }
 
 double Objective::dataLoss(const fis::Engine& candidate) {
@@ -122,8 +151,10 @@ double Objective::dataLoss(const fis::Engine& candidate) {
     const auto n = static_cast<double>(d.end - d.begin);
     sum += n * robustLoss((total - d.referenceCm) / n, options_.huberDeltaCm);
   }
-  const double smooth = options_.smoothnessWeight > 0.0 ? options_.smoothnessWeight * roughness(all.subspan(stepCount_)) : 0.0;
-  return sum / terms_ + smooth;
+  const std::span<const double> grid = all.subspan(stepCount_);
+  const double smooth = options_.smoothnessWeight > 0.0 ? options_.smoothnessWeight * roughness(grid) : 0.0;
+  const double anchored = options_.anchorWeight > 0.0 ? options_.anchorWeight * anchorDeparture(grid) : 0.0;
+  return sum / terms_ + smooth + anchored;
 }
 
 double Objective::pull(std::span<const double> x, std::span<const double> x0, std::span<const double> lower,

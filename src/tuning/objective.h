@@ -52,6 +52,16 @@ struct ObjectiveOptions {
   // surface comes out ~4 cm high, docs/tuning.md).
   double smoothnessWeight = 0.0;
   int smoothnessGrid = 12;
+  // How the smoothness grid spaces strength: 0 geometrically (evenly in
+  // log g), p > 0 evenly in g^p. A surface linear along each grid axis has no
+  // roughness, so this picks the shape the surface takes between the design
+  // lengths, where no step holds it (docs/tuning.md, "Between the design lengths").
+  double smoothnessStrengthPower = 0.0;
+  // Pull of the surface towards the subject's anchor surface (tuning/
+  // anchor_surface.h, fitted on the same steps and weights, its strength
+  // transformed as the grid's): anchorWeight * the mean over the smoothness
+  // grid of the squared difference (cm^2 per cm^2; 0: off).
+  double anchorWeight = 0.0;
 };
 
 // rho(r): r^2, or Huber's with the given delta (2*delta*|r| - delta^2 beyond it).
@@ -72,7 +82,7 @@ class Objective {
   [[nodiscard]] std::size_t stepCount() const noexcept { return stepCount_; }
 
   // The (frequency, strength) points J evaluates the model at: every step of
-  // the trials, then, with smoothnessWeight > 0, inputGrid(trials, smoothnessGrid).
+  // the trials, then, with smoothnessWeight or anchorWeight > 0, the smoothness grid.
   [[nodiscard]] static std::vector<std::pair<double, double>> gather(const std::vector<TrialData>& trials,
                                                                      const ObjectiveOptions& options);
   // An n x n grid over the inputs of the steps with a target (or of
@@ -80,7 +90,9 @@ class Objective {
   // from its 2nd to its 98th percentile; row-major, frequency fastest. Empty
   // with fewer than 2 such steps. Throws TrainingDataError unless 3 <= n <= 200.
   // The smoothness term's grid, and the ensemble's fit (TuneOptions::ensemble).
-  [[nodiscard]] static std::vector<std::pair<double, double>> inputGrid(const std::vector<TrialData>& trials, int n);
+  // strengthPower > 0: strength evenly in g^strengthPower instead.
+  [[nodiscard]] static std::vector<std::pair<double, double>> inputGrid(const std::vector<TrialData>& trials, int n,
+                                                                        double strengthPower = 0.0);
 
  private:
   struct DistanceTrial {
@@ -89,12 +101,15 @@ class Objective {
     double referenceCm;
   };
   [[nodiscard]] double roughness(std::span<const double> grid) const noexcept;
+  [[nodiscard]] double anchorDeparture(std::span<const double> grid) const noexcept;
+  void fitAnchor(const std::vector<TrialData>& trials);
 
   ObjectiveOptions options_;
   StepPredictor predictor_;
   std::vector<double> target_;  // per step (all trials, concatenated); NaN: none
   std::vector<double> weight_;  // per step: 1, or transientWeight for initiation / termination steps
   std::vector<DistanceTrial> distanceTrials_;
+  std::vector<double> anchor_;  // the anchor surface at the grid points; empty: no anchor term
   std::size_t stepCount_ = 0;
   double terms_ = 0.0;
   long evaluations_ = 0;

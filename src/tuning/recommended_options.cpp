@@ -44,6 +44,8 @@ std::optional<std::string> valueText(const TuneOptions& o, TuneOptionField field
     case F::Pull: return number(o.objective.pullWeight);
     case F::TransientWeight: return number(o.objective.transientWeight);
     case F::Smoothness: return number(o.objective.smoothnessWeight);
+    case F::StrengthSpacing: return number(o.objective.smoothnessStrengthPower);
+    case F::Anchor: return number(o.objective.anchorWeight);
     case F::SearchRules: return o.searchRules ? std::optional<std::string>("") : std::nullopt;
     case F::Monotone: return o.monotone ? std::optional<std::string>("") : std::nullopt;
     case F::Rounds: return std::to_string(o.rounds);
@@ -69,7 +71,7 @@ std::optional<std::string> valueText(const TuneOptions& o, TuneOptionField field
 std::vector<OptionSetting> recommendedSettings() {
   using F = TuneOptionField;
   // The order a reader meets them in: the rule search, then the objective, then the runs.
-  constexpr F kOrder[] = {F::SearchRules, F::Monotone, F::HuberDelta, F::Pull,      F::Smoothness, F::TransientWeight,
+  constexpr F kOrder[] = {F::SearchRules, F::Monotone, F::HuberDelta, F::Pull,      F::Smoothness, F::StrengthSpacing, F::Anchor, F::TransientWeight,
                           F::Ensemble,    F::Starts,   F::Algorithm,  F::MinWidth,  F::MaxEvaluations, F::MaxTime,
                           F::Seed,        F::Rounds,   F::StartSpread, F::MemberSpread, F::DistillGrid};
   const TuneOptions defaults;

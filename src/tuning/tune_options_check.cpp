@@ -54,6 +54,8 @@ Problem checkFields(const TuneOptions& o, const TuneOptionNamer& name) {
   if (auto p = checkNumber(o.objective.pullWeight, kPullLimits, F::Pull, name)) return p;
   if (auto p = checkNumber(o.objective.transientWeight, kTransientWeightLimits, F::TransientWeight, name)) return p;
   if (auto p = checkNumber(o.objective.smoothnessWeight, kSmoothnessLimits, F::Smoothness, name)) return p;
+  if (auto p = checkNumber(o.objective.smoothnessStrengthPower, kStrengthSpacingLimits, F::StrengthSpacing, name)) return p;
+  if (auto p = checkNumber(o.objective.anchorWeight, kAnchorLimits, F::Anchor, name)) return p;
   if (auto p = checkInteger(o.rounds, kRoundsLimits, F::Rounds, name)) return p;
   if (auto p = checkInteger(o.starts, kStartsLimits, F::Starts, name)) return p;
   if (auto p = checkNumber(o.startSpread, kSpreadLimits, F::StartSpread, name)) return p;
@@ -93,6 +95,8 @@ std::string tuneOptionName(TuneOptionField field) {
     case TuneOptionField::Pull: return "pull";
     case TuneOptionField::TransientWeight: return "transient-step weight";
     case TuneOptionField::Smoothness: return "smoothness";
+    case TuneOptionField::StrengthSpacing: return "strength spacing power";
+    case TuneOptionField::Anchor: return "anchor weight";
     case TuneOptionField::SearchRules: return "rule search";
     case TuneOptionField::Monotone: return "monotone";
     case TuneOptionField::Rounds: return "rule-search rounds";
@@ -119,6 +123,8 @@ std::string cliOptionName(TuneOptionField field) {
     case TuneOptionField::Pull: return "--pull";
     case TuneOptionField::TransientWeight: return "--transient-weight";
     case TuneOptionField::Smoothness: return "--smoothness";
+    case TuneOptionField::StrengthSpacing: return "--strength-power";
+    case TuneOptionField::Anchor: return "--anchor";
     case TuneOptionField::SearchRules: return "--rules";
     case TuneOptionField::Monotone: return "--monotone";
     case TuneOptionField::Starts: return "--starts";

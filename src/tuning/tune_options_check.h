@@ -25,6 +25,8 @@ enum class TuneOptionField {
   Pull,
   TransientWeight,
   Smoothness,
+  StrengthSpacing,
+  Anchor,
   SearchRules,
   Monotone,
   Rounds,
@@ -61,6 +63,8 @@ inline constexpr NumberLimits kHuberDeltaLimitsCm{0.0, 1000.0, false, true};  //
 inline constexpr NumberLimits kPullLimits{0.0, 1e6};
 inline constexpr NumberLimits kTransientWeightLimits{0.0, 1.0};
 inline constexpr NumberLimits kSmoothnessLimits{0.0, 1e6};
+inline constexpr NumberLimits kStrengthSpacingLimits{0.0, 1.0};  // 0: geometric
+inline constexpr NumberLimits kAnchorLimits{0.0, 1e6};
 inline constexpr IntegerLimits kRoundsLimits{1, 1000};
 inline constexpr IntegerLimits kStartsLimits{1, 1000};
 inline constexpr NumberLimits kSpreadLimits{0.0, 1.0};  // startSpread and memberSpread

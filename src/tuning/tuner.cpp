@@ -395,6 +395,7 @@ std::vector<double> pullScores(const fis::Engine& start, const std::vector<Trial
     const TuneResult tuned = tune(start, train, fold, shares.slot(job, "pull CV: "));
     ObjectiveOptions judge = options.objective;
     judge.smoothnessWeight = 0.0;
+    judge.anchorWeight = 0.0;
     judge.threads = 1;
     Objective left({trials[static_cast<std::size_t>(out)]}, judge);
     loss[static_cast<std::size_t>(job)] = left.dataLoss(tuned.model);

@@ -70,6 +70,8 @@ QString TuningPanel::fieldLabel(tuning::TuneOptionField field) {
     case F::Pull: return tr("pull to start (cm²)");
     case F::TransientWeight: return tr("transient-step weight");
     case F::Smoothness: return tr("surface smoothness");
+    case F::StrengthSpacing: return tr("strength spacing power");
+    case F::Anchor: return tr("anchor to own simple model (cm²)");
     case F::SearchRules: return tr("search the rule consequents too");
     case F::Monotone: return tr("rule search keeps the table monotone");
     case F::Starts: return tr("starts");
