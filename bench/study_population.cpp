@@ -58,6 +58,7 @@ struct Settings {
   bool scalesOnly = false;  // ... and nothing else
   std::vector<double> pullCandidates;  // the pull chosen by leave-one-walk-out among these
   double anchor = -1.0;         // < 0: the options' own anchor weight
+  double anchorReach = -1.0;    // < 0: the options' own
   double smoothness = -1.0;     // < 0: the options' own smoothness weight
   double strengthPower = -1.0;  // < 0: the options' own smoothness-grid spacing
   std::string stepsCsv;  // every step of every walk: inputs, target, tuned estimates
@@ -102,6 +103,8 @@ Settings parse(int argc, char** argv) {
       s.three = false;
     } else if (a == "--csv") {
       s.csv = value();
+    } else if (a == "--anchor-reach") {
+      s.anchorReach = std::atof(value().c_str());
     } else if (a == "--anchor") {
       s.anchor = std::atof(value().c_str());
     } else if (a == "--smoothness") {
@@ -190,6 +193,7 @@ tuning::TuneOptions optionsFor(const Settings& s) {
   if (s.pull >= 0.0) options.objective.pullWeight = s.pull;
   if (s.strengthPower >= 0.0) options.objective.smoothnessStrengthPower = s.strengthPower;
   if (s.anchor >= 0.0) options.objective.anchorWeight = s.anchor;
+  if (s.anchorReach > 0.0) options.objective.anchorReachCells = s.anchorReach;
   if (s.smoothness >= 0.0) options.objective.smoothnessWeight = s.smoothness;
   options.fitScales = s.scales;
   options.scalesOnly = s.scalesOnly;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace stepfis::tuning {
 
@@ -87,20 +88,43 @@ double Objective::roughness(std::span<const double> grid) const noexcept {
 double Objective::anchorDeparture(std::span<const double> grid) const noexcept {
   if (anchor_.empty() || grid.size() != anchor_.size()) return 0.0;
   double sum = 0.0;
-  for (std::size_t i = 0; i < grid.size(); ++i) sum += (grid[i] - anchor_[i]) * (grid[i] - anchor_[i]);
+  for (std::size_t i = 0; i < grid.size(); ++i) sum += anchorShare_[i] * (grid[i] - anchor_[i]) * (grid[i] - anchor_[i]);
   return sum / static_cast<double>(grid.size());
 }
 
-// The anchor surface on the steps with a per-step target, weighted as in J,
-// evaluated once at the grid points. Distance-only trials do not enter it.
+// The anchor surface (tuning/anchor_surface.h) on the steps with a per-step
+// target, weighted as in J, and its values at the grid points. Each grid
+// point's share of the anchor term grows with its distance d (in grid cells)
+// from the nearest such step, 1 - exp(-(d / anchorReachCells)^2): where steps
+// hold the surface the data decide, in the gaps between them the anchor does.
 void Objective::fitAnchor(const std::vector<TrialData>& trials) {
-  std::vector<std::pair<double, double>> inputs;
-  for (const TrialData& t : trials)
-    for (const signal::StepFeatures& s : t.steps) inputs.emplace_back(s.frequencyHz, s.strengthG);
-  const auto anchor = fitAnchorSurface(inputs, target_, weight_, options_.smoothnessStrengthPower);
-  if (!anchor) return;
-  for (const auto& [f, g] : inputGrid(trials, options_.smoothnessGrid, options_.smoothnessStrengthPower))
+  std::vector<AnchorPoint> points;
+  std::size_t at = 0;
+  for (std::size_t k = 0; k < trials.size(); ++k)
+    for (const signal::StepFeatures& s : trials[k].steps) {
+      points.push_back({s.frequencyHz, s.strengthG, target_[at], weight_[at], static_cast<int>(k)});
+      ++at;
+    }
+  const auto anchor = fitAnchorSurface(points);
+  const int n = options_.smoothnessGrid;
+  const auto grid = inputGrid(trials, n, options_.smoothnessStrengthPower);
+  if (!anchor || grid.empty()) return;
+  const double power = options_.smoothnessStrengthPower;
+  const auto axis = [power](double g) { return power > 0.0 ? std::pow(g, power) : std::log(g); };
+  const double f0 = grid.front().first, f1 = grid[static_cast<std::size_t>(n - 1)].first;
+  const double u0 = axis(grid.front().second), u1 = axis(grid.back().second);
+  const double cellF = (f1 - f0) / (n - 1), cellU = (u1 - u0) / (n - 1);
+  for (const auto& [f, g] : grid) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const AnchorPoint& p : points) {
+      if (!std::isfinite(p.targetCm) || !(p.weight > 0.0) || !(p.strengthG > 0.0)) continue;
+      const double di = cellF > 0.0 ? (p.frequencyHz - f) / cellF : 0.0;
+      const double dj = cellU > 0.0 ? (axis(p.strengthG) - axis(g)) / cellU : 0.0;
+      nearest = std::min(nearest, di * di + dj * dj);
+    }
     anchor_.push_back(anchor->lengthCm(f, g));
+    anchorShare_.push_back(1.0 - std::exp(-nearest / (options_.anchorReachCells * options_.anchorReachCells)));
+  }
 }
 
 Objective::Objective(const std::vector<TrialData>& trials, ObjectiveOptions options)

@@ -58,10 +58,14 @@ struct ObjectiveOptions {
   // lengths, where no step holds it (docs/tuning.md, "Between the design lengths").
   double smoothnessStrengthPower = 0.0;
   // Pull of the surface towards the subject's anchor surface (tuning/
-  // anchor_surface.h, fitted on the same steps and weights, its strength
-  // transformed as the grid's): anchorWeight * the mean over the smoothness
-  // grid of the squared difference (cm^2 per cm^2; 0: off).
+  // anchor_surface.h, fitted on the same steps and weights): anchorWeight *
+  // the mean over the smoothness grid of the squared difference, each grid
+  // point weighted by 1 - exp(-(d / anchorReachCells)^2), d its distance in
+  // grid cells from the nearest step with a target: the anchor holds the
+  // surface in the gaps between the walks, not where steps do (cm^2 per cm^2;
+  // 0: off).
   double anchorWeight = 0.0;
+  double anchorReachCells = 1.0;
 };
 
 // rho(r): r^2, or Huber's with the given delta (2*delta*|r| - delta^2 beyond it).
@@ -109,7 +113,8 @@ class Objective {
   std::vector<double> target_;  // per step (all trials, concatenated); NaN: none
   std::vector<double> weight_;  // per step: 1, or transientWeight for initiation / termination steps
   std::vector<DistanceTrial> distanceTrials_;
-  std::vector<double> anchor_;  // the anchor surface at the grid points; empty: no anchor term
+  std::vector<double> anchor_;       // the anchor surface at the grid points; empty: no anchor term
+  std::vector<double> anchorShare_;  // per grid point: how far it is from the steps, 0..1
   std::size_t stepCount_ = 0;
   double terms_ = 0.0;
   long evaluations_ = 0;
