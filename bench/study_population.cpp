@@ -165,6 +165,17 @@ std::vector<double> freeErrors(const std::vector<Walk>& free, const pdr::StepLen
   return out;
 }
 
+// The free walks' errors with the anchor surface fitted on `trials` as the
+// step-length model (empty when it cannot be fitted).
+std::vector<double> anchorErrors(const std::vector<Walk>& free, const std::vector<tuning::TrialData>& trials,
+                                 const tuning::TuneOptions& options) {
+  const auto anchor = tuning::subjectAnchor(trials, options.objective);
+  if (!anchor) return {};
+  return freeErrors(free, pdr::StepLengthModel::custom(
+                              [a = *anchor](const signal::StepFeatures& s) { return a.lengthCm(s.frequencyHz, s.strengthG); },
+                              "anchor surface"));
+}
+
 double meanAbs(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += std::abs(x);
@@ -240,6 +251,7 @@ int fitPrior(const Settings& s) {
 struct PersonResult {
   sim::Person person;
   std::vector<double> fuzzy, weinberg, fuzzyThree;  // per free walk, signed %
+  std::vector<double> anchor, anchorThree;  // the subject's anchor surface (tuning/anchor_surface.h) alone
   double k = 0.0;
   double seconds = 0.0;
   double lengthScale = 1.0, strengthScale = 1.0, pull = 0.0;
@@ -272,7 +284,7 @@ std::string stepRows(const sim::Person& person, const std::vector<Walk>& walks, 
 }
 
 PersonResult study(const sim::Person& person, const Settings& s) {
-  PersonResult r{person, {}, {}, {}, 0.0, 0.0, 1.0, 1.0, 0.0, {}};
+  PersonResult r{person, {}, {}, {}, {}, {}, 0.0, 0.0, 1.0, 1.0, 0.0, {}};
   const std::vector<Walk> markers = simulateWalks(sim::markerWalks(person));
   const std::vector<Walk> free = simulateWalks(sim::freeWalks(person));
   std::vector<tuning::TrialData> design;
@@ -289,10 +301,12 @@ PersonResult study(const sim::Person& person, const Settings& s) {
   r.pull = tuned.pullWeight;
   r.k = tuning::fitWeinberg(design).k;
   r.weinberg = freeErrors(free, pdr::StepLengthModel::weinberg(r.k, "Weinberg"));
+  r.anchor = anchorErrors(free, design, options);
   const std::vector<tuning::TrialData> threeTrials = threeWalks(person, markers);
   if (s.three) {
     const tuning::TuneResult three = tuning::tune(start, threeTrials, options, quiet);
     r.fuzzyThree = freeErrors(free, pdr::StepLengthModel::fuzzy(three.model, "tuned on 3 walks"));
+    r.anchorThree = anchorErrors(free, threeTrials, options);
     if (!s.stepsCsv.empty())
       r.stepRows = stepRows(person, markers, tuned.model, &three.model, r.k, threeTrials) +
                    stepRows(person, free, tuned.model, &three.model, r.k, threeTrials);
@@ -315,13 +329,17 @@ std::string list(const std::vector<double>& v) {
 
 void summary(const std::vector<PersonResult>& results, const Settings& s) {
   const auto n = static_cast<double>(results.size());
-  double fl = 0, w = 0, three = 0, secs = 0;
-  int flIn = 0, wIn = 0, threeIn = 0, ahead = 0;
+  double fl = 0, w = 0, three = 0, secs = 0, an = 0, anThree = 0;
+  int flIn = 0, wIn = 0, threeIn = 0, ahead = 0, anIn = 0, anThreeIn = 0;
   for (const PersonResult& r : results) {
     fl += meanAbs(r.fuzzy);
     w += meanAbs(r.weinberg);
     secs += r.seconds;
     flIn += meanAbs(r.fuzzy) <= 1.4;
+    an += meanAbs(r.anchor);
+    anIn += meanAbs(r.anchor) <= 1.4;
+    anThree += meanAbs(r.anchorThree);
+    anThreeIn += meanAbs(r.anchorThree) <= 2.0;
     wIn += meanAbs(r.weinberg) <= 1.4;
     ahead += meanAbs(r.fuzzy) < meanAbs(r.weinberg);
     if (s.three) {
@@ -340,6 +358,11 @@ void summary(const std::vector<PersonResult>& results, const Settings& s) {
   if (s.three)
     std::printf("- fuzzy (3 marker walks): mean %.2f %%, <= 2 %% for %d / %zu (%.0f %%)\n", three / n, threeIn, results.size(),
                 100.0 * threeIn / n);
+  std::printf("- the anchor surface alone (11 marker walks): mean %.2f %%, <= 1.4 %% for %d / %zu\n", an / n, anIn,
+              results.size());
+  if (s.three)
+    std::printf("- the anchor surface alone (3 marker walks): mean %.2f %%, <= 2 %% for %d / %zu\n", anThree / n, anThreeIn,
+                results.size());
   std::printf("- tuning time (11 walks) mean %.2f s\n", secs / n);
 }
 
@@ -350,7 +373,8 @@ int main(int argc, char** argv) {
   if (!s.fitPrior.empty()) return fitPrior(s);
   std::vector<PersonResult> results;
   std::printf("| person | height cm | sensor height cm | free step cm | cadence Hz | K | fuzzy free err %% | Weinberg %% | "
-              "fuzzy 3-walk %% | scales s / c | pull | tune s |\n|---|---:|---:|---:|---:|---:|---|---|---|---|---:|---:|\n");
+              "fuzzy 3-walk %% | anchor %% | anchor 3-walk %% | scales s / c | pull | tune s |\n"
+              "|---|---:|---:|---:|---:|---:|---|---|---|---|---|---|---:|---:|\n");
   for (int i = s.first; i < s.first + s.people; ++i) {
     const sim::Person person = sim::drawPerson(s.population, i);
     PersonResult r;
@@ -359,11 +383,12 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {  // counted as a failure, the study goes on
       std::printf("| %s | failed: %s |\n", person.id.c_str(), e.what());
       r.person = person;
-      r.fuzzy = r.weinberg = r.fuzzyThree = {std::numeric_limits<double>::infinity()};
+      r.fuzzy = r.weinberg = r.fuzzyThree = r.anchor = r.anchorThree = {std::numeric_limits<double>::infinity()};
     }
-    std::printf("| %s | %.1f | %.1f | %.1f | %.2f | %.2f | %s | %s | %s | %.3f / %.3f | %.3g | %.2f |\n", person.id.c_str(),
-                person.body.heightCm, 100.0 * person.body.legM(), 100.0 * person.freeStepLengthM, person.freeCadenceHz, r.k,
-                list(r.fuzzy).c_str(), list(r.weinberg).c_str(), list(r.fuzzyThree).c_str(), r.lengthScale, r.strengthScale,
+    std::printf("| %s | %.1f | %.1f | %.1f | %.2f | %.2f | %s | %s | %s | %s | %s | %.3f / %.3f | %.3g | %.2f |\n",
+                person.id.c_str(), person.body.heightCm, 100.0 * person.body.legM(), 100.0 * person.freeStepLengthM,
+                person.freeCadenceHz, r.k, list(r.fuzzy).c_str(), list(r.weinberg).c_str(), list(r.fuzzyThree).c_str(),
+                list(r.anchor).c_str(), list(r.anchorThree).c_str(), r.lengthScale, r.strengthScale,
                 r.pull, r.seconds);
     std::fflush(stdout);
     results.push_back(r);

@@ -92,19 +92,34 @@ double Objective::anchorDeparture(std::span<const double> grid) const noexcept {
   return sum / static_cast<double>(grid.size());
 }
 
-// The anchor surface (tuning/anchor_surface.h) on the steps with a per-step
-// target, weighted as in J, and its values at the grid points. Each grid
-// point's share of the anchor term grows with its distance d (in grid cells)
-// from the nearest such step, 1 - exp(-(d / anchorReachCells)^2): where steps
-// hold the surface the data decide, in the gaps between them the anchor does.
-void Objective::fitAnchor(const std::vector<TrialData>& trials) {
+double stepWeight(std::size_t i, std::size_t n, const ObjectiveOptions& options) noexcept {
+  const bool transient = i < static_cast<std::size_t>(options.initiationSteps) ||
+                         i + static_cast<std::size_t>(options.terminationSteps) >= n;
+  return transient ? options.transientWeight : 1.0;
+}
+
+std::vector<AnchorPoint> anchorPoints(const std::vector<TrialData>& trials, const ObjectiveOptions& options) {
   std::vector<AnchorPoint> points;
-  std::size_t at = 0;
-  for (std::size_t k = 0; k < trials.size(); ++k)
-    for (const signal::StepFeatures& s : trials[k].steps) {
-      points.push_back({s.frequencyHz, s.strengthG, target_[at], weight_[at], static_cast<int>(k)});
-      ++at;
-    }
+  for (std::size_t k = 0; k < trials.size(); ++k) {
+    const TrialData& t = trials[k];
+    const std::size_t n = std::min(t.targetCm.size(), t.steps.size());
+    for (std::size_t i = 0; i < n; ++i)
+      points.push_back({t.steps[i].frequencyHz, t.steps[i].strengthG, t.targetCm[i], stepWeight(i, t.targetCm.size(), options),
+                        static_cast<int>(k)});
+  }
+  return points;
+}
+
+std::optional<AnchorSurface> subjectAnchor(const std::vector<TrialData>& trials, const ObjectiveOptions& options) {
+  return fitAnchorSurface(anchorPoints(trials, options));
+}
+
+// The anchor surface's values at the grid points. Each grid point's share of
+// the anchor term grows with its distance d (in grid cells) from the nearest
+// step with a target, 1 - exp(-(d / anchorReachCells)^2): where steps hold
+// the surface the data decide, in the gaps between them the anchor does.
+void Objective::fitAnchor(const std::vector<TrialData>& trials) {
+  const std::vector<AnchorPoint> points = anchorPoints(trials, options_);
   const auto anchor = fitAnchorSurface(points);
   const int n = options_.smoothnessGrid;
   const auto grid = inputGrid(trials, n, options_.smoothnessStrengthPower);
@@ -142,9 +157,7 @@ Objective::Objective(const std::vector<TrialData>& trials, ObjectiveOptions opti
   for (const TrialData& t : trials) {
     const auto n = t.targetCm.size();
     for (std::size_t i = 0; i < n; ++i) {
-      const bool transient = i < static_cast<std::size_t>(options_.initiationSteps) ||
-                             i + static_cast<std::size_t>(options_.terminationSteps) >= n;
-      const double w = transient ? options_.transientWeight : 1.0;
+      const double w = stepWeight(i, n, options_);
       target_.push_back(t.targetCm[i]);
       weight_.push_back(w);
       if (!std::isnan(t.targetCm[i])) terms_ += w;

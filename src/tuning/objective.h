@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "fis/engine.h"
+#include "tuning/anchor_surface.h"
 #include "tuning/step_predictor.h"
 #include "tuning/trial_data.h"
 
@@ -67,6 +68,15 @@ struct ObjectiveOptions {
   double anchorWeight = 0.0;
   double anchorReachCells = 1.0;
 };
+
+// A step's weight in J: 1, or transientWeight for the first initiationSteps
+// and the last terminationSteps of a trial's n targets.
+[[nodiscard]] double stepWeight(std::size_t i, std::size_t n, const ObjectiveOptions& options) noexcept;
+
+// The steps with their targets and weights as J sees them, for the anchor
+// surface; and the subject's anchor surface fitted on them.
+[[nodiscard]] std::vector<AnchorPoint> anchorPoints(const std::vector<TrialData>& trials, const ObjectiveOptions& options);
+[[nodiscard]] std::optional<AnchorSurface> subjectAnchor(const std::vector<TrialData>& trials, const ObjectiveOptions& options);
 
 // rho(r): r^2, or Huber's with the given delta (2*delta*|r| - delta^2 beyond it).
 [[nodiscard]] double robustLoss(double residual, const std::optional<double>& huberDelta) noexcept;
