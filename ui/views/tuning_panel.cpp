@@ -70,8 +70,6 @@ QString TuningPanel::fieldLabel(tuning::TuneOptionField field) {
     case F::Pull: return tr("pull to start (cm²)");
     case F::TransientWeight: return tr("transient-step weight");
     case F::Smoothness: return tr("surface smoothness");
-    case F::StrengthSpacing: return tr("strength spacing power");
-    case F::Anchor: return tr("anchor to own simple model (cm²)");
     case F::SearchRules: return tr("search the rule consequents too");
     case F::Monotone: return tr("rule search keeps the table monotone");
     case F::Starts: return tr("starts");
@@ -82,7 +80,9 @@ QString TuningPanel::fieldLabel(tuning::TuneOptionField field) {
     case F::DistillGrid:
     case F::Workers:
     case F::ScalesOnly:
-    case F::PullCandidates: break;  // not on the panel
+    case F::PullCandidates:
+    case F::StrengthSpacing:
+    case F::Anchor: break;  // not on the panel
   }
   return qstring(tuning::tuneOptionName(field));
 }
