@@ -50,6 +50,21 @@ TEST(TuneOptionsCheck, EachLimitIsInclusiveOrExclusiveAsDeclared) {
   EXPECT_EQ(validateTuneOptions(o), std::nullopt);
 }
 
+TEST(TuneOptionsCheck, StrengthSpacingAndAnchorHaveTheirRanges) {
+  TuneOptions o;
+  o.objective.smoothnessStrengthPower = kStrengthSpacingLimits.max;
+  o.objective.anchorWeight = kAnchorLimits.max;
+  EXPECT_EQ(validateTuneOptions(o), std::nullopt);
+  o.objective.smoothnessStrengthPower = 1.5;
+  EXPECT_EQ(problemText(o), "--strength-power must be a number in [0, 1]");
+  o.objective.smoothnessStrengthPower = 0.33;
+  o.objective.anchorWeight = -1.0;
+  const auto p = validateTuneOptions(o);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->field, TuneOptionField::Anchor);
+  EXPECT_TRUE(contains(p->message, "--anchor")) << p->message;
+}
+
 TEST(TuneOptionsCheck, NonFiniteNumbersAreRefused) {
   TuneOptions o;
   o.objective.pullWeight = std::numeric_limits<double>::quiet_NaN();
