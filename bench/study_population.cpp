@@ -8,9 +8,15 @@
 //   study_population [--population development|held-out] [--people N] [--first K]
 //                    [--options recommended|default] [--workers W] [--no-three] [--csv FILE]
 //                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only]
+//                    [--smoothness W] [--strength-power P] [--anchor W] [--anchor-reach CELLS]
 //                    [--steps-csv FILE]
 //   study_population --fit-prior OUT.json [--population development] [--people N] [--options ...]
 //
+// --smoothness, --strength-power, --anchor, --anchor-reach: those objective
+// options instead of the recommended ones. --steps-csv: every step of every
+// walk (inputs, covered true length, the tuned estimates) for analysis.
+// The "anchor" columns: the subject's anchor surface alone (tuning::subjectAnchor)
+// as the step-length model.
 // --start: the model every person's tuning starts from (and is pulled to);
 // default the paper-structure model. --fit-prior: one model tuned on all the
 // walks (marker and free) of the population's people together, written to OUT.
@@ -68,7 +74,8 @@ struct Settings {
   std::fprintf(stderr,
                "study_population: %s\nusage: study_population [--population development|held-out] [--people N] "
                "[--first K] [--options recommended|default] [--workers W] [--no-three] [--csv FILE] [--start MODEL] "
-               "[--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only] [--steps-csv FILE] [--fit-prior OUT.json]\n",
+               "[--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
+               "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--fit-prior OUT.json]\n",
                problem.c_str());
   std::exit(2);
 }
