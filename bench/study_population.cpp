@@ -8,8 +8,15 @@
 //   study_population [--population development|held-out] [--people N] [--first K]
 //                    [--options recommended|default] [--workers W] [--no-three] [--csv FILE]
 //                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only]
+//                    [--smoothness W] [--strength-power P] [--anchor W] [--anchor-reach CELLS]
+//                    [--steps-csv FILE]
 //   study_population --fit-prior OUT.json [--population development] [--people N] [--options ...]
 //
+// --smoothness, --strength-power, --anchor, --anchor-reach: those objective
+// options instead of the recommended ones. --steps-csv: every step of every
+// walk (inputs, covered true length, the tuned estimates) for analysis.
+// The "anchor" columns: the subject's anchor surface alone (tuning::subjectAnchor)
+// as the step-length model.
 // --start: the model every person's tuning starts from (and is pulled to);
 // default the paper-structure model. --fit-prior: one model tuned on all the
 // walks (marker and free) of the population's people together, written to OUT.
@@ -24,9 +31,11 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "fis/evaluator.h"
 #include "fis/paper_model.h"
 #include "io/model_file.h"
 #include "pdr/run_pdr.h"
@@ -54,13 +63,19 @@ struct Settings {
   bool scales = false;      // fit the length and strength scales first
   bool scalesOnly = false;  // ... and nothing else
   std::vector<double> pullCandidates;  // the pull chosen by leave-one-walk-out among these
+  double anchor = -1.0;         // < 0: the options' own anchor weight
+  double anchorReach = -1.0;    // < 0: the options' own
+  double smoothness = -1.0;     // < 0: the options' own smoothness weight
+  double strengthPower = -1.0;  // < 0: the options' own smoothness-grid spacing
+  std::string stepsCsv;  // every step of every walk: inputs, target, tuned estimates
 };
 
 [[noreturn]] void usage(const std::string& problem) {
   std::fprintf(stderr,
                "study_population: %s\nusage: study_population [--population development|held-out] [--people N] "
                "[--first K] [--options recommended|default] [--workers W] [--no-three] [--csv FILE] [--start MODEL] "
-               "[--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only] [--fit-prior OUT.json]\n",
+               "[--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
+               "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--fit-prior OUT.json]\n",
                problem.c_str());
   std::exit(2);
 }
@@ -95,6 +110,16 @@ Settings parse(int argc, char** argv) {
       s.three = false;
     } else if (a == "--csv") {
       s.csv = value();
+    } else if (a == "--anchor-reach") {
+      s.anchorReach = std::atof(value().c_str());
+    } else if (a == "--anchor") {
+      s.anchor = std::atof(value().c_str());
+    } else if (a == "--smoothness") {
+      s.smoothness = std::atof(value().c_str());
+    } else if (a == "--strength-power") {
+      s.strengthPower = std::atof(value().c_str());
+    } else if (a == "--steps-csv") {
+      s.stepsCsv = value();
     } else if (a == "--start") {
       s.start = value();
     } else if (a == "--fit-prior") {
@@ -147,6 +172,17 @@ std::vector<double> freeErrors(const std::vector<Walk>& free, const pdr::StepLen
   return out;
 }
 
+// The free walks' errors with the anchor surface fitted on `trials` as the
+// step-length model (empty when it cannot be fitted).
+std::vector<double> anchorErrors(const std::vector<Walk>& free, const std::vector<tuning::TrialData>& trials,
+                                 const tuning::TuneOptions& options) {
+  const auto anchor = tuning::subjectAnchor(trials, options.objective);
+  if (!anchor) return {};
+  return freeErrors(free, pdr::StepLengthModel::custom(
+                              [a = *anchor](const signal::StepFeatures& s) { return a.lengthCm(s.frequencyHz, s.strengthG); },
+                              "anchor surface"));
+}
+
 double meanAbs(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += std::abs(x);
@@ -173,6 +209,10 @@ tuning::TuneOptions optionsFor(const Settings& s) {
   tuning::TuneOptions options = s.recommended ? tuning::recommendedOptions() : tuning::TuneOptions{};
   options.workers = s.workers;
   if (s.pull >= 0.0) options.objective.pullWeight = s.pull;
+  if (s.strengthPower >= 0.0) options.objective.smoothnessStrengthPower = s.strengthPower;
+  if (s.anchor >= 0.0) options.objective.anchorWeight = s.anchor;
+  if (s.anchorReach > 0.0) options.objective.anchorReachCells = s.anchorReach;
+  if (s.smoothness >= 0.0) options.objective.smoothnessWeight = s.smoothness;
   options.fitScales = s.scales;
   options.scalesOnly = s.scalesOnly;
   options.pullCandidates = s.pullCandidates;
@@ -218,13 +258,40 @@ int fitPrior(const Settings& s) {
 struct PersonResult {
   sim::Person person;
   std::vector<double> fuzzy, weinberg, fuzzyThree;  // per free walk, signed %
+  std::vector<double> anchor, anchorThree;  // the subject's anchor surface (tuning/anchor_surface.h) alone
   double k = 0.0;
   double seconds = 0.0;
   double lengthScale = 1.0, strengthScale = 1.0, pull = 0.0;
+  std::string stepRows;  // --steps-csv lines
 };
 
+// CSV lines: every step of the walks with its inputs, target and the tuned
+// models' estimates (the three-walk model's column empty without it).
+std::string stepRows(const sim::Person& person, const std::vector<Walk>& walks, const fis::Engine& model,
+                     const fis::Engine* three, double k, const std::vector<tuning::TrialData>& threeTrials) {
+  fis::Evaluator eval(model);
+  std::optional<fis::Evaluator> eval3;
+  if (three) eval3.emplace(*three);
+  std::string out;
+  char buf[320];
+  for (const Walk& w : walks)
+    for (std::size_t i = 0; i < w.trial.steps.size(); ++i) {
+      const signal::StepFeatures& st = w.trial.steps[i];
+      const double target = i < w.trial.targetCm.size() ? w.trial.targetCm[i] : NAN;
+      const double in[2] = {st.frequencyHz, st.strengthG};
+      const double l3 = eval3 ? eval3->evaluate(in) : NAN;
+      const bool inThree = std::any_of(threeTrials.begin(), threeTrials.end(),
+                                       [&](const tuning::TrialData& t) { return t.name == w.trial.name; });
+      std::snprintf(buf, sizeof buf, "%s,%s,%d,%d,%zu,%zu,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f\n", person.id.c_str(),
+                    w.plan.name.c_str(), w.plan.marker ? 1 : 0, inThree ? 1 : 0, i, w.trial.steps.size(), st.frequencyHz, st.strengthG,
+                    st.weinbergFeature(), target, eval.evaluate(in), l3, k * st.weinbergFeature());
+      out += buf;
+    }
+  return out;
+}
+
 PersonResult study(const sim::Person& person, const Settings& s) {
-  PersonResult r{person, {}, {}, {}, 0.0, 0.0, 1.0, 1.0, 0.0};
+  PersonResult r{person, {}, {}, {}, {}, {}, 0.0, 0.0, 1.0, 1.0, 0.0, {}};
   const std::vector<Walk> markers = simulateWalks(sim::markerWalks(person));
   const std::vector<Walk> free = simulateWalks(sim::freeWalks(person));
   std::vector<tuning::TrialData> design;
@@ -241,9 +308,18 @@ PersonResult study(const sim::Person& person, const Settings& s) {
   r.pull = tuned.pullWeight;
   r.k = tuning::fitWeinberg(design).k;
   r.weinberg = freeErrors(free, pdr::StepLengthModel::weinberg(r.k, "Weinberg"));
+  r.anchor = anchorErrors(free, design, options);
+  const std::vector<tuning::TrialData> threeTrials = threeWalks(person, markers);
   if (s.three) {
-    const tuning::TuneResult three = tuning::tune(start, threeWalks(person, markers), options, quiet);
+    const tuning::TuneResult three = tuning::tune(start, threeTrials, options, quiet);
     r.fuzzyThree = freeErrors(free, pdr::StepLengthModel::fuzzy(three.model, "tuned on 3 walks"));
+    r.anchorThree = anchorErrors(free, threeTrials, options);
+    if (!s.stepsCsv.empty())
+      r.stepRows = stepRows(person, markers, tuned.model, &three.model, r.k, threeTrials) +
+                   stepRows(person, free, tuned.model, &three.model, r.k, threeTrials);
+  } else if (!s.stepsCsv.empty()) {
+    r.stepRows = stepRows(person, markers, tuned.model, nullptr, r.k, threeTrials) +
+                   stepRows(person, free, tuned.model, nullptr, r.k, threeTrials);
   }
   return r;
 }
@@ -260,13 +336,17 @@ std::string list(const std::vector<double>& v) {
 
 void summary(const std::vector<PersonResult>& results, const Settings& s) {
   const auto n = static_cast<double>(results.size());
-  double fl = 0, w = 0, three = 0, secs = 0;
-  int flIn = 0, wIn = 0, threeIn = 0, ahead = 0;
+  double fl = 0, w = 0, three = 0, secs = 0, an = 0, anThree = 0;
+  int flIn = 0, wIn = 0, threeIn = 0, ahead = 0, anIn = 0, anThreeIn = 0;
   for (const PersonResult& r : results) {
     fl += meanAbs(r.fuzzy);
     w += meanAbs(r.weinberg);
     secs += r.seconds;
     flIn += meanAbs(r.fuzzy) <= 1.4;
+    an += meanAbs(r.anchor);
+    anIn += meanAbs(r.anchor) <= 1.4;
+    anThree += meanAbs(r.anchorThree);
+    anThreeIn += meanAbs(r.anchorThree) <= 2.0;
     wIn += meanAbs(r.weinberg) <= 1.4;
     ahead += meanAbs(r.fuzzy) < meanAbs(r.weinberg);
     if (s.three) {
@@ -285,6 +365,11 @@ void summary(const std::vector<PersonResult>& results, const Settings& s) {
   if (s.three)
     std::printf("- fuzzy (3 marker walks): mean %.2f %%, <= 2 %% for %d / %zu (%.0f %%)\n", three / n, threeIn, results.size(),
                 100.0 * threeIn / n);
+  std::printf("- the anchor surface alone (11 marker walks): mean %.2f %%, <= 1.4 %% for %d / %zu\n", an / n, anIn,
+              results.size());
+  if (s.three)
+    std::printf("- the anchor surface alone (3 marker walks): mean %.2f %%, <= 2 %% for %d / %zu\n", anThree / n, anThreeIn,
+                results.size());
   std::printf("- tuning time (11 walks) mean %.2f s\n", secs / n);
 }
 
@@ -295,7 +380,8 @@ int main(int argc, char** argv) {
   if (!s.fitPrior.empty()) return fitPrior(s);
   std::vector<PersonResult> results;
   std::printf("| person | height cm | sensor height cm | free step cm | cadence Hz | K | fuzzy free err %% | Weinberg %% | "
-              "fuzzy 3-walk %% | scales s / c | pull | tune s |\n|---|---:|---:|---:|---:|---:|---|---|---|---|---:|---:|\n");
+              "fuzzy 3-walk %% | anchor %% | anchor 3-walk %% | scales s / c | pull | tune s |\n"
+              "|---|---:|---:|---:|---:|---:|---|---|---|---|---|---|---:|---:|\n");
   for (int i = s.first; i < s.first + s.people; ++i) {
     const sim::Person person = sim::drawPerson(s.population, i);
     PersonResult r;
@@ -304,16 +390,22 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {  // counted as a failure, the study goes on
       std::printf("| %s | failed: %s |\n", person.id.c_str(), e.what());
       r.person = person;
-      r.fuzzy = r.weinberg = r.fuzzyThree = {std::numeric_limits<double>::infinity()};
+      r.fuzzy = r.weinberg = r.fuzzyThree = r.anchor = r.anchorThree = {std::numeric_limits<double>::infinity()};
     }
-    std::printf("| %s | %.1f | %.1f | %.1f | %.2f | %.2f | %s | %s | %s | %.3f / %.3f | %.3g | %.2f |\n", person.id.c_str(),
-                person.body.heightCm, 100.0 * person.body.legM(), 100.0 * person.freeStepLengthM, person.freeCadenceHz, r.k,
-                list(r.fuzzy).c_str(), list(r.weinberg).c_str(), list(r.fuzzyThree).c_str(), r.lengthScale, r.strengthScale,
+    std::printf("| %s | %.1f | %.1f | %.1f | %.2f | %.2f | %s | %s | %s | %s | %s | %.3f / %.3f | %.3g | %.2f |\n",
+                person.id.c_str(), person.body.heightCm, 100.0 * person.body.legM(), 100.0 * person.freeStepLengthM,
+                person.freeCadenceHz, r.k, list(r.fuzzy).c_str(), list(r.weinberg).c_str(), list(r.fuzzyThree).c_str(),
+                list(r.anchor).c_str(), list(r.anchorThree).c_str(), r.lengthScale, r.strengthScale,
                 r.pull, r.seconds);
     std::fflush(stdout);
     results.push_back(r);
   }
   summary(results, s);
+  if (!s.stepsCsv.empty()) {
+    std::ofstream steps(s.stepsCsv);
+    steps << "person,walk,marker,three,step,steps,frequency_hz,strength_g,weinberg_feature,target_cm,fuzzy_cm,fuzzy3_cm,weinberg_cm\n";
+    for (const PersonResult& r : results) steps << r.stepRows;
+  }
   if (!s.csv.empty()) {
     std::ofstream csv(s.csv);
     csv << "person,height_cm,sensor_height_cm,free_step_cm,cadence_hz,k,walk,fuzzy_pct,weinberg_pct,fuzzy3_pct\n";

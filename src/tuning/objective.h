@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "fis/engine.h"
+#include "tuning/anchor_surface.h"
 #include "tuning/step_predictor.h"
 #include "tuning/trial_data.h"
 
@@ -52,7 +53,30 @@ struct ObjectiveOptions {
   // surface comes out ~4 cm high, docs/tuning.md).
   double smoothnessWeight = 0.0;
   int smoothnessGrid = 12;
+  // How the smoothness grid spaces strength: 0 geometrically (evenly in
+  // log g), p > 0 evenly in g^p. A surface linear along each grid axis has no
+  // roughness, so this picks the shape the surface takes between the design
+  // lengths, where no step holds it (docs/tuning.md, "Between the design lengths").
+  double smoothnessStrengthPower = 0.0;
+  // Pull of the surface towards the subject's anchor surface (tuning/
+  // anchor_surface.h, fitted on the same steps and weights): anchorWeight *
+  // the mean over the smoothness grid of the squared difference, each grid
+  // point weighted by 1 - exp(-(d / anchorReachCells)^2), d its distance in
+  // grid cells from the nearest step with a target: the anchor holds the
+  // surface in the gaps between the walks, not where steps do (cm^2 per cm^2;
+  // 0: off).
+  double anchorWeight = 0.0;
+  double anchorReachCells = 1.0;
 };
+
+// A step's weight in J: 1, or transientWeight for the first initiationSteps
+// and the last terminationSteps of a trial's n targets.
+[[nodiscard]] double stepWeight(std::size_t i, std::size_t n, const ObjectiveOptions& options) noexcept;
+
+// The steps with their targets and weights as J sees them, for the anchor
+// surface; and the subject's anchor surface fitted on them.
+[[nodiscard]] std::vector<AnchorPoint> anchorPoints(const std::vector<TrialData>& trials, const ObjectiveOptions& options);
+[[nodiscard]] std::optional<AnchorSurface> subjectAnchor(const std::vector<TrialData>& trials, const ObjectiveOptions& options);
 
 // rho(r): r^2, or Huber's with the given delta (2*delta*|r| - delta^2 beyond it).
 [[nodiscard]] double robustLoss(double residual, const std::optional<double>& huberDelta) noexcept;
@@ -72,7 +96,7 @@ class Objective {
   [[nodiscard]] std::size_t stepCount() const noexcept { return stepCount_; }
 
   // The (frequency, strength) points J evaluates the model at: every step of
-  // the trials, then, with smoothnessWeight > 0, inputGrid(trials, smoothnessGrid).
+  // the trials, then, with smoothnessWeight or anchorWeight > 0, the smoothness grid.
   [[nodiscard]] static std::vector<std::pair<double, double>> gather(const std::vector<TrialData>& trials,
                                                                      const ObjectiveOptions& options);
   // An n x n grid over the inputs of the steps with a target (or of
@@ -80,7 +104,9 @@ class Objective {
   // from its 2nd to its 98th percentile; row-major, frequency fastest. Empty
   // with fewer than 2 such steps. Throws TrainingDataError unless 3 <= n <= 200.
   // The smoothness term's grid, and the ensemble's fit (TuneOptions::ensemble).
-  [[nodiscard]] static std::vector<std::pair<double, double>> inputGrid(const std::vector<TrialData>& trials, int n);
+  // strengthPower > 0: strength evenly in g^strengthPower instead.
+  [[nodiscard]] static std::vector<std::pair<double, double>> inputGrid(const std::vector<TrialData>& trials, int n,
+                                                                        double strengthPower = 0.0);
 
  private:
   struct DistanceTrial {
@@ -89,12 +115,16 @@ class Objective {
     double referenceCm;
   };
   [[nodiscard]] double roughness(std::span<const double> grid) const noexcept;
+  [[nodiscard]] double anchorDeparture(std::span<const double> grid) const noexcept;
+  void fitAnchor(const std::vector<TrialData>& trials);
 
   ObjectiveOptions options_;
   StepPredictor predictor_;
   std::vector<double> target_;  // per step (all trials, concatenated); NaN: none
   std::vector<double> weight_;  // per step: 1, or transientWeight for initiation / termination steps
   std::vector<DistanceTrial> distanceTrials_;
+  std::vector<double> anchor_;       // the anchor surface at the grid points; empty: no anchor term
+  std::vector<double> anchorShare_;  // per grid point: how far it is from the steps, 0..1
   std::size_t stepCount_ = 0;
   double terms_ = 0.0;
   long evaluations_ = 0;

@@ -80,7 +80,9 @@ QString TuningPanel::fieldLabel(tuning::TuneOptionField field) {
     case F::DistillGrid:
     case F::Workers:
     case F::ScalesOnly:
-    case F::PullCandidates: break;  // not on the panel
+    case F::PullCandidates:
+    case F::StrengthSpacing:
+    case F::Anchor: break;  // not on the panel
   }
   return qstring(tuning::tuneOptionName(field));
 }
