@@ -92,7 +92,6 @@ void StepPipeline::reset() noexcept {
   firstInterval_ = false;
   pending_.reset();
   short_.reset();
-  previousStepS_ = 0.0;
   wholeStepsS_ = {};
   recentIntervalsS_ = {};
   splitsInRow_ = 0;
@@ -110,7 +109,6 @@ void StepPipeline::restartSearch(double t, double vx) noexcept {
   extrema_.startAtValley(t, vx, index_);
   lastValley_ = VxExtremum{t, vx, false, index_};
   firstInterval_ = true;
-  previousStepS_ = 0.0;
   wholeStepsS_ = {};
   recentIntervalsS_ = {};
   splitsInRow_ = 0;
@@ -129,7 +127,7 @@ bool StepPipeline::limpingAlternation() const noexcept {
 // The rhythm a long interval is judged by (SignalConfig::splitJudgedByTwoSteps).
 double StepPipeline::rhythmS() const noexcept {
   if (config_.splitJudgedByTwoSteps && wholeStepsS_[1] > 0.0) return 0.5 * (wholeStepsS_[0] + wholeStepsS_[1]);
-  return previousStepS_;
+  return lastStepS();
 }
 
 StepFeatures StepPipeline::features(const Interval& iv) const noexcept {
@@ -213,9 +211,9 @@ void StepPipeline::emitSplit(const Interval& iv, int pieces) noexcept {
   // rhythm when forced (splitPiecesAtRhythm), or when Vx shows no weak
   // valley inside the interval (the oscillation stopped rather than faded).
   const bool atRhythm = config_.splitPiecesAtRhythm ||
-                        (config_.splitAtRhythmWithoutWeakValley && previousStepS_ * pieces < iv.duration() &&
+                        (config_.splitAtRhythmWithoutWeakValley && lastStepS() * pieces < iv.duration() &&
                          !hasWeakValley(iv));
-  const double rhythm = std::min(previousStepS_ / iv.duration(), 1.0 / pieces);
+  const double rhythm = std::min(lastStepS() / iv.duration(), 1.0 / pieces);
   for (int k = 0; k < pieces; ++k) {
     if (atRhythm)
       emitPart(iv, k * rhythm, k + 1 == pieces ? 1.0 : (k + 1) * rhythm);
@@ -245,9 +243,9 @@ void StepPipeline::onInterval(const Interval& iv) noexcept {
   const bool limping = config_.splitJudgedByBothFeet && limpingAlternation();
   double judge = limping ? recentIntervalsS_[1] : rhythmS();
   // A weak valley inside (a lost valley's trace): the last step decides.
-  if (!limping && config_.splitWeakValleyJudgedByLastStep && iv.duration() >= ratio * previousStepS_ &&
+  if (!limping && config_.splitWeakValleyJudgedByLastStep && iv.duration() >= ratio * lastStepS() &&
       iv.duration() < ratio * judge && hasWeakValley(iv))
-    judge = previousStepS_;
+    judge = lastStepS();
   // A stale rhythm: when the intervals keep being split, each about as long
   // as the last, the rhythm they are judged by is the wrong one (a short
   // noise interval became the reference), not one valley lost after another.
@@ -259,7 +257,6 @@ void StepPipeline::onInterval(const Interval& iv) noexcept {
   // step (split pieces do not count, or one wrong split would cascade).
   const auto whole = [&](const Interval& one) {
     emitPart(one, 0.0, 1.0);
-    previousStepS_ = one.duration();
     std::copy_backward(wholeStepsS_.begin(), wholeStepsS_.end() - 1, wholeStepsS_.end());
     wholeStepsS_[0] = one.duration();
   };
@@ -292,8 +289,8 @@ void StepPipeline::onInterval(const Interval& iv) noexcept {
     whole(iv);  // this interval is judged by its own length, not split
     return;
   }
-  if (previousStepS_ > 0.0 && iv.duration() >= ratio * judge && !stale && !oneStrideStep(iv)) {
-    const int pieces = std::clamp(stepsIn(iv.duration(), previousStepS_), 2, config_.maxStepsPerInterval);
+  if (lastStepS() > 0.0 && iv.duration() >= ratio * judge && !stale && !oneStrideStep(iv)) {
+    const int pieces = std::clamp(stepsIn(iv.duration(), lastStepS()), 2, config_.maxStepsPerInterval);
     emitSplit(iv, pieces);
     ++splitsInRow_;
     return;
@@ -365,7 +362,7 @@ void StepPipeline::onValleyToValley(const Interval& iv) noexcept {
     onInterval(held);
   }
   if (config_.mergeShortIntervalRatio > 0.0 && config_.splitLongStepRatio > 0.0 && !firstInterval_ && !pending_ &&
-      previousStepS_ > 0.0 &&
+      lastStepS() > 0.0 &&
       (iv.duration() < config_.mergeShortIntervalRatio * rhythmS() ||
        (config_.mergeStrideStepRatio > 0.0 && iv.duration() < config_.mergeStrideStepRatio * strideStepS()))) {
     short_ = iv;
@@ -460,8 +457,8 @@ ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
           if (config_.splitLongStepRatio > 0.0) {
             if (firstInterval_)
               limit = std::max(limit, config_.maxSplitIntervalS);
-            else if (previousStepS_ > 0.0)
-              limit = std::max(limit, std::min(config_.maxSplitIntervalS, config_.maxStepsPerInterval * previousStepS_));
+            else if (lastStepS() > 0.0)
+              limit = std::max(limit, std::min(config_.maxSplitIntervalS, config_.maxStepsPerInterval * lastStepS()));
           }
           if (stepTime > limit || n == 0 || index_ - lastValley_->index > ringMask_) {
             ++rejectedLong_;
@@ -469,7 +466,6 @@ ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
             releaseShort();
             flushPending();
             firstInterval_ = false;
-            previousStepS_ = 0.0;
             wholeStepsS_ = {};
             recentIntervalsS_ = {};
           } else {

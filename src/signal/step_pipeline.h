@@ -95,6 +95,8 @@ class StepPipeline {
   void restartSearch(double t, double vx) noexcept;
   [[nodiscard]] bool limpingAlternation() const noexcept;
   [[nodiscard]] double rhythmS() const noexcept;
+  // The last whole step's duration; 0: none yet since the walk (re)started.
+  [[nodiscard]] double lastStepS() const noexcept { return wholeStepsS_[0]; }
   void onInterval(const Interval& iv) noexcept;
   void onValleyToValley(const Interval& iv) noexcept;
   [[nodiscard]] bool oneStepWith(const Interval& held, const Interval& next) const noexcept;
@@ -135,9 +137,8 @@ class StepPipeline {
   bool firstInterval_ = false;      // the next interval is the first after a (re)start
   std::optional<Interval> pending_; // the first interval of a walk, held for the split
   std::optional<Interval> short_;   // a short interval held until the next one (SignalConfig::mergeShortIntervalRatio)
-  double previousStepS_ = 0.0;      // duration of the last step handed out; 0: none yet
   // The last whole (unsplit) intervals handed out, newest first; 0: none.
-  std::array<double, 4> wholeStepsS_{};
+  std::array<double, 2> wholeStepsS_{};
   // The last valley-to-valley intervals as found (before any split), newest
   // first; 0: none. For the alternation of a limping gait.
   std::array<double, 6> recentIntervalsS_{};
