@@ -7,6 +7,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
 #include <QDropEvent>
 #include <QElapsedTimer>
 #include <QFile>
@@ -27,10 +28,12 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTextStream>
+#include <QTreeWidget>
 #include <QtTest>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "app/main_window.h"
 #include "app/message_sink.h"
@@ -47,7 +50,11 @@
 #include "tuning/table_report.h"
 #include "tuning/trial_loader.h"
 #include "tuning/tune_options_check.h"
+#include "tuning/walk_selection.h"
 #include "tuning/weinberg.h"
+#include "document/tuning_run.h"
+#include "tuning/cross_validation.h"
+#include "tuning/progress.h"
 #include "views/export_panel.h"
 #include "views/heat_map_view.h"
 #include "views/live_fit_panel.h"
@@ -722,6 +729,198 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QVERIFY(panel->statusLabel()->text().contains(QStringLiteral("unchanged")));
     QCOMPARE(modelJson(window_->document()), start);
     QCOMPARE(window_->document()->undoStack()->count(), undoCount);
+  }
+
+  // The walks ticked in the tuning panel's list, by name.
+  static QStringList tickedWalks(const TuningPanel* panel) {
+    QStringList out;
+    for (int i = 0; i < panel->walkList()->topLevelItemCount(); ++i)
+      if (panel->walkList()->topLevelItem(i)->checkState(TuningPanel::WalkName) == Qt::Checked)
+        out << panel->walkList()->topLevelItem(i)->text(TuningPanel::WalkName);
+    return out;
+  }
+
+  static QStringList trialNames(const std::vector<tuning::TrialData>& trials) {
+    QStringList out;
+    for (const tuning::TrialData& t : trials) out << QString::fromStdString(t.name);
+    return out;
+  }
+
+  // Tunes on one walk per length (few evaluations) and waits for the result.
+  void tuneOnThreeWalks(TuningPanel* panel, int maxEvaluations) {
+    panel->maxEvaluationsBox()->setValue(maxEvaluations);
+    QTest::mouseClick(panel->onePerLengthButton(), Qt::LeftButton);
+    QSignalSpy finished(panel, &TuningPanel::tuningFinished);
+    QVERIFY(panel->startTuning());
+    QVERIFY(finished.wait(120000));
+    QCOMPARE(finished.front().front().toBool(), true);
+  }
+
+  void tuningWalkListDefaultsToAllAndOffersOnePerLength() {
+    openDemo();
+    TuningPanel* panel = window_->tuningPanel();
+    const std::vector<tuning::TrialData> walks = window_->session()->walkTrials();
+    QVERIFY(walks.size() > 3);
+    QCOMPARE(panel->walkList()->topLevelItemCount(), static_cast<int>(walks.size()));
+    QCOMPARE(tickedWalks(panel), trialNames(walks));
+    QCOMPARE(panel->walkList()->topLevelItem(0)->text(TuningPanel::WalkSteps), QString::number(walks[0].stepCount()));
+
+    QTest::mouseClick(panel->onePerLengthButton(), Qt::LeftButton);
+    const QStringList ticked = tickedWalks(panel);
+    // The demo's marker walks lie at three design lengths (30/30.5, 60/61, 90/91.5 cm): one each.
+    std::set<long> lengths, tickedLengths;
+    for (const tuning::TrialData& t : walks)
+      if (t.markerStepLengthCm) lengths.insert(std::lround(*t.markerStepLengthCm / 30.0));
+    for (const tuning::TrialData& t : walks)
+      if (ticked.contains(QString::fromStdString(t.name))) {
+        QVERIFY2(t.markerStepLengthCm.has_value(), t.name.c_str());
+        QVERIFY2(tickedLengths.insert(std::lround(*t.markerStepLengthCm / 30.0)).second, t.name.c_str());
+      }
+    QCOMPARE(lengths.size(), std::size_t{3});
+    QCOMPARE(tickedLengths, lengths);
+    QCOMPARE(ticked.size(), 3);
+    // The same rule as the library's (the CLI's).
+    QStringList rule;
+    for (std::size_t i : tuning::onePerLength(walks)) rule << QString::fromStdString(walks[i].name);
+    QCOMPARE(ticked, rule);
+
+    QTest::mouseClick(panel->allWalksButton(), Qt::LeftButton);
+    QCOMPARE(tickedWalks(panel), trialNames(walks));
+    // Space on the current walk unticks it (keyboard use).
+    panel->walkList()->setFocus();
+    panel->walkList()->setCurrentItem(panel->walkList()->topLevelItem(0));
+    QTest::keyClick(panel->walkList(), Qt::Key_Space);
+    QCOMPARE(panel->walkList()->topLevelItem(0)->checkState(TuningPanel::WalkName), Qt::Unchecked);
+    QCOMPARE(static_cast<std::size_t>(tickedWalks(panel).size()), walks.size() - 1);
+  }
+
+  void tuningRefusesFewerThanTwoWalks() {
+    openDemo();
+    TuningPanel* panel = window_->tuningPanel();
+    for (int i = 1; i < panel->walkList()->topLevelItemCount(); ++i)
+      panel->walkList()->topLevelItem(i)->setCheckState(TuningPanel::WalkName, Qt::Unchecked);
+    QCOMPARE(tickedWalks(panel).size(), 1);
+    const QString start = modelJson(window_->document());
+    QVERIFY(!panel->startTuning());
+    QVERIFY(!panel->isRunning());
+    QVERIFY(!panel->hasResult());
+    QVERIFY2(panel->statusLabel()->text().contains(QStringLiteral("at least 2 walks")), qPrintable(panel->statusLabel()->text()));
+    QCOMPARE(modelJson(window_->document()), start);
+  }
+
+  void tuningOnTheTickedWalksUsesOnlyThose() {
+    openDemo();
+    TuningPanel* panel = window_->tuningPanel();
+    tuneOnThreeWalks(panel, 200);
+    const QStringList ticked = tickedWalks(panel);
+    const TuningRun* run = panel->pendingResult();
+    QVERIFY(run != nullptr);
+    QCOMPARE(trialNames(run->trials()), ticked);
+    QStringList reportRows;
+    for (const tuning::ReportRow& r : run->outcome().after->rows) reportRows << QString::fromStdString(r.trial);
+    QCOMPARE(reportRows, ticked);
+    QCOMPARE(run->outcome().before->rows.size(), std::size_t{3});
+    // The list shows in-sample errors for the walks used only; held out waits for Cross-validate.
+    for (int i = 0; i < panel->walkList()->topLevelItemCount(); ++i) {
+      const QTreeWidgetItem* item = panel->walkList()->topLevelItem(i);
+      QCOMPARE(item->text(TuningPanel::FuzzyInSample).isEmpty(), !ticked.contains(item->text(TuningPanel::WalkName)));
+      QVERIFY(item->text(TuningPanel::FuzzyHeldOut).isEmpty());
+    }
+    QVERIFY(panel->crossValidateButton()->isEnabled());
+    QVERIFY(panel->crossValidationSummary()->text().contains(QStringLiteral("over the 3 walks used")));
+  }
+
+  void crossValidationInThePanelMatchesTheLibrary() {
+    openDemo();
+    TuningPanel* panel = window_->tuningPanel();
+    tuneOnThreeWalks(panel, 200);
+    const QString start = modelJson(window_->document());
+    const int undoCount = window_->document()->undoStack()->count();
+    const TuningRun* run = panel->pendingResult();
+    QVERIFY(run != nullptr);
+    QSignalSpy reports(panel, &TuningPanel::progressReported);
+    QSignalSpy done(panel, &TuningPanel::crossValidationFinished);
+    QTest::mouseClick(panel->crossValidateButton(), Qt::LeftButton);
+    QVERIFY(panel->isRunning());
+    QVERIFY(panel->cancelButton()->isEnabled());
+    QVERIFY(!panel->applyButton()->isEnabled());
+    QVERIFY(done.wait(120000));
+    QCOMPARE(done.front().front().toBool(), true);
+    QVERIFY(reports.count() > 0);
+    QVERIFY(panel->crossValidation().has_value());
+    QCOMPARE(panel->pendingResult(), run);  // the tuned result still awaits Apply
+    QCOMPARE(modelJson(window_->document()), start);
+    QCOMPARE(window_->document()->undoStack()->count(), undoCount);
+
+    tuning::NullProgress quiet;
+    const std::vector<tuning::FoldResult> direct =
+        tuning::crossValidate(run->startModel(), run->trials(), run->options(), quiet);
+    const tuning::Table4Report& cv = *panel->crossValidation();
+    QCOMPARE(cv.rows.size(), direct.size());
+    for (std::size_t i = 0; i < direct.size(); ++i) {
+      const tuning::ReportRow& row = cv.rows[i];
+      QCOMPARE(row.trial, direct[i].trial);
+      QVERIFY(row.cvFuzzy && row.cvWeinberg);
+      QVERIFY2(std::abs(row.cvFuzzy->distanceM - direct[i].fuzzy.distanceM) < 1e-9, row.trial.c_str());
+      QVERIFY2(std::abs(row.cvWeinberg->distanceM - direct[i].weinberg.distanceM) < 1e-9, row.trial.c_str());
+      QVERIFY2(std::abs(row.cvFuzzy->meanCm - direct[i].fuzzy.meanCm) < 1e-9, row.trial.c_str());
+      // The list shows the same held-out figure beside the in-sample one.
+      const auto items = panel->walkList()->findItems(QString::fromStdString(row.trial), Qt::MatchExactly);
+      QCOMPARE(items.size(), 1);
+      const double ref = *row.referenceDistanceM;
+      QCOMPARE(items.front()->text(TuningPanel::FuzzyHeldOut),
+               QString::number(100.0 * (direct[i].fuzzy.distanceM - ref) / ref, 'f', 2));
+      QCOMPARE(items.front()->text(TuningPanel::WeinbergHeldOut),
+               QString::number(100.0 * (direct[i].weinberg.distanceM - ref) / ref, 'f', 2));
+      QCOMPARE(items.front()->text(TuningPanel::FuzzyInSample),
+               QString::number(100.0 * (row.fuzzy.distanceM - ref) / ref, 'f', 2));
+    }
+    const QString summary = panel->crossValidationSummary()->text();
+    QVERIFY2(summary.contains(QStringLiteral("in-sample (tuned on all walks)")) &&
+                 summary.contains(QStringLiteral("held out (leave-one-walk-out)")),
+             qPrintable(summary));
+    const QString shot = QStringLiteral("/tmp/h18ui/tuning-after-cv.png");
+    if (QDir(QStringLiteral("/tmp/h18ui")).exists() && window_->showPanel(QStringLiteral("tuning")))
+      window_->renderScreenshot().save(shot);
+    QVERIFY(panel->applyResult());
+    QVERIFY(modelJson(window_->document()) != start);
+  }
+
+  void cancelledCrossValidationChangesNothing() {
+    openDemo();
+    TuningPanel* panel = window_->tuningPanel();
+    // All the walks: many folds, so Cancel lands while they run.
+    panel->maxEvaluationsBox()->setValue(300);
+    QSignalSpy finished(panel, &TuningPanel::tuningFinished);
+    QVERIFY(panel->startTuning());
+    QVERIFY(finished.wait(120000));
+    QCOMPARE(finished.front().front().toBool(), true);
+    const TuningRun* run = panel->pendingResult();
+    const QString start = modelJson(window_->document());
+    const int undoCount = window_->document()->undoStack()->count();
+    QStringList inSample;
+    for (int i = 0; i < panel->walkList()->topLevelItemCount(); ++i)
+      inSample << panel->walkList()->topLevelItem(i)->text(TuningPanel::FuzzyInSample);
+    const QString summary = panel->crossValidationSummary()->text();
+
+    QSignalSpy reports(panel, &TuningPanel::progressReported);
+    QSignalSpy done(panel, &TuningPanel::crossValidationFinished);
+    QVERIFY(panel->startCrossValidation());
+    QVERIFY(reports.wait(60000));
+    panel->cancelButton()->click();
+    QVERIFY(done.wait(60000));
+    QCOMPARE(done.front().front().toBool(), false);
+    QVERIFY(!panel->crossValidation().has_value());
+    QCOMPARE(panel->pendingResult(), run);
+    QVERIFY(panel->applyButton()->isEnabled());
+    QCOMPARE(modelJson(window_->document()), start);
+    QCOMPARE(window_->document()->undoStack()->count(), undoCount);
+    QCOMPARE(panel->crossValidationSummary()->text(), summary);
+    for (int i = 0; i < panel->walkList()->topLevelItemCount(); ++i) {
+      QCOMPARE(panel->walkList()->topLevelItem(i)->text(TuningPanel::FuzzyInSample), inSample[i]);
+      QVERIFY(panel->walkList()->topLevelItem(i)->text(TuningPanel::FuzzyHeldOut).isEmpty());
+    }
+    QVERIFY2(panel->statusLabel()->text().contains(QStringLiteral("cancelled")), qPrintable(panel->statusLabel()->text()));
   }
 
   void exportedHeadersCompileWithC99() {

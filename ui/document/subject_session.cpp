@@ -316,17 +316,24 @@ std::vector<int> SubjectSession::walkEntryIndices() const {
   return out;
 }
 
+subject::Sourced<double> SubjectSession::resolveK(const std::vector<tuning::TrialData>& walks, QString* fitProblem) const {
+  return subject::resolveWeinbergK(options_.subject, [&]() -> std::optional<double> {
+    try {
+      return tuning::fitWeinberg(walks).k;
+    } catch (const std::exception& e) {
+      if (fitProblem != nullptr) *fitProblem = qs(e.what());
+      return std::nullopt;
+    }
+  });
+}
+
+double SubjectSession::weinbergKOn(const std::vector<tuning::TrialData>& walks) const {
+  return resolveK(walks, nullptr).value;
+}
+
 void SubjectSession::updateWeinberg() {
   QString fitProblem;
-  const subject::Sourced<double> k =
-      subject::resolveWeinbergK(options_.subject, [&]() -> std::optional<double> {
-        try {
-          return tuning::fitWeinberg(walkTrials()).k;
-        } catch (const std::exception& e) {
-          fitProblem = qs(e.what());
-          return std::nullopt;
-        }
-      });
+  const subject::Sourced<double> k = resolveK(walkTrials(), &fitProblem);
   weinbergK_ = k.value;
   switch (k.source) {
     case subject::ValueSource::Profile: weinbergKSource_ = tr("from the profile"); break;

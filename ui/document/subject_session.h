@@ -23,6 +23,7 @@
 #include "io/recording.h"
 #include "io/subject_profile.h"
 #include "subject/process.h"
+#include "subject/subject.h"
 #include "tuning/trial_data.h"
 #include "tuning/trial_loader.h"
 
@@ -126,6 +127,9 @@ class SubjectSession : public QObject {
   // walkTrials() (as `stepfis report` does), else the default.
   [[nodiscard]] double weinbergK() const noexcept { return weinbergK_; }
   [[nodiscard]] const QString& weinbergKSource() const noexcept { return weinbergKSource_; }
+  // The same rule for a run on some of the walks (the tuning panel's choice):
+  // the profile's K, else fitted on `walks`, else the default.
+  [[nodiscard]] double weinbergKOn(const std::vector<tuning::TrialData>& walks) const;
 
  signals:
   void subjectChanged();             // a new profile
@@ -143,6 +147,8 @@ class SubjectSession : public QObject {
   // Throws io::IoError (unreadable) or std::exception.
   [[nodiscard]] static RecordingEntry loadEntry(const QString& path, const tuning::LoadOptions& options);
   void updateWeinberg();
+  // subject::resolveWeinbergK fitting on `walks`; why the fit failed in *fitProblem.
+  [[nodiscard]] subject::Sourced<double> resolveK(const std::vector<tuning::TrialData>& walks, QString* fitProblem) const;
   // A vendor file imported into the profile's folder (its new sidecar); a stepfis trial as it is.
   [[nodiscard]] QString importIntoSubjectFolder(const QString& path) const;
   [[nodiscard]] QStringList entryPaths() const;

@@ -5,6 +5,7 @@
 #include <QPointer>
 #include <QThread>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 #include "tuning/progress.h"
@@ -57,20 +58,42 @@ TuningRun::~TuningRun() {
   }
 }
 
+std::unique_ptr<TuningRun> TuningRun::crossValidation(const TuningRun& tuned, QObject* parent) {
+  auto run = std::make_unique<TuningRun>(tuned.start_, tuned.trials_, tuned.options_, tuned.weinbergK_, parent);
+  run->job_ = TuningJob::CrossValidate;
+  if (tuned.outcome_->result) run->tuned_ = tuned.outcome_->result->model;
+  return run;
+}
+
+void TuningRun::work(TuningJob job, const fis::Engine& start, const std::optional<fis::Engine>& tuned,
+                     const std::vector<tuning::TrialData>& trials, const tuning::TuneOptions& options, double k,
+                     tuning::ProgressSink& sink, TuningOutcome& outcome) {
+  try {
+    if (job == TuningJob::Tune) {
+      outcome.before = tuning::buildReport(start, k, trials);
+      outcome.result = tuning::tune(start, trials, options, sink);
+      outcome.cancelled = outcome.result->cancelled;
+      if (!outcome.cancelled) outcome.after = tuning::buildReport(outcome.result->model, k, trials);
+      return;
+    }
+    if (!tuned) throw std::logic_error("cross-validation of a run that has no tuned model");
+    outcome.folds = tuning::crossValidate(start, trials, options, sink);
+    outcome.cancelled = sink.cancelled() || outcome.folds.size() < trials.size();
+    if (!outcome.cancelled) outcome.after = tuning::buildReport(*tuned, k, trials, outcome.folds);
+  } catch (const std::exception& e) {
+    outcome.error = QString::fromStdString(e.what());
+  }
+}
+
 void TuningRun::start() {
   if (thread_ != nullptr) return;
   // Only copies cross the thread: the worker never touches `this` except the sink.
-  // The worker reads start_, trials_ and options_, which nothing changes
-  // while it runs (the destructor joins it first): no copies on the GUI thread.
-  thread_ = QThread::create([outcome = outcome_, sink = sink_.get(), &startModel = std::as_const(start_),
-                             &trials = std::as_const(trials_), &options = std::as_const(options_), k = weinbergK_] {
-    try {
-      outcome->before = tuning::buildReport(startModel, k, trials);
-      outcome->result = tuning::tune(startModel, trials, options, *sink);
-      if (!outcome->result->cancelled) outcome->after = tuning::buildReport(outcome->result->model, k, trials);
-    } catch (const std::exception& e) {
-      outcome->error = QString::fromStdString(e.what());
-    }
+  // The worker reads the members it is given, which nothing changes while it
+  // runs (the destructor joins it first): no copies on the GUI thread.
+  thread_ = QThread::create([outcome = outcome_, sink = sink_.get(), job = job_, &startModel = std::as_const(start_),
+                             &tuned = std::as_const(tuned_), &trials = std::as_const(trials_),
+                             &options = std::as_const(options_), k = weinbergK_] {
+    work(job, startModel, tuned, trials, options, k, *sink, *outcome);
   });
   connect(thread_, &QThread::finished, this, &TuningRun::finished, Qt::QueuedConnection);
   thread_->start(QThread::LowPriority);  // the GUI thread keeps the upper hand

@@ -12,6 +12,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTableWidget>
+#include <QTreeWidget>
 #include <QVBoxLayout>
 #include <QElapsedTimer>
 #include <algorithm>
@@ -23,6 +24,7 @@
 #include "tuning/algorithms.h"
 #include "tuning/recommended_options.h"
 #include "tuning/tune_options_check.h"
+#include "tuning/walk_selection.h"
 #include "views/time_series_chart.h"
 
 namespace stepfis::ui {
@@ -56,6 +58,24 @@ void setLimits(QDoubleSpinBox* box, tuning::NumberLimits limits, int decimals) {
 }
 
 QString qstring(const std::string& s) { return QString::fromStdString(s); }
+
+// What a walk's reference is, in the walk list's words.
+QString referenceText(const tuning::TrialData& t) {
+  using K = tuning::TruthKind;
+  switch (t.truth) {
+    case K::TrueSteps: return QObject::tr("true steps");
+    case K::Marker:
+      return t.markerStepLengthCm ? QObject::tr("marker %1 cm").arg(*t.markerStepLengthCm, 0, 'f', 1) : QObject::tr("marker");
+    case K::DistanceOnly: break;
+  }
+  return t.referenceDistanceM ? QObject::tr("distance %1 m").arg(*t.referenceDistanceM, 0, 'f', 1) : QObject::tr("distance");
+}
+
+// Signed distance error (%) of an estimate on a report row; NaN without a reference distance.
+double distanceErrorPct(const tuning::ReportRow& row, const tuning::TrialEstimate& e) {
+  if (!row.referenceDistanceM || *row.referenceDistanceM <= 0.0) return std::nan("");
+  return 100.0 * (e.distanceM - *row.referenceDistanceM) / *row.referenceDistanceM;
+}
 }  // namespace
 
 QString TuningPanel::fieldLabel(tuning::TuneOptionField field) {
@@ -207,6 +227,50 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   auto* buttons = new QHBoxLayout;
   for (QPushButton* b : {run_, cancel_, apply_, discard_}) buttons->addWidget(b);
 
+  auto* walkBox = new QGroupBox(tr("Walks to tune on"), this);
+  walks_ = new QTreeWidget(walkBox);
+  walks_->setObjectName(QStringLiteral("walks"));
+  walks_->setColumnCount(WalkColumnCount);
+  walks_->setHeaderLabels({tr("walk"), tr("reference"), tr("steps"), tr("fuzzy\nin-sample"), tr("fuzzy\nheld out"),
+                           tr("4th root\nin-sample"), tr("4th root\nheld out")});
+  walks_->setRootIsDecorated(false);
+  walks_->setUniformRowHeights(true);
+  walks_->setToolTip(tr("Tick the walks to tune on (Space ticks the current one). The error columns are the "
+                        "distance errors (%) of the last run's walks: in-sample = the model tuned on all of them; "
+                        "held out = tuned leave-one-walk-out, without that walk (Cross-validate)"));
+  walks_->headerItem()->setToolTip(FuzzyInSample, tr("Fuzzy model tuned on all the walks used (in-sample)"));
+  walks_->headerItem()->setToolTip(FuzzyHeldOut, tr("Fuzzy model tuned on the other walks only (leave-one-walk-out)"));
+  walks_->headerItem()->setToolTip(WeinbergInSample, tr("Weinberg's 4th root with K fitted on all the walks used"));
+  walks_->headerItem()->setToolTip(WeinbergHeldOut, tr("Weinberg's 4th root with K fitted on the other walks only"));
+  connect(walks_, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item, int column) {
+    if (column != WalkName) return;
+    if (item->checkState(WalkName) == Qt::Checked) unticked_.remove(item->text(WalkName));
+    else unticked_.insert(item->text(WalkName));
+    updateButtons();
+  });
+  allWalks_ = new QPushButton(tr("A&ll walks"), walkBox);
+  allWalks_->setToolTip(tr("Tick every walk of the subject"));
+  onePerLength_ = new QPushButton(tr("&3 walks: one per design length"), walkBox);
+  onePerLength_->setToolTip(tr("Tick one marker walk per marker length: the one whose step frequency is nearest the "
+                               "median of that length's walks (as tuning::onePerLength chooses; lengths within %1 % "
+                               "are one)")
+                                .arg(100.0 * tuning::kSameMarkerLengthTolerance, 0, 'f', 0));
+  crossValidate_ = new QPushButton(tr("Cross-&validate"), walkBox);
+  crossValidate_->setToolTip(tr("Tune once per walk on all the others (leave-one-walk-out, same walks and options as "
+                                "the run, as stepfis tune does) and show each walk's held-out error; changes nothing"));
+  connect(allWalks_, &QPushButton::clicked, this, &TuningPanel::tickAllWalks);
+  connect(onePerLength_, &QPushButton::clicked, this, &TuningPanel::tickOnePerLength);
+  connect(crossValidate_, &QPushButton::clicked, this, &TuningPanel::startCrossValidation);
+  cvSummary_ = new QLabel(walkBox);
+  cvSummary_->setWordWrap(true);
+  auto* walkButtons = new QHBoxLayout;
+  for (QPushButton* b : {allWalks_, onePerLength_, crossValidate_}) walkButtons->addWidget(b);
+  walkButtons->addStretch();
+  auto* walkLayout = new QVBoxLayout(walkBox);
+  walkLayout->addWidget(walks_, 1);
+  walkLayout->addLayout(walkButtons);
+  walkLayout->addWidget(cvSummary_);
+
   auto* left = new QVBoxLayout;
   left->addWidget(freeBox);
   left->addWidget(algoBox);
@@ -237,19 +301,21 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   right->addWidget(progress_);
   right->addWidget(status_);
   right->addWidget(plot_, 1);
-  right->addWidget(new QLabel(tr("Table 4 numbers on the subject's walks, before and after:"), this));
+  compareLabel_ = new QLabel(tr("Table 4 numbers on the walks tuned on, before and after:"), this);
+  right->addWidget(compareLabel_);
   right->addWidget(compare_);
+  right->addWidget(walkBox, 1);
 
   auto* layout = new QHBoxLayout(this);
   layout->addLayout(left, 0);
   layout->addLayout(right, 1);
 
-  connect(session_, &SubjectSession::trialDataChanged, this, &TuningPanel::updateButtons);
+  connect(session_, &SubjectSession::trialDataChanged, this, &TuningPanel::fillWalkList);
   connect(doc_, &ModelDocument::modelChanged, this, &TuningPanel::updateButtons);
   status_->setText(tr("Tunes the current model on the subject's walks (features extracted once). The window stays "
                       "usable while it runs."));
   fillComparison();
-  updateButtons();
+  fillWalkList();
 }
 
 TuningPanel::~TuningPanel() = default;  // ~TuningRun cancels and joins
@@ -303,9 +369,15 @@ bool TuningPanel::startTuning() {
   if (runner_) return false;
   maxHandlerMs_ = 0.0;
   const HandlerTimer timing(maxHandlerMs_);
-  std::vector<tuning::TrialData> trials = session_->walkTrials();
-  if (trials.empty()) {
+  if (!session_->hasWalkTrials()) {
     status_->setText(tr("Open a subject with walk recordings first."));
+    return false;
+  }
+  std::vector<tuning::TrialData> trials = chosenWalks();
+  if (trials.size() < 2) {
+    status_->setText(tr("Tick at least 2 walks to tune on (%1 ticked): one walk cannot be cross-validated, and a "
+                        "model tuned on it fits that walk's noise.")
+                         .arg(trials.size()));
     return false;
   }
   if (!doc_->canEvaluate()) {
@@ -320,26 +392,51 @@ bool TuningPanel::startTuning() {
     return false;
   }
   result_.reset();
+  cvReport_.reset();
   objective_.clear();
   plot_->setSeriesPoints(0, {});
+  const auto walks = trials.size();
+  const double k = session_->weinbergKOn(trials);
+  launch(std::make_unique<TuningRun>(doc_->engine(), std::move(trials), chosen, k));
+  status_->setText(tr("Running %1 on %2 walks...").arg(algorithm_->currentText()).arg(walks));
+  fillComparison();
+  fillWalkErrors();
+  updateButtons();
+  return true;
+}
+
+bool TuningPanel::startCrossValidation() {
+  if (runner_) return false;
+  maxHandlerMs_ = 0.0;
+  const HandlerTimer timing(maxHandlerMs_);
+  if (!result_) {
+    status_->setText(tr("Run a tuning first: Cross-validate repeats it leave-one-walk-out on the same walks."));
+    return false;
+  }
+  cvReport_.reset();
+  const auto walks = result_->trials().size();
+  launch(TuningRun::crossValidation(*result_));
+  status_->setText(tr("Cross-validating: %1 tunings, each without one of the %1 walks...").arg(walks));
+  fillWalkErrors();
+  updateButtons();
+  return true;
+}
+
+void TuningPanel::launch(std::unique_ptr<TuningRun> run) {
   progress_->setValue(0);
   reports_ = 0;
-  const auto walks = trials.size();
-  runner_ = std::make_unique<TuningRun>(doc_->engine(), std::move(trials), chosen, session_->weinbergK());
+  runner_ = std::move(run);
   connect(runner_.get(), &TuningRun::progress, this, &TuningPanel::onProgress);
   connect(runner_.get(), &TuningRun::finished, this, &TuningPanel::onFinished);
   runner_->start();
-  status_->setText(tr("Running %1 on %2 walks...").arg(algorithm_->currentText()).arg(walks));
-  fillComparison();
-  updateButtons();
-  return true;
 }
 
 void TuningPanel::cancelTuning() {
   const HandlerTimer timing(maxHandlerMs_);
   if (runner_) {
     runner_->cancel();
-    status_->setText(tr("Cancelling..."));
+    status_->setText(runner_->job() == TuningJob::CrossValidate ? tr("Cancelling after the running fold...")
+                                                                : tr("Cancelling..."));
   }
 }
 
@@ -347,7 +444,8 @@ void TuningPanel::onProgress(double fraction, const QString& message, double obj
   const HandlerTimer timing(maxHandlerMs_);
   ++reports_;
   progress_->setValue(static_cast<int>(std::lround(1000.0 * std::clamp(fraction, 0.0, 1.0))));
-  if (std::isfinite(objective)) {
+  // The plot is the tuning's; cross-validation's folds each start again.
+  if (std::isfinite(objective) && runner_ && runner_->job() == TuningJob::Tune) {
     objective_.append(QPointF(elapsedS, objective));
     if (objective_.size() > kMaxPlotPoints) {  // keep every other point: the plot stays cheap
       QList<QPointF> thin;
@@ -364,6 +462,11 @@ void TuningPanel::onProgress(double fraction, const QString& message, double obj
 void TuningPanel::onFinished() {
   const HandlerTimer timing(maxHandlerMs_);
   std::unique_ptr<TuningRun> run = std::move(runner_);
+  if (run->job() == TuningJob::CrossValidate) onCrossValidationDone(std::move(run));
+  else onTuningDone(std::move(run));
+}
+
+void TuningPanel::onTuningDone(std::unique_ptr<TuningRun> run) {
   const TuningOutcome& out = run->outcome();
   bool completed = false;
   if (!out.result) {
@@ -380,7 +483,9 @@ void TuningPanel::onFinished() {
                                  ? tr(" Members differ from their median by %1 cm RMS, the model by %2 cm.")
                                        .arg(fixed(r.ensembleSpreadCm, 2), fixed(r.distillationErrorCm, 2))
                                  : QString();
-    status_->setText(tr("Done: J %1 -> %2 cm² in %3 evaluations, %4 s (%5).%6 Apply or Discard.")
+    status_->setText(tr("Done on %1 walks: J %2 -> %3 cm² in %4 evaluations, %5 s (%6).%7 Apply, Discard or "
+                        "Cross-validate.")
+                         .arg(run->trials().size())
                          .arg(fixed(r.startObjective, 3), fixed(r.finalObjective, 3))
                          .arg(r.evaluations)
                          .arg(r.seconds, 0, 'f', 1)
@@ -388,8 +493,31 @@ void TuningPanel::onFinished() {
     result_ = std::move(run);
   }
   fillComparison();
+  fillWalkErrors();
   updateButtons();
   emit tuningFinished(completed);
+}
+
+void TuningPanel::onCrossValidationDone(std::unique_ptr<TuningRun> run) {
+  const TuningOutcome& out = run->outcome();
+  const bool completed = out.error.isEmpty() && !out.cancelled && out.after.has_value();
+  if (!out.error.isEmpty()) {
+    status_->setText(tr("Cross-validation failed: %1").arg(out.error));
+  } else if (!completed) {
+    status_->setText(tr("Cross-validation cancelled after %1 of %2 folds; nothing shown, the tuned model still "
+                        "awaits Apply or Discard.")
+                         .arg(out.folds.size())
+                         .arg(run->trials().size()));
+  } else {
+    progress_->setValue(1000);
+    cvReport_ = out.after;
+    status_->setText(tr("Cross-validated on %1 walks: 'held out' is each walk's error when tuned without it. Apply "
+                        "or Discard the tuned model.")
+                         .arg(run->trials().size()));
+  }
+  fillWalkErrors();
+  updateButtons();
+  emit crossValidationFinished(completed);
 }
 
 bool TuningPanel::applyResult() {
@@ -397,12 +525,16 @@ bool TuningPanel::applyResult() {
   doc_->replaceEngine(result_->outcome().result->model, tr("Apply tuning"));
   status_->setText(tr("Applied the tuned model (Ctrl+Z undoes it)."));
   result_.reset();
+  cvReport_.reset();
+  fillWalkErrors();
   updateButtons();
   return true;
 }
 
 void TuningPanel::discardResult() {
   result_.reset();
+  cvReport_.reset();
+  fillWalkErrors();
   status_->setText(tr("Discarded; the model is unchanged."));
   fillComparison();
   updateButtons();
@@ -410,16 +542,116 @@ void TuningPanel::discardResult() {
 
 void TuningPanel::updateButtons() {
   const bool running = runner_ != nullptr;
+  // Run stays enabled with fewer than 2 walks ticked: a click says why it refuses.
   run_->setEnabled(!running && session_->isOpen() && session_->hasWalkTrials() && doc_->canEvaluate());
   cancel_->setEnabled(running);
   apply_->setEnabled(!running && result_ != nullptr);
   discard_->setEnabled(!running && result_ != nullptr);
+  crossValidate_->setEnabled(!running && result_ != nullptr);
+  walks_->setEnabled(!running);
+  allWalks_->setEnabled(!running && walks_->topLevelItemCount() > 0);
+  onePerLength_->setEnabled(!running && walks_->topLevelItemCount() > 0);
+  run_->setToolTip(tr("Tune on the %1 ticked walks").arg(tickedCount()));
+}
+
+std::vector<tuning::TrialData> TuningPanel::chosenWalks() const {
+  std::vector<tuning::TrialData> all = session_->walkTrials();
+  std::vector<tuning::TrialData> out;
+  for (int i = 0; i < walks_->topLevelItemCount() && i < static_cast<int>(all.size()); ++i)
+    if (walks_->topLevelItem(i)->checkState(WalkName) == Qt::Checked)
+      out.push_back(std::move(all[static_cast<std::size_t>(i)]));
+  return out;
+}
+
+int TuningPanel::tickedCount() const {
+  int n = 0;
+  for (int i = 0; i < walks_->topLevelItemCount(); ++i)
+    if (walks_->topLevelItem(i)->checkState(WalkName) == Qt::Checked) ++n;
+  return n;
+}
+
+void TuningPanel::tickAllWalks() {
+  for (int i = 0; i < walks_->topLevelItemCount(); ++i) walks_->topLevelItem(i)->setCheckState(WalkName, Qt::Checked);
+}
+
+void TuningPanel::tickOnePerLength() {
+  const std::vector<std::size_t> chosen = tuning::onePerLength(session_->walkTrials());
+  for (int i = 0; i < walks_->topLevelItemCount(); ++i) {
+    const bool tick = std::find(chosen.begin(), chosen.end(), static_cast<std::size_t>(i)) != chosen.end();
+    walks_->topLevelItem(i)->setCheckState(WalkName, tick ? Qt::Checked : Qt::Unchecked);
+  }
+  status_->setText(chosen.empty() ? tr("No marker walks: the one-per-length choice needs walks with a marker length.")
+                                  : tr("Ticked %1 walks, one per marker length.").arg(chosen.size()));
+}
+
+// One row per walk of the subject (walkTrials() order), ticked unless the user unticked it.
+void TuningPanel::fillWalkList() {
+  {
+    const QSignalBlocker block(walks_);
+    walks_->clear();
+    for (const tuning::TrialData& t : session_->walkTrials()) {
+      auto* item = new QTreeWidgetItem(walks_);
+      const QString name = qstring(t.name);
+      item->setText(WalkName, name);
+      item->setText(WalkReference, referenceText(t));
+      item->setText(WalkSteps, QString::number(t.stepCount()));
+      item->setTextAlignment(WalkSteps, Qt::AlignRight | Qt::AlignVCenter);
+      item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+      item->setCheckState(WalkName, unticked_.contains(name) ? Qt::Unchecked : Qt::Checked);
+    }
+  }
+  fillWalkErrors();
+  for (int c = 0; c < WalkColumnCount; ++c) walks_->resizeColumnToContents(c);
+  updateButtons();
+}
+
+// The error columns: the pending result's in-sample report, and the held-out
+// figures once cross-validated; empty for walks the run did not use.
+void TuningPanel::fillWalkErrors() {
+  const tuning::Table4Report* inSample = result_ && result_->outcome().after ? &*result_->outcome().after : nullptr;
+  const tuning::Table4Report* heldOut = cvReport_ ? &*cvReport_ : nullptr;
+  const tuning::Table4Report* shown = heldOut != nullptr ? heldOut : inSample;
+  {
+    const QSignalBlocker block(walks_);
+    for (int i = 0; i < walks_->topLevelItemCount(); ++i) {
+      QTreeWidgetItem* item = walks_->topLevelItem(i);
+      for (int c = FuzzyInSample; c < WalkColumnCount; ++c) item->setText(c, QString());
+      if (shown == nullptr) continue;
+      const std::string name = item->text(WalkName).toStdString();
+      const auto row = std::find_if(shown->rows.begin(), shown->rows.end(),
+                                    [&](const tuning::ReportRow& r) { return r.trial == name; });
+      if (row == shown->rows.end()) continue;
+      const auto cell = [&](int c, double pct) {
+        item->setText(c, fixed(pct, 2));
+        item->setTextAlignment(c, Qt::AlignRight | Qt::AlignVCenter);
+      };
+      cell(FuzzyInSample, distanceErrorPct(*row, row->fuzzy));
+      cell(WeinbergInSample, distanceErrorPct(*row, row->weinberg));
+      if (row->cvFuzzy) cell(FuzzyHeldOut, distanceErrorPct(*row, *row->cvFuzzy));
+      if (row->cvWeinberg) cell(WeinbergHeldOut, distanceErrorPct(*row, *row->cvWeinberg));
+    }
+  }
+  QString summary;
+  if (inSample != nullptr)
+    summary = tr("Total distance error over the %1 walks used: fuzzy %2 %, 4th root %3 % in-sample (tuned on all walks)")
+                  .arg(inSample->rows.size())
+                  .arg(fixed(inSample->fuzzy.distanceErrorPct), fixed(inSample->weinberg.distanceErrorPct));
+  if (heldOut != nullptr && heldOut->cvFuzzy && heldOut->cvWeinberg)
+    summary += tr("; fuzzy %1 %, 4th root %2 % held out (leave-one-walk-out)")
+                   .arg(fixed(heldOut->cvFuzzy->distanceErrorPct), fixed(heldOut->cvWeinberg->distanceErrorPct));
+  else if (inSample != nullptr)
+    summary += tr("; Cross-validate for the held-out figures");
+  cvSummary_->setText(summary.isEmpty() ? tr("Per walk, after a run: signed distance error (%), in-sample and held out.")
+                                        : summary + QLatin1Char('.'));
 }
 
 void TuningPanel::fillComparison() {
   for (int r = 0; r < compare_->rowCount(); ++r)
     for (int c = 0; c < 3; ++c) compare_->setItem(r, c, new QTableWidgetItem(QString()));
   const TuningRun* run = result_ ? result_.get() : nullptr;
+  compareLabel_->setText(run != nullptr ? tr("Table 4 numbers on the %1 walks tuned on, before and after:")
+                                              .arg(run->trials().size())
+                                        : tr("Table 4 numbers on the walks tuned on, before and after:"));
   if (run == nullptr || !run->outcome().result || !run->outcome().before || !run->outcome().after) return;
   const TuningOutcome& o = run->outcome();
   const std::array<std::pair<double, double>, 6> rows{{

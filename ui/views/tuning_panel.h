@@ -1,14 +1,22 @@
 #pragma once
 // Automatic tuning of the subject's model: which variables are free, the
-// NLopt algorithm, the objective's options, limits and seed; a run on a
+// NLopt algorithm, the objective's options, limits and seed; the walks to
+// tune on (all, or one per design length); a run on a
 // worker thread (TuningRun) with a progress bar, a live plot of the
 // objective and Cancel; then the Table-4 numbers before and after, and Apply
-// (one undoable step, ModelDocument::replaceEngine) or Discard. Cancel
-// leaves the model as it was.
+// (one undoable step, ModelDocument::replaceEngine) or Discard. After a run,
+// Cross-validate tunes leave-one-walk-out on the same walks and options
+// (tuning::crossValidate, as `stepfis tune` does) and shows each walk's
+// held-out error beside its in-sample one. Cancel leaves the model as it was.
 
+#include <QSet>
 #include <QWidget>
 #include <memory>
+#include <optional>
+#include <vector>
 
+#include "tuning/table_report.h"
+#include "tuning/trial_data.h"
 #include "tuning/tune_options_check.h"
 #include "tuning/tuner.h"
 
@@ -20,6 +28,7 @@ class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
+class QTreeWidget;
 
 namespace stepfis::ui {
 
@@ -32,6 +41,10 @@ class TuningPanel : public QWidget {
   Q_OBJECT
 
  public:
+  // The walk list's columns (errors: signed distance error, %).
+  enum WalkColumn : int { WalkName, WalkReference, WalkSteps, FuzzyInSample, FuzzyHeldOut, WeinbergInSample,
+                          WeinbergHeldOut, WalkColumnCount };
+
   TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* parent = nullptr);
   ~TuningPanel() override;
 
@@ -50,6 +63,21 @@ class TuningPanel : public QWidget {
   [[nodiscard]] QTableWidget* comparison() const noexcept { return compare_; }
   [[nodiscard]] TimeSeriesChart* objectivePlot() const noexcept { return plot_; }
   [[nodiscard]] QLabel* statusLabel() const noexcept { return status_; }
+  [[nodiscard]] QTreeWidget* walkList() const noexcept { return walks_; }
+  [[nodiscard]] QPushButton* allWalksButton() const noexcept { return allWalks_; }
+  [[nodiscard]] QPushButton* onePerLengthButton() const noexcept { return onePerLength_; }
+  [[nodiscard]] QPushButton* crossValidateButton() const noexcept { return crossValidate_; }
+  // The totals line under the walk list (in-sample and held out).
+  [[nodiscard]] QLabel* crossValidationSummary() const noexcept { return cvSummary_; }
+
+  // The ticked walks, in list order (what Run tunes on).
+  [[nodiscard]] std::vector<tuning::TrialData> chosenWalks() const;
+  void tickAllWalks();
+  void tickOnePerLength();  // tuning::onePerLength on the subject's walks
+  // The finished run awaiting Apply or Discard (nullptr when none).
+  [[nodiscard]] const TuningRun* pendingResult() const noexcept { return result_.get(); }
+  // The pending result's report with the held-out figures, after Cross-validate.
+  [[nodiscard]] const std::optional<tuning::Table4Report>& crossValidation() const noexcept { return cvReport_; }
 
   [[nodiscard]] bool isRunning() const;
   [[nodiscard]] bool hasResult() const noexcept { return result_ != nullptr; }
@@ -60,7 +88,10 @@ class TuningPanel : public QWidget {
 
   // Starts a run (false with the reason in the status line when it cannot).
   bool startTuning();
-  void cancelTuning();
+  // Leave-one-walk-out on the pending result's walks and options (false with
+  // the reason in the status line when it cannot).
+  bool startCrossValidation();
+  void cancelTuning();  // the tuning or the cross-validation
   bool applyResult();  // one undo step
   void discardResult();
   void setRecommended();  // the controls to tuning::recommendedOptions()
@@ -68,12 +99,20 @@ class TuningPanel : public QWidget {
  signals:
   void progressReported(int count);
   void tuningFinished(bool completed);  // false: cancelled or failed
+  void crossValidationFinished(bool completed);
 
  private:
   void onProgress(double fraction, const QString& message, double objective, double elapsedS);
   void onFinished();
+  void onTuningDone(std::unique_ptr<TuningRun> run);
+  void onCrossValidationDone(std::unique_ptr<TuningRun> run);
+  // A run of `job` on the panel's worker: connects progress and the end.
+  void launch(std::unique_ptr<TuningRun> run);
   void updateButtons();
   void fillComparison();
+  void fillWalkList();  // keeps the ticks by walk name
+  void fillWalkErrors();  // the list's error columns from the pending result
+  [[nodiscard]] int tickedCount() const;
 
   ModelDocument* doc_;
   SubjectSession* session_;
@@ -103,6 +142,14 @@ class TuningPanel : public QWidget {
   QLabel* status_;
   TimeSeriesChart* plot_;
   QTableWidget* compare_;
+  QLabel* compareLabel_;
+  QTreeWidget* walks_;
+  QPushButton* allWalks_;
+  QPushButton* onePerLength_;
+  QPushButton* crossValidate_;
+  QLabel* cvSummary_;
+  QSet<QString> unticked_;  // walk names the user unticked (survive a reload)
+  std::optional<tuning::Table4Report> cvReport_;
   std::unique_ptr<TuningRun> runner_;
   std::unique_ptr<TuningRun> result_;  // a finished, completed run awaiting Apply or Discard
   QList<QPointF> objective_;

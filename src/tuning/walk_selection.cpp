@@ -1,0 +1,62 @@
+#include "tuning/walk_selection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace stepfis::tuning {
+
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Groups of indices with the same design length, shortest length first.
+std::vector<std::vector<std::size_t>> lengthGroups(const std::vector<TrialData>& trials) {
+  std::vector<std::pair<double, std::size_t>> marked;
+  for (std::size_t i = 0; i < trials.size(); ++i)
+    if (trials[i].markerStepLengthCm && trials[i].stepCount() > 0) marked.emplace_back(*trials[i].markerStepLengthCm, i);
+  std::stable_sort(marked.begin(), marked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::vector<std::size_t>> groups;
+  double groupStart = 0.0;
+  for (const auto& [length, index] : marked) {
+    if (groups.empty() || length > groupStart * (1.0 + kSameMarkerLengthTolerance)) {
+      groups.emplace_back();
+      groupStart = length;
+    }
+    groups.back().push_back(index);
+  }
+  return groups;
+}
+
+}  // namespace
+
+double walkStepFrequencyHz(const TrialData& trial) {
+  std::vector<double> f;
+  f.reserve(trial.steps.size());
+  for (const signal::StepFeatures& s : trial.steps) f.push_back(s.frequencyHz);
+  return median(std::move(f));
+}
+
+std::vector<std::size_t> onePerLength(const std::vector<TrialData>& trials) {
+  std::vector<std::size_t> chosen;
+  for (std::vector<std::size_t>& group : lengthGroups(trials)) {
+    std::sort(group.begin(), group.end());  // list order decides ties
+    std::vector<double> freqs;
+    for (std::size_t i : group) freqs.push_back(walkStepFrequencyHz(trials[i]));
+    const double mid = median(freqs);
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < group.size(); ++k)
+      if (std::abs(freqs[k] - mid) < std::abs(freqs[best] - mid)) best = k;
+    chosen.push_back(group[best]);
+  }
+  std::sort(chosen.begin(), chosen.end());
+  return chosen;
+}
+
+}  // namespace stepfis::tuning

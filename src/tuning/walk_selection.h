@@ -1,0 +1,27 @@
+#pragma once
+// Which walks to tune on when a user has few: one marker walk per design
+// length ("3-walk tuning": 30, 60 and 90 cm). The CLI and the workbench's
+// tuning panel call the same rule.
+
+#include <cstddef>
+#include <vector>
+
+#include "tuning/trial_data.h"
+
+namespace stepfis::tuning {
+
+// Marker lengths within this fraction of a group's shortest are one design
+// length: 30 and 30.5 cm markers are the same length laid out twice.
+inline constexpr double kSameMarkerLengthTolerance = 0.05;
+
+// A walk's step frequency (Hz): the median of its detected steps' (Eq. 6); NaN without steps.
+[[nodiscard]] double walkStepFrequencyHz(const TrialData& trial);
+
+// Indices into `trials`, ascending, of one walk per marker length present
+// (lengths grouped by kSameMarkerLengthTolerance): per length, the walk whose
+// step frequency is nearest the median of that length's walks (the first on
+// a tie), so neither the slowest nor the fastest metronome decides. Walks
+// without a marker length are never chosen.
+[[nodiscard]] std::vector<std::size_t> onePerLength(const std::vector<TrialData>& trials);
+
+}  // namespace stepfis::tuning
