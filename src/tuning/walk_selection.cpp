@@ -46,14 +46,11 @@ double walkStepFrequencyHz(const TrialData& trial) {
 std::vector<std::size_t> onePerLength(const std::vector<TrialData>& trials) {
   std::vector<std::size_t> chosen;
   for (std::vector<std::size_t>& group : lengthGroups(trials)) {
-    std::sort(group.begin(), group.end());  // list order decides ties
-    std::vector<double> freqs;
-    for (std::size_t i : group) freqs.push_back(walkStepFrequencyHz(trials[i]));
-    const double mid = median(freqs);
-    std::size_t best = 0;
-    for (std::size_t k = 1; k < group.size(); ++k)
-      if (std::abs(freqs[k] - mid) < std::abs(freqs[best] - mid)) best = k;
-    chosen.push_back(group[best]);
+    std::vector<std::pair<double, std::size_t>> byFrequency;
+    for (std::size_t i : group) byFrequency.emplace_back(walkStepFrequencyHz(trials[i]), i);
+    // Stable: equal frequencies keep list order.
+    std::stable_sort(byFrequency.begin(), byFrequency.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    chosen.push_back(byFrequency[(byFrequency.size() - 1) / 2].second);
   }
   std::sort(chosen.begin(), chosen.end());
   return chosen;

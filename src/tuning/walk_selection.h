@@ -18,10 +18,10 @@ inline constexpr double kSameMarkerLengthTolerance = 0.05;
 [[nodiscard]] double walkStepFrequencyHz(const TrialData& trial);
 
 // Indices into `trials`, ascending, of one walk per marker length present
-// (lengths grouped by kSameMarkerLengthTolerance): per length, the walk whose
-// step frequency is nearest the median of that length's walks (the first on
-// a tie), so neither the slowest nor the fastest metronome decides. Walks
-// without a marker length are never chosen.
+// (lengths grouped by kSameMarkerLengthTolerance): per length, the walk at the
+// median of that length's step frequencies (of two middle ones the slower;
+// equal frequencies: the first in the list), so neither the slowest nor the
+// fastest metronome decides. Walks without a marker length or steps are never chosen.
 [[nodiscard]] std::vector<std::size_t> onePerLength(const std::vector<TrialData>& trials);
 
 }  // namespace stepfis::tuning

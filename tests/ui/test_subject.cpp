@@ -879,11 +879,24 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QVERIFY2(summary.contains(QStringLiteral("in-sample (tuned on all walks)")) &&
                  summary.contains(QStringLiteral("held out (leave-one-walk-out)")),
              qPrintable(summary));
-    const QString shot = QStringLiteral("/tmp/h18ui/tuning-after-cv.png");
-    if (QDir(QStringLiteral("/tmp/h18ui")).exists() && window_->showPanel(QStringLiteral("tuning")))
-      window_->renderScreenshot().save(shot);
     QVERIFY(panel->applyResult());
     QVERIFY(modelJson(window_->document()) != start);
+  }
+
+  // A picture of the panel after a run and its cross-validation at the default
+  // budget, as a user sees it: only when STEPFIS_TEST_SHOT_DIR names a folder.
+  void screenshotAfterCrossValidation() {
+    const QString dir = qEnvironmentVariable("STEPFIS_TEST_SHOT_DIR");
+    if (dir.isEmpty()) QSKIP("set STEPFIS_TEST_SHOT_DIR to write tuning-after-cv.png there");
+    openDemo();
+    TuningPanel* panel = window_->tuningPanel();
+    QVERIFY(window_->showPanel(QStringLiteral("tuning")));
+    tuneOnThreeWalks(panel, static_cast<int>(tuning::TuneOptions{}.maxEvaluations));
+    QSignalSpy done(panel, &TuningPanel::crossValidationFinished);
+    QVERIFY(panel->startCrossValidation());
+    QVERIFY(done.wait(300000));
+    QTest::qWait(300);
+    QVERIFY(window_->renderScreenshot().save(QDir(dir).filePath(QStringLiteral("tuning-after-cv.png"))));
   }
 
   void cancelledCrossValidationChangesNothing() {

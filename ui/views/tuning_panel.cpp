@@ -59,16 +59,22 @@ void setLimits(QDoubleSpinBox* box, tuning::NumberLimits limits, int decimals) {
 
 QString qstring(const std::string& s) { return QString::fromStdString(s); }
 
-// What a walk's reference is, in the walk list's words.
+// What a walk's reference is, in the walk list's words: its marker length
+// (what the one-per-length choice groups by) and the truth the tuner fits to.
 QString referenceText(const tuning::TrialData& t) {
   using K = tuning::TruthKind;
+  QString truth;
   switch (t.truth) {
-    case K::TrueSteps: return QObject::tr("true steps");
-    case K::Marker:
-      return t.markerStepLengthCm ? QObject::tr("marker %1 cm").arg(*t.markerStepLengthCm, 0, 'f', 1) : QObject::tr("marker");
-    case K::DistanceOnly: break;
+    case K::TrueSteps: truth = QObject::tr("true steps"); break;
+    case K::Marker: truth = QObject::tr("marker"); break;
+    case K::DistanceOnly:
+      truth = t.referenceDistanceM ? QObject::tr("distance %1 m").arg(*t.referenceDistanceM, 0, 'f', 1)
+                                   : QObject::tr("distance");
+      break;
   }
-  return t.referenceDistanceM ? QObject::tr("distance %1 m").arg(*t.referenceDistanceM, 0, 'f', 1) : QObject::tr("distance");
+  if (!t.markerStepLengthCm) return truth;
+  const QString marker = QObject::tr("marker %1 cm").arg(*t.markerStepLengthCm, 0, 'g', 4);
+  return t.truth == K::Marker ? marker : QObject::tr("%1, %2").arg(marker, truth);
 }
 
 // Signed distance error (%) of an estimate on a report row; NaN without a reference distance.
@@ -234,13 +240,14 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   walks_->setHeaderLabels({tr("walk"), tr("reference"), tr("steps"), tr("fuzzy\nin-sample"), tr("fuzzy\nheld out"),
                            tr("4th root\nin-sample"), tr("4th root\nheld out")});
   walks_->setRootIsDecorated(false);
+  walks_->header()->setStretchLastSection(false);
   walks_->setUniformRowHeights(true);
   walks_->setToolTip(tr("Tick the walks to tune on (Space ticks the current one). The error columns are the "
                         "distance errors (%) of the last run's walks: in-sample = the model tuned on all of them; "
                         "held out = tuned leave-one-walk-out, without that walk (Cross-validate)"));
   walks_->headerItem()->setToolTip(FuzzyInSample, tr("Fuzzy model tuned on all the walks used (in-sample)"));
   walks_->headerItem()->setToolTip(FuzzyHeldOut, tr("Fuzzy model tuned on the other walks only (leave-one-walk-out)"));
-  walks_->headerItem()->setToolTip(WeinbergInSample, tr("Weinberg's 4th root with K fitted on all the walks used"));
+  walks_->headerItem()->setToolTip(WeinbergInSample, tr("Weinberg's 4th root with the subject's K: the profile's, else fitted on all the walks used"));
   walks_->headerItem()->setToolTip(WeinbergHeldOut, tr("Weinberg's 4th root with K fitted on the other walks only"));
   connect(walks_, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item, int column) {
     if (column != WalkName) return;
@@ -251,9 +258,9 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   allWalks_ = new QPushButton(tr("A&ll walks"), walkBox);
   allWalks_->setToolTip(tr("Tick every walk of the subject"));
   onePerLength_ = new QPushButton(tr("&3 walks: one per design length"), walkBox);
-  onePerLength_->setToolTip(tr("Tick one marker walk per marker length: the one whose step frequency is nearest the "
-                               "median of that length's walks (as tuning::onePerLength chooses; lengths within %1 % "
-                               "are one)")
+  onePerLength_->setToolTip(tr("Tick one marker walk per marker length (3 on design walks at 30, 60, 90 cm): the walk at "
+                               "the median step frequency of that length's walks (tuning::onePerLength; lengths "
+                               "within %1 % are one length)")
                                 .arg(100.0 * tuning::kSameMarkerLengthTolerance, 0, 'f', 0));
   crossValidate_ = new QPushButton(tr("Cross-&validate"), walkBox);
   crossValidate_->setToolTip(tr("Tune once per walk on all the others (leave-one-walk-out, same walks and options as "
@@ -300,11 +307,13 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   auto* right = new QVBoxLayout;
   right->addWidget(progress_);
   right->addWidget(status_);
-  right->addWidget(plot_, 1);
+  auto* plotAndWalks = new QHBoxLayout;
+  plotAndWalks->addWidget(plot_, 1);
+  plotAndWalks->addWidget(walkBox, 2);
+  right->addLayout(plotAndWalks, 1);
   compareLabel_ = new QLabel(tr("Table 4 numbers on the walks tuned on, before and after:"), this);
   right->addWidget(compareLabel_);
   right->addWidget(compare_);
-  right->addWidget(walkBox, 1);
 
   auto* layout = new QHBoxLayout(this);
   layout->addLayout(left, 0);
@@ -580,6 +589,7 @@ void TuningPanel::tickOnePerLength() {
     const bool tick = std::find(chosen.begin(), chosen.end(), static_cast<std::size_t>(i)) != chosen.end();
     walks_->topLevelItem(i)->setCheckState(WalkName, tick ? Qt::Checked : Qt::Unchecked);
   }
+  if (!chosen.empty()) walks_->scrollToItem(walks_->topLevelItem(static_cast<int>(chosen.front())));
   status_->setText(chosen.empty() ? tr("No marker walks: the one-per-length choice needs walks with a marker length.")
                                   : tr("Ticked %1 walks, one per marker length.").arg(chosen.size()));
 }
@@ -631,6 +641,7 @@ void TuningPanel::fillWalkErrors() {
       if (row->cvWeinberg) cell(WeinbergHeldOut, distanceErrorPct(*row, *row->cvWeinberg));
     }
   }
+  for (int c = FuzzyInSample; c < WalkColumnCount; ++c) walks_->resizeColumnToContents(c);
   QString summary;
   if (inSample != nullptr)
     summary = tr("Total distance error over the %1 walks used: fuzzy %2 %, 4th root %3 % in-sample (tuned on all walks)")
