@@ -557,9 +557,9 @@ void TuningPanel::updateButtons() {
   apply_->setEnabled(!running && result_ != nullptr);
   discard_->setEnabled(!running && result_ != nullptr);
   crossValidate_->setEnabled(!running && result_ != nullptr);
-  walks_->setEnabled(!running);
-  allWalks_->setEnabled(!running && walks_->topLevelItemCount() > 0);
-  onePerLength_->setEnabled(!running && walks_->topLevelItemCount() > 0);
+  // The ticks may change during a run: it tuned a copy of the walks ticked at Run.
+  allWalks_->setEnabled(walks_->topLevelItemCount() > 0);
+  onePerLength_->setEnabled(walks_->topLevelItemCount() > 0);
   run_->setToolTip(tr("Tune on the %1 ticked walks").arg(tickedCount()));
 }
 
