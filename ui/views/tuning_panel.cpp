@@ -233,50 +233,7 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   auto* buttons = new QHBoxLayout;
   for (QPushButton* b : {run_, cancel_, apply_, discard_}) buttons->addWidget(b);
 
-  auto* walkBox = new QGroupBox(tr("Walks to tune on"), this);
-  walks_ = new QTreeWidget(walkBox);
-  walks_->setObjectName(QStringLiteral("walks"));
-  walks_->setColumnCount(WalkColumnCount);
-  walks_->setHeaderLabels({tr("walk"), tr("reference"), tr("steps"), tr("fuzzy\nin-sample"), tr("fuzzy\nheld out"),
-                           tr("4th root\nin-sample"), tr("4th root\nheld out")});
-  walks_->setRootIsDecorated(false);
-  walks_->header()->setStretchLastSection(false);
-  walks_->setUniformRowHeights(true);
-  walks_->setToolTip(tr("Tick the walks to tune on (Space ticks the current one). The error columns are the "
-                        "distance errors (%) of the last run's walks: in-sample = the model tuned on all of them; "
-                        "held out = tuned leave-one-walk-out, without that walk (Cross-validate)"));
-  walks_->headerItem()->setToolTip(FuzzyInSample, tr("Fuzzy model tuned on all the walks used (in-sample)"));
-  walks_->headerItem()->setToolTip(FuzzyHeldOut, tr("Fuzzy model tuned on the other walks only (leave-one-walk-out)"));
-  walks_->headerItem()->setToolTip(WeinbergInSample, tr("Weinberg's 4th root with the subject's K: the profile's, else fitted on all the walks used"));
-  walks_->headerItem()->setToolTip(WeinbergHeldOut, tr("Weinberg's 4th root with K fitted on the other walks only"));
-  connect(walks_, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item, int column) {
-    if (column != WalkName) return;
-    if (item->checkState(WalkName) == Qt::Checked) unticked_.remove(item->text(WalkName));
-    else unticked_.insert(item->text(WalkName));
-    updateButtons();
-  });
-  allWalks_ = new QPushButton(tr("A&ll walks"), walkBox);
-  allWalks_->setToolTip(tr("Tick every walk of the subject"));
-  onePerLength_ = new QPushButton(tr("&3 walks: one per design length"), walkBox);
-  onePerLength_->setToolTip(tr("Tick one marker walk per marker length (3 on design walks at 30, 60, 90 cm): the walk at "
-                               "the median step frequency of that length's walks (tuning::onePerLength; lengths "
-                               "within %1 % are one length)")
-                                .arg(100.0 * tuning::kSameMarkerLengthTolerance, 0, 'f', 0));
-  crossValidate_ = new QPushButton(tr("Cross-&validate"), walkBox);
-  crossValidate_->setToolTip(tr("Tune once per walk on all the others (leave-one-walk-out, same walks and options as "
-                                "the run, as stepfis tune does) and show each walk's held-out error; changes nothing"));
-  connect(allWalks_, &QPushButton::clicked, this, &TuningPanel::tickAllWalks);
-  connect(onePerLength_, &QPushButton::clicked, this, &TuningPanel::tickOnePerLength);
-  connect(crossValidate_, &QPushButton::clicked, this, &TuningPanel::startCrossValidation);
-  cvSummary_ = new QLabel(walkBox);
-  cvSummary_->setWordWrap(true);
-  auto* walkButtons = new QHBoxLayout;
-  for (QPushButton* b : {allWalks_, onePerLength_, crossValidate_}) walkButtons->addWidget(b);
-  walkButtons->addStretch();
-  auto* walkLayout = new QVBoxLayout(walkBox);
-  walkLayout->addWidget(walks_, 1);
-  walkLayout->addLayout(walkButtons);
-  walkLayout->addWidget(cvSummary_);
+  QGroupBox* walkBox = buildWalkBox();
 
   auto* left = new QVBoxLayout;
   left->addWidget(freeBox);
@@ -325,6 +282,55 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
                       "usable while it runs."));
   fillComparison();
   fillWalkList();
+}
+
+// The walk list with its choices, Cross-validate and the totals line.
+QGroupBox* TuningPanel::buildWalkBox() {
+  auto* walkBox = new QGroupBox(tr("Walks to tune on"), this);
+  walks_ = new QTreeWidget(walkBox);
+  walks_->setObjectName(QStringLiteral("walks"));
+  walks_->setColumnCount(WalkColumnCount);
+  walks_->setHeaderLabels({tr("walk"), tr("reference"), tr("steps"), tr("fuzzy\nin-sample"), tr("fuzzy\nheld out"),
+                           tr("4th root\nin-sample"), tr("4th root\nheld out")});
+  walks_->setRootIsDecorated(false);
+  walks_->header()->setStretchLastSection(false);
+  walks_->setUniformRowHeights(true);
+  walks_->setToolTip(tr("Tick the walks to tune on (Space ticks the current one). The error columns are the "
+                        "distance errors (%) of the last run's walks: in-sample = the model tuned on all of them; "
+                        "held out = tuned leave-one-walk-out, without that walk (Cross-validate)"));
+  walks_->headerItem()->setToolTip(FuzzyInSample, tr("Fuzzy model tuned on all the walks used (in-sample)"));
+  walks_->headerItem()->setToolTip(FuzzyHeldOut, tr("Fuzzy model tuned on the other walks only (leave-one-walk-out)"));
+  walks_->headerItem()->setToolTip(WeinbergInSample, tr("Weinberg's 4th root with the subject's K: the profile's, else fitted on all the walks used"));
+  walks_->headerItem()->setToolTip(WeinbergHeldOut, tr("Weinberg's 4th root with K fitted on the other walks only"));
+  connect(walks_, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item, int column) {
+    if (column != WalkName) return;
+    if (item->checkState(WalkName) == Qt::Checked) unticked_.remove(item->text(WalkName));
+    else unticked_.insert(item->text(WalkName));
+    updateButtons();
+  });
+  allWalks_ = new QPushButton(tr("All &walks"), walkBox);
+  allWalks_->setToolTip(tr("Tick every walk of the subject"));
+  onePerLength_ = new QPushButton(tr("&3 walks: one per design length"), walkBox);
+  onePerLength_->setToolTip(tr("Tick one marker walk per marker length (3 on design walks at 30, 60, 90 cm): the walk at "
+                               "the median step frequency of that length's walks (tuning::onePerLength; lengths "
+                               "within %1 % are one length)")
+                                .arg(100.0 * tuning::kSameMarkerLengthTolerance, 0, 'f', 0));
+  crossValidate_ = new QPushButton(tr("Cross-vali&date"), walkBox);
+  crossValidate_->setToolTip(tr("Tune once per walk on all the others (leave-one-walk-out, same walks and options as "
+                                "the run, as stepfis tune does) and show each walk's held-out error; changes nothing"));
+  connect(allWalks_, &QPushButton::clicked, this, &TuningPanel::tickAllWalks);
+  connect(onePerLength_, &QPushButton::clicked, this, &TuningPanel::tickOnePerLength);
+  connect(crossValidate_, &QPushButton::clicked, this, &TuningPanel::startCrossValidation);
+  cvSummary_ = new QLabel(walkBox);
+  cvSummary_->setWordWrap(true);
+  auto* walkButtons = new QHBoxLayout;
+  for (QPushButton* b : {allWalks_, onePerLength_, crossValidate_}) walkButtons->addWidget(b);
+  walkButtons->addStretch();
+  auto* walkLayout = new QVBoxLayout(walkBox);
+  walkLayout->addWidget(walks_, 1);
+  walkLayout->addLayout(walkButtons);
+  walkLayout->addWidget(cvSummary_);
+  return walkBox;
 }
 
 TuningPanel::~TuningPanel() = default;  // ~TuningRun cancels and joins

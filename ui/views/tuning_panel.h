@@ -23,6 +23,7 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -103,6 +104,7 @@ class TuningPanel : public QWidget {
 
  private:
   void onProgress(double fraction, const QString& message, double objective, double elapsedS);
+  [[nodiscard]] QGroupBox* buildWalkBox();
   void onFinished();
   void onTuningDone(std::unique_ptr<TuningRun> run);
   void onCrossValidationDone(std::unique_ptr<TuningRun> run);
