@@ -784,6 +784,37 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     for (std::size_t i : tuning::onePerLength(walks)) rule << QString::fromStdString(walks[i].name);
     QCOMPARE(ticked, rule);
 
+    // Among the ticked walks: with only the design walks ticked, one design walk per length.
+    QStringList design;
+    for (int i = 0; i < panel->walkList()->topLevelItemCount(); ++i) {
+      QTreeWidgetItem* item = panel->walkList()->topLevelItem(i);
+      const bool isDesign = item->text(TuningPanel::WalkName).startsWith(QStringLiteral("design-"));
+      item->setCheckState(TuningPanel::WalkName, isDesign ? Qt::Checked : Qt::Unchecked);
+      if (isDesign) design << item->text(TuningPanel::WalkName);
+    }
+    QVERIFY(design.size() > 3);
+    QTest::mouseClick(panel->onePerLengthButton(), Qt::LeftButton);
+    const QStringList designTicked = tickedWalks(panel);
+    QCOMPARE(designTicked.size(), 3);
+    for (const QString& name : designTicked) QVERIFY2(design.contains(name), qPrintable(name));
+    std::vector<tuning::TrialData> designWalks;
+    for (const tuning::TrialData& t : walks)
+      if (design.contains(QString::fromStdString(t.name))) designWalks.push_back(t);
+    QStringList designRule;
+    for (std::size_t i : tuning::onePerLength(designWalks)) designRule << QString::fromStdString(designWalks[i].name);
+    QCOMPARE(designTicked, designRule);
+    // Only walks without a marker length ticked: the choice refuses and leaves the ticks.
+    for (int i = 0; i < panel->walkList()->topLevelItemCount(); ++i) {
+      QTreeWidgetItem* item = panel->walkList()->topLevelItem(i);
+      item->setCheckState(TuningPanel::WalkName, item->text(TuningPanel::WalkName).startsWith(QStringLiteral("free-"))
+                                                      ? Qt::Checked : Qt::Unchecked);
+    }
+    const QStringList freeOnly = tickedWalks(panel);
+    QCOMPARE(freeOnly.size(), 2);
+    QTest::mouseClick(panel->onePerLengthButton(), Qt::LeftButton);
+    QCOMPARE(tickedWalks(panel), freeOnly);
+    QVERIFY(panel->statusLabel()->text().contains(QStringLiteral("No marker walks")));
+
     QTest::mouseClick(panel->allWalksButton(), Qt::LeftButton);
     QCOMPARE(tickedWalks(panel), trialNames(walks));
     // Space on the current walk unticks it (keyboard use).

@@ -311,9 +311,9 @@ QGroupBox* TuningPanel::buildWalkBox() {
   allWalks_ = new QPushButton(tr("All &walks"), walkBox);
   allWalks_->setToolTip(tr("Tick every walk of the subject"));
   onePerLength_ = new QPushButton(tr("&3 walks: one per design length"), walkBox);
-  onePerLength_->setToolTip(tr("Tick one marker walk per marker length (3 on design walks at 30, 60, 90 cm): the walk at "
-                               "the median step frequency of that length's walks (tuning::onePerLength; lengths "
-                               "within %1 % are one length)")
+  onePerLength_->setToolTip(tr("Of the ticked walks (all when none is), keep one marker walk per marker length (3 on "
+                               "design walks at 30, 60, 90 cm): the walk at the median step frequency of that "
+                               "length's walks (tuning::onePerLength; lengths within %1 % are one length)")
                                 .arg(100.0 * tuning::kSameMarkerLengthTolerance, 0, 'f', 0));
   crossValidate_ = new QPushButton(tr("Cross-vali&date"), walkBox);
   crossValidate_->setToolTip(tr("Tune once per walk on all the others (leave-one-walk-out, same walks and options as "
@@ -589,15 +589,30 @@ void TuningPanel::tickAllWalks() {
   for (int i = 0; i < walks_->topLevelItemCount(); ++i) walks_->topLevelItem(i)->setCheckState(WalkName, Qt::Checked);
 }
 
+// Among the ticked walks (all of them when none is ticked), so that unticking
+// some first (the validation walks, say) narrows the choice.
 void TuningPanel::tickOnePerLength() {
-  const std::vector<std::size_t> chosen = tuning::onePerLength(session_->walkTrials());
+  std::vector<tuning::TrialData> all = session_->walkTrials();
+  std::vector<int> pool;
+  for (int i = 0; i < walks_->topLevelItemCount() && i < static_cast<int>(all.size()); ++i)
+    if (walks_->topLevelItem(i)->checkState(WalkName) == Qt::Checked) pool.push_back(i);
+  if (pool.empty())
+    for (int i = 0; i < walks_->topLevelItemCount() && i < static_cast<int>(all.size()); ++i) pool.push_back(i);
+  std::vector<tuning::TrialData> candidates;
+  for (int i : pool) candidates.push_back(std::move(all[static_cast<std::size_t>(i)]));
+  std::vector<int> chosen;
+  for (std::size_t k : tuning::onePerLength(candidates)) chosen.push_back(pool[k]);
+  if (chosen.empty()) {
+    status_->setText(tr("No marker walks among them: the one-per-length choice needs walks with a marker length; "
+                        "the ticks are as they were."));
+    return;
+  }
   for (int i = 0; i < walks_->topLevelItemCount(); ++i) {
-    const bool tick = std::find(chosen.begin(), chosen.end(), static_cast<std::size_t>(i)) != chosen.end();
+    const bool tick = std::find(chosen.begin(), chosen.end(), i) != chosen.end();
     walks_->topLevelItem(i)->setCheckState(WalkName, tick ? Qt::Checked : Qt::Unchecked);
   }
-  if (!chosen.empty()) walks_->scrollToItem(walks_->topLevelItem(static_cast<int>(chosen.front())));
-  status_->setText(chosen.empty() ? tr("No marker walks: the one-per-length choice needs walks with a marker length.")
-                                  : tr("Ticked %1 walks, one per marker length.").arg(chosen.size()));
+  walks_->scrollToItem(walks_->topLevelItem(chosen.front()));
+  status_->setText(tr("Ticked %1 walks, one per marker length.").arg(chosen.size()));
 }
 
 // One row per walk of the subject (walkTrials() order), ticked unless the user unticked it.
