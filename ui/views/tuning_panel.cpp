@@ -276,6 +276,7 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   layout->addLayout(left, 0);
   layout->addLayout(right, 1);
 
+  connect(session_, &SubjectSession::subjectChanged, this, [this] { unticked_.clear(); });  // a new subject: all ticked
   connect(session_, &SubjectSession::trialDataChanged, this, &TuningPanel::fillWalkList);
   connect(doc_, &ModelDocument::modelChanged, this, &TuningPanel::updateButtons);
   status_->setText(tr("Tunes the current model on the subject's walks (features extracted once). The window stays "
@@ -566,23 +567,23 @@ void TuningPanel::updateButtons() {
   // The ticks may change during a run: it tuned a copy of the walks ticked at Run.
   allWalks_->setEnabled(walks_->topLevelItemCount() > 0);
   onePerLength_->setEnabled(walks_->topLevelItemCount() > 0);
-  run_->setToolTip(tr("Tune on the %1 ticked walks").arg(tickedCount()));
+  run_->setToolTip(tr("Tune on the %1 ticked walks").arg(tickedRows().size()));
+}
+
+// Rows are walkTrials() indices (fillWalkList rebuilds the list whenever they change).
+std::vector<int> TuningPanel::tickedRows() const {
+  std::vector<int> rows;
+  for (int i = 0; i < walks_->topLevelItemCount(); ++i)
+    if (walks_->topLevelItem(i)->checkState(WalkName) == Qt::Checked) rows.push_back(i);
+  return rows;
 }
 
 std::vector<tuning::TrialData> TuningPanel::chosenWalks() const {
   std::vector<tuning::TrialData> all = session_->walkTrials();
   std::vector<tuning::TrialData> out;
-  for (int i = 0; i < walks_->topLevelItemCount() && i < static_cast<int>(all.size()); ++i)
-    if (walks_->topLevelItem(i)->checkState(WalkName) == Qt::Checked)
-      out.push_back(std::move(all[static_cast<std::size_t>(i)]));
+  for (int i : tickedRows())
+    if (i < static_cast<int>(all.size())) out.push_back(std::move(all[static_cast<std::size_t>(i)]));
   return out;
-}
-
-int TuningPanel::tickedCount() const {
-  int n = 0;
-  for (int i = 0; i < walks_->topLevelItemCount(); ++i)
-    if (walks_->topLevelItem(i)->checkState(WalkName) == Qt::Checked) ++n;
-  return n;
 }
 
 void TuningPanel::tickAllWalks() {
@@ -593,11 +594,10 @@ void TuningPanel::tickAllWalks() {
 // some first (the validation walks, say) narrows the choice.
 void TuningPanel::tickOnePerLength() {
   std::vector<tuning::TrialData> all = session_->walkTrials();
-  std::vector<int> pool;
-  for (int i = 0; i < walks_->topLevelItemCount() && i < static_cast<int>(all.size()); ++i)
-    if (walks_->topLevelItem(i)->checkState(WalkName) == Qt::Checked) pool.push_back(i);
+  std::vector<int> pool = tickedRows();
   if (pool.empty())
-    for (int i = 0; i < walks_->topLevelItemCount() && i < static_cast<int>(all.size()); ++i) pool.push_back(i);
+    for (int i = 0; i < walks_->topLevelItemCount(); ++i) pool.push_back(i);
+  std::erase_if(pool, [&](int i) { return i >= static_cast<int>(all.size()); });
   std::vector<tuning::TrialData> candidates;
   for (int i : pool) candidates.push_back(std::move(all[static_cast<std::size_t>(i)]));
   std::vector<int> chosen;

@@ -114,7 +114,7 @@ class TuningPanel : public QWidget {
   void fillComparison();
   void fillWalkList();  // keeps the ticks by walk name
   void fillWalkErrors();  // the list's error columns from the pending result
-  [[nodiscard]] int tickedCount() const;
+  [[nodiscard]] std::vector<int> tickedRows() const;
 
   ModelDocument* doc_;
   SubjectSession* session_;
