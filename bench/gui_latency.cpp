@@ -6,6 +6,7 @@
 //
 //   gui_latency [--runs N]     (offscreen unless QT_QPA_PLATFORM says otherwise)
 //
+// The tuning run's walks are the panel's default (all of the demo's).
 // Each figure is printed beside the idle GUI thread's own largest timer gap
 // in the same run (what the scheduler alone costs).
 
@@ -45,8 +46,8 @@ using namespace stepfis::ui;
 constexpr int kWaitMs = 120000;
 
 struct Figures {
-  std::vector<double> idleGapMs, tuningHandlerMs, tuningGapMs, cancelMs, cancelHandlerMs, calibrationHandlerMs,
-      calibrationGapMs, trajectoryUpdateMs, compareUpdateMs;
+  std::vector<double> idleGapMs, tuningHandlerMs, tuningGapMs, cvHandlerMs, cvGapMs, cancelMs, cancelHandlerMs,
+      calibrationHandlerMs, calibrationGapMs, trajectoryUpdateMs, compareUpdateMs;
 };
 
 qint64 idleGap() {
@@ -65,6 +66,18 @@ bool tuningRun(MainWindow& w, Figures& f) {
   if (!panel->startTuning() || !finished.wait(kWaitMs)) return false;
   f.tuningHandlerMs.push_back(panel->maxHandlerMs());
   if (probe.ticks >= 2) f.tuningGapMs.push_back(static_cast<double>(probe.maxGap));
+  return true;
+}
+
+// Cross-validate on the pending result of tuningRun (one tuning per walk).
+bool crossValidation(MainWindow& w, Figures& f) {
+  TuningPanel* panel = w.tuningPanel();
+  QSignalSpy done(panel, &TuningPanel::crossValidationFinished);
+  test::GapProbe probe;
+  probe.start();
+  if (!panel->startCrossValidation() || !done.wait(kWaitMs) || !done.front().front().toBool()) return false;
+  f.cvHandlerMs.push_back(panel->maxHandlerMs());
+  if (probe.ticks >= 2) f.cvGapMs.push_back(static_cast<double>(probe.maxGap));
   return true;
 }
 
@@ -129,7 +142,7 @@ bool oneRun(const QString& autosave, Figures& f) {
   if (!w.openSubject(profile) || !w.openFile(w.session()->modelPath())) return false;
   if (!QTest::qWaitFor([&] { return !w.liveFitPanel()->isBusy(); }, kWaitMs)) return false;
   f.idleGapMs.push_back(static_cast<double>(idleGap()));
-  return tuningRun(w, f) && tuningCancel(w, f) && calibrationFit(w, f) && views(w, f);
+  return tuningRun(w, f) && crossValidation(w, f) && tuningCancel(w, f) && calibrationFit(w, f) && views(w, f);
 }
 
 void print(const char* what, std::vector<double> v) {
@@ -162,6 +175,8 @@ int main(int argc, char** argv) {
   print("idle GUI thread: largest 10 ms timer gap", f.idleGapMs);
   print("tuning run: longest panel handler", f.tuningHandlerMs);
   print("tuning run: largest GUI timer gap", f.tuningGapMs);
+  print("cross-validation (leave-one-walk-out): longest handler", f.cvHandlerMs);
+  print("cross-validation: largest GUI timer gap", f.cvGapMs);
   print("tuning cancel (recommended, ensemble): click to run finished", f.cancelMs);
   print("tuning cancel: longest panel handler", f.cancelHandlerMs);
   print("calibration fit: longest panel handler", f.calibrationHandlerMs);
