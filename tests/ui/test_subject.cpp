@@ -859,6 +859,10 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     }
     QVERIFY(panel->crossValidateButton()->isEnabled());
     QVERIFY(panel->crossValidationSummary()->text().contains(QStringLiteral("over the 3 walks used")));
+    const auto labels = panel->findChildren<QLabel*>();
+    QVERIFY(std::any_of(labels.begin(), labels.end(), [](const QLabel* l) {
+      return l->text().contains(QStringLiteral("on the 3 walks tuned on"));
+    }));
   }
 
   void crossValidationInThePanelMatchesTheLibrary() {
