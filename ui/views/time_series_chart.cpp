@@ -1,5 +1,7 @@
 #include "views/time_series_chart.h"
 
+#include "views/nice_step.h"
+
 #include <QChart>
 #include <QChartView>
 #include <QGraphicsLayout>
@@ -16,15 +18,6 @@
 
 namespace stepfis::ui {
 
-namespace {
-// 1, 2 or 5 times a power of ten, about span / ticks: round tick labels.
-double niceStep(double span, double ticks) {
-  const double raw = span / ticks;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  const double m = raw / p;
-  return (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : m < 7.5 ? 5.0 : 10.0) * p;
-}
-}  // namespace
 
 // QChartView plus shading, markers and the mouse and keyboard handling.
 class TimeSeriesChartView final : public QChartView {
@@ -229,7 +222,7 @@ void TimeSeriesChart::fitY() {
   const double pad = hi > lo ? 0.06 * (hi - lo) : std::max(1e-3, 0.1 * std::abs(hi));
   view_->axisY->setTickType(QValueAxis::TicksDynamic);
   view_->axisY->setTickAnchor(0.0);
-  view_->axisY->setTickInterval(niceStep(hi - lo + 2 * pad, 3.0));
+  view_->axisY->setTickInterval(niceTickStep(hi - lo + 2 * pad, 3.0));
   view_->axisY->setRange(lo - pad, hi + pad);
 }
 
@@ -251,9 +244,19 @@ void TimeSeriesChart::setXRange(double lo, double hi) {
   if (!(hi > lo)) return;
   view_->axisX->setTickType(QValueAxis::TicksDynamic);
   view_->axisX->setTickAnchor(0.0);
-  view_->axisX->setTickInterval(niceStep(hi - lo, 8.0));
+  view_->axisX->setTickInterval(niceTickStep(hi - lo, xTickCount()));
   view_->axisX->setRange(lo, hi);  // emits xRangeChanged
   fitY();
+}
+
+// About one tick label per 90 px, 3 to 8: a narrow chart (the tuning
+// panel's objective) would otherwise elide every label.
+double TimeSeriesChart::xTickCount() const { return std::clamp(width() / 90.0, 3.0, 8.0); }
+
+void TimeSeriesChart::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  const auto [lo, hi] = xRange();
+  if (hi > lo) view_->axisX->setTickInterval(niceTickStep(hi - lo, xTickCount()));
 }
 
 std::pair<double, double> TimeSeriesChart::xRange() const { return {view_->axisX->min(), view_->axisX->max()}; }

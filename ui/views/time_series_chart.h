@@ -48,8 +48,12 @@ class TimeSeriesChart : public QWidget {
  signals:
   void xRangeChanged(double lo, double hi);
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
   friend class TimeSeriesChartView;
+  [[nodiscard]] double xTickCount() const;
   void fitY();
 
   TimeSeriesChartView* view_;

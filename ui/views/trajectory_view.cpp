@@ -19,6 +19,7 @@
 #include "document/subject_session.h"
 #include "models/term_colors.h"
 #include "models/trajectory_model.h"
+#include "views/nice_step.h"
 #include "views/time_series_chart.h"
 
 namespace stepfis::ui {
@@ -29,14 +30,6 @@ const QColor kTruth(120, 120, 120);
 const QColor kStart(0, 150, 60);
 const QColor kEnd(200, 30, 30);
 const QColor kSaturated(230, 0, 0);
-
-// 1, 2 or 5 times a power of ten, about span / ticks.
-double niceStep(double span, double ticks) {
-  const double raw = span / ticks;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  const double m = raw / p;
-  return (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : m < 7.5 ? 5.0 : 10.0) * p;
-}
 
 QString fixed(double v, int digits) { return QString::number(v, 'f', digits); }
 }  // namespace
@@ -170,7 +163,7 @@ void TrackPlot::paintEvent(QPaintEvent* /*event*/) {
   // Grid and tick labels, the same step on both axes (equal scales).
   const double s = scale();
   const double spanX = r.width() / s, spanY = r.height() / s;
-  const double step = niceStep(std::max(spanX, spanY), 8.0);
+  const double step = niceTickStep(std::max(spanX, spanY), 8.0);
   const double xLo = centre_.x() - spanX / 2, xHi = centre_.x() + spanX / 2;
   const double yLo = centre_.y() - spanY / 2, yHi = centre_.y() + spanY / 2;
   const int digits = step < 1.0 ? 1 : 0;

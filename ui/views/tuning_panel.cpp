@@ -289,7 +289,7 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
 
 // The walk list with its choices, Cross-validate and the totals line.
 QGroupBox* TuningPanel::buildWalkBox() {
-  auto* walkBox = new QGroupBox(tr("Walks to tune on"), this);
+  auto* walkBox = new QGroupBox(tr("Walks to tune on (distance errors in %)"), this);
   walks_ = new QTreeWidget(walkBox);
   walks_->setObjectName(QStringLiteral("walks"));
   walks_->setColumnCount(WalkColumnCount);

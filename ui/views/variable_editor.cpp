@@ -10,20 +10,11 @@
 
 #include "document/model_document.h"
 #include "models/term_table_model.h"
+#include "views/nice_step.h"
 #include "views/membership_chart.h"
 
 namespace stepfis::ui {
 
-namespace {
-// A round snap step of about 1/100 of the range (0.01, 0.02, 0.05, 0.1, ...).
-double niceStep(double span) {
-  const double raw = span / 100.0;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0})
-    if (m * p >= raw) return m * p;
-  return 10.0 * p;
-}
-}  // namespace
 
 VariableEditor::VariableEditor(ModelDocument* doc, int variableIndex, QWidget* parent)
     : QWidget(parent), doc_(doc), variable_(variableIndex) {
@@ -65,7 +56,7 @@ VariableEditor::VariableEditor(ModelDocument* doc, int variableIndex, QWidget* p
           });
   connect(snap_, &QCheckBox::toggled, this, [this](bool on) {
     const auto& v = doc_->variable(variable_);
-    chart_->setSnapStep(on ? niceStep(v.max - v.min) : 0.0);
+    chart_->setSnapStep(on ? niceStepAtLeast((v.max - v.min) / 100.0) : 0.0);  // about 1/100 of the range
   });
   connect(doc_, &ModelDocument::modelChanged, this, &VariableEditor::syncFromDocument);
   syncFromDocument();
