@@ -17,6 +17,7 @@
 #include "fis/rule_table.h"
 #include "fis/validation.h"
 #include "tuning/algorithms.h"
+#include "tuning/median.h"
 #include "tuning/tune_options_check.h"
 #include "tuning/parallel_runs.h"
 #include "tuning/scale_fit.h"
@@ -302,12 +303,6 @@ double rms(std::span<const double> a, std::span<const double> b) {
   double s = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
   return a.empty() ? 0.0 : std::sqrt(s / static_cast<double>(a.size()));
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 // The ensemble's surface at the trials' steps and on a grid over them, as one

@@ -5,16 +5,11 @@
 #include <limits>
 #include <utility>
 
+#include "tuning/median.h"
+
 namespace stepfis::tuning {
 
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // Groups of indices with the same design length, shortest length first.
 std::vector<std::vector<std::size_t>> lengthGroups(const std::vector<TrialData>& trials) {
