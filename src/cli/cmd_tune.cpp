@@ -31,6 +31,7 @@
 #include "tuning/trial_loader.h"
 #include "tuning/tune_options_check.h"
 #include "tuning/tuner.h"
+#include "tuning/walk_selection.h"
 #include "tuning/weinberg.h"
 
 namespace stepfis::cli {
@@ -45,7 +46,7 @@ constexpr const char* kTuneHelp =
     "                    [--recommended] [--rules] [--monotone] [--huber DELTA] [--pull W]\n"
     "                    [--transient-weight W] [--smoothness W] [--strength-power P] [--anchor W]\n"
     "                    [--starts N] [--ensemble N] [--workers N] [--fit-scales] [--scales-only] [--pull-cv W1,W2,...]\n"
-    "                    [--no-cv]\n"
+    "                    [--no-cv] [--one-per-length]\n"
     "                    [--update-profile] [--quiet]\n"
     "\n"
     "Tunes the subject's fuzzy step-length model on its trials: the step features are\n"
@@ -106,6 +107,9 @@ constexpr const char* kTuneHelp =
     "                     cross-validation on the trials (one member per fold)\n"
     "  --no-cv            skip the leave-one-trial-out cross-validation (it tunes once per trial)\n"
     "  --update-profile   store the fitted Weinberg K in the profile (atomic rewrite)\n"
+    "  --one-per-length   tune on one marker walk per design length only (3-walk tuning;\n"
+    "                     the walk at the median step frequency of its length, as the\n"
+    "                     workbench's '3 walks' choice)\n"
     "  --quiet            no progress bar\n"
     "\n"
     "Nothing is written unless everything succeeded; Ctrl-C stops and writes nothing.\n";
@@ -201,6 +205,20 @@ void parseFree(const std::string& text, tuning::ParameterMapOptions& map) {
   }
 }
 
+// The trials `--one-per-length` keeps (tuning::onePerLength, the panel's rule).
+std::vector<tuning::TrialData> onePerLengthOf(std::vector<tuning::TrialData> trials, bool quiet) {
+  const std::vector<std::size_t> keep = tuning::onePerLength(trials);
+  if (keep.size() < 2)
+    throw std::invalid_argument("--one-per-length: the trials hold " + std::to_string(keep.size()) +
+                                " marker length(s); one walk per length needs at least 2 lengths to tune on");
+  std::vector<tuning::TrialData> chosen;
+  for (std::size_t i : keep) {
+    if (!quiet) std::fprintf(stderr, "one per length: %s\n", trials[i].name.c_str());
+    chosen.push_back(std::move(trials[i]));
+  }
+  return chosen;
+}
+
 }  // namespace
 
 int cmdTune(const std::vector<std::string>& argv) {
@@ -209,7 +227,7 @@ int cmdTune(const std::vector<std::string>& argv) {
                    "min-width", "huber", "pull", "transient-weight", "smoothness", "strength-power", "anchor", "starts", "ensemble",
                    "workers", "pull-cv"},
                   {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended", "fit-scales",
-                   "scales-only"});
+                   "scales-only", "one-per-length"});
   if (args.help()) {
     std::string help = kTuneHelp;
     const std::string marker = "{recommended}";
@@ -284,7 +302,8 @@ int cmdTune(const std::vector<std::string>& argv) {
     throw std::invalid_argument(startName + ": tuning needs a two-input (frequency, strength) model; this one has " +
                                 std::to_string(start.inputCount()) + " inputs");
 
-  const std::vector<tuning::TrialData> trials = loadTuningTrials(who, trialArgs, !quiet, inputs);
+  std::vector<tuning::TrialData> trials = loadTuningTrials(who, trialArgs, !quiet, inputs);
+  if (args.flag("one-per-length")) trials = onePerLengthOf(std::move(trials), quiet);
   std::vector<std::filesystem::path> outputs = {out};
   if (auto r = args.get("report")) outputs.emplace_back(*r);
   if (updateProfile) outputs.push_back(profileFile);

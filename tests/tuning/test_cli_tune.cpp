@@ -242,3 +242,30 @@ TEST_F(CliTune, WorkersGiveTheSameFileAndScalesReachTheReport) {
   EXPECT_NE(r.err.find("--workers"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "bad.json"));
 }
+
+// --one-per-length keeps one marker walk per design length (tuning::onePerLength,
+// the workbench's '3 walks' rule: the walk at its length's median step frequency).
+TEST_F(CliTune, OnePerLengthTunesOnOneWalkPerDesignLength) {
+  if (!fs::exists(kDemo)) GTEST_SKIP() << "no demo-subject recordings";
+  for (const char* stem : {"design-30cm-1.0hz", "design-30cm-1.5hz", "design-30cm-2.0hz", "design-60cm-1.5hz",
+                           "design-90cm-1.0hz", "design-90cm-2.0hz"})
+    copyDemo(stem, stem);
+  const std::string profile = (dir_ / "profile.json").string();
+  const std::string base = "tune --quiet --no-cv --max-evals 200 --profile " + profile + " --out " +
+                           (dir_ / "tuned.json").string() + " --report " + (dir_ / "report.json").string() + " --trials ";
+  CliRun r = runStepfis(base + dir_.string() + " --one-per-length");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<std::string> names;
+  const auto report = nlohmann::json::parse(io::readTextFile(dir_ / "report.json"));
+  for (const auto& t : report["trials"]) names.push_back(t["trial"]);
+  std::sort(names.begin(), names.end());
+  // 30 cm: the median of 1.0 / 1.5 / 2.0 Hz; 60 cm: its only walk; 90 cm: of two, the slower.
+  EXPECT_EQ(names, (std::vector<std::string>{"design-30cm-1.5hz", "design-60cm-1.5hz", "design-90cm-1.0hz"}));
+
+  fs::remove(dir_ / "tuned.json");
+  r = runStepfis(base + (dir_ / "design-30cm-1.0hz").string() + " " + (dir_ / "design-30cm-2.0hz").string() +
+                 " --one-per-length");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("at least 2 lengths"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "tuned.json"));
+}
