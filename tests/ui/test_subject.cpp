@@ -851,6 +851,8 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     for (const tuning::ReportRow& r : run->outcome().after->rows) reportRows << QString::fromStdString(r.trial);
     QCOMPARE(reportRows, ticked);
     QCOMPARE(run->outcome().before->rows.size(), std::size_t{3});
+    // Weinberg's K fitted on the walks tuned on, as `stepfis tune` fits it.
+    QCOMPARE(run->weinbergK(), tuning::fitWeinberg(run->trials()).k);
     // The list shows in-sample errors for the walks used only; held out waits for Cross-validate.
     for (int i = 0; i < panel->walkList()->topLevelItemCount(); ++i) {
       const QTreeWidgetItem* item = panel->walkList()->topLevelItem(i);

@@ -327,10 +327,6 @@ subject::Sourced<double> SubjectSession::resolveK(const std::vector<tuning::Tria
   });
 }
 
-double SubjectSession::weinbergKOn(const std::vector<tuning::TrialData>& walks) const {
-  return resolveK(walks, nullptr).value;
-}
-
 void SubjectSession::updateWeinberg() {
   QString fitProblem;
   const subject::Sourced<double> k = resolveK(walkTrials(), &fitProblem);

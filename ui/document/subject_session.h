@@ -127,9 +127,6 @@ class SubjectSession : public QObject {
   // walkTrials() (as `stepfis report` does), else the default.
   [[nodiscard]] double weinbergK() const noexcept { return weinbergK_; }
   [[nodiscard]] const QString& weinbergKSource() const noexcept { return weinbergKSource_; }
-  // The same rule for a run on some of the walks (the tuning panel's choice):
-  // the profile's K, else fitted on `walks`, else the default.
-  [[nodiscard]] double weinbergKOn(const std::vector<tuning::TrialData>& walks) const;
 
  signals:
   void subjectChanged();             // a new profile

@@ -25,6 +25,7 @@
 #include "tuning/recommended_options.h"
 #include "tuning/tune_options_check.h"
 #include "tuning/walk_selection.h"
+#include "tuning/weinberg.h"
 #include "views/time_series_chart.h"
 
 namespace stepfis::ui {
@@ -414,7 +415,16 @@ bool TuningPanel::startTuning() {
   objective_.clear();
   plot_->setSeriesPoints(0, {});
   const auto walks = trials.size();
-  const double k = session_->weinbergKOn(trials);
+  // Weinberg's K fitted on the walks tuned on, as `stepfis tune` does: the
+  // baseline a model tuned on them is compared with (the profile's K is
+  // what the live fit and `stepfis report` use).
+  double k = 0.0;
+  try {
+    k = tuning::fitWeinberg(trials).k;
+  } catch (const std::exception& e) {
+    status_->setText(tr("Cannot tune: %1.").arg(qstring(e.what())));
+    return false;
+  }
   launch(std::make_unique<TuningRun>(doc_->engine(), std::move(trials), chosen, k));
   status_->setText(tr("Running %1 on %2 walks...").arg(algorithm_->currentText()).arg(walks));
   fillComparison();
