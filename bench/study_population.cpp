@@ -3,10 +3,12 @@
 // their own free walks through the PDR (as `stepfis pdr` reports it: summed
 // step lengths against the sidecar's reference distance). Weinberg's K is
 // fitted on the same marker walks; "3-walk" tunes on one marker walk per
-// length (the one nearest the person's natural cadence for it).
+// length (tuning::onePerLength, as `stepfis tune --one-per-length`; with
+// --three-by-natural-cadence the one nearest the person's natural cadence for
+// it, which only the simulator knows).
 //
 //   study_population [--population development|held-out] [--people N] [--first K]
-//                    [--options recommended|default] [--workers W] [--no-three] [--csv FILE]
+//                    [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE]
 //                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only]
 //                    [--smoothness W] [--strength-power P] [--anchor W] [--anchor-reach CELLS]
 //                    [--steps-csv FILE]
@@ -43,6 +45,7 @@
 #include "tuning/recommended_options.h"
 #include "tuning/trial_loader.h"
 #include "tuning/tuner.h"
+#include "tuning/walk_selection.h"
 #include "tuning/weinberg.h"
 
 using namespace stepfis;
@@ -56,6 +59,7 @@ struct Settings {
   bool recommended = true;
   int workers = 0;
   bool three = true;
+  bool threeByNaturalCadence = false;
   std::string csv;
   std::string start;     // starting model file; empty: the paper-structure model
   std::string fitPrior;  // write a model fitted on the whole population here
@@ -73,7 +77,7 @@ struct Settings {
 [[noreturn]] void usage(const std::string& problem) {
   std::fprintf(stderr,
                "study_population: %s\nusage: study_population [--population development|held-out] [--people N] "
-               "[--first K] [--options recommended|default] [--workers W] [--no-three] [--csv FILE] [--start MODEL] "
+               "[--first K] [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE] [--start MODEL] "
                "[--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
                "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--fit-prior OUT.json]\n",
                problem.c_str());
@@ -108,6 +112,8 @@ Settings parse(int argc, char** argv) {
       s.workers = std::atoi(value().c_str());
     } else if (a == "--no-three") {
       s.three = false;
+    } else if (a == "--three-by-natural-cadence") {
+      s.threeByNaturalCadence = true;
     } else if (a == "--csv") {
       s.csv = value();
     } else if (a == "--anchor-reach") {
@@ -191,7 +197,18 @@ double meanAbs(const std::vector<double>& v) {
 
 // One marker walk per design length: the one whose metronome is nearest the
 // person's natural cadence for that length.
-std::vector<tuning::TrialData> threeWalks(const sim::Person& person, const std::vector<Walk>& markers) {
+// The 3-walk tuning's walks, by the rule `stepfis tune --one-per-length` and
+// the workbench use (tuning::onePerLength: the median step frequency per
+// length), or with --three-by-natural-cadence by the simulator's knowledge of
+// the person's natural cadence for each length, which a user does not have.
+std::vector<tuning::TrialData> threeWalks(const sim::Person& person, const std::vector<Walk>& markers, bool byNaturalCadence) {
+  if (!byNaturalCadence) {
+    std::vector<tuning::TrialData> all;
+    for (const Walk& w : markers) all.push_back(w.trial);
+    std::vector<tuning::TrialData> out;
+    for (std::size_t i : tuning::onePerLength(all)) out.push_back(all[i]);
+    return out;
+  }
   std::vector<tuning::TrialData> out;
   for (double len : {30.0, 60.0, 90.0}) {
     const double natural = sim::naturalCadenceHz(person.body, len / 100.0);
@@ -309,7 +326,7 @@ PersonResult study(const sim::Person& person, const Settings& s) {
   r.k = tuning::fitWeinberg(design).k;
   r.weinberg = freeErrors(free, pdr::StepLengthModel::weinberg(r.k, "Weinberg"));
   r.anchor = anchorErrors(free, design, options);
-  const std::vector<tuning::TrialData> threeTrials = threeWalks(person, markers);
+  const std::vector<tuning::TrialData> threeTrials = threeWalks(person, markers, s.threeByNaturalCadence);
   if (s.three) {
     const tuning::TuneResult three = tuning::tune(start, threeTrials, options, quiet);
     r.fuzzyThree = freeErrors(free, pdr::StepLengthModel::fuzzy(three.model, "tuned on 3 walks"));
