@@ -219,36 +219,20 @@ std::vector<tuning::TrialData> onePerLengthOf(std::vector<tuning::TrialData> tri
   return chosen;
 }
 
-}  // namespace
+void printTuneHelp() {
+  std::string help = kTuneHelp;
+  const std::string marker = "{recommended}";
+  help.replace(help.find(marker), marker.size(), recommendedHelpLines());
+  std::fputs(help.c_str(), stdout);
+  std::printf("\nalgorithms:\n");
+  for (const auto& a : tuning::availableAlgorithms())
+    std::printf("  %-14.*s %.*s\n", static_cast<int>(a.name.size()), a.name.data(), static_cast<int>(a.description.size()),
+                a.description.data());
+}
 
-int cmdTune(const std::vector<std::string>& argv) {
-  const Args args(argv,
-                  {"profile", "sensor-to-body", "trials", "model", "out", "report", "algorithm", "max-evals", "max-time", "seed", "free",
-                   "min-width", "huber", "pull", "transient-weight", "smoothness", "strength-power", "anchor", "starts", "ensemble",
-                   "workers", "pull-cv"},
-                  {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended", "fit-scales",
-                   "scales-only", "one-per-length"});
-  if (args.help()) {
-    std::string help = kTuneHelp;
-    const std::string marker = "{recommended}";
-    help.replace(help.find(marker), marker.size(), recommendedHelpLines());
-    std::fputs(help.c_str(), stdout);
-    std::printf("\nalgorithms:\n");
-    for (const auto& a : tuning::availableAlgorithms())
-      std::printf("  %-14.*s %.*s\n", static_cast<int>(a.name.size()), a.name.data(), static_cast<int>(a.description.size()),
-                  a.description.data());
-    return 0;
-  }
-  // `--trials a b c` (a shell glob): the first is the option's value, the rest positionals.
-  std::vector<std::string> trialArgs = args.all("trials");
-  if (!args.positionals().empty() && trialArgs.empty())
-    throw UsageError("unexpected argument '" + args.positionals()[0] + "' (recordings to tune on go after --trials)");
-  trialArgs.insert(trialArgs.end(), args.positionals().begin(), args.positionals().end());
-  const std::filesystem::path profileFile = args.require("profile");
-  const std::filesystem::path out = args.require("out");
-
-  const bool recommended = args.flag("recommended");
-  tuning::TuneOptions options = recommended ? tuning::recommendedOptions() : tuning::TuneOptions{};
+// The options the flags give (over --recommended's when it is given), checked.
+tuning::TuneOptions tuneOptionsFromArgs(const Args& args) {
+  tuning::TuneOptions options = args.flag("recommended") ? tuning::recommendedOptions() : tuning::TuneOptions{};
   if (auto a = args.get("algorithm")) {
     try {
       options.algorithm = tuning::findAlgorithm(*a).name;
@@ -286,6 +270,82 @@ int cmdTune(const std::vector<std::string>& argv) {
     if (options.pullCandidates.empty()) throw UsageError("--pull-cv needs a comma-separated list of weights");
   }
   if (const auto problem = tuning::validateTuneOptions(options)) throw UsageError(problem->message);
+  return options;
+}
+
+// The report's notes on how the model was tuned.
+std::vector<std::string> tuningNotes(const tuning::TuneOptions& options, const tuning::TuneResult& result, bool crossValidated,
+                                     const std::string& startName) {
+  std::vector<std::string> notes;
+  std::ostringstream note;
+  note << "Tuned with " << options.algorithm << (options.searchRules ? " + rule search" : "")
+       << (options.monotone ? " (monotone)" : "")
+       << (options.starts > 1 ? ", best of " + std::to_string(options.starts) + " starts" : "")
+       << (options.ensemble > 1 ? ", ensemble of " + std::to_string(options.ensemble) + " members" : "")
+       << (options.objective.transientWeight != 1.0
+               ? ", transient-step weight " + std::to_string(options.objective.transientWeight).substr(0, 4)
+               : "")
+       << (options.objective.pullWeight > 0.0 ? ", pull " + std::to_string(options.objective.pullWeight).substr(0, 4) : "")
+       << (options.objective.smoothnessWeight > 0.0
+               ? ", smoothness " + std::to_string(options.objective.smoothnessWeight).substr(0, 4)
+               : "")
+       << ", " << result.evaluations << " evaluations in " << result.seconds
+       << " s (" << result.stopReason << "); objective " << result.startObjective << " -> " << result.finalObjective
+       << " cm^2" << (options.objective.huberDeltaCm ? " (Huber)" : "") << ". Start: " << startName << ".";
+  notes.push_back(note.str());
+  if (result.projectionError > 1e-9)
+    notes.push_back("The starting model's terms were projected onto the tuner's parametrisation (largest change " +
+                           std::to_string(result.projectionError * 100.0) + " % of a range).");
+  if (options.fitScales) {
+    std::ostringstream e;
+    e.precision(4);
+    e << "Scaled the starting model first: step length x " << result.lengthScale << ", strength x " << result.strengthScale
+      << ".";
+    notes.push_back(e.str());
+  }
+  if (!result.pullScores.empty()) {
+    std::ostringstream e;
+    e.precision(4);
+    e << "Pull chosen by leave-one-trial-out: " << result.pullWeight << " (CV data term per candidate:";
+    for (std::size_t i = 0; i < result.pullScores.size(); ++i)
+      e << ' ' << options.pullCandidates[i] << " -> " << result.pullScores[i] << " cm^2" << (i + 1 < result.pullScores.size() ? "," : ")");
+    notes.push_back(e.str());
+  }
+  if (options.ensemble > 1) {
+    std::ostringstream e;
+    e.precision(3);
+    e << "Ensemble of " << options.ensemble << ": the members' surfaces differ from their median by "
+      << result.ensembleSpreadCm << " cm RMS; the returned model differs from it by " << result.distillationErrorCm
+      << " cm RMS.";
+    notes.push_back(e.str());
+  }
+  if (crossValidated)
+    notes.push_back("CV: leave-one-trial-out, each fold tuned with the same options on the other trials.");
+  return notes;
+}
+
+}  // namespace
+
+int cmdTune(const std::vector<std::string>& argv) {
+  const Args args(argv,
+                  {"profile", "sensor-to-body", "trials", "model", "out", "report", "algorithm", "max-evals", "max-time", "seed", "free",
+                   "min-width", "huber", "pull", "transient-weight", "smoothness", "strength-power", "anchor", "starts", "ensemble",
+                   "workers", "pull-cv"},
+                  {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended", "fit-scales",
+                   "scales-only", "one-per-length"});
+  if (args.help()) {
+    printTuneHelp();
+    return 0;
+  }
+  // `--trials a b c` (a shell glob): the first is the option's value, the rest positionals.
+  std::vector<std::string> trialArgs = args.all("trials");
+  if (!args.positionals().empty() && trialArgs.empty())
+    throw UsageError("unexpected argument '" + args.positionals()[0] + "' (recordings to tune on go after --trials)");
+  trialArgs.insert(trialArgs.end(), args.positionals().begin(), args.positionals().end());
+  const std::filesystem::path profileFile = args.require("profile");
+  const std::filesystem::path out = args.require("out");
+
+  const tuning::TuneOptions options = tuneOptionsFromArgs(args);
   const bool quiet = args.flag("quiet");
 
   const subject::Subject who = subjectFromArgs(args);
@@ -331,52 +391,7 @@ int cmdTune(const std::vector<std::string>& argv) {
   const tuning::WeinbergFit weinberg = tuning::fitWeinberg(trials);
   tuning::Table4Report report = tuning::buildReport(result.model, weinberg.k, trials, folds);
   report.title = "Tuning of " + (profile.id.empty() ? profileFile.stem().string() : profile.id);
-  {
-    std::ostringstream note;
-    note << "Tuned with " << options.algorithm << (options.searchRules ? " + rule search" : "")
-         << (options.monotone ? " (monotone)" : "")
-         << (options.starts > 1 ? ", best of " + std::to_string(options.starts) + " starts" : "")
-         << (options.ensemble > 1 ? ", ensemble of " + std::to_string(options.ensemble) + " members" : "")
-         << (options.objective.transientWeight != 1.0
-                 ? ", transient-step weight " + std::to_string(options.objective.transientWeight).substr(0, 4)
-                 : "")
-         << (options.objective.pullWeight > 0.0 ? ", pull " + std::to_string(options.objective.pullWeight).substr(0, 4) : "")
-         << (options.objective.smoothnessWeight > 0.0
-                 ? ", smoothness " + std::to_string(options.objective.smoothnessWeight).substr(0, 4)
-                 : "")
-         << ", " << result.evaluations << " evaluations in " << result.seconds
-         << " s (" << result.stopReason << "); objective " << result.startObjective << " -> " << result.finalObjective
-         << " cm^2" << (options.objective.huberDeltaCm ? " (Huber)" : "") << ". Start: " << startName << ".";
-    report.notes.push_back(note.str());
-    if (result.projectionError > 1e-9)
-      report.notes.push_back("The starting model's terms were projected onto the tuner's parametrisation (largest change " +
-                             std::to_string(result.projectionError * 100.0) + " % of a range).");
-    if (options.fitScales) {
-      std::ostringstream e;
-      e.precision(4);
-      e << "Scaled the starting model first: step length x " << result.lengthScale << ", strength x " << result.strengthScale
-        << ".";
-      report.notes.push_back(e.str());
-    }
-    if (!result.pullScores.empty()) {
-      std::ostringstream e;
-      e.precision(4);
-      e << "Pull chosen by leave-one-trial-out: " << result.pullWeight << " (CV data term per candidate:";
-      for (std::size_t i = 0; i < result.pullScores.size(); ++i)
-        e << ' ' << options.pullCandidates[i] << " -> " << result.pullScores[i] << " cm^2" << (i + 1 < result.pullScores.size() ? "," : ")");
-      report.notes.push_back(e.str());
-    }
-    if (options.ensemble > 1) {
-      std::ostringstream e;
-      e.precision(3);
-      e << "Ensemble of " << options.ensemble << ": the members' surfaces differ from their median by "
-        << result.ensembleSpreadCm << " cm RMS; the returned model differs from it by " << result.distillationErrorCm
-        << " cm RMS.";
-      report.notes.push_back(e.str());
-    }
-    if (!folds.empty())
-      report.notes.push_back("CV: leave-one-trial-out, each fold tuned with the same options on the other trials.");
-  }
+  for (std::string& note : tuningNotes(options, result, !folds.empty(), startName)) report.notes.push_back(std::move(note));
 
   // Every output's text first, then all files or none.
   result.model.metadata.subject = profile.id;
