@@ -331,19 +331,17 @@ std::string fmt(const char* format, double a) {
   return buf;
 }
 
-}  // namespace
+// Quiet standing: the 1 s windows with little motion, their mean
+// accelerations summed (a gravity estimate when there is too little walking).
+struct QuietStanding {
+  Vec3 meanAccelSum{};
+  std::size_t windows = 0;
+  double seconds = 0.0;
+};
 
-MountingEstimate estimateMounting(std::span<const ImuSample> samples, double rate) {
-  if (!(rate > 0.0)) throw std::invalid_argument("estimateMounting: the sample rate must be > 0");
-  const auto n = static_cast<std::size_t>(std::lround(kWindowS * rate));
-  if (samples.size() < static_cast<std::size_t>(2.0 * rate) || samples.size() < 8)
-    throw std::invalid_argument("too few samples (" + std::to_string(samples.size()) + "); at least 2 s are needed");
-  MountingEstimate est;
-
-  // Quiet standing (1 s windows with little motion).
+QuietStanding findQuietStanding(std::span<const ImuSample> samples, double rate) {
   const auto nq = std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(kQuietWindowS * rate)));
-  Vec3 quietSum{};
-  std::size_t quietWindows = 0;
+  QuietStanding quiet;
   for (std::size_t st = 0; st + nq <= samples.size(); st += nq) {
     Vec3 ma{}, mg{};
     for (std::size_t k = st; k < st + nq; ++k) ma = plus(ma, samples[k].accel), mg = plus(mg, samples[k].gyro);
@@ -356,42 +354,55 @@ MountingEstimate estimateMounting(std::span<const ImuSample> samples, double rat
       vg += dot(dg, dg);
     }
     if (std::sqrt(va / static_cast<double>(nq)) < kQuietAccelStdG && std::sqrt(vg / static_cast<double>(nq)) < kQuietGyroStdDps) {
-      quietSum = plus(quietSum, ma);
-      ++quietWindows;
+      quiet.meanAccelSum = plus(quiet.meanAccelSum, ma);
+      ++quiet.windows;
     }
   }
-  est.quietSeconds = static_cast<double>(quietWindows * nq) / rate;
+  quiet.seconds = static_cast<double>(quiet.windows * nq) / rate;
+  return quiet;
+}
 
-  // Walking windows.
-  std::vector<Window> walking;
+// The walking windows (n samples each, one per hop) and the seconds they cover.
+struct Walking {
+  std::vector<Window> windows;
+  double seconds = 0.0;
+};
+
+Walking findWalking(std::span<const ImuSample> samples, double rate, std::size_t n) {
+  Walking walking;
   if (samples.size() >= n) {
     const Spectrum spectrum(n, rate);
     const auto hop = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(kHopS * rate)));
     for (std::size_t st = 0; st + n <= samples.size(); st += hop)
-      if (auto w = analyseWalking(samples, st, n, spectrum)) walking.push_back(*w);
+      if (auto w = analyseWalking(samples, st, n, spectrum)) walking.windows.push_back(*w);
   }
   // Windows overlap: count the seconds they cover.
-  double walkSeconds = 0.0;
-  for (std::size_t i = 0; i < walking.size(); ++i) {
-    const double end = static_cast<double>(walking[i].start + n) / rate;
-    const double begin = static_cast<double>(walking[i].start) / rate;
-    const double prevEnd = i > 0 ? static_cast<double>(walking[i - 1].start + n) / rate : -1e300;
-    walkSeconds += end - std::max(begin, prevEnd);
+  const std::vector<Window>& windows = walking.windows;
+  for (std::size_t i = 0; i < windows.size(); ++i) {
+    const double end = static_cast<double>(windows[i].start + n) / rate;
+    const double begin = static_cast<double>(windows[i].start) / rate;
+    const double prevEnd = i > 0 ? static_cast<double>(windows[i - 1].start + n) / rate : -1e300;
+    walking.seconds += end - std::max(begin, prevEnd);
   }
-  est.walkingSeconds = walkSeconds;
+  return walking;
+}
 
-  // Gravity / body z.
+// Gravity / body z: the mean during walking when there is enough of it, else
+// quiet standing, else the long-run mean. Sets the estimate's up, gravity
+// source and quality; returns up.
+Vec3 estimateUp(std::span<const ImuSample> samples, const QuietStanding& quiet, const Walking& walking,
+                MountingEstimate& est) {
   Vec3 gravity{};
   Vec3 longRun{};
   for (const auto& s : samples) longRun = plus(longRun, s.accel);
   longRun = scaled(longRun, 1.0 / static_cast<double>(samples.size()));
-  if (walkSeconds >= kMinWalkS) {
-    for (const auto& w : walking) gravity = plus(gravity, w.meanAccel);
-    gravity = scaled(gravity, 1.0 / static_cast<double>(walking.size()));
-    est.gravitySource = "mean during walking (" + fmt("%.0f", walkSeconds) + " s)";
-  } else if (est.quietSeconds >= 2.0) {
-    gravity = scaled(quietSum, 1.0 / static_cast<double>(quietWindows));
-    est.gravitySource = "quiet standing (" + fmt("%.0f", est.quietSeconds) + " s)";
+  if (walking.seconds >= kMinWalkS) {
+    for (const auto& w : walking.windows) gravity = plus(gravity, w.meanAccel);
+    gravity = scaled(gravity, 1.0 / static_cast<double>(walking.windows.size()));
+    est.gravitySource = "mean during walking (" + fmt("%.0f", walking.seconds) + " s)";
+  } else if (quiet.seconds >= 2.0) {
+    gravity = scaled(quiet.meanAccelSum, 1.0 / static_cast<double>(quiet.windows));
+    est.gravitySource = "quiet standing (" + fmt("%.0f", quiet.seconds) + " s)";
   } else {
     gravity = longRun;
     est.gravitySource = "long-run mean";
@@ -402,56 +413,85 @@ MountingEstimate estimateMounting(std::span<const ImuSample> samples, double rat
   const Vec3 up = scaled(gravity, 1.0 / g);
   est.upInSensor = up;
   est.gravityQuality = std::exp(-std::pow((g - 1.0) / 0.1, 2) / 2.0);  // uncalibrated accelerometers read 0.9-1.1 g
-  if (quietWindows > 0 && walkSeconds >= kMinWalkS) {
-    const double tilt = angleBetweenDeg(quietSum, gravity);
-    est.notes.push_back("quiet periods (" + fmt("%.0f", est.quietSeconds) + " s, standing or sitting) are " +
+  if (quiet.windows > 0 && walking.seconds >= kMinWalkS) {
+    const double tilt = angleBetweenDeg(quiet.meanAccelSum, gravity);
+    est.notes.push_back("quiet periods (" + fmt("%.0f", quiet.seconds) + " s, standing or sitting) are " +
                         fmt("%.1f", tilt) + " deg off the walking attitude");
   }
+  return up;
+}
 
-  // Forward / body x.
+// The notes on the forward decision: how far apart the cues are, the rule a
+// conflict was settled by, and too little walking.
+void noteForwardCues(const ForwardDecision& d, double walkSeconds, MountingEstimate& est) {
+  est.notes.push_back("forward cues: accelerometer and gyroscope disagree by " + fmt("%.1f", d.cuesApartDeg) + " deg");
+  if (d.rule != ForwardRule::CuesAgree)
+    est.notes.push_back(std::string("forward cues conflict: ") + forwardRuleName(d.rule) + " (the step-frequency axis is " +
+                        fmt("%.0f", axisAngleDeg(d.stepAxis, d.accelCue)) + " deg from the accelerometer cue's axis, " +
+                        fmt("%.0f", axisAngleDeg(d.stepAxis, d.gyroCue)) + " deg from the gyroscope's; polarised " +
+                        fmt("%.1f", d.polarization) + ":1)");
+  if (walkSeconds < 10.0) est.notes.push_back("little walking found (" + fmt("%.0f", walkSeconds) + " s): forward is uncertain");
+}
+
+// Forward / body x from the walking windows (not empty). Sets the estimate's
+// cues, rule, forward and sign quality and step frequency; returns forward
+// (zero when the cues give none).
+Vec3 estimateForward(const Walking& walking, const Vec3& up, MountingEstimate& est) {
+  const ForwardDecision d = decideForward(walking.windows, up);
+  est.accelForwardInSensor = d.accelCue;
+  est.gyroForwardInSensor = d.gyroCue;
+  est.stepAxisInSensor = d.stepAxis;
+  est.stepAxisPolarization = d.polarization;
+  est.cuesApartDeg = d.cuesApartDeg;
+  est.forwardRule = d.rule;
+  std::size_t ambiguous = 0;
+  for (const auto& w : walking.windows) ambiguous += w.ambiguousRhythm ? 1 : 0;
+  const double clearRhythm = 1.0 - static_cast<double>(ambiguous) / static_cast<double>(walking.windows.size());
+  est.forwardQuality = d.margin * stepAxisSupport(d) * clearRhythm * std::min(1.0, walking.seconds / kPlentyWalkS);
+  if (ambiguous > 0)
+    est.notes.push_back(fmt("%.0f %% of the walking windows", 100.0 * (1.0 - clearRhythm)) +
+                        " have as strong a vertical rhythm at half the step frequency found (slow gait: the step's "
+                        "harmonic may have been taken for it)");
+  est.signQuality = d.signQuality;
+  double stepHz = 0.0;
+  for (const auto& w : walking.windows) stepHz += w.stepHz;
+  est.stepFrequencyHz = stepHz / static_cast<double>(walking.windows.size());
+  noteForwardCues(d, walking.seconds, est);
+  return d.forward;
+}
+
+// No walking: the sensor axis most perpendicular to up, made horizontal: a
+// placeholder with zero quality.
+Vec3 placeholderForward(const Vec3& up, MountingEstimate& est) {
+  est.notes.push_back("no walking found: forward is unknown; a sensor axis perpendicular to gravity is used");
+  std::size_t best = 0;
+  for (std::size_t j = 1; j < 3; ++j)
+    if (std::abs(up[j]) < std::abs(up[best])) best = j;
+  Vec3 axis{};
+  axis[best] = 1.0;
+  est.forwardRule = ForwardRule::NoWalking;
+  est.forwardQuality = 0.0;
+  est.signQuality = 0.0;
+  return unit(horizontal(axis, up));
+}
+
+}  // namespace
+
+MountingEstimate estimateMounting(std::span<const ImuSample> samples, double rate) {
+  if (!(rate > 0.0)) throw std::invalid_argument("estimateMounting: the sample rate must be > 0");
+  const auto n = static_cast<std::size_t>(std::lround(kWindowS * rate));
+  if (samples.size() < static_cast<std::size_t>(2.0 * rate) || samples.size() < 8)
+    throw std::invalid_argument("too few samples (" + std::to_string(samples.size()) + "); at least 2 s are needed");
+  MountingEstimate est;
+  const QuietStanding quiet = findQuietStanding(samples, rate);
+  est.quietSeconds = quiet.seconds;
+  const Walking walking = findWalking(samples, rate, n);
+  est.walkingSeconds = walking.seconds;
+  const Vec3 up = estimateUp(samples, quiet, walking, est);
+
   Vec3 forward{};
-  if (!walking.empty()) {
-    const ForwardDecision d = decideForward(walking, up);
-    forward = d.forward;
-    est.accelForwardInSensor = d.accelCue;
-    est.gyroForwardInSensor = d.gyroCue;
-    est.stepAxisInSensor = d.stepAxis;
-    est.stepAxisPolarization = d.polarization;
-    est.cuesApartDeg = d.cuesApartDeg;
-    est.forwardRule = d.rule;
-    std::size_t ambiguous = 0;
-    for (const auto& w : walking) ambiguous += w.ambiguousRhythm ? 1 : 0;
-    const double clearRhythm = 1.0 - static_cast<double>(ambiguous) / static_cast<double>(walking.size());
-    est.forwardQuality = d.margin * stepAxisSupport(d) * clearRhythm * std::min(1.0, walkSeconds / kPlentyWalkS);
-    if (ambiguous > 0)
-      est.notes.push_back(fmt("%.0f %% of the walking windows", 100.0 * (1.0 - clearRhythm)) +
-                          " have as strong a vertical rhythm at half the step frequency found (slow gait: the step's "
-                          "harmonic may have been taken for it)");
-    est.signQuality = d.signQuality;
-    double stepHz = 0.0;
-    for (const auto& w : walking) stepHz += w.stepHz;
-    est.stepFrequencyHz = stepHz / static_cast<double>(walking.size());
-    est.notes.push_back("forward cues: accelerometer and gyroscope disagree by " + fmt("%.1f", d.cuesApartDeg) + " deg");
-    if (d.rule != ForwardRule::CuesAgree)
-      est.notes.push_back(std::string("forward cues conflict: ") + forwardRuleName(d.rule) + " (the step-frequency axis is " +
-                          fmt("%.0f", axisAngleDeg(d.stepAxis, d.accelCue)) + " deg from the accelerometer cue's axis, " +
-                          fmt("%.0f", axisAngleDeg(d.stepAxis, d.gyroCue)) + " deg from the gyroscope's; polarised " +
-                          fmt("%.1f", d.polarization) + ":1)");
-    if (walkSeconds < 10.0) est.notes.push_back("little walking found (" + fmt("%.0f", walkSeconds) + " s): forward is uncertain");
-  }
-  if (norm(forward) == 0.0) {
-    est.notes.push_back("no walking found: forward is unknown; a sensor axis perpendicular to gravity is used");
-    // The sensor axis most perpendicular to up, made horizontal: a placeholder with zero quality.
-    std::size_t best = 0;
-    for (std::size_t j = 1; j < 3; ++j)
-      if (std::abs(up[j]) < std::abs(up[best])) best = j;
-    Vec3 axis{};
-    axis[best] = 1.0;
-    forward = unit(horizontal(axis, up));
-    est.forwardRule = ForwardRule::NoWalking;
-    est.forwardQuality = 0.0;
-    est.signQuality = 0.0;
-  }
+  if (!walking.windows.empty()) forward = estimateForward(walking, up, est);
+  if (norm(forward) == 0.0) forward = placeholderForward(up, est);
   est.forwardInSensor = forward;
   const Vec3 left = cross(up, forward);
   est.sensorToBody = Rotation::fromRows(forward, left, up);

@@ -371,6 +371,59 @@ void StepPipeline::onValleyToValley(const Interval& iv) noexcept {
   onInterval(iv);
 }
 
+// The longest valley-to-valley interval that is still steps. With splitting
+// on, an interval may hold several steps and last up to twice maxStepTimeS:
+// the first of a walk (initiation and at least one more step), or one of at
+// most maxStepsPerInterval previous steps (valleys lost in slow steps);
+// longer is a pause.
+inline double StepPipeline::intervalLimitS() const noexcept {
+  double limit = config_.maxStepTimeS;
+  if (config_.splitLongStepRatio > 0.0) {
+    if (firstInterval_)
+      limit = std::max(limit, config_.maxSplitIntervalS);
+    else if (lastStepS() > 0.0)
+      limit = std::max(limit, std::min(config_.maxSplitIntervalS, config_.maxStepsPerInterval * lastStepS()));
+  }
+  return limit;
+}
+
+// A confirmed valley closes the interval from the previous one: steps when it
+// is short enough (and still in the ring), else a pause.
+inline void StepPipeline::onValley(const VxExtremum& valley) noexcept {
+  if (lastValley_) {
+    const double stepTime = valley.t - lastValley_->t;
+    const std::uint64_t n = valley.index - lastValley_->index;
+    if (stepTime > intervalLimitS() || n == 0 || index_ - lastValley_->index > ringMask_) {
+      ++rejectedLong_;
+      // Not a step (a pause): what follows starts afresh.
+      releaseShort();
+      flushPending();
+      firstInterval_ = false;
+      wholeStepsS_ = {};
+      recentIntervalsS_ = {};
+    } else {
+      onValleyToValley(Interval{lastValley_->t, valley.t, lastValley_->index, valley.index});
+    }
+  }
+  lastValley_ = valley;
+}
+
+// Forward velocity, one sample on: the leaky integrator (see SignalConfig).
+inline void StepPipeline::integrateVelocity(double forwardG, double dt) noexcept {
+  // exp(-dt/tau) for this dt: recomputed when dt moves by more than 1e-4 of
+  // itself; time-stamp jitter below that (every sample of a real recording)
+  // takes the first-order correction exp(-(dt-dt0)/tau) ~ 1 - (dt-dt0)/tau,
+  // off by < 1e-10 relative, instead of an exp call per sample.
+  double leak = leak_;
+  if (const double d = dt - leakDt_; std::abs(d) > 1e-4 * leakDt_) {
+    leakDt_ = dt;
+    leak_ = leak = std::exp(-dt / config_.velocityLeakTimeConstantS);
+  } else {  // no branch on d == 0 (the jitter's pattern is random): then leak = leak_ exactly
+    leak = leak_ * (1.0 - d / config_.velocityLeakTimeConstantS);
+  }
+  vx_ = leak * vx_ + forwardG * (kStandardGravity * dt);  // one multiply less on the chain to Vx
+}
+
 ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
   ChainOutput out;
   ChainSample& s = out.sample;
@@ -420,18 +473,7 @@ ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
     releaseShort();
     flushPending();
   } else {
-    // exp(-dt/tau) for this dt: recomputed when dt moves by more than 1e-4 of
-    // itself; time-stamp jitter below that (every sample of a real recording)
-    // takes the first-order correction exp(-(dt-dt0)/tau) ~ 1 - (dt-dt0)/tau,
-    // off by < 1e-10 relative, instead of an exp call per sample.
-    double leak = leak_;
-    if (const double d = dt - leakDt_; std::abs(d) > 1e-4 * leakDt_) {
-      leakDt_ = dt;
-      leak_ = leak = std::exp(-dt / config_.velocityLeakTimeConstantS);
-    } else {  // no branch on d == 0 (the jitter's pattern is random): then leak = leak_ exactly
-      leak = leak_ * (1.0 - d / config_.velocityLeakTimeConstantS);
-    }
-    vx_ = leak * vx_ + forwardG * (kStandardGravity * dt);  // one multiply less on the chain to Vx
+    integrateVelocity(forwardG, dt);
   }
   s.vxMps = vx_;
 
@@ -445,35 +487,7 @@ ChainOutput StepPipeline::push(const ImuSample& raw) noexcept {
       restartSearch(raw.t, vx_);
     } else if (auto e = extrema_.update(raw.t, vx_, index_)) {
       out.extremum = e;
-      if (!e->isPeak) {
-        if (lastValley_) {
-          const double stepTime = e->t - lastValley_->t;
-          const std::uint64_t n = e->index - lastValley_->index;
-          // With splitting on, an interval may hold several steps and last up
-          // to twice maxStepTimeS: the first of a walk (initiation and at
-          // least one more step), or one of at most maxStepsPerInterval
-          // previous steps (valleys lost in slow steps); longer is a pause.
-          double limit = config_.maxStepTimeS;
-          if (config_.splitLongStepRatio > 0.0) {
-            if (firstInterval_)
-              limit = std::max(limit, config_.maxSplitIntervalS);
-            else if (lastStepS() > 0.0)
-              limit = std::max(limit, std::min(config_.maxSplitIntervalS, config_.maxStepsPerInterval * lastStepS()));
-          }
-          if (stepTime > limit || n == 0 || index_ - lastValley_->index > ringMask_) {
-            ++rejectedLong_;
-            // Not a step (a pause): what follows starts afresh.
-            releaseShort();
-            flushPending();
-            firstInterval_ = false;
-            wholeStepsS_ = {};
-            recentIntervalsS_ = {};
-          } else {
-            onValleyToValley(Interval{lastValley_->t, e->t, lastValley_->index, e->index});
-          }
-        }
-        lastValley_ = e;
-      }
+      if (!e->isPeak) onValley(*e);
     }
   }
   out.step = popReady(&out.stepIsInitiation);

@@ -99,6 +99,10 @@ class StepPipeline {
   [[nodiscard]] double lastStepS() const noexcept { return wholeStepsS_[0]; }
   void onInterval(const Interval& iv) noexcept;
   void onValleyToValley(const Interval& iv) noexcept;
+  // Per-sample pieces of push(), defined inline in the .cpp (only push calls them).
+  [[nodiscard]] inline double intervalLimitS() const noexcept;
+  inline void onValley(const VxExtremum& valley) noexcept;
+  inline void integrateVelocity(double forwardG, double dt) noexcept;
   [[nodiscard]] bool oneStepWith(const Interval& held, const Interval& next) const noexcept;
   [[nodiscard]] bool shorterThanStrideSteps(const Interval& held, const Interval& next) const noexcept;
   [[nodiscard]] double strideStepS() const noexcept;
