@@ -150,7 +150,6 @@ void TrackPlot::zoomAbout(double factor, QPointF widgetPos) {
 void TrackPlot::paintEvent(QPaintEvent* /*event*/) {
   QPainter g(this);
   g.fillRect(rect(), palette().color(QPalette::Window));
-  const QFontMetrics fm(font());
   if (track_.empty()) {
     g.setPen(palette().color(QPalette::Text));
     g.drawText(rect().adjusted(10, 10, -10, -10), Qt::AlignCenter | Qt::TextWordWrap, message_);
@@ -159,8 +158,28 @@ void TrackPlot::paintEvent(QPaintEvent* /*event*/) {
   const QRectF r = plotRect();
   g.fillRect(r, Qt::white);
   g.setRenderHint(QPainter::Antialiasing);
+  paintGrid(g, r);
+  paintAxisTitles(g, r);
 
-  // Grid and tick labels, the same step on both axes (equal scales).
+  // The data, clipped to the plot, bottom layer first.
+  g.save();
+  g.setClipRect(r);
+  paintTruePath(g);
+  paintTrackAndMarkers(g);
+  paintStartAndEnd(g);
+  g.restore();
+
+  g.setRenderHint(QPainter::Antialiasing, false);
+  g.setPen(palette().color(QPalette::Text));
+  g.setBrush(Qt::NoBrush);
+  g.drawRect(r);
+  paintLegend(g, r);
+  paintColourBar(g, r);
+}
+
+// Grid and tick labels, the same step on both axes (equal scales).
+void TrackPlot::paintGrid(QPainter& g, const QRectF& r) const {
+  const QFontMetrics fm(font());
   const double s = scale();
   const double spanX = r.width() / s, spanY = r.height() / s;
   const double step = niceTickStep(std::max(spanX, spanY), 8.0);
@@ -183,6 +202,10 @@ void TrackPlot::paintEvent(QPaintEvent* /*event*/) {
     g.drawText(QRectF(0, py - fm.height() / 2.0, r.left() - 6, fm.height()), Qt::AlignRight | Qt::AlignVCenter,
                fixed(y, digits));
   }
+}
+
+void TrackPlot::paintAxisTitles(QPainter& g, const QRectF& r) const {
+  const QFontMetrics fm(font());
   g.setPen(palette().color(QPalette::Text));
   g.drawText(QRectF(r.left(), r.bottom() + fm.height() + 6, r.width(), fm.height()), Qt::AlignCenter,
              tr("x along the initial heading (m)"));
@@ -192,23 +215,25 @@ void TrackPlot::paintEvent(QPaintEvent* /*event*/) {
   g.drawText(QRectF(-r.height() / 2, -fm.height() / 2.0, r.height(), fm.height()), Qt::AlignCenter,
              tr("y, to the left (m)"));
   g.restore();
+}
 
-  g.save();
-  g.setClipRect(r);
-  // The true path under everything.
-  if (truth_.size() > 1) {
-    QPainterPath p(toWidget(truth_.front()));
-    for (std::size_t k = 1; k < truth_.size(); ++k) p.lineTo(toWidget(truth_[k]));
-    g.setPen(QPen(kTruth, 2.2, Qt::DashLine));
-    g.setBrush(Qt::NoBrush);
-    g.drawPath(p);
-  }
+// The true path under everything.
+void TrackPlot::paintTruePath(QPainter& g) const {
+  if (truth_.size() <= 1) return;
+  QPainterPath p(toWidget(truth_.front()));
+  for (std::size_t k = 1; k < truth_.size(); ++k) p.lineTo(toWidget(truth_[k]));
+  g.setPen(QPen(kTruth, 2.2, Qt::DashLine));
+  g.setBrush(Qt::NoBrush);
+  g.drawPath(p);
+}
+
+// The loop-closure gap, the track and one marker per step.
+void TrackPlot::paintTrackAndMarkers(QPainter& g) const {
   // The loop-closure gap: where the track should have come back to.
   if (closedLoop_ && track_.size() > 1) {
     g.setPen(QPen(kEnd, 1.2, Qt::DotLine));
     g.drawLine(toWidget(track_.back()), toWidget(track_.front()));
   }
-  // The track and one marker per step.
   {
     QPainterPath p(toWidget(track_.front()));
     for (std::size_t k = 1; k < track_.size(); ++k) p.lineTo(toWidget(track_[k]));
@@ -216,14 +241,17 @@ void TrackPlot::paintEvent(QPaintEvent* /*event*/) {
     g.drawPath(p);
   }
   const auto [lo, hi] = colourRange();
-  const double radius = std::clamp(0.25 * s, 2.5, 5.0);  // about a quarter metre, within limits
+  const double radius = std::clamp(0.25 * scale(), 2.5, 5.0);  // about a quarter metre, within limits
   for (const Marker& m : markers_) {
     const double v = colourBy_ == ColourBy::StepLength ? m.lengthCm : m.t;
     g.setBrush(scaleColor((v - lo) / (hi - lo)));
     g.setPen(m.saturated ? QPen(kSaturated, 2.0) : QPen(QColor(30, 30, 30), 0.6));
     g.drawEllipse(toWidget({m.x, m.y}), radius, radius);
   }
-  // Start (square) and end (diamond), drawn last so they stay visible.
+}
+
+// Start (square) and end (diamond), drawn last so they stay visible.
+void TrackPlot::paintStartAndEnd(QPainter& g) const {
   const QPointF start = toWidget(track_.front());
   const QPointF end = toWidget(track_.back());
   g.setPen(QPen(Qt::black, 1.0));
@@ -235,58 +263,57 @@ void TrackPlot::paintEvent(QPaintEvent* /*event*/) {
   g.setPen(palette().color(QPalette::Text));
   g.drawText(start + QPointF(9, 16), tr("start"));
   g.drawText(end + QPointF(10, -8), tr("end"));
-  g.restore();
+}
 
-  g.setRenderHint(QPainter::Antialiasing, false);
-  g.setPen(palette().color(QPalette::Text));
-  g.setBrush(Qt::NoBrush);
-  g.drawRect(r);
-
-  // Legend, top left inside the plot.
-  {
-    QStringList lines{tr("PDR track, one dot per step")};
-    if (!truth_.empty()) lines << tr("true path (simulator)");
-    if (closedLoop_) lines << tr("loop-closure gap (end to start)");
-    if (saturatedMarkerCount() > 0) lines << tr("gyro saturated during the step");
-    const double w = 14 + 22 + [&] {
-      int m = 0;
-      for (const QString& l : lines) m = std::max(m, fm.horizontalAdvance(l));
-      return m;
-    }();
-    const QRectF box(r.left() + 6, r.top() + 6, w, static_cast<double>(lines.size()) * (fm.height() + 2) + 6);
-    g.fillRect(box, QColor(255, 255, 255, 220));
-    g.setPen(QColor(160, 160, 160));
-    g.drawRect(box);
-    g.setRenderHint(QPainter::Antialiasing);
-    double y = box.top() + 3 + fm.height() / 2.0;
-    const double x0 = box.left() + 6, x1 = x0 + 22;
-    int k = 0;
-    const auto entry = [&](const QPen& pen, bool dot) {
-      g.setPen(pen);
-      g.drawLine(QPointF(x0, y), QPointF(x1, y));
-      if (dot) {
-        g.setBrush(scaleColor(0.6));
-        g.setPen(QPen(QColor(30, 30, 30), 0.6));
-        g.drawEllipse(QPointF((x0 + x1) / 2, y), 3.5, 3.5);
-      }
-      g.setPen(palette().color(QPalette::Text));
-      g.drawText(QPointF(x1 + 6, y + fm.ascent() / 2.0 - 1), lines[k++]);
-      y += fm.height() + 2;
-    };
-    entry(QPen(kTrack, 1.1), true);
-    if (!truth_.empty()) entry(QPen(kTruth, 2.2, Qt::DashLine), false);
-    if (closedLoop_) entry(QPen(kEnd, 1.2, Qt::DotLine), false);
-    if (saturatedMarkerCount() > 0) {
-      g.setPen(QPen(kSaturated, 2.0));
-      g.setBrush(Qt::NoBrush);
-      g.drawEllipse(QPointF((x0 + x1) / 2, y), 4, 4);
-      g.setPen(palette().color(QPalette::Text));
-      g.drawText(QPointF(x1 + 6, y + fm.ascent() / 2.0 - 1), lines[k++]);
+// Legend, top left inside the plot.
+void TrackPlot::paintLegend(QPainter& g, const QRectF& r) const {
+  const QFontMetrics fm(font());
+  QStringList lines{tr("PDR track, one dot per step")};
+  if (!truth_.empty()) lines << tr("true path (simulator)");
+  if (closedLoop_) lines << tr("loop-closure gap (end to start)");
+  if (saturatedMarkerCount() > 0) lines << tr("gyro saturated during the step");
+  const double w = 14 + 22 + [&] {
+    int m = 0;
+    for (const QString& l : lines) m = std::max(m, fm.horizontalAdvance(l));
+    return m;
+  }();
+  const QRectF box(r.left() + 6, r.top() + 6, w, static_cast<double>(lines.size()) * (fm.height() + 2) + 6);
+  g.fillRect(box, QColor(255, 255, 255, 220));
+  g.setPen(QColor(160, 160, 160));
+  g.drawRect(box);
+  g.setRenderHint(QPainter::Antialiasing);
+  double y = box.top() + 3 + fm.height() / 2.0;
+  const double x0 = box.left() + 6, x1 = x0 + 22;
+  int k = 0;
+  const auto entry = [&](const QPen& pen, bool dot) {
+    g.setPen(pen);
+    g.drawLine(QPointF(x0, y), QPointF(x1, y));
+    if (dot) {
+      g.setBrush(scaleColor(0.6));
+      g.setPen(QPen(QColor(30, 30, 30), 0.6));
+      g.drawEllipse(QPointF((x0 + x1) / 2, y), 3.5, 3.5);
     }
-    g.setRenderHint(QPainter::Antialiasing, false);
+    g.setPen(palette().color(QPalette::Text));
+    g.drawText(QPointF(x1 + 6, y + fm.ascent() / 2.0 - 1), lines[k++]);
+    y += fm.height() + 2;
+  };
+  entry(QPen(kTrack, 1.1), true);
+  if (!truth_.empty()) entry(QPen(kTruth, 2.2, Qt::DashLine), false);
+  if (closedLoop_) entry(QPen(kEnd, 1.2, Qt::DotLine), false);
+  if (saturatedMarkerCount() > 0) {
+    g.setPen(QPen(kSaturated, 2.0));
+    g.setBrush(Qt::NoBrush);
+    g.drawEllipse(QPointF((x0 + x1) / 2, y), 4, 4);
+    g.setPen(palette().color(QPalette::Text));
+    g.drawText(QPointF(x1 + 6, y + fm.ascent() / 2.0 - 1), lines[k++]);
   }
+  g.setRenderHint(QPainter::Antialiasing, false);
+}
 
-  // Colour bar.
+// Colour bar right of the plot, with its range and what it shows.
+void TrackPlot::paintColourBar(QPainter& g, const QRectF& r) const {
+  const QFontMetrics fm(font());
+  const auto [lo, hi] = colourRange();
   const QRectF bar(r.right() + 12, r.top(), 14, r.height());
   for (int k = 0; k < static_cast<int>(bar.height()); ++k) {
     g.setPen(scaleColor(1.0 - k / bar.height()));
@@ -493,9 +520,16 @@ void TrajectoryView::showResult() {
   }
   const pdr::PdrResult& r = *res->pdr;
   plot_->setTrack(r, res->truth);
+  showSummary(*res);
+  showHeading(r);
+  showWarnings(r);
+  lastUpdateMs_ = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+}
 
+void TrajectoryView::showSummary(const TrajectoryResult& res) {
+  const pdr::PdrResult& r = *res.pdr;
   QStringList parts;
-  parts << tr("<b>%1</b>: %2 steps").arg(res->name.toHtmlEscaped()).arg(r.steps.size());
+  parts << tr("<b>%1</b>: %2 steps").arg(res.name.toHtmlEscaped()).arg(r.steps.size());
   if (r.referenceStepCount) parts.back() += tr(" (reference %1)").arg(*r.referenceStepCount);
   parts << tr("distance %1 m").arg(r.distanceM, 0, 'f', 2);
   if (r.distanceErrorPercent && r.referenceDistanceM)
@@ -508,8 +542,8 @@ void TrajectoryView::showResult() {
                  .arg(*r.loopClosureM, 0, 'f', 2)
                  .arg(r.loopClosurePercent.value_or(0.0), 0, 'f', 2);
   parts << tr("heading change %1 deg").arg(r.headingChangeDeg, 0, 'f', 1);
-  if (res->truth && !res->truth->stepEnds.empty()) {
-    const TruePathPoint& e = res->truth->stepEnds.back();
+  if (res.truth && !res.truth->stepEnds.empty()) {
+    const TruePathPoint& e = res.truth->stepEnds.back();
     parts << tr("true end (%1, %2) m, PDR end off by %3 m")
                  .arg(e.x, 0, 'f', 2)
                  .arg(e.y, 0, 'f', 2)
@@ -520,11 +554,13 @@ void TrajectoryView::showResult() {
                         .arg(QString::fromStdString(r.lengthModel).toHtmlEscaped(),
                              r.biasSource == pdr::BiasSource::StaticStart ? tr("from the standing before the walk")
                                                                           : tr("not estimated (see the warnings)"),
-                             res->truthNote.toHtmlEscaped())
-                        .arg(res->runMs, 0, 'f', 0) +
+                             res.truthNote.toHtmlEscaped())
+                        .arg(res.runMs, 0, 'f', 0) +
                     QStringLiteral("</small>"));
+}
 
-  // Heading against time: the per-sample trace (thinned to ~1500 points) and the per-step means.
+// Heading against time: the per-sample trace (thinned to ~1500 points) and the per-step means.
+void TrajectoryView::showHeading(const pdr::PdrResult& r) {
   QList<QPointF> trace, steps;
   const std::size_t every = std::max<std::size_t>(1, r.headingTrace.size() / 1500);
   std::vector<std::pair<double, double>> standing;
@@ -549,11 +585,12 @@ void TrajectoryView::showResult() {
   heading_->setShading(std::move(standing), QColor(120, 120, 120, 55));
   heading_->setMarkers(std::move(saturated), kSaturated);
   heading_->resetZoom();
+}
 
+void TrajectoryView::showWarnings(const pdr::PdrResult& r) {
   QStringList w;
   for (const std::string& s : r.warnings) w << QString::fromStdString(s);
   warnings_->setPlainText(w.isEmpty() ? tr("(none)") : w.join(QLatin1Char('\n')));
-  lastUpdateMs_ = static_cast<double>(clock.nsecsElapsed()) / 1e6;
 }
 
 }  // namespace stepfis::ui

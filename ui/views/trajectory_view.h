@@ -22,6 +22,7 @@
 #include "pdr/run_pdr.h"
 
 class QComboBox;
+class QPainter;
 class QLabel;
 class QPlainTextEdit;
 
@@ -31,6 +32,7 @@ class ModelDocument;
 class SubjectSession;
 class TimeSeriesChart;
 class TrajectoryModel;
+struct TrajectoryResult;
 
 class TrackPlot : public QWidget {
   Q_OBJECT
@@ -78,6 +80,14 @@ class TrackPlot : public QWidget {
   [[nodiscard]] QRectF plotRect() const;
   [[nodiscard]] double scale() const;  // pixels per metre
   void zoomAbout(double factor, QPointF widgetPos);
+  // The layers of paintEvent, in drawing order.
+  void paintGrid(QPainter& g, const QRectF& plot) const;
+  void paintAxisTitles(QPainter& g, const QRectF& plot) const;
+  void paintTruePath(QPainter& g) const;
+  void paintTrackAndMarkers(QPainter& g) const;
+  void paintStartAndEnd(QPainter& g) const;
+  void paintLegend(QPainter& g, const QRectF& plot) const;
+  void paintColourBar(QPainter& g, const QRectF& plot) const;
 
   std::vector<Marker> markers_;
   std::vector<QPointF> track_;
@@ -112,6 +122,10 @@ class TrajectoryView : public QWidget {
  private:
   void rebuildList();
   void showResult();
+  // The pieces of showResult for a result with a track.
+  void showSummary(const TrajectoryResult& res);
+  void showHeading(const pdr::PdrResult& r);
+  void showWarnings(const pdr::PdrResult& r);
 
   ModelDocument* doc_;
   SubjectSession* session_;
