@@ -73,110 +73,114 @@ const char* biasText(pdr::BiasSource b) {
 
 nlohmann::json optionalJson(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
 
-}  // namespace
+// The command line of `stepfis pdr`, checked before any file is read.
+struct PdrCliOptions {
+  std::string lengthSource;
+  std::optional<double> gyroRangeDps;
+};
 
-int cmdPdr(const std::vector<std::string>& argv) {
-  const Args args(argv, {"profile", "model", "length", "weinberg-k", "sensor-to-body", "gyro-range-dps", "out"},
-                  {"json", "bouts"});
-  if (args.help()) {
-    std::fputs(kPdrHelp, stdout);
-    return 0;
-  }
-  args.expectPositionals({"RECORDING"});
-  const std::string lengthSource = args.get("length").value_or("fuzzy");
-  if (lengthSource != "fuzzy" && lengthSource != "weinberg" && lengthSource != "truth")
-    throw UsageError("--length must be fuzzy, weinberg or truth, not '" + lengthSource + "'");
-  const auto gyroRange = args.optionalNumber("gyro-range-dps");
-  if (gyroRange && !(*gyroRange > 0.0)) throw UsageError("--gyro-range-dps must be positive");
+PdrCliOptions pdrOptionsFromArgs(const Args& args) {
+  PdrCliOptions o;
+  o.lengthSource = args.get("length").value_or("fuzzy");
+  if (o.lengthSource != "fuzzy" && o.lengthSource != "weinberg" && o.lengthSource != "truth")
+    throw UsageError("--length must be fuzzy, weinberg or truth, not '" + o.lengthSource + "'");
+  o.gyroRangeDps = args.optionalNumber("gyro-range-dps");
+  if (o.gyroRangeDps && !(*o.gyroRangeDps > 0.0)) throw UsageError("--gyro-range-dps must be positive");
+  return o;
+}
 
-  const subject::Subject who = subjectFromArgs(args);
-  const io::Recording rec = io::readAnyRecording(args.positionals()[0]);
+pdr::StepLengthModel weinbergModel(const subject::Subject& who) {
+  const subject::Sourced<double> k = subject::resolveWeinbergK(who);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "Weinberg K = %.4g cm", k.value);
+  std::string label = buf;
+  if (k.source == subject::ValueSource::Default) label += " (the default: no --weinberg-k, no weinberg_k in a profile)";
+  return pdr::StepLengthModel::weinberg(k.value, label);
+}
 
-  pdr::PdrOptions options;
-  std::vector<std::string> notes;
-  if (!who.profile) notes.push_back("no --profile: identity sensor calibration");
-  options.pdr.gyroRangeDps = gyroRange;
-
-  std::vector<std::filesystem::path> inputs = {rec.csvPath, rec.jsonPath};
-  if (who.profile) inputs.push_back(who.profileFile);
-  std::optional<pdr::StepLengthModel> model;
+// The step-length model --length asks for; a model file read is added to `inputs`
+// so that --out cannot overwrite it.
+pdr::StepLengthModel stepLengthModel(const std::string& lengthSource, const subject::Subject& who, const io::Recording& rec,
+                                     std::vector<std::filesystem::path>& inputs) {
   if (lengthSource == "truth") {
     try {
-      model = pdr::trueStepLengths(rec.info);
+      return pdr::trueStepLengths(rec.info);
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--length truth: ") + e.what());
     }
-  } else if (lengthSource == "weinberg") {
-    const subject::Sourced<double> k = subject::resolveWeinbergK(who);
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "Weinberg K = %.4g cm", k.value);
-    std::string label = buf;
-    if (k.source == subject::ValueSource::Default) label += " (the default: no --weinberg-k, no weinberg_k in a profile)";
-    model = pdr::StepLengthModel::weinberg(k.value, label);
-  } else {
-    subject::ModelChoice m = subject::resolveModel(who);
-    if (!m.file.empty()) inputs.push_back(m.file);
-    const std::string label = m.file.empty() ? "fuzzy: built-in paper-target-subject model" : "fuzzy: " + m.file.string();
-    model = pdr::StepLengthModel::fuzzy(std::move(m.engine), label);
   }
+  if (lengthSource == "weinberg") return weinbergModel(who);
+  subject::ModelChoice m = subject::resolveModel(who);
+  if (!m.file.empty()) inputs.push_back(m.file);
+  const std::string label = m.file.empty() ? "fuzzy: built-in paper-target-subject model" : "fuzzy: " + m.file.string();
+  return pdr::StepLengthModel::fuzzy(std::move(m.engine), label);
+}
 
-  const pdr::PdrResult r = pdr::runPdr(rec, who, std::move(*model), options);
-  std::vector<pdr::BoutHeading> bouts;
-  if (args.flag("bouts")) {
-    if (rec.info.trueSteps.empty()) throw UsageError("--bouts: the recording has no true_steps");
-    bouts = pdr::referencedBouts(rec.info, r);
+nlohmann::json trackJson(const pdr::PdrResult& r) {
+  nlohmann::json track = nlohmann::json::array();
+  if (!r.steps.empty()) track.push_back({{"t", r.steps.front().features.tStart}, {"x", 0.0}, {"y", 0.0}, {"heading_deg", r.steps.front().headingDeg}});
+  for (const auto& s : r.steps) {
+    nlohmann::json p = {{"t", s.features.tEnd}, {"x", s.x}, {"y", s.y}, {"heading_deg", s.headingDeg}, {"step_length_cm", s.lengthCm}};
+    if (s.gyroSaturated) p["gyro_saturated"] = true;
+    track.push_back(p);
   }
-  if (auto out = args.get("out")) {
-    io::refuseOutputsOverInputs(std::vector<std::filesystem::path>{*out}, inputs);
-    io::writeFileAtomically(*out, pdr::trackCsv(r));
-  }
+  return track;
+}
 
-  if (r.mounting.lowConfidence())
-    std::fprintf(stderr, "stepfis pdr: warning: %s\n", signal::lowMountingConfidenceWarning(*r.mounting.estimate).c_str());
-  if (args.flag("json")) {
-    nlohmann::json j;
-    j["recording"] = rec.csvPath.string();
-    j["length_model"] = r.lengthModel;
-    j["sample_rate_hz"] = r.sampleRateHz;
-    j["mounting_source"] = std::string(signal::mountingSourceName(r.mounting.source));
-    j["gyro_bias"] = {{"source", biasText(r.biasSource)}, {"bias_dps", r.bias.biasDps}, {"static_s", r.bias.staticSeconds}};
-    j["step_count"] = r.steps.size();
-    j["reference_step_count"] = r.referenceStepCount ? nlohmann::json(*r.referenceStepCount) : nlohmann::json(nullptr);
-    j["distance_m"] = r.distanceM;
-    j["reference_distance_m"] = optionalJson(r.referenceDistanceM);
-    j["distance_error_m"] = optionalJson(r.distanceErrorM);
-    j["distance_error_percent"] = optionalJson(r.distanceErrorPercent);
-    j["end_position_m"] = {r.endX, r.endY};
-    j["closed_loop"] = r.closedLoop;
-    j["loop_closure_m"] = optionalJson(r.loopClosureM);
-    j["loop_closure_percent"] = optionalJson(r.loopClosurePercent);
-    j["heading_change_deg"] = r.headingChangeDeg;
-    j["gyro_saturated_samples"] = r.saturatedSamples;
-    j["gyro_saturated_steps"] = r.saturatedSteps;
-    nlohmann::json track = nlohmann::json::array();
-    if (!r.steps.empty()) track.push_back({{"t", r.steps.front().features.tStart}, {"x", 0.0}, {"y", 0.0}, {"heading_deg", r.steps.front().headingDeg}});
-    for (const auto& s : r.steps) {
-      nlohmann::json p = {{"t", s.features.tEnd}, {"x", s.x}, {"y", s.y}, {"heading_deg", s.headingDeg}, {"step_length_cm", s.lengthCm}};
-      if (s.gyroSaturated) p["gyro_saturated"] = true;
-      track.push_back(p);
-    }
-    j["track"] = track;
-    if (args.flag("bouts")) {
-      nlohmann::json jb = nlohmann::json::array();
-      for (const auto& b : bouts)
-        jb.push_back({{"t_start", b.tStart}, {"t_end", b.tEnd}, {"true_steps", b.trueSteps}, {"mocap_distance_m", b.trueDistanceM},
-                      {"pdr_steps", b.detectedSteps}, {"pdr_distance_m", b.pdrDistanceM}, {"heading_change_deg", b.headingChangeDeg},
-                      {"endpoint_heading_change_deg", b.endpointChangeDeg}, {"gyro_saturated", b.gyroSaturated}});
-      j["bouts"] = jb;
-    }
-    nlohmann::json w = nlohmann::json::array();
-    for (const auto& n : notes) w.push_back(n);
-    for (const auto& x : r.warnings) w.push_back(x);
-    j["warnings"] = w;
-    std::printf("%s\n", j.dump(2).c_str());
-    return 0;
-  }
+nlohmann::json boutsJson(const std::vector<pdr::BoutHeading>& bouts) {
+  nlohmann::json jb = nlohmann::json::array();
+  for (const auto& b : bouts)
+    jb.push_back({{"t_start", b.tStart}, {"t_end", b.tEnd}, {"true_steps", b.trueSteps}, {"mocap_distance_m", b.trueDistanceM},
+                  {"pdr_steps", b.detectedSteps}, {"pdr_distance_m", b.pdrDistanceM}, {"heading_change_deg", b.headingChangeDeg},
+                  {"endpoint_heading_change_deg", b.endpointChangeDeg}, {"gyro_saturated", b.gyroSaturated}});
+  return jb;
+}
 
+// `bouts` is null when --bouts was not given (no "bouts" key then).
+nlohmann::json pdrJson(const io::Recording& rec, const pdr::PdrResult& r, const std::vector<pdr::BoutHeading>* bouts,
+                       const std::vector<std::string>& notes) {
+  nlohmann::json j;
+  j["recording"] = rec.csvPath.string();
+  j["length_model"] = r.lengthModel;
+  j["sample_rate_hz"] = r.sampleRateHz;
+  j["mounting_source"] = std::string(signal::mountingSourceName(r.mounting.source));
+  j["gyro_bias"] = {{"source", biasText(r.biasSource)}, {"bias_dps", r.bias.biasDps}, {"static_s", r.bias.staticSeconds}};
+  j["step_count"] = r.steps.size();
+  j["reference_step_count"] = r.referenceStepCount ? nlohmann::json(*r.referenceStepCount) : nlohmann::json(nullptr);
+  j["distance_m"] = r.distanceM;
+  j["reference_distance_m"] = optionalJson(r.referenceDistanceM);
+  j["distance_error_m"] = optionalJson(r.distanceErrorM);
+  j["distance_error_percent"] = optionalJson(r.distanceErrorPercent);
+  j["end_position_m"] = {r.endX, r.endY};
+  j["closed_loop"] = r.closedLoop;
+  j["loop_closure_m"] = optionalJson(r.loopClosureM);
+  j["loop_closure_percent"] = optionalJson(r.loopClosurePercent);
+  j["heading_change_deg"] = r.headingChangeDeg;
+  j["gyro_saturated_samples"] = r.saturatedSamples;
+  j["gyro_saturated_steps"] = r.saturatedSteps;
+  j["track"] = trackJson(r);
+  if (bouts) j["bouts"] = boutsJson(*bouts);
+  nlohmann::json w = nlohmann::json::array();
+  for (const auto& n : notes) w.push_back(n);
+  for (const auto& x : r.warnings) w.push_back(x);
+  j["warnings"] = w;
+  return j;
+}
+
+void printBoutsTable(const std::vector<pdr::BoutHeading>& bouts) {
+  std::printf("\nreferenced walking bouts (consecutive true_steps):\n");
+  std::printf("| bout | t start s | t end s | true steps | mocap distance m | PDR steps | PDR distance m | heading change deg | end-point change deg |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  for (std::size_t k = 0; k < bouts.size(); ++k) {
+    const auto& b = bouts[k];
+    std::printf("| %zu | %.2f | %.2f | %d | %.2f | %d | %.2f | %+.1f | %+.1f |%s\n", k + 1, b.tStart, b.tEnd, b.trueSteps, b.trueDistanceM,
+                b.detectedSteps, b.pdrDistanceM, b.headingChangeDeg, b.endpointChangeDeg, b.gyroSaturated ? " gyro saturated" : "");
+  }
+}
+
+// The summary of Tables 6 and 7 for one recording; `bouts` and `trackFile` are null when not asked for.
+void printPdrText(const io::Recording& rec, const pdr::PdrResult& r, const std::vector<pdr::BoutHeading>* bouts,
+                  const std::string* trackFile, const std::vector<std::string>& notes) {
   std::printf("recording:  %s\n", rec.csvPath.string().c_str());
   std::printf("length:     %s\n", r.lengthModel.c_str());
   std::printf("mounting:   %s; %.6g Hz\n", std::string(signal::mountingSourceName(r.mounting.source)).c_str(), r.sampleRateHz);
@@ -201,21 +205,58 @@ int cmdPdr(const std::vector<std::string>& argv) {
   if (r.saturatedSamples > 0)
     std::printf("saturation: GYRO SATURATED in %llu samples, %d steps flagged\n", static_cast<unsigned long long>(r.saturatedSamples),
                 r.saturatedSteps);
-  if (args.flag("bouts")) {
-    std::printf("\nreferenced walking bouts (consecutive true_steps):\n");
-    std::printf("| bout | t start s | t end s | true steps | mocap distance m | PDR steps | PDR distance m | heading change deg | end-point change deg |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|\n");
-    for (std::size_t k = 0; k < bouts.size(); ++k) {
-      const auto& b = bouts[k];
-      std::printf("| %zu | %.2f | %.2f | %d | %.2f | %d | %.2f | %+.1f | %+.1f |%s\n", k + 1, b.tStart, b.tEnd, b.trueSteps, b.trueDistanceM,
-                  b.detectedSteps, b.pdrDistanceM, b.headingChangeDeg, b.endpointChangeDeg, b.gyroSaturated ? " gyro saturated" : "");
-    }
-  }
-  if (auto out = args.get("out")) std::printf("track:      %s (%zu steps)\n", out->c_str(), r.steps.size());
+  if (bouts) printBoutsTable(*bouts);
+  if (trackFile) std::printf("track:      %s (%zu steps)\n", trackFile->c_str(), r.steps.size());
   const std::size_t nw = notes.size() + r.warnings.size();
   if (nw > 0) std::printf("warnings:   %zu\n", nw);
   for (const auto& n : notes) std::printf("  %s\n", n.c_str());
   for (const auto& w : r.warnings) std::printf("  %s\n", w.c_str());
+}
+
+}  // namespace
+
+int cmdPdr(const std::vector<std::string>& argv) {
+  const Args args(argv, {"profile", "model", "length", "weinberg-k", "sensor-to-body", "gyro-range-dps", "out"},
+                  {"json", "bouts"});
+  if (args.help()) {
+    std::fputs(kPdrHelp, stdout);
+    return 0;
+  }
+  args.expectPositionals({"RECORDING"});
+  const PdrCliOptions cli = pdrOptionsFromArgs(args);
+
+  const subject::Subject who = subjectFromArgs(args);
+  const io::Recording rec = io::readAnyRecording(args.positionals()[0]);
+
+  pdr::PdrOptions options;
+  std::vector<std::string> notes;
+  if (!who.profile) notes.push_back("no --profile: identity sensor calibration");
+  options.pdr.gyroRangeDps = cli.gyroRangeDps;
+
+  std::vector<std::filesystem::path> inputs = {rec.csvPath, rec.jsonPath};
+  if (who.profile) inputs.push_back(who.profileFile);
+  pdr::StepLengthModel model = stepLengthModel(cli.lengthSource, who, rec, inputs);
+
+  const pdr::PdrResult r = pdr::runPdr(rec, who, std::move(model), options);
+  std::vector<pdr::BoutHeading> bouts;
+  const bool withBouts = args.flag("bouts");
+  if (withBouts) {
+    if (rec.info.trueSteps.empty()) throw UsageError("--bouts: the recording has no true_steps");
+    bouts = pdr::referencedBouts(rec.info, r);
+  }
+  const std::optional<std::string> out = args.get("out");
+  if (out) {
+    io::refuseOutputsOverInputs(std::vector<std::filesystem::path>{*out}, inputs);
+    io::writeFileAtomically(*out, pdr::trackCsv(r));
+  }
+
+  if (r.mounting.lowConfidence())
+    std::fprintf(stderr, "stepfis pdr: warning: %s\n", signal::lowMountingConfidenceWarning(*r.mounting.estimate).c_str());
+  if (args.flag("json")) {
+    std::printf("%s\n", pdrJson(rec, r, withBouts ? &bouts : nullptr, notes).dump(2).c_str());
+    return 0;
+  }
+  printPdrText(rec, r, withBouts ? &bouts : nullptr, out ? &*out : nullptr, notes);
   return 0;
 }
 
