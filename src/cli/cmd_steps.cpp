@@ -47,6 +47,114 @@ constexpr const char* kStepsHelp =
     "  --json             one JSON object: step_count, distance_m,\n"
     "                     weinberg_distance_m, mounting, warnings, steps[...]\n";
 
+// One detected step with its length by both models.
+struct StepRow {
+  signal::StepFeatures f;
+  double lengthCm, weinbergCm;
+};
+
+struct StepTable {
+  std::vector<StepRow> rows;
+  double distance = 0.0, weinbergDistance = 0.0;  // m
+};
+
+StepTable stepLengths(const std::vector<signal::StepFeatures>& steps, fis::Evaluator& fuzzy, double weinbergK) {
+  StepTable table;
+  for (const auto& s : steps) {
+    const StepRow r{s, fuzzy.stepLength(s.frequencyHz, s.strengthG), weinbergK * s.weinbergFeature()};
+    table.distance += r.lengthCm / 100.0;
+    table.weinbergDistance += r.weinbergCm / 100.0;
+    table.rows.push_back(r);
+  }
+  return table;
+}
+
+// What both outputs report: the recording, the models and the chain's result.
+struct StepsReport {
+  const io::Recording& rec;
+  const subject::ModelChoice& model;
+  double weinbergK;
+  std::string weinbergSource;
+  const subject::ProcessedRecording& result;
+  std::string mountingText, mountingSource;
+  const StepTable& table;
+
+  [[nodiscard]] const signal::SensorCalibration& calibration() const { return result.setup.calibration.value; }
+};
+
+nlohmann::json stepRowsJson(const std::vector<StepRow>& rows) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const auto& r : rows)
+    steps.push_back({{"t_start", r.f.tStart},
+                     {"t_end", r.f.tEnd},
+                     {"frequency_hz", r.f.frequencyHz},
+                     {"strength_g", r.f.strengthG},
+                     {"vertical_max_g", r.f.verticalMaxG},
+                     {"vertical_min_g", r.f.verticalMinG},
+                     {"weinberg_feature", r.f.weinbergFeature()},
+                     {"length_cm", r.lengthCm},
+                     {"weinberg_length_cm", r.weinbergCm}});
+  return steps;
+}
+
+nlohmann::json mountingJson(const StepsReport& report) {
+  const signal::Mounting& mounting = report.result.mounting();
+  nlohmann::json mount = {{"source", report.mountingSource}, {"sensor_to_body", report.mountingText}};
+  if (mounting.estimate) {
+    mount["confidence"] = mounting.estimate->confidence;
+    mount["nearest_axis_aligned_deg"] = mounting.estimate->nearest.angleDeg;
+    mount["low_confidence"] = mounting.lowConfidence();
+    // stdout is the JSON; a mounting not to be trusted is said on stderr too.
+    if (mounting.lowConfidence())
+      std::fprintf(stderr, "stepfis steps: warning: %s\n", signal::lowMountingConfidenceWarning(*mounting.estimate).c_str());
+  }
+  return mount;
+}
+
+nlohmann::json stepsJson(const StepsReport& report) {
+  const nlohmann::json steps = stepRowsJson(report.table.rows);
+  const nlohmann::json mount = mountingJson(report);
+  const signal::SensorCalibration& calibration = report.calibration();
+  const io::Recording& rec = report.rec;
+  nlohmann::json j = {{"recording", rec.csvPath.string()},
+                      {"model", report.model.file.empty() ? report.model.label() : report.model.file.string()},
+                      {"sample_rate_hz", report.result.sampleRateHz()},
+                      {"step_count", report.table.rows.size()},
+                      {"distance_m", report.table.distance},
+                      {"weinberg_distance_m", report.table.weinbergDistance},
+                      {"weinberg_k_cm", report.weinbergK},
+                      {"weinberg_k_source", report.weinbergSource},
+                      {"calibrated", !calibration.accel.isIdentity() || !calibration.gyro.isIdentity()},
+                      {"mounting", mount},
+                      {"warnings", report.result.warnings},
+                      {"steps", steps}};
+  if (rec.info.referenceStepCount) j["reference_step_count"] = *rec.info.referenceStepCount;
+  if (rec.info.referenceDistanceM) j["reference_distance_m"] = *rec.info.referenceDistanceM;
+  return j;
+}
+
+void printStepsText(const StepsReport& report) {
+  const io::Recording& rec = report.rec;
+  const StepTable& table = report.table;
+  const signal::SensorCalibration& calibration = report.calibration();
+  for (const auto& w : report.result.warnings) std::fprintf(stderr, "stepfis steps: warning: %s\n", w.c_str());
+  std::printf("%s: %.1f Hz, mounting %s (%s), model %s, Weinberg K %.2f cm (%s)%s\n", rec.stem().c_str(),
+              report.result.sampleRateHz(), report.mountingText.c_str(), report.mountingSource.c_str(), report.model.label().c_str(),
+              report.weinbergK, report.weinbergSource.c_str(),
+              calibration.accel.isIdentity() && calibration.gyro.isIdentity() ? ", uncalibrated" : "");
+  std::printf("%5s %8s %8s %8s %10s %9s %10s %10s\n", "step", "t_start", "t_end", "freq_Hz", "strength_g", "weinberg",
+              "length_cm", "weinb_cm");
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const auto& r = table.rows[i];
+    std::printf("%5zu %8.2f %8.2f %8.3f %10.2f %9.4f %10.1f %10.1f\n", i + 1, r.f.tStart, r.f.tEnd, r.f.frequencyHz,
+                r.f.strengthG, r.f.weinbergFeature(), r.lengthCm, r.weinbergCm);
+  }
+  std::printf("steps %zu, distance %.2f m (fuzzy), %.2f m (Weinberg)", table.rows.size(), table.distance, table.weinbergDistance);
+  if (rec.info.referenceStepCount) std::printf("; reference %d steps", *rec.info.referenceStepCount);
+  if (rec.info.referenceDistanceM) std::printf(", %.2f m", *rec.info.referenceDistanceM);
+  std::printf("\n");
+}
+
 }  // namespace
 
 int cmdSteps(const std::vector<std::string>& argv) {
@@ -62,83 +170,24 @@ int cmdSteps(const std::vector<std::string>& argv) {
   const subject::ModelChoice model = subject::resolveModel(who);
   fis::Evaluator fuzzy(model.engine);
   const subject::Sourced<double> weinberg = subject::resolveWeinbergK(who);
-  const double weinbergK = weinberg.value;
-  const std::string weinbergSource(subject::valueSourceName(weinberg.source));
 
   const subject::ProcessedRecording result = subject::processRecording(rec, who);
   const signal::Mounting& mounting = result.mounting();
-  const std::string mountingText = mounting.text();
-  const std::string mountingSource(signal::mountingSourceName(mounting.source));
-  const signal::SensorCalibration& calibration = result.setup.calibration.value;
-
-  struct Row {
-    signal::StepFeatures f;
-    double lengthCm, weinbergCm;
-  };
-  std::vector<Row> rows;
-  double distance = 0.0, weinbergDistance = 0.0;
-  for (const auto& s : result.steps) {
-    const Row r{s, fuzzy.stepLength(s.frequencyHz, s.strengthG), weinbergK * s.weinbergFeature()};
-    distance += r.lengthCm / 100.0;
-    weinbergDistance += r.weinbergCm / 100.0;
-    rows.push_back(r);
-  }
+  const StepTable table = stepLengths(result.steps, fuzzy, weinberg.value);
+  const StepsReport report{rec,
+                           model,
+                           weinberg.value,
+                           std::string(subject::valueSourceName(weinberg.source)),
+                           result,
+                           mounting.text(),
+                           std::string(signal::mountingSourceName(mounting.source)),
+                           table};
 
   if (args.flag("json")) {
-    nlohmann::json steps = nlohmann::json::array();
-    for (const auto& r : rows)
-      steps.push_back({{"t_start", r.f.tStart},
-                       {"t_end", r.f.tEnd},
-                       {"frequency_hz", r.f.frequencyHz},
-                       {"strength_g", r.f.strengthG},
-                       {"vertical_max_g", r.f.verticalMaxG},
-                       {"vertical_min_g", r.f.verticalMinG},
-                       {"weinberg_feature", r.f.weinbergFeature()},
-                       {"length_cm", r.lengthCm},
-                       {"weinberg_length_cm", r.weinbergCm}});
-    nlohmann::json mount = {{"source", mountingSource}, {"sensor_to_body", mountingText}};
-    if (mounting.estimate) {
-      mount["confidence"] = mounting.estimate->confidence;
-      mount["nearest_axis_aligned_deg"] = mounting.estimate->nearest.angleDeg;
-      mount["low_confidence"] = mounting.lowConfidence();
-      // stdout is the JSON; a mounting not to be trusted is said on stderr too.
-      if (mounting.lowConfidence())
-        std::fprintf(stderr, "stepfis steps: warning: %s\n", signal::lowMountingConfidenceWarning(*mounting.estimate).c_str());
-    }
-    nlohmann::json j = {{"recording", rec.csvPath.string()},
-                        {"model", model.file.empty() ? model.label() : model.file.string()},
-                        {"sample_rate_hz", result.sampleRateHz()},
-                        {"step_count", rows.size()},
-                        {"distance_m", distance},
-                        {"weinberg_distance_m", weinbergDistance},
-                        {"weinberg_k_cm", weinbergK},
-                        {"weinberg_k_source", weinbergSource},
-                        {"calibrated", !calibration.accel.isIdentity() || !calibration.gyro.isIdentity()},
-                        {"mounting", mount},
-                        {"warnings", result.warnings},
-                        {"steps", steps}};
-    if (rec.info.referenceStepCount) j["reference_step_count"] = *rec.info.referenceStepCount;
-    if (rec.info.referenceDistanceM) j["reference_distance_m"] = *rec.info.referenceDistanceM;
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", stepsJson(report).dump(2).c_str());
     return 0;
   }
-
-  for (const auto& w : result.warnings) std::fprintf(stderr, "stepfis steps: warning: %s\n", w.c_str());
-  std::printf("%s: %.1f Hz, mounting %s (%s), model %s, Weinberg K %.2f cm (%s)%s\n", rec.stem().c_str(),
-              result.sampleRateHz(), mountingText.c_str(), mountingSource.c_str(), model.label().c_str(),
-              weinbergK, weinbergSource.c_str(),
-              calibration.accel.isIdentity() && calibration.gyro.isIdentity() ? ", uncalibrated" : "");
-  std::printf("%5s %8s %8s %8s %10s %9s %10s %10s\n", "step", "t_start", "t_end", "freq_Hz", "strength_g", "weinberg",
-              "length_cm", "weinb_cm");
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const auto& r = rows[i];
-    std::printf("%5zu %8.2f %8.2f %8.3f %10.2f %9.4f %10.1f %10.1f\n", i + 1, r.f.tStart, r.f.tEnd, r.f.frequencyHz,
-                r.f.strengthG, r.f.weinbergFeature(), r.lengthCm, r.weinbergCm);
-  }
-  std::printf("steps %zu, distance %.2f m (fuzzy), %.2f m (Weinberg)", rows.size(), distance, weinbergDistance);
-  if (rec.info.referenceStepCount) std::printf("; reference %d steps", *rec.info.referenceStepCount);
-  if (rec.info.referenceDistanceM) std::printf(", %.2f m", *rec.info.referenceDistanceM);
-  std::printf("\n");
+  printStepsText(report);
   return 0;
 }
 
