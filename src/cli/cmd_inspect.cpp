@@ -92,72 +92,79 @@ std::string estimateText(const signal::MountingEstimate& e) {
   return text;
 }
 
-}  // namespace
-
-int cmdInspect(const std::vector<std::string>& argv) {
-  const Args args(argv, {"profile", "sensor-to-body"}, {"json"});
-  if (args.help()) {
-    std::fputs(kInspectHelp, stdout);
-    return 0;
-  }
-  args.expectPositionals({"RECORDING"});
-  const subject::Subject who = subjectFromArgs(args);
-  const io::Recording rec = io::readAnyRecording(args.positionals()[0]);
-  const auto& info = rec.info;
-  const std::size_t n = rec.samples.size();
-  const double duration = n > 1 ? rec.samples.back().t - rec.samples.front().t : 0.0;
-  const std::optional<double> measuredRate = signal::rateFromTimestamps(rec.samples);
-
-  // The mounting exactly as `steps`, `pdr` and `tune` resolve it.
-  nlohmann::json mounting;
-  std::string mountingText;
+// The mounting for the JSON and for the text, and the warnings resolving it added.
+struct InspectedMounting {
+  nlohmann::json json;
+  std::string text;
   std::vector<std::string> setupWarnings;
-  if (io::isCalibration(info.kind) && !info.sensorToBody && !who.overrides.sensorToBody) {
-    mounting = {{"source", "none"}, {"reason", "calibration recording"}};
-    mountingText = "not given, not estimated (a " + std::string(io::recordingKindName(info.kind)) +
-                   " recording: poses and rotations, no gait)";
-  } else {
-    try {
-      const subject::RecordingSetup setup = subject::resolveRecording(rec, who);
-      const signal::Mounting& m = setup.mounting;
-      const std::string source(signal::mountingSourceName(m.source));
-      if (m.estimate) {
-        mounting = estimateJson(*m.estimate);
-        mountingText = estimateText(*m.estimate);
-        // stdout may be the JSON; a mounting not to be trusted is said on stderr too.
-        if (m.lowConfidence())
-          std::fprintf(stderr, "stepfis inspect: warning: %s\n", signal::lowMountingConfidenceWarning(*m.estimate).c_str());
-      } else {
-        mounting = {{"source", source}, {"sensor_to_body", m.text()}};
-        mountingText = m.text() + " (from the " + source + ")";
-      }
-      setupWarnings.assign(setup.warnings.begin() + static_cast<std::ptrdiff_t>(rec.warnings.size()), setup.warnings.end());
-    } catch (const std::invalid_argument& e) {
-      mounting = {{"source", "unknown"}, {"error", e.what()}};
-      mountingText = std::string("unknown: ") + e.what();
-    }
-  }
+};
 
-  if (args.flag("json")) {
-    nlohmann::json j;
-    j["csv"] = rec.csvPath.string();
-    j["json"] = rec.jsonPath.string();
-    j["sidecar"] = info.raw;
-    j["samples"] = n;
-    j["duration_s"] = duration;
-    j["nominal_rate_hz"] = info.sampleRateHz ? nlohmann::json(*info.sampleRateHz) : nlohmann::json(nullptr);
-    j["measured_rate_hz"] = measuredRate ? nlohmann::json(*measuredRate) : nlohmann::json(nullptr);
-    j["has_magnetometer"] = rec.hasMagnetometer;
-    j["has_gyroscope"] = rec.hasGyroscope;
-    j["mounting"] = mounting;
-    nlohmann::json w = nlohmann::json::array();
-    for (const auto& x : rec.warnings) w.push_back({{"where", x.where}, {"message", x.message}});
-    for (const auto& x : setupWarnings) w.push_back({{"where", rec.stem()}, {"message", x}});
-    j["warnings"] = w;
-    std::printf("%s\n", j.dump(2).c_str());
-    return 0;
+// The mounting exactly as `steps`, `pdr` and `tune` resolve it.
+InspectedMounting inspectMounting(const io::Recording& rec, const subject::Subject& who) {
+  const auto& info = rec.info;
+  InspectedMounting out;
+  if (io::isCalibration(info.kind) && !info.sensorToBody && !who.overrides.sensorToBody) {
+    out.json = {{"source", "none"}, {"reason", "calibration recording"}};
+    out.text = "not given, not estimated (a " + std::string(io::recordingKindName(info.kind)) +
+               " recording: poses and rotations, no gait)";
+    return out;
   }
-  std::printf("recording %s (+ %s)\n", rec.csvPath.string().c_str(), rec.jsonPath.filename().string().c_str());
+  try {
+    const subject::RecordingSetup setup = subject::resolveRecording(rec, who);
+    const signal::Mounting& m = setup.mounting;
+    const std::string source(signal::mountingSourceName(m.source));
+    if (m.estimate) {
+      out.json = estimateJson(*m.estimate);
+      out.text = estimateText(*m.estimate);
+      // stdout may be the JSON; a mounting not to be trusted is said on stderr too.
+      if (m.lowConfidence())
+        std::fprintf(stderr, "stepfis inspect: warning: %s\n", signal::lowMountingConfidenceWarning(*m.estimate).c_str());
+    } else {
+      out.json = {{"source", source}, {"sensor_to_body", m.text()}};
+      out.text = m.text() + " (from the " + source + ")";
+    }
+    out.setupWarnings.assign(setup.warnings.begin() + static_cast<std::ptrdiff_t>(rec.warnings.size()), setup.warnings.end());
+  } catch (const std::invalid_argument& e) {
+    out.json = {{"source", "unknown"}, {"error", e.what()}};
+    out.text = std::string("unknown: ") + e.what();
+  }
+  return out;
+}
+
+// The figures measured from the samples themselves.
+struct SampleFigures {
+  std::size_t n;
+  double duration;
+  std::optional<double> measuredRate;
+};
+
+SampleFigures sampleFigures(const io::Recording& rec) {
+  const std::size_t n = rec.samples.size();
+  return {n, n > 1 ? rec.samples.back().t - rec.samples.front().t : 0.0, signal::rateFromTimestamps(rec.samples)};
+}
+
+nlohmann::json inspectJson(const io::Recording& rec, const SampleFigures& s, const InspectedMounting& mounting) {
+  const auto& info = rec.info;
+  nlohmann::json j;
+  j["csv"] = rec.csvPath.string();
+  j["json"] = rec.jsonPath.string();
+  j["sidecar"] = info.raw;
+  j["samples"] = s.n;
+  j["duration_s"] = s.duration;
+  j["nominal_rate_hz"] = info.sampleRateHz ? nlohmann::json(*info.sampleRateHz) : nlohmann::json(nullptr);
+  j["measured_rate_hz"] = s.measuredRate ? nlohmann::json(*s.measuredRate) : nlohmann::json(nullptr);
+  j["has_magnetometer"] = rec.hasMagnetometer;
+  j["has_gyroscope"] = rec.hasGyroscope;
+  j["mounting"] = mounting.json;
+  nlohmann::json w = nlohmann::json::array();
+  for (const auto& x : rec.warnings) w.push_back({{"where", x.where}, {"message", x.message}});
+  for (const auto& x : mounting.setupWarnings) w.push_back({{"where", rec.stem()}, {"message", x}});
+  j["warnings"] = w;
+  return j;
+}
+
+// The sidecar's summary: only the fields it has.
+void printSidecarSummary(const io::TrialInfo& info) {
   std::printf("subject:   %s\n", info.subject.c_str());
   std::printf("kind:      %s\n", std::string(io::recordingKindName(info.kind)).c_str());
   if (info.markerStepLengthCm) std::printf("markers:   %.1f cm steps\n", *info.markerStepLengthCm);
@@ -174,18 +181,45 @@ int cmdInspect(const std::vector<std::string>& argv) {
                 info.subjectMassKg ? std::to_string(std::lround(*info.subjectMassKg)).c_str() : "-");
   if (!info.source.empty()) std::printf("source:    %s\n", info.source.c_str());
   if (!info.notes.empty()) std::printf("notes:     %s\n", info.notes.c_str());
-  std::printf("samples:   %zu%s%s\n", n, rec.hasMagnetometer ? " (with magnetometer)" : "",
+}
+
+void printInspectText(const io::Recording& rec, const SampleFigures& s, const InspectedMounting& mounting) {
+  const auto& info = rec.info;
+  std::printf("recording %s (+ %s)\n", rec.csvPath.string().c_str(), rec.jsonPath.filename().string().c_str());
+  printSidecarSummary(info);
+  std::printf("samples:   %zu%s%s\n", s.n, rec.hasMagnetometer ? " (with magnetometer)" : "",
               rec.hasGyroscope ? "" : " (accelerometer only: no gyroscope; steps and pdr cannot run)");
-  std::printf("duration:  %.3f s\n", duration);
-  const std::string measuredText = measuredRate ? fmtRate(*measuredRate) + " Hz measured from t" : "not measurable from t";
+  std::printf("duration:  %.3f s\n", s.duration);
+  const std::string measuredText = s.measuredRate ? fmtRate(*s.measuredRate) + " Hz measured from t" : "not measurable from t";
   if (info.sampleRateHz)
     std::printf("rate:      %s Hz nominal, %s\n", fmtRate(*info.sampleRateHz).c_str(), measuredText.c_str());
   else
     std::printf("rate:      %s (no sample_rate_hz in the sidecar)\n", measuredText.c_str());
-  std::printf("mounting:  %s\n", mountingText.c_str());
-  std::printf("warnings:  %zu\n", rec.warnings.size() + setupWarnings.size());
+  std::printf("mounting:  %s\n", mounting.text.c_str());
+  std::printf("warnings:  %zu\n", rec.warnings.size() + mounting.setupWarnings.size());
   for (const auto& w : rec.warnings) std::printf("  %s: %s\n", w.where.c_str(), w.message.c_str());
-  for (const auto& w : setupWarnings) std::printf("  %s\n", w.c_str());
+  for (const auto& w : mounting.setupWarnings) std::printf("  %s\n", w.c_str());
+}
+
+}  // namespace
+
+int cmdInspect(const std::vector<std::string>& argv) {
+  const Args args(argv, {"profile", "sensor-to-body"}, {"json"});
+  if (args.help()) {
+    std::fputs(kInspectHelp, stdout);
+    return 0;
+  }
+  args.expectPositionals({"RECORDING"});
+  const subject::Subject who = subjectFromArgs(args);
+  const io::Recording rec = io::readAnyRecording(args.positionals()[0]);
+  const SampleFigures figures = sampleFigures(rec);
+  const InspectedMounting mounting = inspectMounting(rec, who);
+
+  if (args.flag("json")) {
+    std::printf("%s\n", inspectJson(rec, figures, mounting).dump(2).c_str());
+    return 0;
+  }
+  printInspectText(rec, figures, mounting);
   return 0;
 }
 
