@@ -167,9 +167,22 @@ void MembershipChart::paintEvent(QPaintEvent* /*event*/) {
   g.fillRect(rect(), palette().color(QPalette::Base));
   g.setRenderHint(QPainter::Antialiasing);
   const QRectF r = plotRect();
-  const QFontMetrics fm(font());
+  paintGrid(g, r);
+  paintTitle(g, r);
+  paintSamples(g, r);
+  paintTerms(g, r);
+  paintTermNames(g, r);
+  paintMarker(g, r);
+  paintDragReadout(g, r);
+  if (hasFocus()) {
+    g.setPen(QPen(palette().color(QPalette::Highlight), 1.0, Qt::DashLine));
+    g.drawRect(rect().adjusted(0, 0, -1, -1));
+  }
+}
 
-  // Axes and grid.
+// The frame, the dotted grid and the numbers on both axes; leaves the pen at the text colour.
+void MembershipChart::paintGrid(QPainter& g, const QRectF& r) const {
+  const QFontMetrics fm(font());
   g.setPen(QPen(palette().color(QPalette::Mid), 1.0));
   g.drawRect(r);
   g.setPen(palette().color(QPalette::Text));
@@ -190,6 +203,11 @@ void MembershipChart::paintEvent(QPaintEvent* /*event*/) {
     g.setPen(palette().color(QPalette::Text));
     g.drawText(QRectF(x - 40, r.bottom() + 2 + rugSpace(), 80, fm.height()), Qt::AlignCenter, niceNumber(v));
   }
+}
+
+// The variable's name and unit under the axis, with a count of the samples when there are any.
+void MembershipChart::paintTitle(QPainter& g, const QRectF& r) const {
+  const QFontMetrics fm(font());
   QString title = QString::fromStdString(variable_.name) +
                   (variable_.unit.empty() ? QString() : QStringLiteral(" (%1)").arg(QString::fromStdString(variable_.unit)));
   if (!samples_.empty()) {
@@ -198,100 +216,134 @@ void MembershipChart::paintEvent(QPaintEvent* /*event*/) {
     if (outside_ > 0) title += tr(", %1 outside the range").arg(outside_);
   }
   g.drawText(QRectF(r.left(), r.bottom() + fm.height() + 4 + rugSpace(), r.width(), fm.height()), Qt::AlignCenter, title);
+}
 
-  // The data along the axis: the histogram behind the terms (tallest bar at
-  // 40 % of the plot height), the rug under the axis.
-  if (!samples_.empty() && !histogram_.empty()) {
-    const int peak = *std::max_element(histogram_.begin(), histogram_.end());
-    if (peak > 0) {
-      const double binW = r.width() / kHistogramBins;
-      g.setPen(Qt::NoPen);
-      g.setBrush(QColor(90, 110, 140, 60));
-      for (int b = 0; b < kHistogramBins; ++b) {
-        const int count = histogram_[static_cast<std::size_t>(b)];
-        if (count == 0) continue;
-        const double h = 0.4 * r.height() * count / peak;
-        g.drawRect(QRectF(r.left() + b * binW, r.bottom() - h, binW, h));
-      }
-      g.setBrush(Qt::NoBrush);
+// The data along the axis: the histogram behind the terms (tallest bar at
+// 40 % of the plot height), the rug under the axis.
+void MembershipChart::paintSamples(QPainter& g, const QRectF& r) const {
+  if (samples_.empty() || histogram_.empty()) return;
+  const int peak = *std::max_element(histogram_.begin(), histogram_.end());
+  if (peak > 0) {
+    const double binW = r.width() / kHistogramBins;
+    g.setPen(Qt::NoPen);
+    g.setBrush(QColor(90, 110, 140, 60));
+    for (int b = 0; b < kHistogramBins; ++b) {
+      const int count = histogram_[static_cast<std::size_t>(b)];
+      if (count == 0) continue;
+      const double h = 0.4 * r.height() * count / peak;
+      g.drawRect(QRectF(r.left() + b * binW, r.bottom() - h, binW, h));
     }
-    g.setPen(QPen(QColor(40, 40, 60, 90), 1.0));
-    for (double v : samples_) {
-      if (!std::isfinite(v) || v < variable_.min || v > variable_.max) continue;
-      const double x = toX(v);
-      g.drawLine(QPointF(x, r.bottom() + 1.5), QPointF(x, r.bottom() + rugSpace() - 1.0));
-    }
+    g.setBrush(Qt::NoBrush);
   }
+  g.setPen(QPen(QColor(40, 40, 60, 90), 1.0));
+  for (double v : samples_) {
+    if (!std::isfinite(v) || v < variable_.min || v > variable_.max) continue;
+    const double x = toX(v);
+    g.drawLine(QPointF(x, r.bottom() + 1.5), QPointF(x, r.bottom() + rugSpace() - 1.0));
+  }
+}
 
-  // Terms: sampled curves (exact for every shape), the vertices added so corners stay sharp.
+// Every term clipped to the plot (with room for the handles at mu = 1):
+// the unselected ones first, the selected one on top.
+void MembershipChart::paintTerms(QPainter& g, const QRectF& r) const {
   g.save();
   g.setClipRect(r.adjusted(-1, -kHandleRadius, 1, 1));
   const int n = variable_.termCount();
-  for (int pass = 0; pass < 2; ++pass) {  // unselected first, the selected one on top
+  for (int pass = 0; pass < 2; ++pass) {
     for (int k = 0; k < n; ++k) {
       if ((k == selected_) != (pass == 1)) continue;
-      const fis::Term& t = variable_.terms[static_cast<std::size_t>(k)];
-      std::vector<double> xs;
-      constexpr int kSamples = 240;
-      for (int i = 0; i <= kSamples; ++i) xs.push_back(variable_.min + (variable_.max - variable_.min) * i / kSamples);
-      if (t.isPiecewiseLinear()) {
-        const double eps = (variable_.max - variable_.min) * 1e-9;
-        for (int p = 0; p < t.parameterCount(); ++p) {
-          xs.push_back(t.params[static_cast<std::size_t>(p)] - eps);
-          xs.push_back(t.params[static_cast<std::size_t>(p)] + eps);
-        }
-      }
-      std::sort(xs.begin(), xs.end());
-      // Only where the membership is not zero, so the zero line stays the axis.
-      QPainterPath path;
-      bool started = false;
-      double lastMu = 0.0;
-      QPointF last;
-      for (double x : xs) {
-        if (x < variable_.min || x > variable_.max) continue;
-        const double mu = t.membership(x);
-        const QPointF pt(toX(x), toY(mu));
-        if (!started) {
-          path.moveTo(pt);
-          started = true;
-        } else if (mu > 0.0 || lastMu > 0.0) {
-          if (path.currentPosition() != last) path.moveTo(last);
-          path.lineTo(pt);
-        }
-        last = pt;
-        lastMu = mu;
-      }
-      QColor c = termColor(k, n);
-      const bool sel = k == selected_;
-      if (sel) {
-        QPainterPath fill;
-        fill.moveTo(toX(variable_.min), toY(0));
-        for (double x : xs)
-          if (x >= variable_.min && x <= variable_.max) fill.lineTo(toX(x), toY(t.membership(x)));
-        fill.lineTo(toX(variable_.max), toY(0));
-        fill.closeSubpath();
-        QColor f = c;
-        f.setAlpha(60);
-        g.fillPath(fill, f);
-      }
-      g.setPen(QPen(sel ? c.darker(130) : c, sel ? 3.0 : 1.6));
-      g.drawPath(path);
-      // Handles.
-      for (int p = 0; p < t.parameterCount(); ++p) {
-        const auto h = handlePosition(k, p);
-        if (!h) continue;
-        const bool dragged = drag_ && drag_->term == k && drag_->param == p;
-        g.setPen(QPen(c.darker(160), 1.2));
-        g.setBrush(dragged ? QColor(Qt::red) : (sel ? QColor(Qt::white) : c));
-        const double rad = sel ? kHandleRadius : kHandleRadius - 1.5;
-        g.drawEllipse(*h, rad, rad);
-      }
-      g.setBrush(Qt::NoBrush);
+      paintTerm(g, k);
     }
   }
   g.restore();
+}
 
-  // Term names above their peaks (outside the plot's clip).
+// Terms are drawn as sampled curves (exact for every shape), the vertices
+// added so corners stay sharp.
+std::vector<double> MembershipChart::curveAbscissae(const fis::Term& t) const {
+  std::vector<double> xs;
+  constexpr int kSamples = 240;
+  for (int i = 0; i <= kSamples; ++i) xs.push_back(variable_.min + (variable_.max - variable_.min) * i / kSamples);
+  if (t.isPiecewiseLinear()) {
+    const double eps = (variable_.max - variable_.min) * 1e-9;
+    for (int p = 0; p < t.parameterCount(); ++p) {
+      xs.push_back(t.params[static_cast<std::size_t>(p)] - eps);
+      xs.push_back(t.params[static_cast<std::size_t>(p)] + eps);
+    }
+  }
+  std::sort(xs.begin(), xs.end());
+  return xs;
+}
+
+// The curve only where the membership is not zero, so the zero line stays the axis.
+QPainterPath MembershipChart::termCurve(const fis::Term& t, const std::vector<double>& xs) const {
+  QPainterPath path;
+  bool started = false;
+  double lastMu = 0.0;
+  QPointF last;
+  for (double x : xs) {
+    if (x < variable_.min || x > variable_.max) continue;
+    const double mu = t.membership(x);
+    const QPointF pt(toX(x), toY(mu));
+    if (!started) {
+      path.moveTo(pt);
+      started = true;
+    } else if (mu > 0.0 || lastMu > 0.0) {
+      if (path.currentPosition() != last) path.moveTo(last);
+      path.lineTo(pt);
+    }
+    last = pt;
+    lastMu = mu;
+  }
+  return path;
+}
+
+// The area under the selected term, in its colour made translucent.
+void MembershipChart::paintSelectedFill(QPainter& g, const fis::Term& t, const std::vector<double>& xs,
+                                        const QColor& c) const {
+  QPainterPath fill;
+  fill.moveTo(toX(variable_.min), toY(0));
+  for (double x : xs)
+    if (x >= variable_.min && x <= variable_.max) fill.lineTo(toX(x), toY(t.membership(x)));
+  fill.lineTo(toX(variable_.max), toY(0));
+  fill.closeSubpath();
+  QColor f = c;
+  f.setAlpha(60);
+  g.fillPath(fill, f);
+}
+
+// One term: the fill if it is selected, its curve, then its handles.
+void MembershipChart::paintTerm(QPainter& g, int k) const {
+  const fis::Term& t = variable_.terms[static_cast<std::size_t>(k)];
+  const std::vector<double> xs = curveAbscissae(t);
+  const QPainterPath path = termCurve(t, xs);
+  QColor c = termColor(k, variable_.termCount());
+  const bool sel = k == selected_;
+  if (sel) paintSelectedFill(g, t, xs, c);
+  g.setPen(QPen(sel ? c.darker(130) : c, sel ? 3.0 : 1.6));
+  g.drawPath(path);
+  paintHandles(g, k, c, sel);
+  g.setBrush(Qt::NoBrush);
+}
+
+// A term's vertices: the one being dragged in red, the selected term's larger and white.
+void MembershipChart::paintHandles(QPainter& g, int k, const QColor& c, bool sel) const {
+  const fis::Term& t = variable_.terms[static_cast<std::size_t>(k)];
+  for (int p = 0; p < t.parameterCount(); ++p) {
+    const auto h = handlePosition(k, p);
+    if (!h) continue;
+    const bool dragged = drag_ && drag_->term == k && drag_->param == p;
+    g.setPen(QPen(c.darker(160), 1.2));
+    g.setBrush(dragged ? QColor(Qt::red) : (sel ? QColor(Qt::white) : c));
+    const double rad = sel ? kHandleRadius : kHandleRadius - 1.5;
+    g.drawEllipse(*h, rad, rad);
+  }
+}
+
+// Term names above their peaks (outside the plot's clip), the selected one in bold.
+void MembershipChart::paintTermNames(QPainter& g, const QRectF& r) const {
+  const QFontMetrics fm(font());
+  const int n = variable_.termCount();
   for (int k = 0; k < n; ++k) {
     const fis::Term& t = variable_.terms[static_cast<std::size_t>(k)];
     const double peak = std::clamp(t.peak(), variable_.min, variable_.max);
@@ -304,27 +356,27 @@ void MembershipChart::paintEvent(QPaintEvent* /*event*/) {
                QString::fromStdString(t.name));
   }
   g.setFont(font());
+}
 
-  if (hasMarker_) {
-    const double x = toX(variable_.clamp(marker_));
-    g.setPen(QPen(QColor(200, 0, 0), 1.5, Qt::DashLine));
-    g.drawLine(QPointF(x, r.top()), QPointF(x, r.bottom()));
-  }
-  if (drag_) {
-    const fis::Term& t = variable_.terms[static_cast<std::size_t>(drag_->term)];
-    static const char* const kNames[] = {"a", "b", "c", "d"};
-    const QString param = t.shape == fis::TermShape::Gaussian
-                              ? (drag_->param == 0 ? QStringLiteral("sigma") : QStringLiteral("mean"))
-                              : QString::fromLatin1(kNames[drag_->param]);
-    const QString text = QStringLiteral("%1.%2 = %3")
-                             .arg(QString::fromStdString(t.name), param, niceNumber(handleValue(t, drag_->param)));
-    g.setPen(palette().color(QPalette::Text));
-    g.drawText(r.adjusted(6, 4, -6, -4), Qt::AlignTop | Qt::AlignRight, text);
-  }
-  if (hasFocus()) {
-    g.setPen(QPen(palette().color(QPalette::Highlight), 1.0, Qt::DashLine));
-    g.drawRect(rect().adjusted(0, 0, -1, -1));
-  }
+void MembershipChart::paintMarker(QPainter& g, const QRectF& r) const {
+  if (!hasMarker_) return;
+  const double x = toX(variable_.clamp(marker_));
+  g.setPen(QPen(QColor(200, 0, 0), 1.5, Qt::DashLine));
+  g.drawLine(QPointF(x, r.top()), QPointF(x, r.bottom()));
+}
+
+// While dragging: the dragged parameter and its value in the plot's top right corner.
+void MembershipChart::paintDragReadout(QPainter& g, const QRectF& r) const {
+  if (!drag_) return;
+  const fis::Term& t = variable_.terms[static_cast<std::size_t>(drag_->term)];
+  static const char* const kNames[] = {"a", "b", "c", "d"};
+  const QString param = t.shape == fis::TermShape::Gaussian
+                            ? (drag_->param == 0 ? QStringLiteral("sigma") : QStringLiteral("mean"))
+                            : QString::fromLatin1(kNames[drag_->param]);
+  const QString text = QStringLiteral("%1.%2 = %3")
+                           .arg(QString::fromStdString(t.name), param, niceNumber(handleValue(t, drag_->param)));
+  g.setPen(palette().color(QPalette::Text));
+  g.drawText(r.adjusted(6, 4, -6, -4), Qt::AlignTop | Qt::AlignRight, text);
 }
 
 void MembershipChart::mousePressEvent(QMouseEvent* event) {

@@ -15,6 +15,9 @@
 
 #include "fis/variable.h"
 
+class QPainter;
+class QPainterPath;
+
 namespace stepfis::ui {
 
 class MembershipChart : public QWidget {
@@ -75,6 +78,20 @@ class MembershipChart : public QWidget {
   void nudgeSelected(double delta);
   void binSamples();
   [[nodiscard]] double rugSpace() const noexcept { return samples_.empty() ? 0.0 : 9.0; }
+  // The layers of paintEvent, in drawing order.
+  void paintGrid(QPainter& g, const QRectF& plot) const;
+  void paintTitle(QPainter& g, const QRectF& plot) const;
+  void paintSamples(QPainter& g, const QRectF& plot) const;
+  void paintTerms(QPainter& g, const QRectF& plot) const;
+  void paintTermNames(QPainter& g, const QRectF& plot) const;
+  void paintMarker(QPainter& g, const QRectF& plot) const;
+  void paintDragReadout(QPainter& g, const QRectF& plot) const;
+  // The pieces of paintTerms.
+  void paintTerm(QPainter& g, int term) const;
+  [[nodiscard]] std::vector<double> curveAbscissae(const fis::Term& term) const;
+  [[nodiscard]] QPainterPath termCurve(const fis::Term& term, const std::vector<double>& xs) const;
+  void paintSelectedFill(QPainter& g, const fis::Term& term, const std::vector<double>& xs, const QColor& colour) const;
+  void paintHandles(QPainter& g, int term, const QColor& colour, bool selected) const;
 
   fis::Variable variable_;
   int selected_ = 0;
