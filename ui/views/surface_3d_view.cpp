@@ -30,6 +30,15 @@ bool platformHasOpenGL() {
 namespace {
 constexpr int kTexelsPerColour = 8;  // a block per colour, so filtering never mixes two
 constexpr double kPointRadius = 0.018;  // of the half box (mesh coordinates span -1 .. 1)
+
+// A block of texels per colour, side by side.
+QImage paletteTexture(const QList<QColor>& colours) {
+  QImage texture(static_cast<int>(colours.size()) * kTexelsPerColour, kTexelsPerColour, QImage::Format_RGB32);
+  for (int c = 0; c < colours.size(); ++c)
+    for (int i = 0; i < kTexelsPerColour; ++i)
+      for (int j = 0; j < kTexelsPerColour; ++j) texture.setPixelColor(c * kTexelsPerColour + i, j, colours[c]);
+  return texture;
+}
 }  // namespace
 
 struct Surface3DView::Impl {
@@ -134,20 +143,41 @@ const std::vector<Surface3DPoint>& Surface3DView::points() const noexcept { retu
 
 int Surface3DView::drawnPointCount() const noexcept { return impl_->drawn; }
 
-void Surface3DView::rebuildPoints() {
-  Impl& d = *impl_;
-  if (d.graph == nullptr) return;
-  if (!d.meshDir) d.meshDir = std::make_unique<QTemporaryDir>();
-  // Points inside the box, in mesh coordinates: -1 .. 1 spans each axis range.
-  // Data Visualization: X = input 0, Y (up) = output, Z = input 1; its Z
-  // translation runs against the data, hence the sign.
+// Points inside the box, in mesh coordinates: -1 .. 1 spans each axis range.
+// Data Visualization: X = input 0, Y (up) = output, Z = input 1; its Z
+// translation runs against the data, hence the sign.
+struct Surface3DView::PlacedPoints {
   struct Placed {
     double x, y, z;
     int colour;
   };
   std::vector<Placed> placed;
+  QList<QColor> colours;  // the palette; Placed::colour indexes it
+};
+
+void Surface3DView::rebuildPoints() {
+  Impl& d = *impl_;
+  if (d.graph == nullptr) return;
+  if (!d.meshDir) d.meshDir = std::make_unique<QTemporaryDir>();
+  const PlacedPoints points = placePoints();
+  if (points.placed.empty()) {
+    if (d.pointsItem != nullptr) d.pointsItem->setVisible(false);
+    d.drawn = 0;
+    return;
+  }
+  const QString file = d.meshDir->filePath(QStringLiteral("steps-%1.obj").arg(++d.meshSerial));
+  if (!writePointsMesh(file, points)) return;
+  showPointsItem(file, paletteTexture(points.colours));
+  d.drawn = static_cast<int>(points.placed.size());
+  // The renderer reads the file on its next frame: keep the previous one too.
+  d.meshFiles << file;
+  while (d.meshFiles.size() > 2) QFile::remove(d.meshFiles.takeFirst());
+}
+
+Surface3DView::PlacedPoints Surface3DView::placePoints() const {
+  const Impl& d = *impl_;
+  PlacedPoints out;
   QHash<QRgb, int> colourIndex;
-  QList<QColor> colours;
   const auto norm = [](double v, double lo, double hi) { return hi > lo ? 2.0 * (v - lo) / (hi - lo) - 1.0 : 0.0; };
   for (const Surface3DPoint& p : d.points) {
     if (!d.hasRange || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
@@ -156,55 +186,55 @@ void Surface3DView::rebuildPoints() {
     const QColor q(p.color.red() & 0xF0, p.color.green() & 0xF0, p.color.blue() & 0xF0);
     auto it = colourIndex.find(q.rgb());
     if (it == colourIndex.end()) {
-      it = colourIndex.insert(q.rgb(), static_cast<int>(colours.size()));
-      colours.push_back(q);
+      it = colourIndex.insert(q.rgb(), static_cast<int>(out.colours.size()));
+      out.colours.push_back(q);
     }
-    placed.push_back({norm(p.x, d.xMin, d.xMax), std::clamp(norm(p.z, d.zMin, d.zMax), -1.0, 1.0),
-                      -norm(p.y, d.yMin, d.yMax), it.value()});
+    out.placed.push_back({norm(p.x, d.xMin, d.xMax), std::clamp(norm(p.z, d.zMin, d.zMax), -1.0, 1.0),
+                          -norm(p.y, d.yMin, d.yMax), it.value()});
   }
-  if (placed.empty()) {
-    if (d.pointsItem != nullptr) d.pointsItem->setVisible(false);
-    d.drawn = 0;
-    return;
-  }
+  return out;
+}
+
+// A Wavefront OBJ file with an octahedron per point, its texture coordinate
+// picking the point's colour from the palette texture; false if it cannot be written.
+bool Surface3DView::writePointsMesh(const QString& file, const PlacedPoints& points) const {
   // The octahedra look round on screen: Y is drawn 1/aspectRatio as long as X and Z.
   const double rx = kPointRadius;
-  const double ry = kPointRadius * static_cast<double>(d.graph->aspectRatio());
+  const double ry = kPointRadius * static_cast<double>(impl_->graph->aspectRatio());
   const double rz = kPointRadius;
-  const QString file = d.meshDir->filePath(QStringLiteral("steps-%1.obj").arg(++d.meshSerial));
-  {
-    QFile f(file);
-    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate)) return;
-    QTextStream out(&f);
-    out.setRealNumberNotation(QTextStream::FixedNotation);
-    out.setRealNumberPrecision(5);
-    static const int kSigns[8][3] = {{1, 1, 1}, {-1, 1, 1}, {-1, -1, 1}, {1, -1, 1},
-                                     {1, 1, -1}, {-1, 1, -1}, {-1, -1, -1}, {1, -1, -1}};
-    for (const auto& s : kSigns) out << "vn " << s[0] * 0.57735 << ' ' << s[1] * 0.57735 << ' ' << s[2] * 0.57735 << '\n';
-    for (const Placed& p : placed) {
-      out << "v " << p.x + rx << ' ' << p.y << ' ' << p.z << '\n';
-      out << "v " << p.x - rx << ' ' << p.y << ' ' << p.z << '\n';
-      out << "v " << p.x << ' ' << p.y + ry << ' ' << p.z << '\n';
-      out << "v " << p.x << ' ' << p.y - ry << ' ' << p.z << '\n';
-      out << "v " << p.x << ' ' << p.y << ' ' << p.z + rz << '\n';
-      out << "v " << p.x << ' ' << p.y << ' ' << p.z - rz << '\n';
-      out << "vt " << (p.colour + 0.5) / static_cast<double>(colours.size()) << " 0.5\n";
-    }
-    // Vertex order +x -x +y -y +z -z; faces wound outwards, one per octant.
-    static const int kFaces[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-    for (std::size_t k = 0; k < placed.size(); ++k) {
-      const std::size_t v0 = 6 * k + 1, t = k + 1;
-      for (int face = 0; face < 8; ++face) {
-        out << 'f';
-        for (int c = 0; c < 3; ++c) out << ' ' << v0 + static_cast<std::size_t>(kFaces[face][c]) << '/' << t << '/' << face + 1;
-        out << '\n';
-      }
+  QFile f(file);
+  if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate)) return false;
+  QTextStream out(&f);
+  out.setRealNumberNotation(QTextStream::FixedNotation);
+  out.setRealNumberPrecision(5);
+  static const int kSigns[8][3] = {{1, 1, 1}, {-1, 1, 1}, {-1, -1, 1}, {1, -1, 1},
+                                   {1, 1, -1}, {-1, 1, -1}, {-1, -1, -1}, {1, -1, -1}};
+  for (const auto& s : kSigns) out << "vn " << s[0] * 0.57735 << ' ' << s[1] * 0.57735 << ' ' << s[2] * 0.57735 << '\n';
+  for (const PlacedPoints::Placed& p : points.placed) {
+    out << "v " << p.x + rx << ' ' << p.y << ' ' << p.z << '\n';
+    out << "v " << p.x - rx << ' ' << p.y << ' ' << p.z << '\n';
+    out << "v " << p.x << ' ' << p.y + ry << ' ' << p.z << '\n';
+    out << "v " << p.x << ' ' << p.y - ry << ' ' << p.z << '\n';
+    out << "v " << p.x << ' ' << p.y << ' ' << p.z + rz << '\n';
+    out << "v " << p.x << ' ' << p.y << ' ' << p.z - rz << '\n';
+    out << "vt " << (p.colour + 0.5) / static_cast<double>(points.colours.size()) << " 0.5\n";
+  }
+  // Vertex order +x -x +y -y +z -z; faces wound outwards, one per octant.
+  static const int kFaces[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for (std::size_t k = 0; k < points.placed.size(); ++k) {
+    const std::size_t v0 = 6 * k + 1, t = k + 1;
+    for (int face = 0; face < 8; ++face) {
+      out << 'f';
+      for (int c = 0; c < 3; ++c) out << ' ' << v0 + static_cast<std::size_t>(kFaces[face][c]) << '/' << t << '/' << face + 1;
+      out << '\n';
     }
   }
-  QImage texture(static_cast<int>(colours.size()) * kTexelsPerColour, kTexelsPerColour, QImage::Format_RGB32);
-  for (int c = 0; c < colours.size(); ++c)
-    for (int i = 0; i < kTexelsPerColour; ++i)
-      for (int j = 0; j < kTexelsPerColour; ++j) texture.setPixelColor(c * kTexelsPerColour + i, j, colours[c]);
+  return true;
+}
+
+// The points' custom item, created on first use, showing this mesh and texture over the axis box.
+void Surface3DView::showPointsItem(const QString& file, const QImage& texture) {
+  Impl& d = *impl_;
   const QVector3D centre(static_cast<float>(0.5 * (d.xMin + d.xMax)), static_cast<float>(0.5 * (d.zMin + d.zMax)),
                          static_cast<float>(0.5 * (d.yMin + d.yMax)));
   const QVector3D span(static_cast<float>(d.xMax - d.xMin), static_cast<float>(d.zMax - d.zMin),
@@ -230,10 +260,6 @@ void Surface3DView::rebuildPoints() {
       if (impl_->pointsItem != nullptr) impl_->pointsItem->setTextureImage(texture);
     });
   }
-  d.drawn = static_cast<int>(placed.size());
-  // The renderer reads the file on its next frame: keep the previous one too.
-  d.meshFiles << file;
-  while (d.meshFiles.size() > 2) QFile::remove(d.meshFiles.takeFirst());
 }
 
 QImage Surface3DView::renderImage() const {

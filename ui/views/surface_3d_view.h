@@ -51,6 +51,11 @@ class Surface3DView : public QWidget {
 
  private:
   void rebuildPoints();
+  // The pieces of rebuildPoints.
+  struct PlacedPoints;
+  [[nodiscard]] PlacedPoints placePoints() const;
+  [[nodiscard]] bool writePointsMesh(const QString& file, const PlacedPoints& points) const;
+  void showPointsItem(const QString& file, const QImage& texture);
 
   struct Impl;
   std::unique_ptr<Impl> impl_;  // keeps Q3DSurface out of this header
