@@ -26,6 +26,21 @@ const QColor kStep(90, 0, 140, 150);
 const std::vector<signal::StepFeatures>& shownSteps(const RecordingEntry& e) {
   return e.trial ? e.trial->steps : e.processed.steps;
 }
+
+// The static periods as [from, to) intervals of time; one still running at the end closes at the last sample.
+std::vector<std::pair<double, double>> stillPeriods(const std::vector<signal::ChainSample>& traces) {
+  std::vector<std::pair<double, double>> still;
+  double stillFrom = -1.0;
+  for (const signal::ChainSample& s : traces) {
+    if (s.isStatic && stillFrom < 0) stillFrom = s.t;
+    if (!s.isStatic && stillFrom >= 0) {
+      still.emplace_back(stillFrom, s.t);
+      stillFrom = -1.0;
+    }
+  }
+  if (stillFrom >= 0 && !traces.empty()) still.emplace_back(stillFrom, traces.back().t);
+  return still;
+}
 }  // namespace
 
 RecordingView::RecordingView(ModelDocument* doc, SubjectSession* session, QWidget* parent)
@@ -183,6 +198,20 @@ void RecordingView::fillCharts() {
   mountingWarning_->setVisible(!lowMounting.isEmpty());
   const auto& tr_ = e.processed.traces;
   const qsizetype n = static_cast<qsizetype>(tr_.size());
+  addTraceSeries(tr_);
+  const auto& steps = shownSteps(e);
+  markStillAndSteps(stillPeriods(tr_), steps);
+  fillStepTable(e, steps);
+  info_->setText(tr("%1 — %2 samples at %3 Hz, %4 steps, mounting %5; grey: static").arg(e.name)
+                     .arg(n)
+                     .arg(e.processed.sampleRateHz(), 0, 'f', 1)
+                     .arg(steps.size())
+                     .arg(QString::fromStdString(std::string(signal::mountingSourceName(e.processed.mounting().source)))));
+}
+
+// One series per trace and axis: accelerometer and gyroscope x, y, z, SVM, roll and pitch, Vx.
+void RecordingView::addTraceSeries(const std::vector<signal::ChainSample>& traces) {
+  const qsizetype n = static_cast<qsizetype>(traces.size());
   std::array<QList<QPointF>, 3> acc, gyr;
   QList<QPointF> svm, roll, pitch, vx;
   for (auto* l : {&svm, &roll, &pitch, &vx}) l->reserve(n);
@@ -190,9 +219,7 @@ void RecordingView::fillCharts() {
     acc[static_cast<std::size_t>(k)].reserve(n);
     gyr[static_cast<std::size_t>(k)].reserve(n);
   }
-  std::vector<std::pair<double, double>> still;
-  double stillFrom = -1.0;
-  for (const signal::ChainSample& s : tr_) {
+  for (const signal::ChainSample& s : traces) {
     for (std::size_t k = 0; k < 3; ++k) {
       acc[k].append(QPointF(s.t, s.accel[k]));
       gyr[k].append(QPointF(s.t, s.gyro[k]));
@@ -201,13 +228,7 @@ void RecordingView::fillCharts() {
     roll.append(QPointF(s.t, s.rollDeg));
     pitch.append(QPointF(s.t, s.pitchDeg));
     vx.append(QPointF(s.t, s.vxMps));
-    if (s.isStatic && stillFrom < 0) stillFrom = s.t;
-    if (!s.isStatic && stillFrom >= 0) {
-      still.emplace_back(stillFrom, s.t);
-      stillFrom = -1.0;
-    }
   }
-  if (stillFrom >= 0 && !tr_.empty()) still.emplace_back(stillFrom, tr_.back().t);
   const std::array<QString, 3> axes{QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")};
   for (std::size_t k = 0; k < 3; ++k) {
     const QColor col = k == 0 ? kX : k == 1 ? kY : kZ;
@@ -218,8 +239,11 @@ void RecordingView::fillCharts() {
   chart(Attitude)->addSeries(tr("roll"), roll, kX);
   chart(Attitude)->addSeries(tr("pitch"), pitch, kY);
   chart(Velocity)->addSeries(tr("Vx"), vx, kZ);
+}
 
-  const auto& steps = shownSteps(e);
+// Every chart: the static periods shaded, the step boundaries marked; then the zoom reset.
+void RecordingView::markStillAndSteps(const std::vector<std::pair<double, double>>& still,
+                                      const std::vector<signal::StepFeatures>& steps) {
   std::vector<double> bounds;
   for (const auto& s : steps) bounds.push_back(s.tStart);
   if (!steps.empty()) bounds.push_back(steps.back().tEnd);
@@ -228,7 +252,10 @@ void RecordingView::fillCharts() {
     c->setMarkers(bounds, kStep);
   }
   resetZoom();
+}
 
+// The model-independent columns of the step table (fillStepLengths adds the others).
+void RecordingView::fillStepTable(const RecordingEntry& e, const std::vector<signal::StepFeatures>& steps) {
   steps_->setRowCount(static_cast<int>(steps.size()));
   for (int r = 0; r < static_cast<int>(steps.size()); ++r) {
     const auto& s = steps[static_cast<std::size_t>(r)];
@@ -245,11 +272,6 @@ void RecordingView::fillCharts() {
     if (e.trial) truth = e.trial->targetCm[static_cast<std::size_t>(r)];
     set(Truth, std::isnan(truth) ? QStringLiteral("-") : QString::number(truth, 'f', 1));
   }
-  info_->setText(tr("%1 — %2 samples at %3 Hz, %4 steps, mounting %5; grey: static").arg(e.name)
-                     .arg(n)
-                     .arg(e.processed.sampleRateHz(), 0, 'f', 1)
-                     .arg(steps.size())
-                     .arg(QString::fromStdString(std::string(signal::mountingSourceName(e.processed.mounting().source)))));
 }
 
 void RecordingView::fillStepLengths() {

@@ -10,16 +10,24 @@
 
 #include <QWidget>
 #include <array>
+#include <utility>
+#include <vector>
 
 class QComboBox;
 class QLabel;
 class QTableWidget;
+
+namespace stepfis::signal {
+struct ChainSample;
+struct StepFeatures;
+}  // namespace stepfis::signal
 
 namespace stepfis::ui {
 
 class ModelDocument;
 class SubjectSession;
 class TimeSeriesChart;
+struct RecordingEntry;
 
 class RecordingView : public QWidget {
   Q_OBJECT
@@ -49,6 +57,11 @@ class RecordingView : public QWidget {
   void rebuildList();
   void fillCharts();
   void fillStepLengths();  // the model-dependent columns only
+  // The pieces of fillCharts.
+  void addTraceSeries(const std::vector<signal::ChainSample>& traces);
+  void markStillAndSteps(const std::vector<std::pair<double, double>>& still,
+                         const std::vector<signal::StepFeatures>& steps);
+  void fillStepTable(const RecordingEntry& e, const std::vector<signal::StepFeatures>& steps);
 
   ModelDocument* doc_;
   SubjectSession* session_;
