@@ -108,8 +108,9 @@ constexpr const char* kTuneHelp =
     "  --no-cv            skip the leave-one-trial-out cross-validation (it tunes once per trial)\n"
     "  --update-profile   store the fitted Weinberg K in the profile (atomic rewrite)\n"
     "  --one-per-length   tune on one marker walk per design length only (3-walk tuning;\n"
-    "                     the walk at the median step frequency of its length, as the\n"
-    "                     workbench's '3 walks' choice)\n"
+    "                     the cadence rising with the length: the shortest length's\n"
+    "                     slowest walk, the longest's fastest, as the workbench's\n"
+    "                     '3 walks' choice)\n"
     "  --quiet            no progress bar\n"
     "\n"
     "Nothing is written unless everything succeeded; Ctrl-C stops and writes nothing.\n";

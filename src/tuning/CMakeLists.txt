@@ -20,5 +20,5 @@ stepfis_add_library(stepfis_tuning SOURCES
   walk_selection.cpp
   weinberg.cpp
   PUBLIC stepfis_subject
-  PRIVATE NLopt::nlopt Threads::Threads
+  PRIVATE NLopt::nlopt Threads::Threads Eigen3::Eigen
 )

@@ -5,6 +5,8 @@
 #include <limits>
 #include <set>
 
+#include <Eigen/Dense>
+
 namespace stepfis::tuning {
 
 namespace {
@@ -19,45 +21,30 @@ Terms termsAt(double f, double g) noexcept {
 
 bool usable(const AnchorPoint& p) noexcept { return std::isfinite(p.targetCm) && p.weight > 0.0 && p.strengthG > 0.0; }
 
-// Solves the k x k system a x = b in place (Gaussian elimination, partial
-// pivoting); false when singular.
-bool solve(std::array<std::array<double, kMaxTerms>, kMaxTerms>& a, Terms& b, int k) noexcept {
-  for (int c = 0; c < k; ++c) {
-    int p = c;
-    for (int r = c + 1; r < k; ++r)
-      if (std::abs(a[r][c]) > std::abs(a[p][c])) p = r;
-    if (!(std::abs(a[p][c]) > 1e-12)) return false;
-    std::swap(a[c], a[p]);
-    std::swap(b[c], b[p]);
-    for (int r = 0; r < k; ++r) {
-      if (r == c) continue;
-      const double m = a[r][c] / a[c][c];
-      for (int j = c; j < k; ++j) a[r][j] -= m * a[c][j];
-      b[r] -= m * b[c];
-    }
-  }
-  for (int c = 0; c < k; ++c) b[c] /= a[c][c];
-  return true;
-}
+// At most 4 x 4, on the stack.
+using Normal = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxTerms, kMaxTerms>;
+using Column = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxTerms, 1>;
 
 // The k-term fit on the usable points not in trial `leftOut` (-1: none).
 std::optional<AnchorSurface> fitTerms(std::span<const AnchorPoint> points, int k, int leftOut) {
-  std::array<std::array<double, kMaxTerms>, kMaxTerms> a{};
-  Terms b{};
+  Normal a = Normal::Zero(k, k);
+  Column b = Column::Zero(k);
   int used = 0;
   for (const AnchorPoint& p : points) {
     if (!usable(p) || p.trial == leftOut) continue;
-    const Terms t = termsAt(p.frequencyHz, p.strengthG);
-    for (int r = 0; r < k; ++r) {
-      for (int c = 0; c < k; ++c) a[r][c] += p.weight * t[r] * t[c];
-      b[r] += p.weight * t[r] * p.targetCm;
-    }
+    const Terms all = termsAt(p.frequencyHz, p.strengthG);
+    const Column t = Eigen::Map<const Column>(all.data(), k);
+    a.noalias() += p.weight * t * t.transpose();  // the weighted normal equations
+    b += p.weight * p.targetCm * t;
     ++used;
   }
-  if (used < kMaxTerms || !solve(a, b, k)) return std::nullopt;
+  if (used < kMaxTerms) return std::nullopt;
+  const Eigen::FullPivLU<Normal> lu(a);
+  if (!lu.isInvertible()) return std::nullopt;
+  const Column x = lu.solve(b);
   AnchorSurface s;
   s.terms = k;
-  for (int i = 0; i < k; ++i) s.coefficients[static_cast<std::size_t>(i)] = b[static_cast<std::size_t>(i)];
+  for (int i = 0; i < k; ++i) s.coefficients[static_cast<std::size_t>(i)] = x[i];
   return s;
 }
 

@@ -40,12 +40,14 @@ double walkStepFrequencyHz(const TrialData& trial) {
 
 std::vector<std::size_t> onePerLength(const std::vector<TrialData>& trials) {
   std::vector<std::size_t> chosen;
-  for (std::vector<std::size_t>& group : lengthGroups(trials)) {
+  const auto groups = lengthGroups(trials);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
     std::vector<std::pair<double, std::size_t>> byFrequency;
-    for (std::size_t i : group) byFrequency.emplace_back(walkStepFrequencyHz(trials[i]), i);
+    for (std::size_t i : groups[g]) byFrequency.emplace_back(walkStepFrequencyHz(trials[i]), i);
     // Stable: equal frequencies keep list order.
     std::stable_sort(byFrequency.begin(), byFrequency.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    chosen.push_back(byFrequency[(byFrequency.size() - 1) / 2].second);
+    const double q = groups.size() > 1 ? static_cast<double>(g) / static_cast<double>(groups.size() - 1) : 0.5;
+    chosen.push_back(byFrequency[static_cast<std::size_t>(std::lround(q * static_cast<double>(byFrequency.size() - 1)))].second);
   }
   std::sort(chosen.begin(), chosen.end());
   return chosen;

@@ -18,10 +18,15 @@ inline constexpr double kSameMarkerLengthTolerance = 0.05;
 [[nodiscard]] double walkStepFrequencyHz(const TrialData& trial);
 
 // Indices into `trials`, ascending, of one walk per marker length present
-// (lengths grouped by kSameMarkerLengthTolerance): per length, the walk at the
-// median of that length's step frequencies (of two middle ones the slower;
-// equal frequencies: the first in the list), so neither the slowest nor the
-// fastest metronome decides. Walks without a marker length or steps are never chosen.
+// (lengths grouped by kSameMarkerLengthTolerance), with the cadence rising with
+// the length as it does in natural walking: the shortest length's slowest walk,
+// the longest length's fastest, a length between them the walk at the same
+// fraction of its own walks sorted by step frequency (the middle one for the
+// middle of three lengths; equal frequencies keep list order). Three walks at
+// one cadence leave the model's frequency axis unconstrained; free walking
+// lies near this diagonal (docs/tuning.md: on 16 development people 3-walk
+// free-walk error 1.45 % against 2.61 % with each length's median walk).
+// Walks without a marker length or steps are never chosen.
 [[nodiscard]] std::vector<std::size_t> onePerLength(const std::vector<TrialData>& trials);
 
 }  // namespace stepfis::tuning

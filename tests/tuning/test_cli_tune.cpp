@@ -244,7 +244,7 @@ TEST_F(CliTune, WorkersGiveTheSameFileAndScalesReachTheReport) {
 }
 
 // --one-per-length keeps one marker walk per design length (tuning::onePerLength,
-// the workbench's '3 walks' rule: the walk at its length's median step frequency).
+// the workbench's '3 walks' rule: the cadence rising with the length).
 TEST_F(CliTune, OnePerLengthTunesOnOneWalkPerDesignLength) {
   if (!fs::exists(kDemo)) GTEST_SKIP() << "no demo-subject recordings";
   for (const char* stem : {"design-30cm-1.0hz", "design-30cm-1.5hz", "design-30cm-2.0hz", "design-60cm-1.5hz",
@@ -259,8 +259,8 @@ TEST_F(CliTune, OnePerLengthTunesOnOneWalkPerDesignLength) {
   const auto report = nlohmann::json::parse(io::readTextFile(dir_ / "report.json"));
   for (const auto& t : report["trials"]) names.push_back(t["trial"]);
   std::sort(names.begin(), names.end());
-  // 30 cm: the median of 1.0 / 1.5 / 2.0 Hz; 60 cm: its only walk; 90 cm: of two, the slower.
-  EXPECT_EQ(names, (std::vector<std::string>{"design-30cm-1.5hz", "design-60cm-1.5hz", "design-90cm-1.0hz"}));
+  // 30 cm (the shortest): the slowest of 1.0 / 1.5 / 2.0 Hz; 60 cm: its only walk; 90 cm (the longest): the faster.
+  EXPECT_EQ(names, (std::vector<std::string>{"design-30cm-1.0hz", "design-60cm-1.5hz", "design-90cm-2.0hz"}));
 
   fs::remove(dir_ / "tuned.json");
   r = runStepfis(base + (dir_ / "design-30cm-1.0hz").string() + " " + (dir_ / "design-30cm-2.0hz").string() +

@@ -1,6 +1,7 @@
-// One walk per design length (tuning::onePerLength): the walk at the median
-// step frequency of its length, lengths within 5 % grouped, walks
-// without a marker length never chosen.
+// One walk per design length (tuning::onePerLength): the cadence rising with
+// the length (the shortest length's slowest walk, the longest's fastest, the
+// middle one's median), lengths within 5 % grouped, walks without a marker
+// length never chosen.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,7 +33,7 @@ TEST(WalkSelection, StepFrequencyIsTheMedianOfTheSteps) {
   EXPECT_TRUE(std::isnan(tuning::walkStepFrequencyHz(walk("a", 30.0, 1.8, 0))));
 }
 
-TEST(WalkSelection, OnePerLengthTakesTheWalkAtTheMedianCadence) {
+TEST(WalkSelection, OnePerLengthRaisesTheCadenceWithTheLength) {
   const std::vector<tuning::TrialData> trials = {
       walk("free", std::nullopt, 1.8),  // no marker: never chosen
       walk("30-1.0", 30.0, 1.0),   walk("30-2.5", 30.0, 2.5), walk("30.5-own", 30.5, 1.9),  // 30.5 is 30
@@ -42,9 +43,14 @@ TEST(WalkSelection, OnePerLengthTakesTheWalkAtTheMedianCadence) {
   };
   const std::vector<std::size_t> chosen = tuning::onePerLength(trials);
   ASSERT_EQ(chosen.size(), 3U);
-  EXPECT_EQ(chosen[0], 4U);  // 30 cm: 1.0, 1.5, 1.9, 2.5 -> of the two middle ones the slower, 1.5
-  EXPECT_EQ(chosen[1], 7U);  // 90 cm: 1.0, 1.4, 2.0 -> 1.4
+  EXPECT_EQ(chosen[0], 1U);  // 30 cm, the shortest: 1.0, 1.5, 1.9, 2.5 -> the slowest, 1.0
+  EXPECT_EQ(chosen[1], 6U);  // 90 cm, the longest: 1.0, 1.4, 2.0 -> the fastest, 2.0
   EXPECT_EQ(chosen[2], 8U);  // 60 cm: the only one
+  // Three walks at 60 cm: the middle length takes its median.
+  std::vector<tuning::TrialData> more = trials;
+  more.push_back(walk("60-1.0", 60.0, 1.0));
+  more.push_back(walk("60-1.5", 60.0, 1.5));
+  EXPECT_EQ(tuning::onePerLength(more), (std::vector<std::size_t>{1U, 6U, 10U}));
 }
 
 TEST(WalkSelection, LengthsMoreThanFivePercentApartAreTwoLengths) {

@@ -316,8 +316,9 @@ QGroupBox* TuningPanel::buildWalkBox() {
   allWalks_->setToolTip(tr("Tick every walk of the subject"));
   onePerLength_ = new QPushButton(tr("&3 walks: one per design length"), walkBox);
   onePerLength_->setToolTip(tr("Of the ticked walks (all when none is), keep one marker walk per marker length (3 on "
-                               "design walks at 30, 60, 90 cm): the walk at the median step frequency of that "
-                               "length's walks (tuning::onePerLength; lengths within %1 % are one length)")
+                               "design walks at 30, 60, 90 cm), the cadence rising with the length as in natural walking: "
+                               "the shortest length's slowest walk, the longest's fastest, the middle one's median "
+                               "(tuning::onePerLength; lengths within %1 % are one length)")
                                 .arg(100.0 * tuning::kSameMarkerLengthTolerance, 0, 'f', 0));
   crossValidate_ = new QPushButton(tr("Cross-vali&date"), walkBox);
   crossValidate_->setToolTip(tr("Tune once per walk on all the others (leave-one-walk-out, same walks and options as "
