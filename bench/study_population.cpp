@@ -195,10 +195,8 @@ double meanAbs(const std::vector<double>& v) {
   return v.empty() ? std::numeric_limits<double>::quiet_NaN() : s / static_cast<double>(v.size());
 }
 
-// One marker walk per design length: the one whose metronome is nearest the
-// person's natural cadence for that length.
 // The 3-walk tuning's walks, by the rule `stepfis tune --one-per-length` and
-// the workbench use (tuning::onePerLength: the median step frequency per
+// the workbench use (tuning::onePerLength: the cadence rising with the
 // length), or with --three-by-natural-cadence by the simulator's knowledge of
 // the person's natural cadence for each length, which a user does not have.
 std::vector<tuning::TrialData> threeWalks(const sim::Person& person, const std::vector<Walk>& markers, bool byNaturalCadence) {
