@@ -15,6 +15,7 @@
 #include "io/atomic_file.h"
 #include "io/model_file.h"
 #include "support/cli_run.h"
+#include "support/text.h"
 
 using namespace stepfis;
 
@@ -36,7 +37,7 @@ using stepfis::testing::CliRun;
 using stepfis::testing::runStepfis;
 constexpr auto quote = stepfis::testing::shellQuote;
 
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+using stepfis::testing::contains;
 
 }  // namespace
 
@@ -73,7 +74,7 @@ TEST_F(CliModel, EvalJsonHasFiringStrengthsAndFlags) {
   EXPECT_FALSE(j.at("no_rule_fired").get<bool>());
   fis::Evaluator ev(fis::paperTargetSubjectModel());
   EXPECT_NEAR(j.at("value").get<double>(), ev.stepLength(3.0, 12.0), 1e-12);
-  EXPECT_TRUE(has(r.err, "clamped")) << r.err;
+  EXPECT_TRUE(contains(r.err, "clamped")) << r.err;
 }
 
 TEST_F(CliModel, EvalRefusesNanAndInfinity) {
@@ -81,11 +82,11 @@ TEST_F(CliModel, EvalRefusesNanAndInfinity) {
     const CliRun r = runStepfis("eval " + quote(kModel.string()) + " --freq " + bad + " --strength 12");
     EXPECT_NE(r.code, 0) << bad;
     EXPECT_TRUE(r.out.empty()) << "printed a number for " << bad << ": " << r.out;
-    EXPECT_TRUE(has(r.err, "--freq")) << r.err;
+    EXPECT_TRUE(contains(r.err, "--freq")) << r.err;
   }
   const CliRun s = runStepfis("eval " + quote(kModel.string()) + " --freq 1.5 --strength nan --json");
   EXPECT_NE(s.code, 0);
-  EXPECT_TRUE(has(s.err, "--strength")) << s.err;
+  EXPECT_TRUE(contains(s.err, "--strength")) << s.err;
 }
 
 TEST_F(CliModel, EvalFlagsNoRuleFired) {
@@ -97,7 +98,7 @@ TEST_F(CliModel, EvalFlagsNoRuleFired) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j.at("no_rule_fired").get<bool>());
-  EXPECT_TRUE(has(r.err, "no rule fires")) << r.err;
+  EXPECT_TRUE(contains(r.err, "no rule fires")) << r.err;
 }
 
 TEST_F(CliModel, BadModelFilesGiveClearErrors) {
@@ -117,7 +118,7 @@ TEST_F(CliModel, BadModelFilesGiveClearErrors) {
     const CliRun r = runStepfis("eval " + quote((kData / c.file).string()) + " --freq 1.5 --strength 10");
     EXPECT_EQ(r.code, 1) << c.file << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << c.file << " printed " << r.out;
-    EXPECT_TRUE(has(r.err, c.words)) << c.file << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, c.words)) << c.file << ": " << r.err;
   }
 }
 
@@ -149,14 +150,14 @@ TEST_F(CliModel, SurfaceWritesTheGrid) {
 TEST_F(CliModel, SurfaceRejectsBadGrid) {
   const CliRun r = runStepfis("surface " + quote(kModel.string()) + " --grid 41 --out /tmp/x.csv");
   EXPECT_EQ(r.code, 2);
-  EXPECT_TRUE(has(r.err, "41x41")) << r.err;
+  EXPECT_TRUE(contains(r.err, "41x41")) << r.err;
 }
 
 TEST_F(CliModel, ConvertJsonToFisAndBack) {
   const auto dir = scratch();
   const CliRun a = runStepfis("convert " + quote(kModel.string()) + " " + quote((dir / "p.fis").string()));
   ASSERT_EQ(a.code, 0) << a.err;
-  EXPECT_TRUE(has(a.err, "101-point plain sum")) << a.err;  // says the exact mode is not what MATLAB computes
+  EXPECT_TRUE(contains(a.err, "101-point plain sum")) << a.err;  // says the exact mode is not what MATLAB computes
   const CliRun b = runStepfis("convert " + quote((dir / "p.fis").string()) + " " + quote((dir / "p.json").string()));
   ASSERT_EQ(b.code, 0) << b.err;
   EXPECT_EQ(slurp(dir / "p.json"), slurp(kModel));
@@ -167,7 +168,7 @@ TEST_F(CliModel, ConvertRefusesUnsupportedFis) {
   std::filesystem::remove(dir / "x.json");
   const CliRun r = runStepfis("convert " + quote((kData / "model-sugeno.fis").string()) + " " + quote((dir / "x.json").string()));
   EXPECT_EQ(r.code, 1);
-  for (const char* w : {"sugeno", "prod", "bisector", "gbellmf", "NumOutputs=2"}) EXPECT_TRUE(has(r.err, w)) << w << ": " << r.err;
+  for (const char* w : {"sugeno", "prod", "bisector", "gbellmf", "NumOutputs=2"}) EXPECT_TRUE(contains(r.err, w)) << w << ": " << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "x.json"));
 }
 
@@ -175,9 +176,9 @@ TEST_F(CliModel, EveryCommandHasHelp) {
   for (const char* cmd : {"eval", "surface", "convert"}) {
     const CliRun r = runStepfis(std::string(cmd) + " --help");
     EXPECT_EQ(r.code, 0) << cmd;
-    EXPECT_TRUE(has(r.out, std::string("usage: stepfis ") + cmd)) << r.out;
+    EXPECT_TRUE(contains(r.out, std::string("usage: stepfis ") + cmd)) << r.out;
   }
   const CliRun r = runStepfis("eval");
   EXPECT_EQ(r.code, 2);
-  EXPECT_TRUE(has(r.err, "MODEL")) << r.err;
+  EXPECT_TRUE(contains(r.err, "MODEL")) << r.err;
 }

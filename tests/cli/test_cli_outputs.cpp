@@ -13,6 +13,7 @@
 #include "io/atomic_file.h"
 #include "io/model_file.h"
 #include "support/cli_run.h"
+#include "support/text.h"
 
 namespace fs = std::filesystem;
 using namespace stepfis;
@@ -24,7 +25,7 @@ namespace {
 
 const fs::path kDemo = fs::path(STEPFIS_SOURCE_DIR) / "recordings/demo-subject";
 
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+using stepfis::testing::contains;
 
 class CliOutputs : public ::testing::Test {
  protected:
@@ -55,7 +56,7 @@ TEST_F(CliOutputs, TuneWritesNoOutputWhenALaterOneFails) {
   const CliRun r = runStepfis("tune --quiet --profile " + p("profile.json") + " --trials " + p("design-60cm-1.5hz") +
                               " --no-cv --ensemble 1 --max-evals 50 --out " + p("t.json") + " --report " + p("missing-dir/r.md"));
   EXPECT_NE(r.code, 0);
-  EXPECT_TRUE(has(r.err, "missing-dir/r.md")) << r.err;
+  EXPECT_TRUE(contains(r.err, "missing-dir/r.md")) << r.err;
   EXPECT_EQ(io::readTextFile(dir_ / "t.json"), "precious");
 }
 
@@ -70,11 +71,11 @@ TEST_F(CliOutputs, TuneRefusesAnOutputThatIsItsProfileOrTrial) {
   for (const char* out : {"profile.json", "other-name.json", "design-60cm-1.5hz.json"}) {
     const CliRun r = runStepfis(base + p(out));
     EXPECT_NE(r.code, 0) << out;
-    EXPECT_TRUE(has(r.err, "same file as the input")) << r.err;
+    EXPECT_TRUE(contains(r.err, "same file as the input")) << r.err;
   }
   const CliRun both = runStepfis(base + p("profile.json") + " --update-profile");
   EXPECT_NE(both.code, 0);
-  EXPECT_TRUE(has(both.err, "two outputs")) << both.err;
+  EXPECT_TRUE(contains(both.err, "two outputs")) << both.err;
   EXPECT_EQ(io::readTextFile(dir_ / "profile.json"), before);
 }
 
@@ -90,7 +91,7 @@ TEST_F(CliOutputs, ModelCommandsRefuseToOverwriteTheirModel) {
   for (const auto& c : commands) {
     const CliRun r = runStepfis(c);
     EXPECT_NE(r.code, 0) << c;
-    EXPECT_TRUE(has(r.err, "same file as the input")) << c << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, "same file as the input")) << c << ": " << r.err;
   }
   EXPECT_EQ(io::readTextFile(model_), before);
 }
@@ -104,10 +105,10 @@ TEST_F(CliOutputs, ReportAndPdrRefuseToOverwriteAnInput) {
   CliRun r = runStepfis("report --quiet --profile " + p("profile.json") + " --model " + p("model.json") + " " +
                         p("design-60cm-1.5hz") + " --out " + p("model.json"));
   EXPECT_NE(r.code, 0);
-  EXPECT_TRUE(has(r.err, "same file as the input")) << r.err;
+  EXPECT_TRUE(contains(r.err, "same file as the input")) << r.err;
   r = runStepfis("pdr " + p("design-60cm-1.5hz") + " --model " + p("model.json") + " --out " + p("design-60cm-1.5hz.csv"));
   EXPECT_NE(r.code, 0);
-  EXPECT_TRUE(has(r.err, "same file as the input")) << r.err;
+  EXPECT_TRUE(contains(r.err, "same file as the input")) << r.err;
   EXPECT_EQ(io::readTextFile(model_), model);
   EXPECT_EQ(io::readTextFile(dir_ / "design-60cm-1.5hz.csv"), csv);
 }
@@ -132,8 +133,8 @@ TEST_F(CliOutputs, AFifoAsModelOrProfileIsRefusedAtOnce) {
   ASSERT_EQ(::mkfifo((dir_ / "pipe.json").c_str(), 0644), 0);
   CliRun r = runStepfis("eval " + p("pipe.json") + " --freq 1.5 --strength 10");
   EXPECT_NE(r.code, 0);
-  EXPECT_TRUE(has(r.err, "FIFO")) << r.err;
+  EXPECT_TRUE(contains(r.err, "FIFO")) << r.err;
   r = runStepfis("profile show " + p("pipe.json"));
   EXPECT_NE(r.code, 0);
-  EXPECT_TRUE(has(r.err, "FIFO")) << r.err;
+  EXPECT_TRUE(contains(r.err, "FIFO")) << r.err;
 }

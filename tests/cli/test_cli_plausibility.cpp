@@ -12,6 +12,7 @@
 #include "io/atomic_file.h"
 #include "io/model_file.h"
 #include "support/cli_run.h"
+#include "support/text.h"
 
 namespace fs = std::filesystem;
 using namespace stepfis;
@@ -23,7 +24,7 @@ namespace {
 
 const fs::path kDemo = fs::path(STEPFIS_SOURCE_DIR) / "recordings/demo-subject";
 
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+using stepfis::testing::contains;
 
 class CliPlausibility : public ::testing::Test {
  protected:
@@ -85,8 +86,8 @@ TEST_F(CliPlausibility, OneAbsurdSampleIsAnErrorWithItsLine) {
   for (const std::string cmd : {"inspect ", "steps "}) {
     const CliRun r = runStepfis(cmd + quote(rec.string()));
     EXPECT_NE(r.code, 0) << cmd << r.out;
-    EXPECT_TRUE(has(r.err, "design-60cm-1.5hz.csv:")) << r.err;
-    EXPECT_TRUE(has(r.err, "beyond any accelerometer")) << r.err;
+    EXPECT_TRUE(contains(r.err, "design-60cm-1.5hz.csv:")) << r.err;
+    EXPECT_TRUE(contains(r.err, "beyond any accelerometer")) << r.err;
   }
 }
 
@@ -94,10 +95,10 @@ TEST_F(CliPlausibility, MetersPerSecondSquaredDeclaredAsGIsRefused) {
   const fs::path rec = copyScaled("design-60cm-1.5hz", 9.80665);
   const CliRun r = runStepfis("steps " + quote(rec.string()));
   EXPECT_NE(r.code, 0) << r.out;
-  EXPECT_TRUE(has(r.err, "are these m/s^2?")) << r.err;
+  EXPECT_TRUE(contains(r.err, "are these m/s^2?")) << r.err;
   const CliRun pdr = runStepfis("pdr " + quote(rec.string()));
   EXPECT_NE(pdr.code, 0);
-  EXPECT_TRUE(has(pdr.err, "are these m/s^2?")) << pdr.err;
+  EXPECT_TRUE(contains(pdr.err, "are these m/s^2?")) << pdr.err;
 }
 
 TEST_F(CliPlausibility, DegreesPerSecondDeclaredAsRadiansIsRefused) {
@@ -110,14 +111,14 @@ TEST_F(CliPlausibility, DegreesPerSecondDeclaredAsRadiansIsRefused) {
   std::ofstream(rec.string() + ".json", std::ios::binary) << json;
   const CliRun r = runStepfis("steps " + quote(rec.string()));
   EXPECT_NE(r.code, 0) << r.out;
-  EXPECT_TRUE(has(r.err, "are these deg/s?")) << r.err;
+  EXPECT_TRUE(contains(r.err, "are these deg/s?")) << r.err;
 }
 
 TEST_F(CliPlausibility, CalibrateRefusesDataInTheWrongUnit) {
   const fs::path rec = copyScaled("accel-calibration", 9.80665);
   const CliRun r = runStepfis("calibrate accel " + quote(rec.string()) + " --profile " + quote((dir_ / "p.json").string()));
   EXPECT_NE(r.code, 0) << r.out;
-  EXPECT_TRUE(has(r.err, "m/s^2")) << r.err;
+  EXPECT_TRUE(contains(r.err, "m/s^2")) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "p.json"));
 }
 
@@ -127,7 +128,7 @@ TEST_F(CliPlausibility, ExportCRefusesAHeaderBeyondItsErrorBound) {
   const CliRun r = runStepfis("export-c " + quote(model.string()) + " --variant lut --lut 2x2 --lut-spacing uniform --out " +
                               quote((dir_ / "m.h").string()));
   EXPECT_EQ(r.code, 1) << r.out;
-  EXPECT_TRUE(has(r.err, "beyond the variant's bound")) << r.err;
+  EXPECT_TRUE(contains(r.err, "beyond the variant's bound")) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "m.h"));
   const CliRun ok = runStepfis("export-c " + quote(model.string()) + " --out " + quote((dir_ / "ok.h").string()));
   EXPECT_EQ(ok.code, 0) << ok.err;

@@ -13,13 +13,14 @@
 #include "io/io_error.h"
 #include "io/output_paths.h"
 #include "support/temp_dir.h"
+#include "support/text.h"
 
 namespace fs = std::filesystem;
 using namespace stepfis;
 
 namespace {
 void put(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+using stepfis::testing::contains;
 int files(const fs::path& dir) {
   int n = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
@@ -52,7 +53,7 @@ TEST(AtomicFile, AFifoIsRefusedWithoutBlocking) {
     (void)io::readTextFile(fifo);
     FAIL() << "a FIFO was read";
   } catch (const io::IoError& e) {
-    EXPECT_TRUE(has(e.what(), "FIFO")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "FIFO")) << e.what();
     EXPECT_EQ(e.file(), fifo.string());
   }
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
@@ -90,7 +91,7 @@ TEST(OutputPaths, AnOutputThatIsAnInputUnderAnotherNameIsRefused) {
       io::refuseOutputsOverInputs(std::vector<fs::path>{out}, inputs);
       ADD_FAILURE() << out << " accepted";
     } catch (const io::IoError& e) {
-      EXPECT_TRUE(has(e.what(), "same file as the input")) << e.what();
+      EXPECT_TRUE(contains(e.what(), "same file as the input")) << e.what();
     }
   }
   EXPECT_NO_THROW(io::refuseOutputsOverInputs(std::vector<fs::path>{dir.path() / "new.json"}, inputs));

@@ -15,6 +15,7 @@
 #include "io/model_file.h"
 #include "io/recording_reader.h"
 #include "io/subject_profile.h"
+#include "support/text.h"
 
 using namespace stepfis;
 using io::IoError;
@@ -23,7 +24,7 @@ namespace {
 
 const std::string kSidecar = R"({"format": "stepfis-trial/1", "subject": "s1", "kind": "free", "sample_rate_hz": 100})";
 
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+using stepfis::testing::contains;
 
 std::string csvRows(int n) {
   std::string s = "t,ax,ay,az,gx,gy,gz\n";
@@ -75,25 +76,25 @@ TEST(SampleRange, AValueBeyondAnyImuIsRefusedWithItsLine) {
   for (const char* bad : {"1e20", "1e308", "-1001"}) {
     const IoError e = parseError(withAy(csvRows(50), 20, bad));
     EXPECT_EQ(e.line(), 22) << bad;
-    EXPECT_TRUE(has(e.problem(), "column 'ay'") && has(e.problem(), "beyond any accelerometer")) << e.what();
+    EXPECT_TRUE(contains(e.problem(), "column 'ay'") && contains(e.problem(), "beyond any accelerometer")) << e.what();
   }
   const IoError g = parseError("t,ax,ay,az,gx,gy,gz\n0,0,0,1,0,0,0\n0.01,0,0,1,60000,0,0\n");
   EXPECT_EQ(g.line(), 3);
-  EXPECT_TRUE(has(g.problem(), "beyond any gyroscope")) << g.what();
+  EXPECT_TRUE(contains(g.problem(), "beyond any gyroscope")) << g.what();
   // rad/s converted to deg/s: 1e300 rad/s overflows nothing silently.
   const std::string radSidecar =
       R"({"format": "stepfis-trial/1", "subject": "s1", "kind": "free", "sample_rate_hz": 100, "gyro_unit": "rad/s"})";
-  EXPECT_TRUE(has(parseError("t,ax,ay,az,gx,gy,gz\n0,0,0,1,1e307,0,0\n", radSidecar).problem(), "beyond any gyroscope"));
+  EXPECT_TRUE(contains(parseError("t,ax,ay,az,gx,gy,gz\n0,0,0,1,1e307,0,0\n", radSidecar).problem(), "beyond any gyroscope"));
 }
 
 TEST(SampleRange, ASingleSampleSpikeIsAWarningWithItsLine) {
   const io::Recording r = io::parseRecording(withAy(csvRows(50), 20, "40"), kSidecar, "trial.csv", "trial.json");
   bool found = false;
   for (const auto& w : r.warnings)
-    if (w.where == "trial.csv:22" && has(w.message, "spike")) found = true;
+    if (w.where == "trial.csv:22" && contains(w.message, "spike")) found = true;
   EXPECT_TRUE(found);
   const io::Recording clean = io::parseRecording(csvRows(50), kSidecar, "trial.csv", "trial.json");
-  for (const auto& w : clean.warnings) EXPECT_FALSE(has(w.message, "spike")) << w.message;
+  for (const auto& w : clean.warnings) EXPECT_FALSE(contains(w.message, "spike")) << w.message;
 }
 
 TEST(SampleRange, TheSidecarRateIsValidatedOnceInTheReader) {
@@ -117,10 +118,10 @@ TEST(Messages, QuoteAShortExcerptAndSurviveANul) {
   csv = withAy(csv, 2, longCell);
   const IoError e = parseError(csv);
   EXPECT_LT(std::string(e.what()).size(), 300u) << "a 100 KB cell is not quoted whole";
-  EXPECT_TRUE(has(e.problem(), "...")) << e.what();
+  EXPECT_TRUE(contains(e.problem(), "...")) << e.what();
   const IoError nul = parseError(withAy(csvRows(5), 2, std::string("1\0z", 3)));
-  EXPECT_TRUE(has(nul.problem(), "\\x00z")) << nul.what();
-  EXPECT_TRUE(has(nul.problem(), "column 'ay'")) << "the message goes on after the NUL: " << nul.what();
+  EXPECT_TRUE(contains(nul.problem(), "\\x00z")) << nul.what();
+  EXPECT_TRUE(contains(nul.problem(), "column 'ay'")) << "the message goes on after the NUL: " << nul.what();
   EXPECT_EQ(io::quoteExcerpt("abc"), "'abc'");
   EXPECT_EQ(io::quoteExcerpt(std::string(70, 'a')), "'" + std::string(60, 'a') + "'...");
 }
@@ -131,7 +132,7 @@ TEST(Json, DuplicateKeysAreRefusedWithTheKey) {
     ADD_FAILURE() << "duplicate accepted";
   } catch (const IoError& e) {
     EXPECT_EQ(e.field(), "calibration.accel") << e.what();
-    EXPECT_TRUE(has(e.problem(), "twice")) << e.what();
+    EXPECT_TRUE(contains(e.problem(), "twice")) << e.what();
   }
   // Every reader uses it: sidecar, profile, model.
   EXPECT_THROW((void)io::parseTrialInfoText(R"({"format": "stepfis-trial/1", "subject": "a", "subject": "b", "kind": "free"})",
@@ -152,7 +153,7 @@ TEST(Json, AnEmptyModelPathIsAnErrorLikeAnEmptyTrial) {
       ADD_FAILURE() << tail;
     } catch (const IoError& e) {
       EXPECT_TRUE(e.field() == "model" || e.field() == "trials[0]") << e.what();
-      EXPECT_TRUE(has(e.problem(), "empty")) << e.what();
+      EXPECT_TRUE(contains(e.problem(), "empty")) << e.what();
     }
   }
   EXPECT_TRUE(io::parseProfile(io::parseJsonText(base + "}", "p.json"), "p.json").model.empty());
@@ -166,8 +167,8 @@ TEST(FisEncoding, ABomIsReadAndLatin1IsRefusedWithTheLine) {
   latin1.replace(latin1.find("Name='"), 6, "Name='caf\xE9");
   const IoError e = fisError(latin1);
   EXPECT_GT(e.line(), 0);
-  EXPECT_TRUE(has(e.problem(), "UTF-8")) << e.what();
-  EXPECT_FALSE(has(e.what(), "json.exception")) << e.what();
+  EXPECT_TRUE(contains(e.problem(), "UTF-8")) << e.what();
+  EXPECT_FALSE(contains(e.what(), "json.exception")) << e.what();
   // UTF-8 is read.
   std::string utf8 = text;
   utf8.replace(utf8.find("Name='"), 6, "Name='caf\xC3\xA9");
@@ -184,15 +185,15 @@ TEST(FisEncoding, ControlCharactersInNamesOneRuleForWriterAndReader) {
   EXPECT_NO_THROW((void)io::parseFis(written, "m.fis"));
   std::string text = paperFis();
   text.replace(text.find("Name='"), 6, std::string("Name='a\x01", 8));
-  EXPECT_TRUE(has(fisError(text).problem(), "control character")) << fisError(text).what();
+  EXPECT_TRUE(contains(fisError(text).problem(), "control character")) << fisError(text).what();
   e = fis::paperTargetSubjectModel();
   e.metadata.notes = "caf\xE9";
   try {
     (void)io::modelText(e, "m.fis");
     ADD_FAILURE() << "invalid UTF-8 written";
   } catch (const IoError& x) {
-    EXPECT_FALSE(has(x.what(), "json.exception")) << x.what();
-    EXPECT_TRUE(has(x.what(), "UTF-8")) << x.what();
+    EXPECT_FALSE(contains(x.what(), "json.exception")) << x.what();
+    EXPECT_TRUE(contains(x.what(), "UTF-8")) << x.what();
   }
 }
 
@@ -200,7 +201,7 @@ TEST(FisMessages, ACountBeyondTheLimitSaysTheLimitAndLongLinesAreCut) {
   std::string text = paperFis();
   text.replace(text.find("NumRules="), 11, "NumRules=1500035\n%");
   const IoError e = fisError(text);
-  EXPECT_TRUE(has(e.problem(), "100000")) << e.what();
+  EXPECT_TRUE(contains(e.problem(), "100000")) << e.what();
   std::string junk = paperFis();
   junk.insert(junk.find("[Input1]"), "garbage" + std::string(100000, 'g') + "\n");
   const IoError j = fisError(junk);
@@ -222,9 +223,9 @@ TEST(ModelValidation, RangesTheArithmeticCannotCarryAreRefused) {
   for (double factor : {1e298, 1e-302}) {
     const fis::ValidationReport r = fis::validate(scaled(factor));
     EXPECT_FALSE(r.ok()) << factor;
-    EXPECT_TRUE(has(r.summary(), "arithmetic")) << r.summary();
+    EXPECT_TRUE(contains(r.summary(), "arithmetic")) << r.summary();
   }
   fis::Engine param = fis::paperTargetSubjectModel();
   param.output.terms[0].params[0] = -1e200;
-  EXPECT_TRUE(has(fis::validate(param).summary(), "arithmetic")) << fis::validate(param).summary();
+  EXPECT_TRUE(contains(fis::validate(param).summary(), "arithmetic")) << fis::validate(param).summary();
 }

@@ -19,6 +19,7 @@
 #include "io/fis_file.h"
 #include "io/io_error.h"
 #include "io/model_file.h"
+#include "support/text.h"
 
 using namespace stepfis;
 using fis::Engine;
@@ -49,7 +50,7 @@ io::IoError ioErrorOf(F&& f) {
   return io::IoError("", 0, "", "none");
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+using stepfis::testing::contains;
 
 // A random valid model that uses every feature of the format: any number of
 // inputs, triangles, trapezoids and gaussians, shoulders at the range ends,

@@ -9,13 +9,14 @@
 #include "io/recording_reader.h"
 #include "signal/plausibility.h"
 #include "subject/resolve.h"
+#include "support/text.h"
 
 using namespace stepfis;
 using namespace stepfis::signal;
 
 namespace {
 
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+using stepfis::testing::contains;
 
 // 20 s at 100 Hz: 5 s standing, then walking-like motion (1.8 Hz, +-0.3 g, +-60 deg/s), both in g and deg/s.
 std::vector<ImuSample> walk(double accelFactor = 1.0, double gyroFactor = 1.0) {
@@ -36,7 +37,7 @@ std::vector<ImuSample> walk(double accelFactor = 1.0, double gyroFactor = 1.0) {
 
 bool anyError(const std::vector<PlausibilityIssue>& v, const std::string& text) {
   for (const auto& i : v)
-    if (i.severity == Severity::Error && has(i.message, text)) return true;
+    if (i.severity == Severity::Error && contains(i.message, text)) return true;
   return false;
 }
 
@@ -47,7 +48,7 @@ TEST(Plausibility, RightUnitsPass) { EXPECT_TRUE(checkUnitPlausibility(walk(), 1
 TEST(Plausibility, MetersPerSecondSquaredDeclaredAsGIsAnError) {
   const auto issues = checkUnitPlausibility(walk(9.80665), 100.0, {AccelUnit::G, GyroUnit::DegreesPerSecond});
   ASSERT_TRUE(anyError(issues, "are these m/s^2?")) << (issues.empty() ? "" : issues[0].message);
-  EXPECT_TRUE(has(issues[0].message, "9.8")) << issues[0].message;
+  EXPECT_TRUE(contains(issues[0].message, "9.8")) << issues[0].message;
   // g declared as m/s^2: the reader divided by 9.81.
   EXPECT_TRUE(anyError(checkUnitPlausibility(walk(1.0 / 9.80665), 100.0, {AccelUnit::MetersPerSecond2, GyroUnit::DegreesPerSecond}),
                        "are these in g?"));
@@ -59,7 +60,7 @@ TEST(Plausibility, DegreesDeclaredAsRadiansIsAnErrorAndTheReverseAWarning) {
   const auto quiet = checkUnitPlausibility(walk(1.0, M_PI / 180.0), 100.0, {});
   ASSERT_EQ(quiet.size(), 1u);
   EXPECT_EQ(quiet[0].severity, Severity::Warning);
-  EXPECT_TRUE(has(quiet[0].message, "rad/s")) << quiet[0].message;
+  EXPECT_TRUE(contains(quiet[0].message, "rad/s")) << quiet[0].message;
 }
 
 TEST(Plausibility, CalibrationScaleFactorsNoSensorHasAreRefusedSayingWhy) {
@@ -68,11 +69,11 @@ TEST(Plausibility, CalibrationScaleFactorsNoSensorHasAreRefusedSayingWhy) {
   c.scale = {9.78, 9.79, 9.81};
   const auto issues = checkCalibrationPlausibility(c, SensorTriad::Accel);
   ASSERT_EQ(issues.size(), 3u);
-  EXPECT_TRUE(has(issues[0].message, "m/s^2 declared as g")) << issues[0].message;
+  EXPECT_TRUE(contains(issues[0].message, "m/s^2 declared as g")) << issues[0].message;
   c.scale = {1.02, 0.98, 1.01};
   EXPECT_TRUE(checkCalibrationPlausibility(c, SensorTriad::Accel).empty());
   c.scale = {57.3, 57.3, 57.3};
-  EXPECT_TRUE(has(checkCalibrationPlausibility(c, SensorTriad::Gyro)[0].message, "deg/s declared as rad/s"));
+  EXPECT_TRUE(contains(checkCalibrationPlausibility(c, SensorTriad::Gyro)[0].message, "deg/s declared as rad/s"));
 }
 
 // The thresholds against every real recording: no false alarm.
@@ -86,7 +87,7 @@ TEST(PlausibilityRealData, NoRealRecordingRaisesAnIssue) {
       const io::Recording r = io::readRecording(entry.path());
       const auto issues = subject::checkRecordingUnits(r, subject::resolveSampleRate(r).value);
       EXPECT_TRUE(issues.empty()) << r.stem() << ": " << (issues.empty() ? "" : issues[0]);
-      for (const auto& w : r.warnings) EXPECT_FALSE(has(w.message, "spike")) << r.stem() << ": " << w.message;
+      for (const auto& w : r.warnings) EXPECT_FALSE(contains(w.message, "spike")) << r.stem() << ": " << w.message;
       ++count;
     }
   }

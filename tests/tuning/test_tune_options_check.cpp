@@ -8,6 +8,7 @@
 #include "tuning/recommended_options.h"
 #include "tuning/tune_options_check.h"
 #include "tuning/tuner.h"
+#include "support/text.h"
 
 using namespace stepfis::tuning;
 
@@ -18,7 +19,7 @@ std::string problemText(const TuneOptions& o) {
   return p ? p->message : std::string();
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using stepfis::testing::contains;
 
 }  // namespace
 
