@@ -25,7 +25,7 @@ void requirePositive(double v, const char* what) {
 }
 
 StrideSearch strideSearch(double sampleRateHz, const SignalConfig& config) {
-  requirePositive(sampleRateHz, "sample rate");  // before the members that need it
+  requirePositive(sampleRateHz, "sample rate");  // before StrideAutocorrelation divides by it
   StrideSearch search;
   search.windowS = config.strideWindowS;
   return search;
@@ -45,7 +45,6 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
       static_(config.staticThresholdG, config.staticHoldS, config.staticGyroThresholdDps),
       extrema_(config.extremumMinDeltaMps, config.extremumMinIntervalS),
       stride_(sampleRateHz, strideSearch(sampleRateHz, config)) {
-  requirePositive(sampleRateHz, "sample rate");
   strideOn_ = config.mergeStrideStepRatio > 0.0 || config.splitStrideStepRatio > 0.0;
   requirePositive(config.staticThresholdG, "staticThresholdG");
   requirePositive(config.velocityLeakTimeConstantS, "velocityLeakTimeConstantS");
