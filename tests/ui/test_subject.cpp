@@ -568,6 +568,28 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(view->chart(RecordingView::Gyro)->xRange(), std::make_pair(lo, hi));
   }
 
+  void recordingChartsShareOnePlotAreaWidth() {
+    openDemo();
+    window_->showPanel(MainWindow::Panel::Recording);
+    RecordingView* view = window_->recordingView();
+    view->showRecording(window_->session()->walkEntryIndices().front());
+    // Their y labels differ ("1" and "-0.1", "-20") and their legends too:
+    // unaligned, a step boundary would sit at a different x in each chart.
+    const auto aligned = [view] {
+      const QRectF first = view->chart(RecordingView::Accel)->plotArea();
+      for (int c = 0; c < RecordingView::ChartCount; ++c) {
+        const QRectF a = view->chart(static_cast<RecordingView::Chart>(c))->plotArea();
+        if (a.isEmpty() || std::abs(a.left() - first.left()) > 1.0 || std::abs(a.right() - first.right()) > 1.0)
+          return false;
+      }
+      return true;
+    };
+    QTRY_VERIFY(aligned());
+    // And again after the window (and so every chart) gets narrower.
+    window_->resize(window_->width() - 200, window_->height());
+    QTRY_VERIFY(aligned());
+  }
+
   void tuningRunsToCompletionAndAppliesAsOneUndoStep() {
     openDemo();
     TuningPanel* panel = window_->tuningPanel();

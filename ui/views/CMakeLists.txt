@@ -14,6 +14,7 @@ stepfis_ui_library(stepfis_ui_views
   rule_viewer.cpp
   validation_panel.cpp
   time_series_chart.cpp
+  plot_area_aligner.cpp
   subject_panel.cpp
   recording_view.cpp
   live_fit_panel.cpp

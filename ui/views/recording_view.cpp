@@ -13,6 +13,7 @@
 
 #include "document/model_document.h"
 #include "document/subject_session.h"
+#include "views/plot_area_aligner.h"
 #include "views/time_series_chart.h"
 
 namespace stepfis::ui {
@@ -89,6 +90,9 @@ RecordingView::RecordingView(ModelDocument* doc, SubjectSession* session, QWidge
       syncing_ = false;
     });
   }
+
+  // Stacked over one time axis: a step boundary at the same x in every chart.
+  new PlotAreaAligner(std::vector<TimeSeriesChart*>(charts_.begin(), charts_.end()), this);
 
   steps_ = new QTableWidget(0, StepColumnCount, this);
   steps_->setHorizontalHeaderLabels(

@@ -18,6 +18,9 @@
 
 namespace stepfis::ui {
 
+namespace {
+constexpr int kBaseMargin = 2;  // px beside the chart, left and right
+}  // namespace
 
 // QChartView plus shading, markers and the mouse and keyboard handling.
 class TimeSeriesChartView final : public QChartView {
@@ -131,7 +134,7 @@ TimeSeriesChart::TimeSeriesChart(const QString& title, const QString& xLabel, co
   small.setPointSizeF(small.pointSizeF() * 0.85);
   chart->setTitleFont(small);
   chart->legend()->setFont(small);
-  chart->setMargins(QMargins(2, 0, 2, 0));
+  chart->setMargins(QMargins(kBaseMargin, 0, kBaseMargin, 0));
   chart->layout()->setContentsMargins(0, 0, 0, 0);
   chart->setBackgroundRoundness(0);
   chart->legend()->setAlignment(Qt::AlignRight);
@@ -155,6 +158,7 @@ TimeSeriesChart::TimeSeriesChart(const QString& title, const QString& xLabel, co
     view_->viewport()->update();  // shading and markers follow the axis
     if (!settingRange_) emit xRangeChanged(lo, hi);
   });
+  connect(chart, &QChart::plotAreaChanged, this, &TimeSeriesChart::plotAreaChanged);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(view_);
@@ -257,6 +261,23 @@ void TimeSeriesChart::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
   const auto [lo, hi] = xRange();
   if (hi > lo) view_->axisX->setTickInterval(niceTickStep(hi - lo, xTickCount()));
+}
+
+QRectF TimeSeriesChart::plotArea() const { return view_->chart()->plotArea(); }
+
+double TimeSeriesChart::naturalLeftInset() const { return plotArea().left() - extraLeft_; }
+
+double TimeSeriesChart::naturalRightInset() const {
+  return view_->chart()->size().width() - plotArea().right() - extraRight_;
+}
+
+void TimeSeriesChart::setExtraInsets(int left, int right) {
+  left = std::max(0, left);
+  right = std::max(0, right);
+  if (left == extraLeft_ && right == extraRight_) return;
+  extraLeft_ = left;
+  extraRight_ = right;
+  view_->chart()->setMargins(QMargins(kBaseMargin + left, 0, kBaseMargin + right, 0));
 }
 
 std::pair<double, double> TimeSeriesChart::xRange() const { return {view_->axisX->min(), view_->axisX->max()}; }

@@ -9,6 +9,7 @@
 #include <QColor>
 #include <QList>
 #include <QPointF>
+#include <QRectF>
 #include <QString>
 #include <QWidget>
 #include <utility>
@@ -42,11 +43,21 @@ class TimeSeriesChart : public QWidget {
   void zoomX(double factor, double centre);
   void panX(double fraction);  // of the visible range
 
+  // The plot area in the chart's own coordinates, and the room beside it
+  // (axis labels and title on the left, legend on the right) without the
+  // extra room set below: what stacked charts line up by (PlotAreaAligner).
+  [[nodiscard]] QRectF plotArea() const;
+  [[nodiscard]] double naturalLeftInset() const;
+  [[nodiscard]] double naturalRightInset() const;
+  // Extra room beside the plot area, pixels; no-op when unchanged.
+  void setExtraInsets(int left, int right);
+
   [[nodiscard]] QSize sizeHint() const override { return {700, 170}; }
   [[nodiscard]] QSize minimumSizeHint() const override { return {240, 110}; }
 
  signals:
   void xRangeChanged(double lo, double hi);
+  void plotAreaChanged();
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
@@ -59,6 +70,7 @@ class TimeSeriesChart : public QWidget {
   TimeSeriesChartView* view_;
   double dataX0_ = 0.0, dataX1_ = 1.0;
   bool settingRange_ = false;
+  int extraLeft_ = 0, extraRight_ = 0;
 };
 
 }  // namespace stepfis::ui
