@@ -140,12 +140,17 @@ RuleTableView::RuleTableView(ModelDocument* doc, QWidget* parent) : QWidget(pare
   grid_->setModel(model_);
   grid_->setToolTip(tr("Rows: frequency terms; columns: strength terms; cell: the step-length term.\n"
                        "Keys: 1..7 or type the term name; 0/Delete = no rule; Enter/F2 or double-click for a list."));
+  // The grid's headers are term names only: say which input is which.
+  axes_ = new QLabel(this);
+  axes_->setTextFormat(Qt::RichText);
+  axes_->setWordWrap(true);
   legend_ = new QLabel(this);
   legend_->setTextFormat(Qt::RichText);
   legend_->setWordWrap(true);
   summary_ = new QLabel(this);
   summary_->setWordWrap(true);
   auto* layout = new QVBoxLayout(this);
+  layout->addWidget(axes_);
   layout->addWidget(grid_, 1);
   layout->addWidget(legend_);
   layout->addWidget(summary_);
@@ -164,6 +169,11 @@ void RuleTableView::refreshSummary() {
                   .arg(QString::fromStdString(e.output.terms[static_cast<std::size_t>(k)].name).toHtmlEscaped());
   }
   legend_->setText(legend);
+  const auto name = [](const fis::Variable& v) { return QString::fromStdString(v.name).toHtmlEscaped(); };
+  axes_->setText(e.inputCount() == 2 ? tr("Rows: <b>%1</b> terms &nbsp;&middot;&nbsp; columns: <b>%2</b> terms "
+                                          "&nbsp;&middot;&nbsp; each cell: the <b>%3</b> term of that rule")
+                                           .arg(name(e.inputs[0]), name(e.inputs[1]), name(e.output))
+                                     : QString());
   if (!doc_->ruleTable()) {
     summary_->setText(tr("The rules of this model cannot be shown as a table (they need two inputs, AND, weight 1, "
                          "no negation, at most one rule per cell). Its %1 rules are kept as they are.")

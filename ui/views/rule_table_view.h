@@ -48,6 +48,7 @@ class RuleTableView : public QWidget {
   ModelDocument* doc_;
   RuleTableModel* model_;
   RuleGridView* grid_;
+  QLabel* axes_ = nullptr;
   QLabel* legend_;
   QLabel* summary_;
 };

@@ -24,6 +24,11 @@ namespace stepfis::ui {
 
 namespace {
 QString num(const std::optional<double>& v, int digits) { return v ? QString::number(*v, 'f', digits) : QStringLiteral("-"); }
+
+// "170.0 cm", or "not given" (a bare "- cm" reads like a value).
+QString withUnit(const std::optional<double>& v, int digits, const char* unit) {
+  return v ? QString::number(*v, 'f', digits) + QLatin1Char(' ') + QLatin1String(unit) : QObject::tr("not given");
+}
 QString qs(const std::string& s) { return QString::fromStdString(s); }
 }  // namespace
 
@@ -106,10 +111,11 @@ void SubjectPanel::refreshProfile() {
                           .arg(c.gyro.bias[1], 0, 'f', 3)
                           .arg(c.gyro.bias[2], 0, 'f', 3);
   profile_->setText(
-      tr("<b>Subject %1</b> &nbsp; (%2)<br>height %3 cm, mass %4 kg, leg length %5 cm, sample rate %6 Hz, mounting %7<br>"
+      tr("<b>Subject %1</b> &nbsp; (%2)<br>height %3, mass %4, leg length %5, sample rate %6, mounting %7<br>"
          "model %8<br>calibration: %9<br>Weinberg K = %10 cm/g<sup>1/4</sup>, %11")
           .arg(qs(p.id).toHtmlEscaped(), QDir::toNativeSeparators(session_->profilePath()).toHtmlEscaped(),
-               num(p.heightCm, 1), num(p.massKg, 1), num(p.legLengthCm, 1), num(p.sampleRateHz, 1),
+               withUnit(p.heightCm, 1, "cm"), withUnit(p.massKg, 1, "kg"), withUnit(p.legLengthCm, 1, "cm"),
+               withUnit(p.sampleRateHz, 1, "Hz"),
                p.sensorToBody ? qs(signal::formatSensorToBody(*p.sensorToBody).value_or("?")) : tr("per recording / estimated"),
                p.model.empty() ? tr("(none)") : qs(p.model).toHtmlEscaped(), cal)
           .arg(session_->weinbergK(), 0, 'f', 3)
