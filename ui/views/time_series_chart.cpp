@@ -183,7 +183,9 @@ int TimeSeriesChart::addSeries(const QString& name, const QList<QPointF>& points
   view_->chart()->addSeries(s);
   s->attachAxis(view_->axisX);
   s->attachAxis(view_->axisY);
-  return static_cast<int>(view_->chart()->series().size()) - 1;
+  const auto count = view_->chart()->series().size();
+  view_->chart()->legend()->setVisible(count > 1);
+  return static_cast<int>(count) - 1;
 }
 
 void TimeSeriesChart::setSeriesPoints(int index, const QList<QPointF>& points) {
@@ -191,6 +193,8 @@ void TimeSeriesChart::setSeriesPoints(int index, const QList<QPointF>& points) {
   if (index < 0 || index >= all.size()) return;
   static_cast<QLineSeries*>(all[index])->replace(points);
 }
+
+void TimeSeriesChart::setLegendAlignment(Qt::Alignment alignment) { view_->chart()->legend()->setAlignment(alignment); }
 
 int TimeSeriesChart::seriesCount() const { return static_cast<int>(view_->chart()->series().size()); }
 

@@ -30,6 +30,9 @@ class TimeSeriesChart : public QWidget {
   // Returns the series index.
   int addSeries(const QString& name, const QList<QPointF>& points, const QColor& color);
   void setSeriesPoints(int index, const QList<QPointF>& points);
+  // Where the legend goes (right by default); a chart with one series has
+  // none (its title names it), so its plot keeps the width.
+  void setLegendAlignment(Qt::Alignment alignment);
   void setShading(std::vector<std::pair<double, double>> intervals, const QColor& color);
   void setMarkers(std::vector<double> xs, const QColor& color);
   // Fits both axes to the data (the zoom's reset).

@@ -421,6 +421,7 @@ TrajectoryView::TrajectoryView(ModelDocument* doc, SubjectSession* session, QWid
 
   plot_ = new TrackPlot(this);
   heading_ = new TimeSeriesChart(tr("Heading (deg, left positive; shaded: standing)"), tr("time (s)"), tr("deg"), this);
+  heading_->setLegendAlignment(Qt::AlignBottom);  // beside it, its long names take half the plot's width
   warnings_ = new QPlainTextEdit(this);
   warnings_->setReadOnly(true);
   warnings_->setMaximumBlockCount(200);
