@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace stepfis::sim {
 
@@ -44,27 +46,38 @@ double naturalCadenceHz(const SubjectBody& body, double stepLengthM) noexcept {
   return f0 * std::pow(std::max(stepLengthM, 0.05) / naturalStepLengthM(body), 0.3);
 }
 
-GaitPlan planGait(const GaitSpec& spec, const SubjectBody& body, const Course& course, Random& rng) {
+namespace {
+
+void checkGaitSpec(const GaitSpec& spec, bool courseHasLength) {
   if (!(spec.stepLengthM > 0.05 && spec.stepLengthM < 1.6))
     throw std::invalid_argument("step length " + std::to_string(spec.stepLengthM * 100.0) + " cm is outside 5..160 cm");
   if (!(spec.cadenceHz >= 0.3 && spec.cadenceHz <= 4.0))
     throw std::invalid_argument("cadence " + std::to_string(spec.cadenceHz) + " Hz is outside 0.3..4 Hz");
-  const auto target = course.lengthM();
-  if (!target && spec.steps < 4) throw std::invalid_argument("a walk needs at least 4 steps");
-  const double leg = body.legM();
-  const double l0 = spec.stepLengthM, t0 = 1.0 / spec.cadenceHz;
+  if (!courseHasLength && spec.steps < 4) throw std::invalid_argument("a walk needs at least 4 steps");
+}
 
-  // Random draws per step index, made up front so that the number of steps
-  // does not change the draws of earlier steps.
-  const int maxSteps = target ? static_cast<int>(std::ceil(*target / (0.5 * l0))) + 10 : spec.steps;
+// Random draws per step index, made up front so that the number of steps
+// does not change the draws of earlier steps.
+std::vector<StepDraw> drawSteps(int maxSteps, Random& rng) {
   std::vector<StepDraw> draws(static_cast<std::size_t>(maxSteps) + 1);
   for (auto& d : draws) {
     d.lengthNoise = rng.normal();
     d.timeNoise = rng.normal();
     for (double& a : d.amp) a = rng.normal();
   }
+  return draws;
+}
 
-  auto lengthsFor = [&](int n, std::vector<double>& len, std::vector<double>& dur) {
+// Step lengths and times of an n-step walk: the steady step with start, stop
+// and turn factors and each step's own variation.
+struct StepSizer {
+  const GaitSpec& spec;
+  const Course& course;
+  const std::vector<StepDraw>& draws;
+  double l0, t0;
+
+  // Fills len and dur with n steps; returns the summed length.
+  double operator()(int n, std::vector<double>& len, std::vector<double>& dur) const {
     len.assign(static_cast<std::size_t>(n), 0.0);
     dur.assign(static_cast<std::size_t>(n), 0.0);
     double s = 0.0;
@@ -80,23 +93,31 @@ GaitPlan planGait(const GaitSpec& spec, const SubjectBody& body, const Course& c
       s += len[static_cast<std::size_t>(i)];
     }
     return s;
-  };
+  }
+};
 
-  std::vector<double> len, dur;
-  int n = spec.steps;
+// A course with a length gets the fewest steps that cover it, scaled to
+// cover it exactly; a straight course gets spec.steps steps.
+void sizeSteps(const StepSizer& sizer, std::optional<double> target, int maxSteps,
+               std::vector<double>& len, std::vector<double>& dur) {
+  int n = sizer.spec.steps;
   if (target) {
     n = 4;
-    while (lengthsFor(n, len, dur) < *target) {
+    while (sizer(n, len, dur) < *target) {
       if (++n > maxSteps) throw std::logic_error("step planning did not converge");
     }
-    const double scale = *target / lengthsFor(n, len, dur);  // covers the course exactly
+    const double scale = *target / sizer(n, len, dur);  // covers the course exactly
     for (double& l : len) l *= scale;
   } else {
-    lengthsFor(n, len, dur);
+    sizer(n, len, dur);
   }
+}
 
-  GaitPlan plan;
-  double t = roundMs(spec.startTimeS), s = 0.0;
+// Steps on the clock (to the millisecond) and on the course; sets distanceM.
+void placeSteps(GaitPlan& plan, double startTimeS, std::optional<double> target,
+                const std::vector<double>& len, const std::vector<double>& dur) {
+  const int n = static_cast<int>(len.size());
+  double t = roundMs(startTimeS), s = 0.0;
   for (int i = 0; i < n; ++i) {
     PlannedStep st;
     st.tStart = t;
@@ -115,8 +136,12 @@ GaitPlan planGait(const GaitSpec& spec, const SubjectBody& body, const Course& c
     s = others + plan.steps.back().lengthM;
   }
   plan.distanceM = s;
+}
 
-  // Heel-strike nodes. Node k sits between step k and k+1 (1-based steps).
+// Heel-strike nodes. Node k sits between step k and k+1 (1-based steps).
+void placeHeelStrikes(GaitPlan& plan, const GaitSpec& spec, const SubjectBody& body,
+                      const std::vector<StepDraw>& draws) {
+  const double leg = body.legM();
   const double fluct = plan.speedFluctuation;
   plan.nodes.resize(plan.steps.size() + 1);
   const double massFactor = std::sqrt(65.0 / std::max(body.massKg, 20.0));
@@ -150,8 +175,11 @@ GaitPlan planGait(const GaitSpec& spec, const SubjectBody& body, const Course& c
     node.pitchDeg = 1.5 * std::sqrt(l / 0.65) * vary(4);
     node.impactG = (0.2 + 0.2 * 0.5 * (vPrev + vNext)) * massFactor * vary(5);
   }
-  // Keep the forward speed non-negative within every step: the speed at a
-  // heel strike may not exceed what the adjacent steps' lengths allow:
+}
+
+// Keep the forward speed non-negative within every step: the speed at a
+// heel strike may not exceed what the adjacent steps' lengths allow.
+void capHeelStrikeSpeeds(GaitPlan& plan) {
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
     const auto& st = plan.steps[i];
     const double T = st.tEnd - st.tStart;
@@ -162,6 +190,24 @@ GaitPlan planGait(const GaitSpec& spec, const SubjectBody& body, const Course& c
     a = std::min(a, limit);
     b = std::min(b, limit);
   }
+}
+
+}  // namespace
+
+GaitPlan planGait(const GaitSpec& spec, const SubjectBody& body, const Course& course, Random& rng) {
+  const auto target = course.lengthM();
+  checkGaitSpec(spec, target.has_value());
+  const double l0 = spec.stepLengthM, t0 = 1.0 / spec.cadenceHz;
+  const int maxSteps = target ? static_cast<int>(std::ceil(*target / (0.5 * l0))) + 10 : spec.steps;
+  const std::vector<StepDraw> draws = drawSteps(maxSteps, rng);
+
+  std::vector<double> len, dur;
+  sizeSteps(StepSizer{spec, course, draws, l0, t0}, target, maxSteps, len, dur);
+
+  GaitPlan plan;
+  placeSteps(plan, spec.startTimeS, target, len, dur);
+  placeHeelStrikes(plan, spec, body, draws);
+  capHeelStrikeSpeeds(plan);
   return plan;
 }
 
