@@ -1,9 +1,12 @@
 #include "export/c_export.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "export/c_text.h"
@@ -119,8 +122,11 @@ void checkAccuracy(const Accuracy& a, CVariant variant, const fis::Variable& out
 }
 }  // namespace
 
-CExport exportC(const fis::Engine& engine, const CExportOptions& options) {
-  const CNames names = namesFor(options.prefix);
+namespace {
+
+// Refuses what no variant can express: an invalid model, or one that is not
+// the two-input step-length estimator the header's signature promises.
+void checkExportable(const fis::Engine& engine) {
   const fis::ValidationReport report = fis::validate(engine);
   if (!report.ok()) {
     std::string msg = "the model";
@@ -132,31 +138,40 @@ CExport exportC(const fis::Engine& engine, const CExportOptions& options) {
   if (engine.inputCount() != 2)
     throw ExportError("the C export needs exactly 2 inputs (step frequency in Hz, step strength in g); this model has " +
                       std::to_string(engine.inputCount()));
+}
 
-  CExport out;
+// The variant's C code and its arithmetic in C++, with the grid it is
+// measured on against the engine.
+struct BuiltVariant {
   std::string code;
+  std::string summary;
+  std::function<float(float, float)> stepLength;
   int gridRows = 101;
   int gridCols = 101;
-  const auto denseGrid = [](int samples) { return std::min((samples - 1) * 16 + 1, 1025); };
   // Non-uniform tables: every cell cut into up to 16 parts each way (refinedAxis).
   std::vector<double> measureFrequencies;
   std::vector<double> measureStrengths;
+};
+
+BuiltVariant buildVariant(const fis::Engine& engine, const CExportOptions& options, const CNames& names) {
+  BuiltVariant out;
+  const auto denseGrid = [](int samples) { return std::min((samples - 1) * 16 + 1, 1025); };
   // lut and q15 are measured the same way: on a grid 16 times finer than their nodes.
   const auto useTable = [&](const auto& v) {
-    code = v->cCode(names);
+    out.code = v->cCode(names);
     out.summary = v->summary();
     out.stepLength = [v](float f, float s) { return v->stepLength(f, s); };
-    gridRows = denseGrid(options.lutRows);
-    gridCols = denseGrid(options.lutCols);
+    out.gridRows = denseGrid(options.lutRows);
+    out.gridCols = denseGrid(options.lutCols);
     if (options.lutSpacing != LutSpacing::Uniform) {
-      measureFrequencies = refinedAxis(v->frequencyNodes());
-      measureStrengths = refinedAxis(v->strengthNodes());
+      out.measureFrequencies = refinedAxis(v->frequencyNodes());
+      out.measureStrengths = refinedAxis(v->strengthNodes());
     }
   };
   switch (options.variant) {
     case CVariant::Exact: {
       auto v = std::make_shared<const ExactVariant>(engine);
-      code = v->cCode(names);
+      out.code = v->cCode(names);
       out.summary = v->summary();
       out.stepLength = [v](float f, float s) { return v->stepLength(f, s); };
       break;
@@ -168,19 +183,23 @@ CExport exportC(const fis::Engine& engine, const CExportOptions& options) {
       useTable(std::make_shared<const Q15Variant>(engine, options.lutRows, options.lutCols, options.lutSpacing));
       break;
   }
-  out.accuracy = measureFrequencies.empty()
-                     ? measureAgainstEngine(engine, out.stepLength, gridRows, gridCols, options.randomPoints,
-                                            options.seed)
-                     : measureAgainstEngine(engine, out.stepLength, measureFrequencies, measureStrengths,
-                                            options.randomPoints, options.seed);
-  const Accuracy& a = out.accuracy;
-  checkAccuracy(a, options.variant, engine.output);
+  return out;
+}
 
-  const CRanges ranges = CRanges::of(engine);
+Accuracy measureVariant(const fis::Engine& engine, const BuiltVariant& v, const CExportOptions& options) {
+  return v.measureFrequencies.empty()
+             ? measureAgainstEngine(engine, v.stepLength, v.gridRows, v.gridCols, options.randomPoints, options.seed)
+             : measureAgainstEngine(engine, v.stepLength, v.measureFrequencies, v.measureStrengths,
+                                    options.randomPoints, options.seed);
+}
+
+// The comment at the top of the header: what was exported, from what, and
+// how far it is from the engine.
+std::string headerComment(const fis::Engine& engine, const CExportOptions& options, const CNames& names,
+                          const std::string& summary, const Accuracy& a, bool cellsSubdivided, const CRanges& ranges) {
   const fis::Variable& f = engine.inputs[0];
   const fis::Variable& s = engine.inputs[1];
   const fis::Variable& y = engine.output;
-  const std::string guard = names.mac("MODEL_H");
   const auto orNone = [](const std::string& t) { return t.empty() ? std::string("(none)") : commentText(t); };
 
   std::string h;
@@ -193,7 +212,7 @@ CExport exportC(const fis::Engine& engine, const CExportOptions& options) {
        (options.sourceHash.empty() ? std::string("no file hash") : commentText(options.sourceHash)) + "\n";
   h += " * Generator:   stepfis " STEPFIS_VERSION "\n";
   h += " * Exported:    " + orNone(options.exportTime) + "\n";
-  h += " * Variant:     " + out.summary + "\n";
+  h += " * Variant:     " + summary + "\n";
   h += " * Inference:   Mamdani max-min, " + defuzzifierText(engine.defuzzifier) + " (the model's defuzzifier)\n";
   h += " * Inputs:      " + commentText(f.name) + " " + shortNumber(f.min) + " .. " + shortNumber(f.max) + " " +
        commentText(f.unit) + ", " + commentText(s.name) + " " + shortNumber(s.min) + " .. " + shortNumber(s.max) + " " +
@@ -202,18 +221,24 @@ CExport exportC(const fis::Engine& engine, const CExportOptions& options) {
        commentText(y.unit) + "; " + shortNumber(static_cast<double>(ranges.fallback)) + " " + commentText(y.unit) +
        " where no rule fires\n";
   h += " * Error:       against the stepfis engine, measured at export on a " + std::to_string(a.gridRows) + "x" +
-       std::to_string(a.gridCols) + " grid" +
-       (measureFrequencies.empty() ? std::string() : " (cells subdivided)") + "\n";
+       std::to_string(a.gridCols) + " grid" + (cellsSubdivided ? " (cells subdivided)" : std::string()) + "\n";
   h += " *              plus " + std::to_string(a.randomPoints) + " random points: max " + roundedUp(a.maxAbsError) +
        " cm (at " + shortNumber(a.worstFrequency) + " Hz, " + shortNumber(a.worstStrength) + " g),\n";
   h += " *              rms " + roundedUp(a.rmsError) + " cm\n";
   h += " *\n";
   h += expand(usageExample(options.variant), names);
   h += " */\n";
+  return h;
+}
+
+// The include guard, extern "C" and the cast macro around the range macros and the variant's code.
+std::string headerBody(CVariant variant, const CNames& names, const CRanges& ranges, const std::string& code) {
+  const std::string guard = names.mac("MODEL_H");
+  std::string h;
   h += "#ifndef " + guard + "\n#define " + guard + "\n\n";
-  if (options.variant == CVariant::Q15) h += "#include <stdint.h>\n\n";
+  if (variant == CVariant::Q15) h += "#include <stdint.h>\n\n";
   h += "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
-  if (options.variant != CVariant::Exact) {
+  if (variant != CVariant::Exact) {
     h += "/* Conversions: C casts in C, static_cast in C++ (clean under -Wold-style-cast). */\n";
     h += "#ifdef __cplusplus\n#define " + names.mac("CAST") + "(type, value) static_cast<type>(value)\n#else\n#define " +
          names.mac("CAST") + "(type, value) ((type) (value))\n#endif\n\n";
@@ -221,7 +246,27 @@ CExport exportC(const fis::Engine& engine, const CExportOptions& options) {
   h += ranges.cMacros(names) + "\n";
   h += code;
   h += "\n#ifdef __cplusplus\n}\n#endif\n\n#endif /* " + guard + " */\n";
-  out.header = std::move(h);
+  return h;
+}
+
+}  // namespace
+
+CExport exportC(const fis::Engine& engine, const CExportOptions& options) {
+  const CNames names = namesFor(options.prefix);
+  checkExportable(engine);
+  BuiltVariant variant = buildVariant(engine, options, names);
+
+  CExport out;
+  out.summary = variant.summary;
+  out.stepLength = variant.stepLength;
+  out.accuracy = measureVariant(engine, variant, options);
+  const Accuracy& a = out.accuracy;
+  checkAccuracy(a, options.variant, engine.output);
+
+  const CRanges ranges = CRanges::of(engine);
+  const bool subdivided = !variant.measureFrequencies.empty();
+  out.header = headerComment(engine, options, names, out.summary, a, subdivided, ranges) +
+               headerBody(options.variant, names, ranges, variant.code);
   out.reportedMaxError = std::stod(roundedUp(a.maxAbsError));
   return out;
 }
