@@ -124,12 +124,10 @@ RecordingPaths recordingPaths(const std::filesystem::path& p) {
   return {csv, json};
 }
 
-TrialInfo parseTrialInfo(const nlohmann::json& j, const std::string& file) {
-  if (!j.is_object()) throw IoError(file, 0, "", std::string("the sidecar must be a JSON object, not ") + jsonTypeName(j));
-  const JsonFields sc(j, file);
-  TrialInfo info;
-  info.raw = j;
+namespace {
 
+// What the sidecar is and whose walk it is: format, subject, kind.
+void readIdentity(const JsonFields& sc, TrialInfo& info) {
   const auto format = sc.string("format");
   if (!format) sc.fail("format", "missing required field (expected \"" + std::string(kTrialFormat) + "\")");
   if (*format != kTrialFormat)
@@ -145,7 +143,10 @@ TrialInfo parseTrialInfo(const nlohmann::json& j, const std::string& file) {
   const std::optional<RecordingKind> kind = parseRecordingKind(*kindText);
   if (!kind) sc.fail("kind", "is \"" + *kindText + "\"; expected " + std::string(recordingKindList()));
   info.kind = *kind;
+}
 
+// How to read the samples: rate, units, mounting.
+void readSensor(const JsonFields& sc, TrialInfo& info) {
   info.sampleRateHz = sc.number("sample_rate_hz", true);
   if (info.sampleRateHz && (*info.sampleRateHz < kMinSampleRateHz || *info.sampleRateHz > kMaxSampleRateHz))
     sc.fail("sample_rate_hz", "is " + shortNumber(*info.sampleRateHz) + " Hz; an inertial recording is sampled at " +
@@ -165,6 +166,10 @@ TrialInfo parseTrialInfo(const nlohmann::json& j, const std::string& file) {
       sc.fail("sensor_to_body", e.what());
     }
   }
+}
+
+// What the walk is known to be: markers, metronome, counted steps, distance, window.
+void readWalkReference(const JsonFields& sc, TrialInfo& info) {
   info.markerStepLengthCm = sc.number("marker_step_length_cm", true);
   if (info.kind == RecordingKind::Marker && !info.markerStepLengthCm)
     sc.fail("marker_step_length_cm", "missing: required for kind \"marker\" (the step length the floor markers impose)");
@@ -185,22 +190,39 @@ TrialInfo parseTrialInfo(const nlohmann::json& j, const std::string& file) {
     if (!(b > a)) sc.fail("walk_window_s", "end must be after start, not " + v->dump());
     info.walkWindowS = std::array<double, 2>{a, b};
   }
-  if (const auto* v = sc.find("true_steps")) {
-    if (!v->is_array()) sc.fail("true_steps", std::string("must be an array of steps, not ") + jsonTypeName(*v));
-    for (std::size_t i = 0; i < v->size(); ++i) {
-      const auto& step = (*v)[i];
-      const std::string name = "true_steps[" + std::to_string(i) + "]";
-      if (!step.is_object()) sc.fail(name, std::string("must be an object {t_start, t_end, length_cm}, not ") + jsonTypeName(step));
-      TrueStep ts;
-      for (const char* key : {"t_start", "t_end", "length_cm"})
-        if (!step.contains(key) || step.at(key).is_null()) sc.fail(name + "." + key, "missing");
-      ts.tStart = sc.checkNumber(step.at("t_start"), name + ".t_start", false, false);
-      ts.tEnd = sc.checkNumber(step.at("t_end"), name + ".t_end", false, false);
-      ts.lengthCm = sc.checkNumber(step.at("length_cm"), name + ".length_cm", false, true);
-      if (!(ts.tEnd > ts.tStart)) sc.fail(name, "t_end must be after t_start");
-      info.trueSteps.push_back(ts);
-    }
+}
+
+void readTrueSteps(const JsonFields& sc, TrialInfo& info) {
+  const auto* v = sc.find("true_steps");
+  if (!v) return;
+  if (!v->is_array()) sc.fail("true_steps", std::string("must be an array of steps, not ") + jsonTypeName(*v));
+  for (std::size_t i = 0; i < v->size(); ++i) {
+    const auto& step = (*v)[i];
+    const std::string name = "true_steps[" + std::to_string(i) + "]";
+    if (!step.is_object()) sc.fail(name, std::string("must be an object {t_start, t_end, length_cm}, not ") + jsonTypeName(step));
+    TrueStep ts;
+    for (const char* key : {"t_start", "t_end", "length_cm"})
+      if (!step.contains(key) || step.at(key).is_null()) sc.fail(name + "." + key, "missing");
+    ts.tStart = sc.checkNumber(step.at("t_start"), name + ".t_start", false, false);
+    ts.tEnd = sc.checkNumber(step.at("t_end"), name + ".t_end", false, false);
+    ts.lengthCm = sc.checkNumber(step.at("length_cm"), name + ".length_cm", false, true);
+    if (!(ts.tEnd > ts.tStart)) sc.fail(name, "t_end must be after t_start");
+    info.trueSteps.push_back(ts);
   }
+}
+
+}  // namespace
+
+TrialInfo parseTrialInfo(const nlohmann::json& j, const std::string& file) {
+  if (!j.is_object()) throw IoError(file, 0, "", std::string("the sidecar must be a JSON object, not ") + jsonTypeName(j));
+  const JsonFields sc(j, file);
+  TrialInfo info;
+  info.raw = j;
+  // The fields are checked in this order: the first problem is the one reported.
+  readIdentity(sc, info);
+  readSensor(sc, info);
+  readWalkReference(sc, info);
+  readTrueSteps(sc, info);
   info.trueStepsComplete = sc.boolean("true_steps_complete");
   info.turntableRateDps = sc.number("turntable_rate_dps");
   if (info.kind == RecordingKind::GyroCalibration && !info.turntableRateDps)
