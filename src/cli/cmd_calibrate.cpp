@@ -49,6 +49,83 @@ nlohmann::json triadJson(const signal::TriadCalibration& t) {
 
 }  // namespace
 
+namespace {
+
+// What one run calibrated, for the report.
+struct CalibrationRun {
+  std::string triad;  // "accel" or "gyro"
+  const io::Recording& rec;
+  std::filesystem::path profilePath;
+  bool dryRun = false;
+  bool profileExisted = false;
+  const subject::RecordingCalibration& result;
+};
+
+// The profile to write into: the existing one, or a new one for the recording's subject.
+io::SubjectProfile profileFor(const std::filesystem::path& profilePath, bool exists, const io::Recording& rec) {
+  io::SubjectProfile profile;
+  if (exists) {
+    profile = io::loadProfile(profilePath);
+  } else {
+    profile.id = rec.info.subject;
+  }
+  if (exists && profile.id != rec.info.subject)
+    std::fprintf(stderr, "stepfis calibrate: warning: the recording's subject '%s' is not the profile's '%s'\n",
+                 rec.info.subject.c_str(), profile.id.c_str());
+  return profile;
+}
+
+void printCalibrationJson(const CalibrationRun& run) {
+  const signal::CalibrationFit& fit = run.result.fit;
+  const bool accel = run.triad == "accel";
+  nlohmann::json segs = nlohmann::json::array();
+  for (std::size_t i = 0; i < fit.segments.size(); ++i)
+    segs.push_back({{"t_start", fit.segments[i].tStart},
+                    {"t_end", fit.segments[i].tEnd},
+                    {"mean", accel ? fit.segments[i].meanAccel : fit.segments[i].meanGyro},
+                    {"residual_percent", fit.residualPercent[i]}});
+  nlohmann::json j = {{"triad", run.triad},
+                      {"recording", run.rec.csvPath.string()},
+                      {"profile", run.profilePath.string()},
+                      {"written", !run.dryRun},
+                      {"created", !run.profileExisted && !run.dryRun},
+                      {"calibration", triadJson(fit.calibration)},
+                      {"reference", run.result.reference},
+                      {"segments", segs},
+                      {"distinct", fit.distinct},
+                      {"residual_rms_percent", fit.rmsPercent},
+                      {"residual_max_percent", fit.maxAbsPercent},
+                      {"raw_rms_percent", fit.rmsPercentBefore},
+                      {"iterations", fit.iterations}};
+  if (run.triad == "gyro") j["static_periods"] = fit.staticSegments.size();
+  std::printf("%s\n", j.dump(2).c_str());
+}
+
+void printCalibrationText(const CalibrationRun& run) {
+  const signal::CalibrationFit& fit = run.result.fit;
+  const bool accel = run.triad == "accel";
+  const auto& c = fit.calibration;
+  std::printf("%s calibration of %s (%.1f Hz)\n", accel ? "accelerometer" : "gyroscope", run.rec.stem().c_str(),
+              run.result.sampleRateHz);
+  if (accel)
+    std::printf("  %zu static poses found (%d distinct orientations), reference 1 g\n", fit.segments.size(), fit.distinct);
+  else
+    std::printf("  %zu static period(s) for the biases, %zu rotations found (%d distinct axes), reference %.3f deg/s\n",
+                fit.staticSegments.size(), fit.segments.size(), fit.distinct, run.result.reference);
+  std::printf("  axis  scale factor   bias (%s)     non-orthogonal angle (deg)\n", accel ? "g" : "deg/s");
+  const char* alpha[] = {"alpha_x", "alpha_y", "alpha_z"};
+  for (int i = 0; i < 3; ++i)
+    std::printf("  %c     %.6f     %+.6f     %s %+.4f\n", "xyz"[i], c.scale[i], c.bias[i], alpha[i], c.nonorthogonalDeg[i]);
+  std::printf("  residual |u| - reference: rms %.4f %%, max %.4f %% of the reference (raw data: rms %.3f %%), %d iterations\n",
+              fit.rmsPercent, fit.maxAbsPercent, fit.rmsPercentBefore, fit.iterations);
+  if (run.dryRun)
+    std::printf("  (dry run: %s not written)\n", run.profilePath.string().c_str());
+  else
+    std::printf("  written to %s%s\n", run.profilePath.string().c_str(), run.profileExisted ? "" : " (new profile)");
+}
+
+}  // namespace
+
 int cmdCalibrate(const std::vector<std::string>& argv) {
   const Args args(argv, {"profile"}, {"dry-run", "json"});
   if (args.help()) {
@@ -69,69 +146,19 @@ int cmdCalibrate(const std::vector<std::string>& argv) {
 
   // Read the profile before the (slower) fit so a broken profile fails first.
   const bool exists = std::filesystem::exists(profilePath);
-  io::SubjectProfile profile;
-  if (exists) {
-    profile = io::loadProfile(profilePath);
-  } else {
-    profile.id = rec.info.subject;
-  }
-  if (exists && profile.id != rec.info.subject)
-    std::fprintf(stderr, "stepfis calibrate: warning: the recording's subject '%s' is not the profile's '%s'\n",
-                 rec.info.subject.c_str(), profile.id.c_str());
+  io::SubjectProfile profile = profileFor(profilePath, exists, rec);
   for (const auto& w : rec.warnings) std::fprintf(stderr, "stepfis calibrate: warning: %s: %s\n", w.where.c_str(), w.message.c_str());
 
   const subject::RecordingCalibration result = subject::calibrateRecording(rec, which);
   for (const auto& w : result.warnings) std::fprintf(stderr, "stepfis calibrate: warning: %s\n", w.c_str());
-  const signal::CalibrationFit& fit = result.fit;
-  const double rate = result.sampleRateHz;
-  const double reference = result.reference;
-  const char* unit = triad == "accel" ? "g" : "deg/s";
-
-  (triad == "accel" ? profile.calibration.accel : profile.calibration.gyro) = fit.calibration;
+  (triad == "accel" ? profile.calibration.accel : profile.calibration.gyro) = result.fit.calibration;
   if (!dryRun) io::saveProfile(profile, profilePath);
 
-  if (args.flag("json")) {
-    nlohmann::json segs = nlohmann::json::array();
-    for (std::size_t i = 0; i < fit.segments.size(); ++i)
-      segs.push_back({{"t_start", fit.segments[i].tStart},
-                      {"t_end", fit.segments[i].tEnd},
-                      {"mean", triad == "accel" ? fit.segments[i].meanAccel : fit.segments[i].meanGyro},
-                      {"residual_percent", fit.residualPercent[i]}});
-    nlohmann::json j = {{"triad", triad},
-                        {"recording", rec.csvPath.string()},
-                        {"profile", profilePath.string()},
-                        {"written", !dryRun},
-                        {"created", !exists && !dryRun},
-                        {"calibration", triadJson(fit.calibration)},
-                        {"reference", reference},
-                        {"segments", segs},
-                        {"distinct", fit.distinct},
-                        {"residual_rms_percent", fit.rmsPercent},
-                        {"residual_max_percent", fit.maxAbsPercent},
-                        {"raw_rms_percent", fit.rmsPercentBefore},
-                        {"iterations", fit.iterations}};
-    if (triad == "gyro") j["static_periods"] = fit.staticSegments.size();
-    std::printf("%s\n", j.dump(2).c_str());
-    return 0;
-  }
-
-  const auto& c = fit.calibration;
-  std::printf("%s calibration of %s (%.1f Hz)\n", triad == "accel" ? "accelerometer" : "gyroscope", rec.stem().c_str(), rate);
-  if (triad == "accel")
-    std::printf("  %zu static poses found (%d distinct orientations), reference 1 g\n", fit.segments.size(), fit.distinct);
+  const CalibrationRun run{triad, rec, profilePath, dryRun, exists, result};
+  if (args.flag("json"))
+    printCalibrationJson(run);
   else
-    std::printf("  %zu static period(s) for the biases, %zu rotations found (%d distinct axes), reference %.3f deg/s\n",
-                fit.staticSegments.size(), fit.segments.size(), fit.distinct, reference);
-  std::printf("  axis  scale factor   bias (%s)     non-orthogonal angle (deg)\n", unit);
-  const char* alpha[] = {"alpha_x", "alpha_y", "alpha_z"};
-  for (int i = 0; i < 3; ++i)
-    std::printf("  %c     %.6f     %+.6f     %s %+.4f\n", "xyz"[i], c.scale[i], c.bias[i], alpha[i], c.nonorthogonalDeg[i]);
-  std::printf("  residual |u| - reference: rms %.4f %%, max %.4f %% of the reference (raw data: rms %.3f %%), %d iterations\n",
-              fit.rmsPercent, fit.maxAbsPercent, fit.rmsPercentBefore, fit.iterations);
-  if (dryRun)
-    std::printf("  (dry run: %s not written)\n", profilePath.string().c_str());
-  else
-    std::printf("  written to %s%s\n", profilePath.string().c_str(), exists ? "" : " (new profile)");
+    printCalibrationText(run);
   return 0;
 }
 
