@@ -136,21 +136,10 @@ void addToProfile(const std::filesystem::path& profilePath, const std::filesyste
 
 }  // namespace
 
-int cmdSimulate(const std::vector<std::string>& argv) {
-  const Args a(argv,
-               {"out", "kind", "subject", "step-length-cm", "cadence-hz", "steps", "course", "laps", "turn-radius-m",
-                "standing-s", "duration-s", "variability", "turntable-rate-dps", "seed", "notes", "height-cm", "mass-kg",
-                "leg-length-cm", "rate", "mounting", "tilt-deg", "module-errors", "accel-noise", "gyro-noise",
-                "gyro-drift", "accel-lsb", "gyro-lsb", "profile", "profile-model"},
-               {"ideal"});
-  if (a.help()) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  a.expectPositionals({});
-  const std::filesystem::path stem = a.require("out");
+namespace {
 
-  sim::SimulationOptions o;
+// The options are read in this order: the first bad one is the one reported.
+void readTrialOptions(const Args& a, sim::SimulationOptions& o) {
   const std::string kindText = a.get("kind").value_or("marker");
   const std::optional<io::RecordingKind> kind = io::parseRecordingKind(kindText);
   if (!kind) throw UsageError("--kind '" + kindText + "' is not one of " + std::string(io::recordingKindList()));
@@ -168,6 +157,9 @@ int cmdSimulate(const std::vector<std::string>& argv) {
   o.turntableRateDps = positiveNumber(a, "turntable-rate-dps", 300.0);
   o.seed = seedOption(a);
   o.notes = a.get("notes").value_or("");
+}
+
+void readBodyAndMounting(const Args& a, sim::SimulationOptions& o) {
   o.body.heightCm = positiveNumber(a, "height-cm", 170.0);
   o.body.massKg = positiveNumber(a, "mass-kg", 65.0);
   o.body.legLengthM = positiveNumber(a, "leg-length-cm", 0.0) / 100.0;
@@ -181,7 +173,9 @@ int cmdSimulate(const std::vector<std::string>& argv) {
   }
   if (o.stepLengthCm && !std::isfinite(*o.stepLengthCm)) throw UsageError("--step-length-cm must be finite");
   if (o.cadenceHz && !std::isfinite(*o.cadenceHz)) throw UsageError("--cadence-hz must be finite");
+}
 
+void readSensorOptions(const Args& a, sim::SimulationOptions& o) {
   const std::string errors = a.get("module-errors").value_or("paper");
   if (errors != "paper" && errors != "none") throw UsageError("--module-errors must be paper or none");
   if (a.flag("ideal")) {
@@ -197,14 +191,9 @@ int cmdSimulate(const std::vector<std::string>& argv) {
   const auto tilt = a.optionalNumber("tilt-deg");
   if (tilt && (!std::isfinite(*tilt) || std::abs(*tilt) > 45.0)) throw UsageError("--tilt-deg must be within -45..45");
   o.sensor.tiltDeg = tilt.value_or(0.0);
+}
 
-  sim::SimulationResult result;
-  try {
-    result = sim::simulate(o);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
-  io::writeRecording(result.recording, stem);
+void printWritten(const std::filesystem::path& stem, const sim::SimulationResult& result, const sim::SimulationOptions& o) {
   const auto& info = result.recording.info;
   std::printf("wrote %s.csv, %s.json: %s, %zu samples at %g Hz", stem.string().c_str(), stem.string().c_str(),
               std::string(io::recordingKindName(info.kind)).c_str(), result.recording.samples.size(), o.rateHz);
@@ -214,6 +203,37 @@ int cmdSimulate(const std::vector<std::string>& argv) {
   if (result.saturatedSamples > 0)
     std::printf("note: %zu samples saturated (+-%g g, +-%g deg/s)\n", result.saturatedSamples, o.sensor.accelRangeG,
                 o.sensor.gyroRangeDps);
+}
+
+}  // namespace
+
+int cmdSimulate(const std::vector<std::string>& argv) {
+  const Args a(argv,
+               {"out", "kind", "subject", "step-length-cm", "cadence-hz", "steps", "course", "laps", "turn-radius-m",
+                "standing-s", "duration-s", "variability", "turntable-rate-dps", "seed", "notes", "height-cm", "mass-kg",
+                "leg-length-cm", "rate", "mounting", "tilt-deg", "module-errors", "accel-noise", "gyro-noise",
+                "gyro-drift", "accel-lsb", "gyro-lsb", "profile", "profile-model"},
+               {"ideal"});
+  if (a.help()) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  a.expectPositionals({});
+  const std::filesystem::path stem = a.require("out");
+
+  sim::SimulationOptions o;
+  readTrialOptions(a, o);
+  readBodyAndMounting(a, o);
+  readSensorOptions(a, o);
+
+  sim::SimulationResult result;
+  try {
+    result = sim::simulate(o);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  io::writeRecording(result.recording, stem);
+  printWritten(stem, result, o);
   if (const auto profile = a.get("profile")) {
     addToProfile(*profile, stem, o, a.get("profile-model"));
     std::printf("added the trial to %s\n", profile->c_str());
