@@ -327,6 +327,58 @@ std::vector<std::string> tuningNotes(const tuning::TuneOptions& options, const t
 
 }  // namespace
 
+namespace {
+
+// `--trials a b c` (a shell glob): the first is the option's value, the rest positionals.
+std::vector<std::string> trialArguments(const Args& args) {
+  std::vector<std::string> trialArgs = args.all("trials");
+  if (!args.positionals().empty() && trialArgs.empty())
+    throw UsageError("unexpected argument '" + args.positionals()[0] + "' (recordings to tune on go after --trials)");
+  trialArgs.insert(trialArgs.end(), args.positionals().begin(), args.positionals().end());
+  return trialArgs;
+}
+
+struct StartModel {
+  fis::Engine engine;
+  std::string name;  // the file, or the built-in model's description
+};
+
+// The model tuning starts from; its file (if any) joins the inputs no output may overwrite.
+StartModel startModelOf(const subject::Subject& who, std::vector<std::filesystem::path>& inputs) {
+  subject::ModelChoice startChoice = subject::resolveModel(who);
+  if (!startChoice.file.empty()) inputs.push_back(startChoice.file);
+  StartModel start{std::move(startChoice.engine),
+                   startChoice.file.empty() ? std::string("built-in paper-structure model") : startChoice.file.string()};
+  if (start.engine.inputCount() != 2)
+    throw std::invalid_argument(start.name + ": tuning needs a two-input (frequency, strength) model; this one has " +
+                                std::to_string(start.engine.inputCount()) + " inputs");
+  return start;
+}
+
+struct TuneRun {
+  tuning::TuneResult result;
+  std::vector<tuning::FoldResult> folds;
+  bool cancelled = false;
+};
+
+// The tuning, then (unless cancelled) its leave-one-trial-out cross-validation,
+// sharing one progress bar (which Ctrl-C cancels).
+TuneRun tuneAndCrossValidate(const fis::Engine& start, const std::vector<tuning::TrialData>& trials,
+                             const tuning::TuneOptions& options, bool cv, StderrBar& bar) {
+  const double tuneShare = cv ? 1.0 / static_cast<double>(trials.size() + 1) : 1.0;
+  tuning::SubProgress tuneProgress(bar, 0.0, tuneShare, "");
+  TuneRun run{tuning::tune(start, trials, options, tuneProgress), {}, false};
+  if (cv && !bar.cancelled()) {
+    tuning::SubProgress cvProgress(bar, tuneShare, 1.0, "cross-validation ");
+    run.folds = tuning::crossValidate(start, trials, options, cvProgress);
+  }
+  bar.finish();
+  run.cancelled = bar.cancelled();
+  return run;
+}
+
+}  // namespace
+
 int cmdTune(const std::vector<std::string>& argv) {
   const Args args(argv,
                   {"profile", "sensor-to-body", "trials", "model", "out", "report", "algorithm", "max-evals", "max-time", "seed", "free",
@@ -338,11 +390,7 @@ int cmdTune(const std::vector<std::string>& argv) {
     printTuneHelp();
     return 0;
   }
-  // `--trials a b c` (a shell glob): the first is the option's value, the rest positionals.
-  std::vector<std::string> trialArgs = args.all("trials");
-  if (!args.positionals().empty() && trialArgs.empty())
-    throw UsageError("unexpected argument '" + args.positionals()[0] + "' (recordings to tune on go after --trials)");
-  trialArgs.insert(trialArgs.end(), args.positionals().begin(), args.positionals().end());
+  const std::vector<std::string> trialArgs = trialArguments(args);
   const std::filesystem::path profileFile = args.require("profile");
   const std::filesystem::path out = args.require("out");
 
@@ -354,14 +402,7 @@ int cmdTune(const std::vector<std::string>& argv) {
   const bool updateProfile = args.flag("update-profile");
   std::vector<std::filesystem::path> inputs;
   if (!updateProfile) inputs.push_back(profileFile);  // else it is an output, checked against the others
-  subject::ModelChoice startChoice = subject::resolveModel(who);
-  if (!startChoice.file.empty()) inputs.push_back(startChoice.file);
-  fis::Engine start = std::move(startChoice.engine);
-  const std::string startName =
-      startChoice.file.empty() ? std::string("built-in paper-structure model") : startChoice.file.string();
-  if (start.inputCount() != 2)
-    throw std::invalid_argument(startName + ": tuning needs a two-input (frequency, strength) model; this one has " +
-                                std::to_string(start.inputCount()) + " inputs");
+  const StartModel start = startModelOf(who, inputs);
 
   std::vector<tuning::TrialData> trials = loadTuningTrials(who, trialArgs, !quiet, inputs);
   if (args.flag("one-per-length")) trials = onePerLengthOf(std::move(trials), quiet);
@@ -371,28 +412,22 @@ int cmdTune(const std::vector<std::string>& argv) {
   io::refuseOutputsOverInputs(outputs, inputs);
   int steps = 0;
   for (const auto& t : trials) steps += t.stepCount();
-  if (!quiet) std::fprintf(stderr, "tuning %s on %zu trial(s), %d detected steps\n", startName.c_str(), trials.size(), steps);
+  if (!quiet) std::fprintf(stderr, "tuning %s on %zu trial(s), %d detected steps\n", start.name.c_str(), trials.size(), steps);
 
+  const bool cv = !args.flag("no-cv") && trials.size() >= 2;
+  // Ctrl-C stays caught while the outputs are written: a late one cancels nothing, the batch completes.
   StderrBar bar(quiet);
   ScopedInterrupt interrupt(bar);
-  const bool cv = !args.flag("no-cv") && trials.size() >= 2;
-  const double tuneShare = cv ? 1.0 / static_cast<double>(trials.size() + 1) : 1.0;
-  tuning::SubProgress tuneProgress(bar, 0.0, tuneShare, "");
-  tuning::TuneResult result = tuning::tune(start, trials, options, tuneProgress);
-  std::vector<tuning::FoldResult> folds;
-  if (cv && !bar.cancelled()) {
-    tuning::SubProgress cvProgress(bar, tuneShare, 1.0, "cross-validation ");
-    folds = tuning::crossValidate(start, trials, options, cvProgress);
-  }
-  bar.finish();
-  if (bar.cancelled()) {
+  TuneRun run = tuneAndCrossValidate(start.engine, trials, options, cv, bar);
+  if (run.cancelled) {
     std::fprintf(stderr, "stepfis tune: cancelled; nothing written\n");
     return 130;
   }
+  tuning::TuneResult& result = run.result;
   const tuning::WeinbergFit weinberg = tuning::fitWeinberg(trials);
-  tuning::Table4Report report = tuning::buildReport(result.model, weinberg.k, trials, folds);
+  tuning::Table4Report report = tuning::buildReport(result.model, weinberg.k, trials, run.folds);
   report.title = "Tuning of " + (profile.id.empty() ? profileFile.stem().string() : profile.id);
-  for (std::string& note : tuningNotes(options, result, !folds.empty(), startName)) report.notes.push_back(std::move(note));
+  for (std::string& note : tuningNotes(options, result, !run.folds.empty(), start.name)) report.notes.push_back(std::move(note));
 
   // Every output's text first, then all files or none.
   result.model.metadata.subject = profile.id;
