@@ -278,32 +278,30 @@ double Evaluator::defuzzify(bool anyFired, std::uint32_t fired, Flags& flags) {
   return cr.centroid;
 }
 
-double Evaluator::run(std::span<const double> inputs, Flags& flags, bool wantFiring) {
-  const std::size_t nIn = engine_.inputs.size();
-  if (inputs.size() != nIn) throw std::invalid_argument("evaluate: expected " + std::to_string(nIn) + " inputs, got " +
-                                                        std::to_string(inputs.size()));
-  if (tableFast_ && !wantFiring) {
-    double x[2];
-    for (std::size_t k = 0; k < 2; ++k) {
-      const Variable& v = engine_.inputs[k];
-      x[k] = inputs[k];
-      if (std::isnan(x[k])) {
-        flags.invalid = true;
-        return std::numeric_limits<double>::quiet_NaN();
-      }
-      if (x[k] < v.min || x[k] > v.max) {
-        flags.clamped |= 1U << k;
-        x[k] = v.clamp(x[k]);
-      }
+// run()'s stages, inline so that the hot path stays one function body (no calls).
+inline bool Evaluator::clampTableInputs(std::span<const double> inputs, double (&x)[2], Flags& flags) const noexcept {
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Variable& v = engine_.inputs[k];
+    x[k] = inputs[k];
+    if (std::isnan(x[k])) {
+      flags.invalid = true;
+      return false;
     }
-    return runTable(x[0], x[1], flags);
+    if (x[k] < v.min || x[k] > v.max) {
+      flags.clamped |= 1U << k;
+      x[k] = v.clamp(x[k]);
+    }
   }
-  for (std::size_t k = 0; k < nIn; ++k) {
+  return true;
+}
+
+inline bool Evaluator::fuzzify(std::span<const double> inputs, Flags& flags) {
+  for (std::size_t k = 0; k < engine_.inputs.size(); ++k) {
     const Variable& v = engine_.inputs[k];
     double x = inputs[k];
     if (std::isnan(x)) {
       flags.invalid = true;
-      return std::numeric_limits<double>::quiet_NaN();
+      return false;
     }
     if (x < v.min || x > v.max) {
       flags.clamped |= 1U << k;
@@ -318,49 +316,72 @@ double Evaluator::run(std::span<const double> inputs, Flags& flags, bool wantFir
       for (const Term& t : v.terms) *mu++ = t.membership(x);
     }
   }
-  std::fill(clip_.begin(), clip_.end(), 0.0);
+  return true;
+}
+
+inline bool Evaluator::fireRuleTable() {
   bool anyFired = false;
-  if (!wantFiring && !tableCells_.empty()) {
-    const int rows = engine_.inputs[0].termCount();
-    const std::size_t cols = static_cast<std::size_t>(tableCols_);
-    const double* mu0 = mu_.data();
-    const double* mu1 = mu_.data() + rows;
-    // Only the cells whose two terms are both non-zero (a few of the table).
-    std::size_t nCols = 0;
-    for (std::size_t j = 0; j < cols; ++j)
-      if (mu1[j] > 0.0) firedCols_[nCols++] = static_cast<int>(j);
-    for (int i = 0; i < rows; ++i) {
-      if (!(mu0[i] > 0.0)) continue;
-      const int* row = tableCells_.data() + static_cast<std::size_t>(i) * cols;
-      for (std::size_t n = 0; n < nCols; ++n) {
-        const auto j = static_cast<std::size_t>(firedCols_[n]);
-        if (row[j] == kNoRule) continue;
-        const double w = std::min(mu0[i], mu1[j]);
-        double& c = clip_[static_cast<std::size_t>(row[j])];
-        if (w > c) c = w;
-        anyFired = true;
-      }
-    }
-  } else {
-    for (std::size_t r = 0; r < engine_.rules.size(); ++r) {
-      const Rule& rule = engine_.rules[r];
-      const bool isAnd = rule.connective == Connective::And;
-      double w = isAnd ? 1.0 : 0.0;
-      const int* terms = ruleTerms_.data() + r * nIn;
-      const char* neg = ruleNegated_.data() + r * nIn;
-      for (std::size_t k = 0; k < nIn; ++k) {
-        if (terms[k] < 0) continue;
-        double mu = mu_[static_cast<std::size_t>(terms[k])];
-        if (neg[k]) mu = 1.0 - mu;
-        w = isAnd ? std::min(w, mu) : std::max(w, mu);
-      }
-      w *= rule.weight;
-      firing_[r] = w;
-      double& c = clip_[static_cast<std::size_t>(rule.outputTerm)];
+  const int rows = engine_.inputs[0].termCount();
+  const std::size_t cols = static_cast<std::size_t>(tableCols_);
+  const double* mu0 = mu_.data();
+  const double* mu1 = mu_.data() + rows;
+  // Only the cells whose two terms are both non-zero (a few of the table).
+  std::size_t nCols = 0;
+  for (std::size_t j = 0; j < cols; ++j)
+    if (mu1[j] > 0.0) firedCols_[nCols++] = static_cast<int>(j);
+  for (int i = 0; i < rows; ++i) {
+    if (!(mu0[i] > 0.0)) continue;
+    const int* row = tableCells_.data() + static_cast<std::size_t>(i) * cols;
+    for (std::size_t n = 0; n < nCols; ++n) {
+      const auto j = static_cast<std::size_t>(firedCols_[n]);
+      if (row[j] == kNoRule) continue;
+      const double w = std::min(mu0[i], mu1[j]);
+      double& c = clip_[static_cast<std::size_t>(row[j])];
       if (w > c) c = w;
-      anyFired = anyFired || w > 0.0;
+      anyFired = true;
     }
   }
+  return anyFired;
+}
+
+inline bool Evaluator::fireRules() {
+  const std::size_t nIn = engine_.inputs.size();
+  bool anyFired = false;
+  for (std::size_t r = 0; r < engine_.rules.size(); ++r) {
+    const Rule& rule = engine_.rules[r];
+    const bool isAnd = rule.connective == Connective::And;
+    double w = isAnd ? 1.0 : 0.0;
+    const int* terms = ruleTerms_.data() + r * nIn;
+    const char* neg = ruleNegated_.data() + r * nIn;
+    for (std::size_t k = 0; k < nIn; ++k) {
+      if (terms[k] < 0) continue;
+      double mu = mu_[static_cast<std::size_t>(terms[k])];
+      if (neg[k]) mu = 1.0 - mu;
+      w = isAnd ? std::min(w, mu) : std::max(w, mu);
+    }
+    w *= rule.weight;
+    firing_[r] = w;
+    double& c = clip_[static_cast<std::size_t>(rule.outputTerm)];
+    if (w > c) c = w;
+    anyFired = anyFired || w > 0.0;
+  }
+  return anyFired;
+}
+
+double Evaluator::run(std::span<const double> inputs, Flags& flags, bool wantFiring) {
+  const std::size_t nIn = engine_.inputs.size();
+  if (inputs.size() != nIn) throw std::invalid_argument("evaluate: expected " + std::to_string(nIn) + " inputs, got " +
+                                                        std::to_string(inputs.size()));
+  if (tableFast_ && !wantFiring) {
+    double x[2];
+    if (!clampTableInputs(inputs, x, flags)) return std::numeric_limits<double>::quiet_NaN();
+    return runTable(x[0], x[1], flags);
+  }
+  if (!fuzzify(inputs, flags)) return std::numeric_limits<double>::quiet_NaN();
+  std::fill(clip_.begin(), clip_.end(), 0.0);
+  // The rule table visits only the cells that can fire; the firing degrees
+  // (evaluateDetailed) need every rule.
+  const bool anyFired = !wantFiring && !tableCells_.empty() ? fireRuleTable() : fireRules();
   return defuzzify(anyFired, 0, flags);
 }
 

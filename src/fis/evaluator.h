@@ -71,6 +71,14 @@ class Evaluator {
     unsigned clamped = 0;
   };
   double run(std::span<const double> inputs, Flags& flags, bool wantFiring);
+  // The stages of run(). The inputs checked for NaN (false: flags.invalid) and
+  // clamped: for the fast path into x, else into clamped_ with their memberships in mu_.
+  bool clampTableInputs(std::span<const double> inputs, double (&x)[2], Flags& flags) const noexcept;
+  bool fuzzify(std::span<const double> inputs, Flags& flags);
+  // Clip levels (max of the firing degrees per output term) into a zeroed
+  // clip_; true if any rule fired. fireRules() also fills firing_.
+  bool fireRuleTable();
+  bool fireRules();
   double runTable(double x0, double x1, Flags& flags);  // the rule-table fast path, inputs clamped
   // The centroid of the clip levels (the fallback when nothing fired); fired:
   // the fast path's bit set of fired output terms, 0 from the general path.
