@@ -240,6 +240,195 @@ TrialInfo parseTrialInfoText(std::string_view jsonText, const std::string& file)
   return parseTrialInfo(j, file);
 }
 
+namespace {
+
+constexpr const char* kAccel[3] = {"ax", "ay", "az"};
+constexpr const char* kGyro[3] = {"gx", "gy", "gz"};
+constexpr const char* kMag[3] = {"mx", "my", "mz"};
+
+// The header row: column names (lower case, quotes dropped) to their index.
+struct CsvHeader {
+  std::vector<std::string_view> cells;
+  int line = 0;
+  std::map<std::string, std::size_t> column;
+  [[nodiscard]] bool has(const std::string& name) const { return column.count(name) > 0; }
+};
+
+CsvHeader readHeader(const Line& first, const std::string& file) {
+  CsvHeader h;
+  h.cells = splitCells(first.text);
+  h.line = first.number;
+  for (std::size_t i = 0; i < h.cells.size(); ++i) {
+    const std::string name = lower(h.cells[i]);
+    if (name.empty()) continue;
+    if (!h.column.emplace(name, i).second) throw IoError(file, h.line, "", "column " + quoteExcerpt(name) + " appears twice in the header");
+  }
+  return h;
+}
+
+// An accelerometer-only trial says so in its sidecar ("gyroscope": false) and has no gx, gy, gz.
+bool sidecarHasGyroscope(const TrialInfo& info, const std::filesystem::path& jsonName) {
+  const auto gyroField = info.raw.find("gyroscope");
+  if (gyroField != info.raw.end() && !gyroField->is_boolean())
+    throw IoError(jsonName.string(), 0, "gyroscope", "must be true or false");
+  return gyroField == info.raw.end() || gyroField->get<bool>();
+}
+
+// Refuses a header that lacks a needed column or has part of the magnetometer;
+// sets rec.hasMagnetometer and warns of a time column the reader ignores.
+void checkColumns(const CsvHeader& h, bool hasT, const std::string& file, Recording& rec) {
+  std::vector<std::string> missing;
+  for (const char* c : {"ax", "ay", "az", "gx", "gy", "gz"})
+    if (!h.has(c) && (rec.hasGyroscope || c[0] == 'a')) missing.push_back(c);
+  if (!hasT && !rec.info.sampleRateHz) missing.insert(missing.begin(), "t");
+  if (!missing.empty()) {
+    std::string list;
+    for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;
+    std::string got;
+    for (const auto& c : h.cells) got += (got.empty() ? "" : ",") + std::string(c);
+    throw IoError(file, h.line, "", "missing column" + std::string(missing.size() > 1 ? "s " : " ") + list +
+                                        (hasT || rec.info.sampleRateHz ? "" : " (t may be left out only when the sidecar gives sample_rate_hz)") +
+                                        "; the header is " + quoteExcerpt(got, 120));
+  }
+  const int magCount = static_cast<int>(h.column.count("mx") + h.column.count("my") + h.column.count("mz"));
+  if (magCount != 0 && magCount != 3)
+    throw IoError(file, h.line, "", "magnetometer columns incomplete: mx, my and mz go together");
+  rec.hasMagnetometer = magCount == 3;
+  if (!hasT) {
+    // Legal (sample_rate_hz is given), but a time column under another name is then ignored: say so.
+    for (const char* name : {"time", "timestamp", "time_s", "t_s", "t [s]", "time [s]", "seconds"})
+      if (h.has(name))
+        rec.warnings.push_back({file + ":" + std::to_string(h.line),
+                                std::string("column '") + name + "' is not 't' and is ignored: sample times are k / sample_rate_hz"});
+  }
+}
+
+// Where each sample value is in a row, and the factors to g and deg/s.
+struct SampleColumns {
+  bool hasT = false;
+  std::size_t t = 0;
+  std::array<std::size_t, 3> accel{}, gyro{}, mag{};
+  double accelScale = 1.0, gyroScale = 1.0;
+};
+
+SampleColumns sampleColumns(const CsvHeader& h, bool hasT, const Recording& rec) {
+  SampleColumns cols;
+  cols.hasT = hasT;
+  cols.accelScale = rec.info.accelUnit == "m/s^2" ? kGPerMps2 : 1.0;
+  cols.gyroScale = rec.info.gyroUnit == "rad/s" ? kDegPerRad : 1.0;
+  cols.t = hasT ? h.column.at("t") : 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    cols.accel[i] = h.column.at(kAccel[i]);
+    if (rec.hasGyroscope) cols.gyro[i] = h.column.at(kGyro[i]);
+    if (rec.hasMagnetometer) cols.mag[i] = h.column.at(kMag[i]);
+  }
+  return cols;
+}
+
+void checkRowWidth(std::size_t cells, std::size_t headerCells, bool lastRow, const std::string& file, int line) {
+  if (cells < headerCells) {
+    if (lastRow)
+      throw IoError(file, line, "", "truncated file: the last row has " + std::to_string(cells) + " of " +
+                                        std::to_string(headerCells) + " cells");
+    throw IoError(file, line, "", "row has " + std::to_string(cells) + " cells, the header has " + std::to_string(headerCells));
+  }
+  if (cells > headerCells)
+    throw IoError(file, line, "", "row has " + std::to_string(cells) + " cells, the header has " + std::to_string(headerCells));
+}
+
+// Sample k of the recording from its row: t (or k / rate), accel and gyro in g and deg/s.
+signal::ImuSample parseSample(const std::vector<std::string_view>& cells, const SampleColumns& cols, const Recording& rec,
+                              std::size_t k, const std::string& file, int line) {
+  signal::ImuSample s;
+  s.t = cols.hasT ? parseCell(cells[cols.t], file, line, "t") : static_cast<double>(k) / *rec.info.sampleRateHz;
+  for (std::size_t i = 0; i < 3; ++i) {
+    s.accel[i] = parseCell(cells[cols.accel[i]], file, line, kAccel[i]) * cols.accelScale;
+    if (rec.hasGyroscope) s.gyro[i] = parseCell(cells[cols.gyro[i]], file, line, kGyro[i]) * cols.gyroScale;
+    if (!(std::abs(s.accel[i]) <= kMaxAccelG))
+      throw IoError(file, line, "", quoteExcerpt(cells[cols.accel[i]]) + " in column '" + kAccel[i] + "' is " +
+                                        shortNumber(s.accel[i]) + " g, beyond any accelerometer's range (+-" +
+                                        shortNumber(kMaxAccelG) + " g): a corrupt value?");
+    if (!(std::abs(s.gyro[i]) <= kMaxGyroDps))
+      throw IoError(file, line, "", quoteExcerpt(cells[cols.gyro[i]]) + " in column '" + kGyro[i] + "' is " +
+                                        shortNumber(s.gyro[i]) + " deg/s, beyond any gyroscope's range (+-" +
+                                        shortNumber(kMaxGyroDps) + " deg/s): a corrupt value?");
+  }
+  return s;
+}
+
+// Empty or NaN magnetometer cells: how many, and the line of the first.
+struct MissingMagnetometer {
+  int count = 0;
+  int firstLine = 0;
+};
+
+signal::Vec3 parseMagnetometer(const std::vector<std::string_view>& cells, const SampleColumns& cols,
+                               const std::string& file, int line, MissingMagnetometer& missing) {
+  signal::Vec3 m{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    // The magnetometer is not used by the method: a missing value is kept as NaN and reported, not fatal.
+    const std::string_view c = cells[cols.mag[i]];
+    double v = std::nan("");
+    const auto [ptr, ec] = std::from_chars(c.data(), c.data() + c.size(), v);
+    if (c.empty() || ec != std::errc() || ptr != c.data() + c.size() || !std::isfinite(v)) {
+      if (c.empty() || c == "nan" || c == "NaN" || c == "NAN") {
+        v = std::nan("");
+        if (missing.count++ == 0) missing.firstLine = line;
+      } else {
+        throw IoError(file, line, "", quoteExcerpt(c) + " in column '" + kMag[i] + "' is not a number");
+      }
+    }
+    m[i] = v;
+  }
+  return m;
+}
+
+void checkTimeIncreases(double t, double prev, std::string_view tCell, int prevLine, const std::string& file, int line) {
+  if (t == prev)
+    throw IoError(file, line, "", "time t = " + quoteExcerpt(tCell) + " s repeats the previous sample (line " +
+                                      std::to_string(prevLine) + "): t must be strictly increasing");
+  if (t < prev)
+    throw IoError(file, line, "", "time goes backwards: t = " + quoteExcerpt(tCell) + " s after " + shortNumber(prev) +
+                                      " s (line " + std::to_string(prevLine) + "): t must be strictly increasing");
+}
+
+// The samples of the data rows, checked; returns each sample's line number.
+std::vector<int> readSamples(const std::vector<Line>& lines, const CsvHeader& h, const SampleColumns& cols,
+                             const std::string& file, Recording& rec) {
+  std::vector<int> sampleLines;
+  rec.samples.reserve(lines.size() - 1);
+  sampleLines.reserve(lines.size() - 1);
+  MissingMagnetometer magMissing;
+  for (std::size_t li = 1; li < lines.size(); ++li) {
+    const Line& line = lines[li];
+    const std::vector<std::string_view> cells = splitCells(line.text);
+    checkRowWidth(cells.size(), h.cells.size(), li + 1 == lines.size(), file, line.number);
+    const std::size_t k = rec.samples.size();
+    const signal::ImuSample s = parseSample(cells, cols, rec, k, file, line.number);
+    if (rec.hasMagnetometer) rec.magnetometer.push_back(parseMagnetometer(cells, cols, file, line.number, magMissing));
+    if (k > 0 && cols.hasT) checkTimeIncreases(s.t, rec.samples.back().t, cells[cols.t], sampleLines.back(), file, line.number);
+    rec.samples.push_back(s);
+    sampleLines.push_back(line.number);
+  }
+  if (magMissing.count > 0)
+    rec.warnings.push_back({file + ":" + std::to_string(magMissing.firstLine),
+                            std::to_string(magMissing.count) + " empty or NaN magnetometer cells (kept as NaN; the magnetometer is not used by the method)"});
+  return sampleLines;
+}
+
+// Sidecar consistency that is suspicious but not wrong.
+void warnWalkWindowOutsideSamples(const std::filesystem::path& jsonName, Recording& rec) {
+  if (rec.info.walkWindowS && !rec.samples.empty()) {
+    const auto [a, b] = *rec.info.walkWindowS;
+    if (a < rec.samples.front().t - 1e-9 || b > rec.samples.back().t + 1e-9)
+      rec.warnings.push_back({jsonName.string() + ": field 'walk_window_s'",
+                              "the walk window [" + shortNumber(a) + ", " + shortNumber(b) + "] s reaches outside the samples [" +
+                                  shortNumber(rec.samples.front().t) + ", " + shortNumber(rec.samples.back().t) + "] s"});
+  }
+}
+
+}  // namespace
+
 Recording parseRecording(std::string_view csvText, std::string_view jsonText, const std::filesystem::path& csvName,
                          const std::filesystem::path& jsonName) {
   Recording rec;
@@ -250,138 +439,16 @@ Recording parseRecording(std::string_view csvText, std::string_view jsonText, co
 
   const std::vector<Line> lines = dataLines(csvText);
   if (lines.empty()) throw IoError(file, 0, "", trim(csvText).empty() ? "empty file" : "no header row (only comments)");
-  const std::vector<std::string_view> header = splitCells(lines.front().text);
-  const int headerLine = lines.front().number;
-  std::map<std::string, std::size_t> column;
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    const std::string name = lower(header[i]);
-    if (name.empty()) continue;
-    if (!column.emplace(name, i).second) throw IoError(file, headerLine, "", "column " + quoteExcerpt(name) + " appears twice in the header");
-  }
-  // An accelerometer-only trial says so in its sidecar ("gyroscope": false) and has no gx, gy, gz.
-  const auto gyroField = rec.info.raw.find("gyroscope");
-  if (gyroField != rec.info.raw.end() && !gyroField->is_boolean())
-    throw IoError(jsonName.string(), 0, "gyroscope", "must be true or false");
-  rec.hasGyroscope = gyroField == rec.info.raw.end() || gyroField->get<bool>();
-  std::vector<std::string> missing;
-  for (const char* c : {"ax", "ay", "az", "gx", "gy", "gz"})
-    if (!column.count(c) && (rec.hasGyroscope || c[0] == 'a')) missing.push_back(c);
-  const bool hasT = column.count("t") > 0;
-  if (!hasT && !rec.info.sampleRateHz) missing.insert(missing.begin(), "t");
-  if (!missing.empty()) {
-    std::string list;
-    for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;
-    std::string got;
-    for (const auto& h : header) got += (got.empty() ? "" : ",") + std::string(h);
-    throw IoError(file, headerLine, "", "missing column" + std::string(missing.size() > 1 ? "s " : " ") + list +
-                                            (hasT || rec.info.sampleRateHz ? "" : " (t may be left out only when the sidecar gives sample_rate_hz)") +
-                                            "; the header is " + quoteExcerpt(got, 120));
-  }
-  const int magCount = static_cast<int>(column.count("mx") + column.count("my") + column.count("mz"));
-  if (magCount != 0 && magCount != 3)
-    throw IoError(file, headerLine, "", "magnetometer columns incomplete: mx, my and mz go together");
-  rec.hasMagnetometer = magCount == 3;
-  if (!hasT) {
-    // Legal (sample_rate_hz is given), but a time column under another name is then ignored: say so.
-    for (const char* name : {"time", "timestamp", "time_s", "t_s", "t [s]", "time [s]", "seconds"})
-      if (column.count(name))
-        rec.warnings.push_back({file + ":" + std::to_string(headerLine),
-                                std::string("column '") + name + "' is not 't' and is ignored: sample times are k / sample_rate_hz"});
-  }
-  if (lines.size() == 1) throw IoError(file, headerLine, "", "no samples (only the header row)");
+  const CsvHeader header = readHeader(lines.front(), file);
+  rec.hasGyroscope = sidecarHasGyroscope(rec.info, jsonName);
+  const bool hasT = header.has("t");
+  checkColumns(header, hasT, file, rec);
+  if (lines.size() == 1) throw IoError(file, header.line, "", "no samples (only the header row)");
 
-  const double accelScale = rec.info.accelUnit == "m/s^2" ? kGPerMps2 : 1.0;
-  const double gyroScale = rec.info.gyroUnit == "rad/s" ? kDegPerRad : 1.0;
-  static constexpr const char* kAccel[3] = {"ax", "ay", "az"};
-  static constexpr const char* kGyro[3] = {"gx", "gy", "gz"};
-  static constexpr const char* kMag[3] = {"mx", "my", "mz"};
-  std::size_t colT = hasT ? column.at("t") : 0;
-  std::array<std::size_t, 3> colA{}, colG{}, colM{};
-  for (std::size_t i = 0; i < 3; ++i) {
-    colA[i] = column.at(kAccel[i]);
-    if (rec.hasGyroscope) colG[i] = column.at(kGyro[i]);
-    if (rec.hasMagnetometer) colM[i] = column.at(kMag[i]);
-  }
-
-  std::vector<int> sampleLines;
-  rec.samples.reserve(lines.size() - 1);
-  sampleLines.reserve(lines.size() - 1);
-  int magMissing = 0;
-  int firstMagMissingLine = 0;
-  for (std::size_t li = 1; li < lines.size(); ++li) {
-    const Line& line = lines[li];
-    const std::vector<std::string_view> cells = splitCells(line.text);
-    if (cells.size() < header.size()) {
-      if (li + 1 == lines.size())
-        throw IoError(file, line.number, "", "truncated file: the last row has " + std::to_string(cells.size()) + " of " +
-                                                 std::to_string(header.size()) + " cells");
-      throw IoError(file, line.number, "", "row has " + std::to_string(cells.size()) + " cells, the header has " +
-                                               std::to_string(header.size()));
-    }
-    if (cells.size() > header.size())
-      throw IoError(file, line.number, "", "row has " + std::to_string(cells.size()) + " cells, the header has " +
-                                               std::to_string(header.size()));
-    signal::ImuSample s;
-    const std::size_t k = rec.samples.size();
-    s.t = hasT ? parseCell(cells[colT], file, line.number, "t") : static_cast<double>(k) / *rec.info.sampleRateHz;
-    for (std::size_t i = 0; i < 3; ++i) {
-      s.accel[i] = parseCell(cells[colA[i]], file, line.number, kAccel[i]) * accelScale;
-      if (rec.hasGyroscope) s.gyro[i] = parseCell(cells[colG[i]], file, line.number, kGyro[i]) * gyroScale;
-      if (!(std::abs(s.accel[i]) <= kMaxAccelG))
-        throw IoError(file, line.number, "", quoteExcerpt(cells[colA[i]]) + " in column '" + kAccel[i] + "' is " +
-                                                 shortNumber(s.accel[i]) + " g, beyond any accelerometer's range (+-" +
-                                                 shortNumber(kMaxAccelG) + " g): a corrupt value?");
-      if (!(std::abs(s.gyro[i]) <= kMaxGyroDps))
-        throw IoError(file, line.number, "", quoteExcerpt(cells[colG[i]]) + " in column '" + kGyro[i] + "' is " +
-                                                 shortNumber(s.gyro[i]) + " deg/s, beyond any gyroscope's range (+-" +
-                                                 shortNumber(kMaxGyroDps) + " deg/s): a corrupt value?");
-    }
-    if (rec.hasMagnetometer) {
-      signal::Vec3 m{};
-      for (std::size_t i = 0; i < 3; ++i) {
-        // The magnetometer is not used by the method: a missing value is kept as NaN and reported, not fatal.
-        const std::string_view c = cells[colM[i]];
-        double v = std::nan("");
-        const auto [ptr, ec] = std::from_chars(c.data(), c.data() + c.size(), v);
-        if (c.empty() || ec != std::errc() || ptr != c.data() + c.size() || !std::isfinite(v)) {
-          if (c.empty() || c == "nan" || c == "NaN" || c == "NAN") {
-            v = std::nan("");
-            if (magMissing++ == 0) firstMagMissingLine = line.number;
-          } else {
-            throw IoError(file, line.number, "", quoteExcerpt(c) + " in column '" + kMag[i] + "' is not a number");
-          }
-        }
-        m[i] = v;
-      }
-      rec.magnetometer.push_back(m);
-    }
-    if (k > 0 && hasT) {
-      const double prev = rec.samples.back().t;
-      if (s.t == prev)
-        throw IoError(file, line.number, "", "time t = " + quoteExcerpt(cells[colT]) + " s repeats the previous sample (line " +
-                                                 std::to_string(sampleLines.back()) + "): t must be strictly increasing");
-      if (s.t < prev)
-        throw IoError(file, line.number, "", "time goes backwards: t = " + quoteExcerpt(cells[colT]) + " s after " +
-                                                 shortNumber(prev) + " s (line " + std::to_string(sampleLines.back()) +
-                                                 "): t must be strictly increasing");
-    }
-    rec.samples.push_back(s);
-    sampleLines.push_back(line.number);
-  }
-  if (magMissing > 0)
-    rec.warnings.push_back({file + ":" + std::to_string(firstMagMissingLine),
-                            std::to_string(magMissing) + " empty or NaN magnetometer cells (kept as NaN; the magnetometer is not used by the method)"});
+  const std::vector<int> sampleLines = readSamples(lines, header, sampleColumns(header, hasT, rec), file, rec);
   auto checks = checkSamples(rec.samples, hasT ? rec.info.sampleRateHz : std::nullopt, file, sampleLines, {}, rec.hasGyroscope);
   rec.warnings.insert(rec.warnings.end(), checks.begin(), checks.end());
-
-  // Sidecar consistency that is suspicious but not wrong.
-  if (rec.info.walkWindowS && !rec.samples.empty()) {
-    const auto [a, b] = *rec.info.walkWindowS;
-    if (a < rec.samples.front().t - 1e-9 || b > rec.samples.back().t + 1e-9)
-      rec.warnings.push_back({jsonName.string() + ": field 'walk_window_s'",
-                              "the walk window [" + shortNumber(a) + ", " + shortNumber(b) + "] s reaches outside the samples [" +
-                                  shortNumber(rec.samples.front().t) + ", " + shortNumber(rec.samples.back().t) + "] s"});
-  }
+  warnWalkWindowOutsideSamples(jsonName, rec);
   return rec;
 }
 
