@@ -261,6 +261,72 @@ GridNodes gridNodes(const fis::Engine& engine, int rows, int cols, LutSpacing sp
   return best;
 }
 
+namespace {
+
+// The weighted least-squares normal equations of the bilinear fit: per node
+// the 3x3 stencil of its neighbours (offset (di, dj) in {-1, 0, 1}^2 -> 0..8)
+// into `normal` (n x 9), and the right-hand side.
+void accumulateNormalEquations(const std::vector<Stencil>& stencils, const std::vector<double>& weight,
+                               std::span<const double> pz, std::size_t cols, std::vector<double>& normal,
+                               Eigen::VectorXd& rhs) {
+  std::fill(normal.begin(), normal.end(), 0.0);
+  rhs.setZero();
+  for (std::size_t k = 0; k < stencils.size(); ++k) {
+    const Stencil& st = stencils[k];
+    for (int a = 0; a < 4; ++a) {
+      const std::size_t ia = cornerIndex(st, a, cols);
+      rhs[static_cast<Eigen::Index>(ia)] += weight[k] * st.w[a] * pz[k];
+      for (int b = 0; b < 4; ++b) {
+        // offset of corner b from corner a: (di, dj) in {-1, 0, 1}^2 -> 0..8
+        const int di = (b >> 1) - (a >> 1);
+        const int dj = (b & 1) - (a & 1);
+        normal[ia * 9 + static_cast<std::size_t>((di + 1) * 3 + dj + 1)] += weight[k] * st.w[a] * st.w[b];
+      }
+    }
+  }
+}
+
+// The dense per-node stencils as a sparse matrix, the diagonal nudged by
+// 1e-12 of its largest entry (so it stays definite).
+Eigen::SparseMatrix<double> normalMatrixOf(const std::vector<double>& normal, Eigen::Index n, std::size_t cols,
+                                           std::vector<Eigen::Triplet<double>>& triplets) {
+  triplets.clear();
+  double diagonal = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) diagonal = std::max(diagonal, normal[static_cast<std::size_t>(i) * 9 + 4]);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto row = static_cast<std::size_t>(i) / cols;
+    const auto col = static_cast<std::size_t>(i) % cols;
+    for (int o = 0; o < 9; ++o) {
+      const double a = normal[static_cast<std::size_t>(i) * 9 + static_cast<std::size_t>(o)];
+      const int di = o / 3 - 1;
+      const int dj = o % 3 - 1;
+      // Every neighbour inside the grid, zero or not: the pattern stays the same each round.
+      if ((di < 0 && row == 0) || (dj < 0 && col == 0) || (dj > 0 && col + 1 == cols)) continue;
+      const auto j = static_cast<Eigen::Index>(static_cast<std::ptrdiff_t>(i) + di * static_cast<std::ptrdiff_t>(cols) + dj);
+      if (j >= n) continue;
+      triplets.emplace_back(i, j, o == 4 ? a + 1e-12 * diagonal : a);
+    }
+  }
+  Eigen::SparseMatrix<double> normalMatrix(n, n);
+  normalMatrix.setFromTriplets(triplets.begin(), triplets.end());
+  return normalMatrix;
+}
+
+// Lawson's update: each weight times its point's error, normalised, floored
+// at 1e-7 of the largest. False when every error is 0 (an exact fit).
+bool reweight(std::vector<double>& weight, const std::vector<double>& errors) {
+  const std::size_t m = weight.size();
+  double sum = 0.0;
+  for (std::size_t k = 0; k < m; ++k) sum += weight[k] *= errors[k];
+  if (!(sum > 0.0)) return false;
+  double top = 0.0;
+  for (std::size_t k = 0; k < m; ++k) top = std::max(top, weight[k] /= sum);
+  for (std::size_t k = 0; k < m; ++k) weight[k] = std::max(weight[k], 1e-7 * top);
+  return true;
+}
+
+}  // namespace
+
 MinimaxFit minimaxBilinear(std::span<const double> frequencies, std::span<const double> strengths,
                            std::span<const double> pf, std::span<const double> ps, std::span<const double> pz,
                            std::span<const double> start, int rounds) {
@@ -294,40 +360,8 @@ MinimaxFit minimaxBilinear(std::span<const double> frequencies, std::span<const 
   Eigen::VectorXd rhs(n);
   std::vector<double> normal(static_cast<std::size_t>(n) * 9);
   for (int round = 0; round < rounds; ++round) {
-    std::fill(normal.begin(), normal.end(), 0.0);
-    rhs.setZero();
-    for (std::size_t k = 0; k < m; ++k) {
-      const Stencil& st = stencils[k];
-      for (int a = 0; a < 4; ++a) {
-        const std::size_t ia = cornerIndex(st, a, cols);
-        rhs[static_cast<Eigen::Index>(ia)] += weight[k] * st.w[a] * pz[k];
-        for (int b = 0; b < 4; ++b) {
-          // offset of corner b from corner a: (di, dj) in {-1, 0, 1}^2 -> 0..8
-          const int di = (b >> 1) - (a >> 1);
-          const int dj = (b & 1) - (a & 1);
-          normal[ia * 9 + static_cast<std::size_t>((di + 1) * 3 + dj + 1)] += weight[k] * st.w[a] * st.w[b];
-        }
-      }
-    }
-    triplets.clear();
-    double diagonal = 0.0;
-    for (Eigen::Index i = 0; i < n; ++i) diagonal = std::max(diagonal, normal[static_cast<std::size_t>(i) * 9 + 4]);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const auto row = static_cast<std::size_t>(i) / cols;
-      const auto col = static_cast<std::size_t>(i) % cols;
-      for (int o = 0; o < 9; ++o) {
-        const double a = normal[static_cast<std::size_t>(i) * 9 + static_cast<std::size_t>(o)];
-        const int di = o / 3 - 1;
-        const int dj = o % 3 - 1;
-        // Every neighbour inside the grid, zero or not: the pattern stays the same each round.
-        if ((di < 0 && row == 0) || (dj < 0 && col == 0) || (dj > 0 && col + 1 == cols)) continue;
-        const auto j = static_cast<Eigen::Index>(static_cast<std::ptrdiff_t>(i) + di * static_cast<std::ptrdiff_t>(cols) + dj);
-        if (j >= n) continue;
-        triplets.emplace_back(i, j, o == 4 ? a + 1e-12 * diagonal : a);
-      }
-    }
-    Eigen::SparseMatrix<double> normalMatrix(n, n);
-    normalMatrix.setFromTriplets(triplets.begin(), triplets.end());
+    accumulateNormalEquations(stencils, weight, pz, cols, normal, rhs);
+    const Eigen::SparseMatrix<double> normalMatrix = normalMatrixOf(normal, n, cols, triplets);
     if (!analysed) {
       solver.analyzePattern(normalMatrix);
       analysed = true;
@@ -338,12 +372,7 @@ MinimaxFit minimaxBilinear(std::span<const double> frequencies, std::span<const 
     std::vector<double> values(x.data(), x.data() + n);
     const double e = maxError(values, &errors);
     if (e < best.worstError) best = {std::move(values), e};
-    double sum = 0.0;
-    for (std::size_t k = 0; k < m; ++k) sum += weight[k] *= errors[k];
-    if (!(sum > 0.0)) break;  // exact fit
-    double top = 0.0;
-    for (std::size_t k = 0; k < m; ++k) top = std::max(top, weight[k] /= sum);
-    for (std::size_t k = 0; k < m; ++k) weight[k] = std::max(weight[k], 1e-7 * top);
+    if (!reweight(weight, errors)) break;  // exact fit
   }
   return best;
 }
