@@ -114,10 +114,8 @@ QString TuningPanel::fieldLabel(tuning::TuneOptionField field) {
   return qstring(tuning::tuneOptionName(field));
 }
 
-TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* parent)
-    : QWidget(parent), doc_(doc), session_(session) {
-  const tuning::TuneOptions defaults;
-
+// The free variables: which terms move, their minimum width, the rule search.
+QGroupBox* TuningPanel::buildFreeBox(const tuning::TuneOptions& defaults) {
   auto* freeBox = new QGroupBox(tr("Free variables"), this);
   freeFrequency_ = new QCheckBox(tr("frequency terms"), freeBox);
   freeStrength_ = new QCheckBox(tr("strength terms"), freeBox);
@@ -141,7 +139,11 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   freeLayout->addRow(fieldLabel(tuning::TuneOptionField::MinWidth), minWidth_);
   freeLayout->addRow(rules_);
   freeLayout->addRow(monotone_);
+  return freeBox;
+}
 
+// Algorithm, loss and regularisation, starts / ensemble and Recommended.
+QGroupBox* TuningPanel::buildAlgorithmBox(const tuning::TuneOptions& defaults) {
   auto* algoBox = new QGroupBox(tr("Algorithm and objective"), this);
   algorithm_ = new QComboBox(algoBox);
   for (const tuning::AlgorithmInfo& a : tuning::availableAlgorithms()) {
@@ -207,7 +209,11 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   algoLayout->addRow(fieldLabel(F::Starts), starts_);
   algoLayout->addRow(fieldLabel(F::Ensemble), ensemble_);
   algoLayout->addRow(recommended_);
+  return algoBox;
+}
 
+QGroupBox* TuningPanel::buildLimitBox(const tuning::TuneOptions& defaults) {
+  using F = tuning::TuneOptionField;
   auto* limitBox = new QGroupBox(tr("Limits"), this);
   maxEvals_ = new QSpinBox(limitBox);
   setLimits(maxEvals_, tuning::kMaxEvaluationsLimits);
@@ -223,7 +229,11 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   limitLayout->addRow(fieldLabel(F::MaxEvaluations), maxEvals_);
   limitLayout->addRow(fieldLabel(F::MaxTime), maxTime_);
   limitLayout->addRow(fieldLabel(F::Seed), seed_);
+  return limitBox;
+}
 
+// Run, Cancel, Apply, Discard.
+QHBoxLayout* TuningPanel::buildButtons() {
   run_ = new QPushButton(tr("Run"), this);
   cancel_ = new QPushButton(tr("Cancel"), this);
   apply_ = new QPushButton(tr("Apply"), this);
@@ -235,16 +245,11 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   connect(discard_, &QPushButton::clicked, this, &TuningPanel::discardResult);
   auto* buttons = new QHBoxLayout;
   for (QPushButton* b : {run_, cancel_, apply_, discard_}) buttons->addWidget(b);
+  return buttons;
+}
 
-  QGroupBox* walkBox = buildWalkBox();
-
-  auto* left = new QVBoxLayout;
-  left->addWidget(freeBox);
-  left->addWidget(algoBox);
-  left->addWidget(limitBox);
-  left->addLayout(buttons);
-  left->addStretch();
-
+// Progress, status, the objective plot beside the walk list, and the before/after table.
+QVBoxLayout* TuningPanel::buildResultColumn(QGroupBox* walkBox) {
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 1000);
   progress_->setValue(0);
@@ -274,6 +279,27 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   compareLabel_ = new QLabel(tr("Table 4 numbers on the walks tuned on, before and after:"), this);
   right->addWidget(compareLabel_);
   right->addWidget(compare_);
+  return right;
+}
+
+TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* parent)
+    : QWidget(parent), doc_(doc), session_(session) {
+  const tuning::TuneOptions defaults;
+  // Built in this order: it is the tab order.
+  QGroupBox* freeBox = buildFreeBox(defaults);
+  QGroupBox* algoBox = buildAlgorithmBox(defaults);
+  QGroupBox* limitBox = buildLimitBox(defaults);
+  QHBoxLayout* buttons = buildButtons();
+  QGroupBox* walkBox = buildWalkBox();
+
+  auto* left = new QVBoxLayout;
+  left->addWidget(freeBox);
+  left->addWidget(algoBox);
+  left->addWidget(limitBox);
+  left->addLayout(buttons);
+  left->addStretch();
+
+  QVBoxLayout* right = buildResultColumn(walkBox);
 
   auto* layout = new QHBoxLayout(this);
   layout->addLayout(left, 0);

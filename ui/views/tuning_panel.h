@@ -24,12 +24,14 @@ class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QGroupBox;
+class QHBoxLayout;
 class QLabel;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
 class QTreeWidget;
+class QVBoxLayout;
 
 namespace stepfis::ui {
 
@@ -104,6 +106,11 @@ class TuningPanel : public QWidget {
 
  private:
   void onProgress(double fraction, const QString& message, double objective, double elapsedS);
+  [[nodiscard]] QGroupBox* buildFreeBox(const tuning::TuneOptions& defaults);
+  [[nodiscard]] QGroupBox* buildAlgorithmBox(const tuning::TuneOptions& defaults);
+  [[nodiscard]] QGroupBox* buildLimitBox(const tuning::TuneOptions& defaults);
+  [[nodiscard]] QHBoxLayout* buildButtons();
+  [[nodiscard]] QVBoxLayout* buildResultColumn(QGroupBox* walkBox);
   [[nodiscard]] QGroupBox* buildWalkBox();
   void onFinished();
   void onTuningDone(std::unique_ptr<TuningRun> run);
