@@ -63,13 +63,8 @@ QWidget* titled(const QString& title, QWidget* content, QWidget* parent) {
 }
 }  // namespace
 
-CompareView::CompareView(ModelDocument* doc, SubjectSession* session, QWidget* parent)
-    : QWidget(parent), doc_(doc), session_(session), current_(doc->engine()), computing_(new ModelComparison(this)) {
-  connect(computing_, &ModelComparison::finished, this, &CompareView::showResult);
-  debounce_.setSingleShot(true);
-  debounce_.setInterval(kDebounceMs);
-  connect(&debounce_, &QTimer::timeout, this, &CompareView::recompute);
-
+// The names of A and B, and the buttons that choose B.
+QGridLayout* CompareView::buildModelRow() {
   labelA_ = new QLabel(this);
   labelBText_ = new QLabel(this);
   for (QLabel* l : {labelA_, labelBText_}) l->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -93,12 +88,11 @@ CompareView::CompareView(ModelDocument* doc, SubjectSession* session, QWidget* p
   auto* buttons = new QHBoxLayout;
   for (QPushButton* b : {load_, beforeTuningButton_, snapshot_, clear_}) buttons->addWidget(b);
   models->addLayout(buttons, 0, 1, 2, 1);
+  return models;
+}
 
-  diffLabel_ = new QLabel(this);
-  diffLabel_->setWordWrap(true);
-  diffLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  pointLabel_ = new QLabel(tr("Click a map to read A, B and B - A at that point."), this);
-
+// A, B and B - A side by side; a click on any reads both models there.
+QSplitter* CompareView::buildMaps() {
   heatA_ = new HeatMapView(this);
   heatB_ = new HeatMapView(this);
   diffMap_ = new CompareDifferenceMap(this);
@@ -113,7 +107,11 @@ CompareView::CompareView(ModelDocument* doc, SubjectSession* session, QWidget* p
   maps->addWidget(titled(tr("<b>A</b>: step length (cm)"), heatA_, maps));
   maps->addWidget(titled(tr("<b>B</b>: step length (cm)"), heatB_, maps));
   maps->addWidget(titled(tr("<b>B - A</b> (cm; red: B longer, blue: B shorter)"), diffMap_, maps));
+  return maps;
+}
 
+// Table 4 under A and under B, and their error summary.
+QSplitter* CompareView::buildTables() {
   tableA_ = new Table4Model(this);
   tableB_ = new Table4Model(this);
   tableViewA_ = makeTableView(tableA_, this);
@@ -138,6 +136,26 @@ CompareView::CompareView(ModelDocument* doc, SubjectSession* session, QWidget* p
   tables->setStretchFactor(1, 2);
   tables->setStretchFactor(2, 1);
   tables->setSizes({520, 520, 360});
+  return tables;
+}
+
+CompareView::CompareView(ModelDocument* doc, SubjectSession* session, QWidget* parent)
+    : QWidget(parent), doc_(doc), session_(session), current_(doc->engine()), computing_(new ModelComparison(this)) {
+  connect(computing_, &ModelComparison::finished, this, &CompareView::showResult);
+  debounce_.setSingleShot(true);
+  debounce_.setInterval(kDebounceMs);
+  connect(&debounce_, &QTimer::timeout, this, &CompareView::recompute);
+
+  // Built in this order: it is the tab order.
+  QGridLayout* models = buildModelRow();
+
+  diffLabel_ = new QLabel(this);
+  diffLabel_->setWordWrap(true);
+  diffLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  pointLabel_ = new QLabel(tr("Click a map to read A, B and B - A at that point."), this);
+
+  QSplitter* maps = buildMaps();
+  QSplitter* tables = buildTables();
 
   auto* split = new QSplitter(Qt::Vertical, this);
   split->addWidget(maps);

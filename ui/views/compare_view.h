@@ -21,8 +21,10 @@
 #include "tuning/table_report.h"
 #include "tuning/trial_data.h"
 
+class QGridLayout;
 class QLabel;
 class QPushButton;
+class QSplitter;
 class QTableView;
 class QTableWidget;
 
@@ -80,6 +82,9 @@ class CompareView : public QWidget {
   void showEvent(QShowEvent* event) override;
 
  private:
+  [[nodiscard]] QGridLayout* buildModelRow();
+  [[nodiscard]] QSplitter* buildMaps();
+  [[nodiscard]] QSplitter* buildTables();
   void onModelChanged();
   void onUndoIndexChanged(int index);
   void reloadTrials();
