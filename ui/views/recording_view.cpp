@@ -43,8 +43,8 @@ std::vector<std::pair<double, double>> stillPeriods(const std::vector<signal::Ch
 }
 }  // namespace
 
-RecordingView::RecordingView(ModelDocument* doc, SubjectSession* session, QWidget* parent)
-    : QWidget(parent), doc_(doc), session_(session) {
+// The recording chooser, Reset zoom and the recording's summary (the mounting warning below them).
+QHBoxLayout* RecordingView::buildTopRow() {
   box_ = new QComboBox(this);
   box_->setMinimumContentsLength(28);
   info_ = new QLabel(this);
@@ -63,7 +63,11 @@ RecordingView::RecordingView(ModelDocument* doc, SubjectSession* session, QWidge
   top->addWidget(box_);
   top->addWidget(reset);
   top->addWidget(info_, 1);
+  return top;
+}
 
+// The five charts of the recording, one above the other, zoomed and panned together.
+QWidget* RecordingView::buildCharts() {
   const std::array<std::pair<QString, QString>, ChartCount> titles{{
       {tr("Accelerometer (calibrated, body frame)"), tr("g")},
       {tr("Gyroscope"), tr("deg/s")},
@@ -89,7 +93,11 @@ RecordingView::RecordingView(ModelDocument* doc, SubjectSession* session, QWidge
       syncing_ = false;
     });
   }
+  return chartsBox;
+}
 
+// The detected steps; a click zooms the charts onto one.
+void RecordingView::buildStepTable() {
   steps_ = new QTableWidget(0, StepColumnCount, this);
   steps_->setHorizontalHeaderLabels(
       {tr("#"), tr("Start (s)"), tr("Freq. (Hz)"), tr("Strength (g)"), tr("Fuzzy (cm)"), tr("Weinberg (cm)"), tr("Truth (cm)")});
@@ -107,6 +115,14 @@ RecordingView::RecordingView(ModelDocument* doc, SubjectSession* session, QWidge
     const double pad = 2.0 * (s.tEnd - s.tStart);
     charts_[0]->setXRange(s.tStart - pad, s.tEnd + pad);
   });
+}
+
+RecordingView::RecordingView(ModelDocument* doc, SubjectSession* session, QWidget* parent)
+    : QWidget(parent), doc_(doc), session_(session) {
+  // Built in this order: it is the tab order.
+  QHBoxLayout* top = buildTopRow();
+  QWidget* chartsBox = buildCharts();
+  buildStepTable();
 
   auto* split = new QSplitter(Qt::Horizontal, this);
   split->addWidget(chartsBox);

@@ -14,6 +14,7 @@
 #include <vector>
 
 class QComboBox;
+class QHBoxLayout;
 class QLabel;
 class QTableWidget;
 
@@ -53,6 +54,9 @@ class RecordingView : public QWidget {
   void showEvent(QShowEvent* event) override;
 
  private:
+  [[nodiscard]] QHBoxLayout* buildTopRow();
+  [[nodiscard]] QWidget* buildCharts();
+  void buildStepTable();
   void onRecordingsChanged();
   void rebuildList();
   void fillCharts();
