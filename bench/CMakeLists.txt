@@ -22,3 +22,7 @@ if(FUZZYLITE_INCLUDE_DIR AND FUZZYLITE_LIBRARY)
 else()
   message(STATUS "fuzzylite not found: bench_fuzzylite is not built (apt-get install libfuzzylite-dev)")
 endif()
+# Step-length laws on mobgap-lab's real per-step lengths (seconds): prints figures (docs/tuning.md).
+add_executable(study_mobgap study_mobgap.cpp)
+target_link_libraries(study_mobgap PRIVATE stepfis_core stepfis_warnings Eigen3::Eigen)
+target_compile_definitions(study_mobgap PRIVATE STEPFIS_SHARED_DIR="${STEPFIS_SHARED_DIR}")

@@ -1,0 +1,472 @@
+// A study of step-length laws on the real per-step lengths of mobgap-lab
+// (lower-back IMU, motion-capture step lengths, three people, two or three
+// walks each). Per person: the steps with a true length (as `stepfis tune`
+// sees them: the same chain, the same matching), their spread per walk,
+// Weinberg's residual within and between walks, and each law fitted and
+// judged leave-one-walk-out (the same folds as `stepfis tune`'s
+// cross-validation). Every cross-validated error is split into its per-walk
+// bias and its scatter about it: MSE = mean over steps of the walk's mean
+// residual squared + the walk's variance about that mean.
+//
+//   study_mobgap [--dataset DIR] [--report TUNE_REPORT.json]... [--steps-csv FILE] [--bootstrap N]
+//
+// --report: a `stepfis tune --report R.json` of one of the people; its
+// cross-validated fuzzy and Weinberg estimates are split the same way.
+// --steps-csv: every step with a true length (inputs, target, law estimates).
+// --bootstrap N: steps resampled within the person N times (default 2000):
+// the 5-95 % interval of each law's CV RMSE minus Weinberg's. Steps of one
+// walk are not independent, so the interval is optimistic.
+//
+// A program that prints figures for docs/tuning.md, not a benchmark.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "io/atomic_file.h"
+#include "io/json_fields.h"
+#include "tuning/anchor_surface.h"
+#include "tuning/trial_loader.h"
+
+using namespace stepfis;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// One detected step that has a true length.
+struct Step {
+  int trial = 0;
+  double frequencyHz = 0.0;
+  double strengthG = 0.0;
+  double rangeG = 0.0;  // vertical a_max - a_min (Weinberg's input before the 4th root)
+  double targetCm = 0.0;
+  std::map<std::string, double> reported;  // estimates from a tune report, by name
+};
+
+struct Person {
+  std::string id;
+  std::vector<std::string> trials;
+  std::vector<Step> steps;
+};
+
+// A law linear in its coefficients, in L or in ln L.
+struct Law {
+  std::string name;
+  std::string formula;
+  std::function<std::vector<double>(const Step&)> basis;
+  bool logTarget = false;
+};
+
+std::vector<Law> laws() {
+  const auto u = [](const Step& s) { return std::pow(s.strengthG, 0.25); };
+  const auto w = [](const Step& s) { return std::pow(s.rangeG, 0.25); };
+  return {
+      {"constant", "c", [](const Step&) { return std::vector<double>{1.0}; }, false},
+      {"weinberg", "K (amax-amin)^0.25", [=](const Step& s) { return std::vector<double>{w(s)}; }, false},
+      {"weinberg+offset", "b0 + b1 (amax-amin)^0.25", [=](const Step& s) { return std::vector<double>{1.0, w(s)}; }, false},
+      {"strength^0.25", "K g^0.25", [=](const Step& s) { return std::vector<double>{u(s)}; }, false},
+      {"strength^0.25+offset", "b0 + b1 g^0.25", [=](const Step& s) { return std::vector<double>{1.0, u(s)}; }, false},
+      {"anchor-4", "b0 + b1 u + b2 f + b3 f u",
+       [=](const Step& s) { return std::vector<double>{1.0, u(s), s.frequencyHz, s.frequencyHz * u(s)}; }, false},
+      {"pendulum-range", "c sqrt(amax-amin) / f",
+       [](const Step& s) { return std::vector<double>{std::sqrt(s.rangeG) / s.frequencyHz}; }, false},
+      {"pendulum-strength", "c sqrt(g / f)",
+       [](const Step& s) { return std::vector<double>{std::sqrt(s.strengthG / s.frequencyHz)}; }, false},
+      {"log-range", "ln L = a + b ln(amax-amin) + c ln f",
+       [](const Step& s) { return std::vector<double>{1.0, std::log(s.rangeG), std::log(s.frequencyHz)}; }, true},
+      {"log-strength", "ln L = a + b ln g + c ln f",
+       [](const Step& s) { return std::vector<double>{1.0, std::log(s.strengthG), std::log(s.frequencyHz)}; }, true},
+  };
+}
+
+// Least squares of the law on `fit`; estimates for `judge` (cm).
+std::vector<double> fitAndPredict(const Law& law, const std::vector<const Step*>& fit, const std::vector<const Step*>& judge) {
+  const auto k = static_cast<Eigen::Index>(law.basis(*fit.front()).size());
+  Eigen::MatrixXd a(static_cast<Eigen::Index>(fit.size()), k);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(fit.size()));
+  for (std::size_t i = 0; i < fit.size(); ++i) {
+    const auto row = law.basis(*fit[i]);
+    for (Eigen::Index j = 0; j < k; ++j) a(static_cast<Eigen::Index>(i), j) = row[static_cast<std::size_t>(j)];
+    b(static_cast<Eigen::Index>(i)) = law.logTarget ? std::log(fit[i]->targetCm) : fit[i]->targetCm;
+  }
+  // Minimum-norm solution: one short straight walk does not determine the frequency terms.
+  const Eigen::VectorXd c = a.completeOrthogonalDecomposition().solve(b);
+  std::vector<double> out;
+  for (const Step* s : judge) {
+    const auto row = law.basis(*s);
+    double v = 0.0;
+    for (Eigen::Index j = 0; j < k; ++j) v += c(j) * row[static_cast<std::size_t>(j)];
+    out.push_back(law.logTarget ? std::exp(v) : v);
+  }
+  return out;
+}
+
+// The project's anchor surface (its own choice of 2-4 terms) fitted on `fit`.
+std::vector<double> anchorPredict(const std::vector<const Step*>& fit, const std::vector<const Step*>& judge) {
+  std::vector<tuning::AnchorPoint> points;
+  for (const Step* s : fit) points.push_back({s->frequencyHz, s->strengthG, s->targetCm, 1.0, s->trial});
+  const auto surface = tuning::fitAnchorSurface(points);
+  std::vector<double> out;
+  for (const Step* s : judge) out.push_back(surface ? surface->lengthCm(s->frequencyHz, s->strengthG) : kNaN);
+  return out;
+}
+
+using Predictor = std::function<std::vector<double>(const std::vector<const Step*>&, const std::vector<const Step*>&)>;
+
+// Leave-one-walk-out estimates, one per step of the person (in step order).
+std::vector<double> leaveOneWalkOut(const Person& p, const Predictor& predict) {
+  std::vector<double> est(p.steps.size(), kNaN);
+  for (std::size_t t = 0; t < p.trials.size(); ++t) {
+    std::vector<const Step*> fit, judge;
+    std::vector<std::size_t> at;
+    for (std::size_t i = 0; i < p.steps.size(); ++i) {
+      if (p.steps[i].trial == static_cast<int>(t)) {
+        judge.push_back(&p.steps[i]);
+        at.push_back(i);
+      } else {
+        fit.push_back(&p.steps[i]);
+      }
+    }
+    if (fit.empty() || judge.empty()) continue;
+    const auto e = predict(fit, judge);
+    for (std::size_t j = 0; j < at.size(); ++j) est[at[j]] = e[j];
+  }
+  return est;
+}
+
+std::vector<double> inSample(const Person& p, const Predictor& predict) {
+  std::vector<const Step*> all;
+  for (const Step& s : p.steps) all.push_back(&s);
+  return predict(all, all);
+}
+
+// RMSE and its split into per-walk bias and scatter about it (cm).
+struct Split {
+  double rmse = kNaN, bias = kNaN, scatter = kNaN;
+  int steps = 0;  // steps judged (a fold the law cannot fit judges none)
+  std::vector<double> walkBias;  // mean residual per walk
+  std::vector<double> walkRmse;
+};
+
+Split split(const Person& p, const std::vector<double>& est) {
+  Split s;
+  const std::size_t walks = p.trials.size();
+  std::vector<double> sum(walks, 0.0), sq(walks, 0.0);
+  std::vector<int> n(walks, 0);
+  for (std::size_t i = 0; i < p.steps.size(); ++i) {
+    if (!std::isfinite(est[i])) continue;
+    const double r = est[i] - p.steps[i].targetCm;
+    const auto t = static_cast<std::size_t>(p.steps[i].trial);
+    sum[t] += r;
+    sq[t] += r * r;
+    ++n[t];
+  }
+  double total = 0.0, biasPart = 0.0;
+  int count = 0;
+  for (std::size_t t = 0; t < walks; ++t) {
+    const double mean = n[t] ? sum[t] / n[t] : kNaN;
+    s.walkBias.push_back(mean);
+    s.walkRmse.push_back(n[t] ? std::sqrt(sq[t] / n[t]) : kNaN);
+    if (!n[t]) continue;
+    total += sq[t];
+    biasPart += n[t] * mean * mean;
+    count += n[t];
+  }
+  s.steps = count;
+  if (count == 0) return s;
+  s.rmse = std::sqrt(total / count);
+  s.bias = std::sqrt(biasPart / count);
+  s.scatter = std::sqrt(std::max(0.0, total - biasPart) / count);
+  return s;
+}
+
+// 5 and 95 % of (RMSE of a) - (RMSE of b) over steps resampled with replacement.
+std::pair<double, double> bootstrapDifference(const Person& p, const std::vector<double>& a, const std::vector<double>& b,
+                                              int reps) {
+  std::mt19937 rng(12345);
+  std::uniform_int_distribution<std::size_t> pick(0, p.steps.size() - 1);
+  std::vector<double> diffs;
+  for (int r = 0; r < reps; ++r) {
+    double sa = 0.0, sb = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < p.steps.size(); ++i) {
+      const std::size_t j = pick(rng);
+      if (!std::isfinite(a[j]) || !std::isfinite(b[j])) continue;  // a fold the law cannot fit
+      const double ra = a[j] - p.steps[j].targetCm, rb = b[j] - p.steps[j].targetCm;
+      sa += ra * ra;
+      sb += rb * rb;
+      ++n;
+    }
+    if (n > 0) diffs.push_back(std::sqrt(sa / n) - std::sqrt(sb / n));
+  }
+  if (diffs.empty()) return {kNaN, kNaN};
+  std::sort(diffs.begin(), diffs.end());
+  const auto q = [&](double f) { return diffs[static_cast<std::size_t>(f * static_cast<double>(diffs.size() - 1))]; };
+  return {q(0.05), q(0.95)};
+}
+
+struct Settings {
+  fs::path dataset = fs::path(STEPFIS_SHARED_DIR) / "datasets" / "mobgap-lab";
+  std::vector<std::string> reports;
+  std::string stepsCsv;
+  int bootstrap = 2000;
+};
+
+[[noreturn]] void usage(const std::string& problem) {
+  std::fprintf(stderr,
+               "study_mobgap: %s\nusage: study_mobgap [--dataset DIR] [--report TUNE_REPORT.json]... [--steps-csv FILE] "
+               "[--bootstrap N]\n",
+               problem.c_str());
+  std::exit(2);
+}
+
+Settings parse(int argc, char** argv) {
+  Settings s;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--dataset") s.dataset = value();
+    else if (a == "--report") s.reports.push_back(value());
+    else if (a == "--steps-csv") s.stepsCsv = value();
+    else if (a == "--bootstrap") {
+      s.bootstrap = std::atoi(value().c_str());
+      if (s.bootstrap < 1) usage("--bootstrap must be >= 1");
+    } else usage("unknown option '" + a + "'");
+  }
+  return s;
+}
+
+// The people of the dataset: recordings grouped by the stem's first field.
+std::vector<Person> loadPeople(const fs::path& dataset) {
+  std::map<std::string, std::vector<fs::path>> byId;
+  for (const fs::path& r : tuning::walkRecordingsIn(dataset)) {
+    const std::string stem = r.stem().string();
+    byId[stem.substr(0, stem.find('-'))].push_back(r);
+  }
+  std::vector<Person> people;
+  for (const auto& [id, recordings] : byId) {
+    io::SubjectProfile profile;
+    profile.id = "mobgap-" + id;
+    const tuning::LoadOptions options = tuning::loadOptionsFor(profile);
+    Person p;
+    p.id = id;
+    for (const fs::path& r : recordings) {
+      const tuning::TrialData trial = tuning::loadTrial(r, options);
+      for (std::size_t i = 0; i < trial.steps.size(); ++i) {
+        if (std::isnan(trial.targetCm[i])) continue;
+        const auto& f = trial.steps[i];
+        p.steps.push_back({static_cast<int>(p.trials.size()), f.frequencyHz, f.strengthG, f.verticalMaxG - f.verticalMinG,
+                           trial.targetCm[i], {}});
+        p.steps.back().reported["detected_index"] = static_cast<double>(i);
+      }
+      p.trials.push_back(trial.name);
+    }
+    people.push_back(std::move(p));
+  }
+  return people;
+}
+
+// Adds a tune report's cross-validated estimates to the steps of its person.
+void addReport(std::vector<Person>& people, const std::string& file) {
+  const auto j = io::parseJsonText(io::readTextFile(file), file);
+  for (const auto& t : j.at("trials")) {
+    const std::string name = t.at("trial").get<std::string>();
+    for (Person& p : people) {
+      const auto it = std::find(p.trials.begin(), p.trials.end(), name);
+      if (it == p.trials.end()) continue;
+      const int trial = static_cast<int>(it - p.trials.begin());
+      for (const char* key : {"cv_fuzzy", "cv_weinberg"}) {
+        const auto lengths = t.at(key).at("lengths_cm").get<std::vector<double>>();
+        for (Step& s : p.steps) {
+          if (s.trial != trial) continue;
+          const auto i = static_cast<std::size_t>(s.reported["detected_index"]);
+          if (i >= lengths.size()) usage(file + ": trial '" + name + "' has fewer steps than this chain detects");
+          s.reported[key] = lengths[i];
+        }
+      }
+    }
+  }
+}
+
+void printSpread(const Person& p) {
+  std::printf("\n== %s: %zu steps with truth in %zu walks\n", p.id.c_str(), p.steps.size(), p.trials.size());
+  std::printf("%-22s %5s %18s %18s %18s %22s\n", "walk", "steps", "f Hz mean/sd", "g mean/sd", "amax-amin mean/sd",
+              "true cm mean/sd [min,max]");
+  for (std::size_t t = 0; t < p.trials.size(); ++t) {
+    std::vector<const Step*> w;
+    for (const Step& s : p.steps)
+      if (s.trial == static_cast<int>(t)) w.push_back(&s);
+    const auto stat = [&](auto get) {
+      double m = 0.0, v = 0.0;
+      for (const Step* s : w) m += get(*s);
+      m /= static_cast<double>(w.size());
+      for (const Step* s : w) v += (get(*s) - m) * (get(*s) - m);
+      return std::pair{m, w.size() > 1 ? std::sqrt(v / static_cast<double>(w.size() - 1)) : 0.0};
+    };
+    const auto [fm, fs_] = stat([](const Step& s) { return s.frequencyHz; });
+    const auto [gm, gs] = stat([](const Step& s) { return s.strengthG; });
+    const auto [rm, rs] = stat([](const Step& s) { return s.rangeG; });
+    const auto [lm, ls] = stat([](const Step& s) { return s.targetCm; });
+    double lo = 1e9, hi = -1e9;
+    for (const Step* s : w) lo = std::min(lo, s->targetCm), hi = std::max(hi, s->targetCm);
+    std::printf("%-22s %5zu %9.2f / %-6.2f %9.2f / %-6.2f %9.3f / %-6.3f %7.1f / %-4.1f [%5.1f, %5.1f]\n",
+                p.trials[t].c_str(), w.size(), fm, fs_, gm, gs, rm, rs, lm, ls, lo, hi);
+  }
+}
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::lround(q * static_cast<double>(v.size() - 1)))];
+}
+
+// What each fold asks: the held-out walk's steps against the box (2nd-98th
+// percentile of frequency and strength) of the steps it is fitted on, the box
+// the tuner's smoothness and anchor grids span.
+void printFolds(const Person& p) {
+  for (std::size_t t = 0; t < p.trials.size(); ++t) {
+    std::vector<double> f, g;
+    for (const Step& s : p.steps)
+      if (s.trial != static_cast<int>(t)) f.push_back(s.frequencyHz), g.push_back(s.strengthG);
+    if (f.size() < 2) continue;
+    const double f0 = quantile(f, 0.02), f1 = quantile(f, 0.98), g0 = quantile(g, 0.02), g1 = quantile(g, 0.98);
+    int outside = 0, lowG = 0, n = 0;
+    for (const Step& s : p.steps) {
+      if (s.trial != static_cast<int>(t)) continue;
+      ++n;
+      const bool out = s.frequencyHz < f0 || s.frequencyHz > f1 || s.strengthG < g0 || s.strengthG > g1;
+      outside += out;
+      lowG += s.strengthG < g0;
+    }
+    std::printf("fold leaving out %-20s fitted on %3zu steps (f %.2f-%.2f Hz, g %.2f-%.2f): %d of %d held-out steps "
+                "outside that box (%d below its strength)\n",
+                p.trials[t].c_str(), f.size(), f0, f1, g0, g1, outside, n, lowG);
+  }
+}
+
+void printSplit(const char* name, const char* kind, const Split& s) {
+  std::printf("  %-22s %-8s RMSE %6.2f = bias %6.2f (+) scatter %6.2f   per walk: bias", name, kind, s.rmse, s.bias,
+              s.scatter);
+  for (double b : s.walkBias) std::printf(" %+6.2f", b);
+  std::printf("  rmse");
+  for (double r : s.walkRmse) std::printf(" %6.2f", r);
+  std::printf("\n");
+}
+
+// The law chosen on the other people (lowest mean CV RMSE / Weinberg's CV
+// RMSE), judged on the person held out, beside that person's own best.
+// Ties go to the law listed first (the simpler one).
+void printLeaveOnePersonOut(const std::map<std::string, std::map<std::string, double>>& cv,
+                            const std::vector<std::string>& order) {
+  const auto& wb = cv.at("weinberg");
+  std::printf("\nleave-one-person-out choice of the law (criterion: mean CV RMSE / Weinberg's CV RMSE on the others)\n");
+  for (const auto& [held, wbHeld] : wb) {
+    std::string chosen, best;
+    double chosenScore = 1e300, bestRmse = 1e300;
+    for (const std::string& law : order) {
+      const auto& byPerson = cv.at(law);
+      double score = 0.0;
+      for (const auto& [person, rmse] : byPerson)
+        if (person != held) score += std::isfinite(rmse) ? rmse / wb.at(person) : 1e300;
+      if (score < chosenScore - 1e-9) chosenScore = score, chosen = law;  // equal fits of one family: the first
+      const double own = byPerson.at(held);
+      if (std::isfinite(own) && own < bestRmse) bestRmse = own, best = law;
+    }
+    std::printf("  held out %-6s chosen %-22s CV %6.2f (Weinberg %6.2f)   its own best: %-22s %6.2f\n", held.c_str(),
+                chosen.c_str(), cv.at(chosen).at(held), wbHeld, best.c_str(), bestRmse);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Settings settings = parse(argc, argv);
+  std::vector<Person> people;
+  try {
+    people = loadPeople(settings.dataset);
+    for (const std::string& r : settings.reports) addReport(people, r);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "study_mobgap: %s\n", e.what());
+    return 1;
+  }
+  std::ofstream csv;
+  if (!settings.stepsCsv.empty()) {
+    csv.open(settings.stepsCsv);
+    csv << "person,trial,frequency_hz,strength_g,range_g,target_cm";
+    for (const Law& law : laws()) csv << ",cv_" << law.name;
+    csv << ",cv_anchor-chosen\n";
+  }
+  std::map<std::string, std::map<std::string, double>> cvRmse;  // law -> person -> CV RMSE
+  for (const Person& p : people) {
+    printSpread(p);
+    printFolds(p);
+    const Predictor weinberg = [&](const auto& f, const auto& j) { return fitAndPredict(laws()[1], f, j); };
+    const auto wbAll = inSample(p, weinberg);
+    const Split wbIn = split(p, wbAll);
+    std::printf("Weinberg fitted on all walks: residual RMSE %.2f = between walks %.2f (+) within walks %.2f cm\n",
+                wbIn.rmse, wbIn.bias, wbIn.scatter);
+    const auto wbCv = leaveOneWalkOut(p, weinberg);
+    std::printf("laws, leave-one-walk-out (bootstrap: 5-95 %% of CV RMSE minus Weinberg's, %d resamplings of steps)\n",
+                settings.bootstrap);
+    std::vector<std::vector<double>> cvAll;
+    const auto report = [&](const std::string& name, const std::string& formula, const std::vector<double>& cv,
+                            const std::vector<double>* fitted) {
+      const Split s = split(p, cv);
+      const auto [lo, hi] = bootstrapDifference(p, cv, wbCv, settings.bootstrap);
+      std::printf("%-22s %-36s CV %6.2f (bias %5.2f, scatter %5.2f) vs Weinberg [%+5.2f, %+5.2f]", name.c_str(),
+                  formula.c_str(), s.rmse, s.bias, s.scatter, lo, hi);
+      if (fitted) std::printf("  in-sample %5.2f", split(p, *fitted).rmse);
+      if (s.steps < static_cast<int>(p.steps.size())) std::printf("  (only %d steps: a fold cannot be fitted)", s.steps);
+      std::printf("\n");
+      cvRmse[name][p.id] = s.steps == static_cast<int>(p.steps.size()) ? s.rmse : kNaN;
+    };
+    cvRmse["weinberg"][p.id] = split(p, wbCv).rmse;
+    for (const Law& law : laws()) {
+      const Predictor pr = [&](const auto& f, const auto& j) { return fitAndPredict(law, f, j); };
+      cvAll.push_back(leaveOneWalkOut(p, pr));
+      const auto fitted = inSample(p, pr);
+      report(law.name, law.formula, cvAll.back(), &fitted);
+    }
+    cvAll.push_back(leaveOneWalkOut(p, anchorPredict));
+    const auto anchorFitted = inSample(p, anchorPredict);
+    report("anchor-chosen", "tuning::fitAnchorSurface (2-4 terms)", cvAll.back(), &anchorFitted);
+    std::printf("per-walk split of the CV errors (walks in the order above)\n");
+    printSplit("weinberg", "CV", split(p, wbCv));
+    printSplit("anchor-chosen", "CV", split(p, cvAll.back()));
+    for (const char* key : {"cv_fuzzy", "cv_weinberg"}) {
+      if (!p.steps.front().reported.contains(key)) continue;
+      std::vector<double> est;
+      for (const Step& s : p.steps) est.push_back(s.reported.at(key));
+      printSplit(key, "report", split(p, est));
+      const auto [lo, hi] = bootstrapDifference(p, est, wbCv, settings.bootstrap);
+      std::printf("  %s minus this program's Weinberg CV: 5-95 %% [%+5.2f, %+5.2f] cm\n", key, lo, hi);
+    }
+    if (csv)
+      for (std::size_t i = 0; i < p.steps.size(); ++i) {
+        const Step& s = p.steps[i];
+        csv << p.id << "," << p.trials[static_cast<std::size_t>(s.trial)] << "," << s.frequencyHz << "," << s.strengthG
+            << "," << s.rangeG << "," << s.targetCm;
+        for (const auto& e : cvAll) csv << "," << e[i];
+        csv << "\n";
+      }
+  }
+  std::vector<std::string> order;
+  for (const Law& law : laws()) order.push_back(law.name);
+  order.push_back("anchor-chosen");
+  printLeaveOnePersonOut(cvRmse, order);
+  return 0;
+}
