@@ -9,6 +9,7 @@
 // residual squared + the walk's variance about that mean.
 //
 //   study_mobgap [--dataset DIR] [--report TUNE_REPORT.json]... [--steps-csv FILE] [--bootstrap N]
+//   study_mobgap --choose-among DIR
 //
 // --report: a `stepfis tune --report R.json` of one of the people; its
 // cross-validated fuzzy and Weinberg estimates are split the same way.
@@ -16,6 +17,12 @@
 // --bootstrap N: steps resampled within the person N times (default 2000):
 // the 5-95 % interval of each law's CV RMSE minus Weinberg's. Steps of one
 // walk are not independent, so the interval is optimistic.
+//
+// --choose-among DIR: DIR holds `stepfis tune --report` files named
+// SETTING-PERSON.json (model files and others are ignored); for each person
+// held out, the setting with the lowest mean cross-validated fuzzy / Weinberg
+// RMSE ratio on the other people, judged on the person held out, beside the
+// setting that person does best with (the in-sample choice).
 //
 // A program that prints figures for docs/tuning.md, not a benchmark.
 #include <algorithm>
@@ -28,6 +35,7 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -222,12 +230,13 @@ struct Settings {
   std::vector<std::string> reports;
   std::string stepsCsv;
   int bootstrap = 2000;
+  std::string chooseAmong;
 };
 
 [[noreturn]] void usage(const std::string& problem) {
   std::fprintf(stderr,
                "study_mobgap: %s\nusage: study_mobgap [--dataset DIR] [--report TUNE_REPORT.json]... [--steps-csv FILE] "
-               "[--bootstrap N]\n",
+               "[--bootstrap N]\n       study_mobgap --choose-among DIR\n",
                problem.c_str());
   std::exit(2);
 }
@@ -243,6 +252,7 @@ Settings parse(int argc, char** argv) {
     if (a == "--dataset") s.dataset = value();
     else if (a == "--report") s.reports.push_back(value());
     else if (a == "--steps-csv") s.stepsCsv = value();
+    else if (a == "--choose-among") s.chooseAmong = value();
     else if (a == "--bootstrap") {
       s.bootstrap = std::atoi(value().c_str());
       if (s.bootstrap < 1) usage("--bootstrap must be >= 1");
@@ -393,8 +403,70 @@ void printLeaveOnePersonOut(const std::map<std::string, std::map<std::string, do
 
 }  // namespace
 
+// Per setting, per person: {CV fuzzy RMSE, CV Weinberg RMSE} from the tune reports in `dir`.
+std::map<std::string, std::map<std::string, std::pair<double, double>>> readSettings(const fs::path& dir) {
+  std::map<std::string, std::map<std::string, std::pair<double, double>>> out;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string stem = entry.path().stem().string();
+    const std::size_t dash = stem.rfind('-');
+    if (entry.path().extension() != ".json" || dash == std::string::npos) continue;
+    const auto j = io::parseJsonText(io::readTextFile(entry.path()), entry.path().string());
+    if (!j.contains("cv_fuzzy")) continue;  // a model, not a report
+    out[stem.substr(0, dash)][stem.substr(dash + 1)] = {j.at("cv_fuzzy").at("per_step_rmse_cm").get<double>(),
+                                                        j.at("cv_weinberg").at("per_step_rmse_cm").get<double>()};
+  }
+  return out;
+}
+
+int chooseSettings(const fs::path& dir) {
+  const auto table = readSettings(dir);
+  std::set<std::string> people;
+  for (const auto& [setting, byPerson] : table)
+    for (const auto& [person, v] : byPerson) people.insert(person);
+  std::printf("%-22s", "setting (fuzzy/Weinberg)");
+  for (const std::string& p : people) std::printf(" %17s", p.c_str());
+  std::printf("  ahead\n");
+  for (const auto& [setting, byPerson] : table) {
+    std::printf("%-22s", setting.c_str());
+    int ahead = 0;
+    for (const std::string& p : people) {
+      const auto it = byPerson.find(p);
+      if (it == byPerson.end()) std::printf(" %17s", "-");
+      else std::printf(" %7.2f / %7.2f", it->second.first, it->second.second), ahead += it->second.first <= it->second.second;
+    }
+    std::printf("  %d\n", ahead);
+  }
+  std::printf("\nleave-one-person-out choice (lowest mean fuzzy/Weinberg ratio on the other people)\n");
+  for (const std::string& held : people) {
+    std::string chosen, best;
+    double chosenScore = 1e300, bestRatio = 1e300;
+    for (const auto& [setting, byPerson] : table) {
+      if (byPerson.size() != people.size()) continue;  // every person measured
+      double score = 0.0;
+      for (const auto& [person, v] : byPerson)
+        if (person != held) score += v.first / v.second;
+      if (score < chosenScore) chosenScore = score, chosen = setting;
+      const auto& own = byPerson.at(held);
+      if (own.first / own.second < bestRatio) bestRatio = own.first / own.second, best = setting;
+    }
+    const auto& c = table.at(chosen).at(held);
+    const auto& b = table.at(best).at(held);
+    std::printf("  held out %-6s chosen %-18s fuzzy %6.2f / Weinberg %6.2f   its own best: %-18s %6.2f / %6.2f\n",
+                held.c_str(), chosen.c_str(), c.first, c.second, best.c_str(), b.first, b.second);
+  }
+  return 0;
+}
+
 int main(int argc, char** argv) {
   const Settings settings = parse(argc, argv);
+  if (!settings.chooseAmong.empty()) {
+    try {
+      return chooseSettings(settings.chooseAmong);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "study_mobgap: %s\n", e.what());
+      return 1;
+    }
+  }
   std::vector<Person> people;
   try {
     people = loadPeople(settings.dataset);
