@@ -99,8 +99,8 @@ std::vector<Law> laws() {
   };
 }
 
-// Least squares of the law on `fit`; estimates for `judge` (cm).
-std::vector<double> fitAndPredict(const Law& law, const std::vector<const Step*>& fit, const std::vector<const Step*>& judge) {
+// Least squares of the law's coefficients on `fit`.
+Eigen::VectorXd fitLaw(const Law& law, const std::vector<const Step*>& fit) {
   const auto k = static_cast<Eigen::Index>(law.basis(*fit.front()).size());
   Eigen::MatrixXd a(static_cast<Eigen::Index>(fit.size()), k);
   Eigen::VectorXd b(static_cast<Eigen::Index>(fit.size()));
@@ -110,12 +110,17 @@ std::vector<double> fitAndPredict(const Law& law, const std::vector<const Step*>
     b(static_cast<Eigen::Index>(i)) = law.logTarget ? std::log(fit[i]->targetCm) : fit[i]->targetCm;
   }
   // Minimum-norm solution: one short straight walk does not determine the frequency terms.
-  const Eigen::VectorXd c = a.completeOrthogonalDecomposition().solve(b);
+  return a.completeOrthogonalDecomposition().solve(b);
+}
+
+// The law fitted on `fit`; its estimates for `judge` (cm).
+std::vector<double> fitAndPredict(const Law& law, const std::vector<const Step*>& fit, const std::vector<const Step*>& judge) {
+  const Eigen::VectorXd c = fitLaw(law, fit);
   std::vector<double> out;
   for (const Step* s : judge) {
     const auto row = law.basis(*s);
     double v = 0.0;
-    for (Eigen::Index j = 0; j < k; ++j) v += c(j) * row[static_cast<std::size_t>(j)];
+    for (Eigen::Index j = 0; j < c.size(); ++j) v += c(j) * row[static_cast<std::size_t>(j)];
     out.push_back(law.logTarget ? std::exp(v) : v);
   }
   return out;
@@ -403,9 +408,16 @@ void printLeaveOnePersonOut(const std::map<std::string, std::map<std::string, do
 
 }  // namespace
 
-// Per setting, per person: {CV fuzzy RMSE, CV Weinberg RMSE} from the tune reports in `dir`.
-std::map<std::string, std::map<std::string, std::pair<double, double>>> readSettings(const fs::path& dir) {
-  std::map<std::string, std::map<std::string, std::pair<double, double>>> out;
+struct CvFigures {
+  double first = kNaN;   // CV fuzzy per-step RMSE (cm)
+  double second = kNaN;  // CV Weinberg per-step RMSE (cm)
+  int steps = 0;
+};
+using SettingsTable = std::map<std::string, std::map<std::string, CvFigures>>;
+
+// Per setting, per person: the CV figures of the tune reports in `dir`.
+SettingsTable readSettings(const fs::path& dir) {
+  SettingsTable out;
   for (const auto& entry : fs::directory_iterator(dir)) {
     const std::string stem = entry.path().stem().string();
     const std::size_t dash = stem.rfind('-');
@@ -413,9 +425,34 @@ std::map<std::string, std::map<std::string, std::pair<double, double>>> readSett
     const auto j = io::parseJsonText(io::readTextFile(entry.path()), entry.path().string());
     if (!j.contains("cv_fuzzy")) continue;  // a model, not a report
     out[stem.substr(0, dash)][stem.substr(dash + 1)] = {j.at("cv_fuzzy").at("per_step_rmse_cm").get<double>(),
-                                                        j.at("cv_weinberg").at("per_step_rmse_cm").get<double>()};
+                                                        j.at("cv_weinberg").at("per_step_rmse_cm").get<double>(),
+                                                        j.at("cv_fuzzy").at("per_step_count").get<int>()};
   }
   return out;
+}
+
+// For each person held out: the setting with the lowest score num/den summed
+// over the other people, judged on the one held out.
+template <class Score>
+void printChoice(const SettingsTable& table, const std::set<std::string>& people, const char* criterion, Score score) {
+  std::printf("\nleave-one-person-out choice, lowest %s on the other people\n", criterion);
+  for (const std::string& held : people) {
+    std::string chosen, best;
+    double chosenScore = 1e300, bestRatio = 1e300;
+    for (const auto& [setting, byPerson] : table) {
+      if (byPerson.size() != people.size()) continue;  // every person measured
+      double num = 0.0, den = 0.0;
+      for (const auto& [person, v] : byPerson)
+        if (person != held) score(v, num, den);
+      if (num / den < chosenScore) chosenScore = num / den, chosen = setting;
+      const auto& own = byPerson.at(held);
+      if (own.first / own.second < bestRatio) bestRatio = own.first / own.second, best = setting;
+    }
+    const auto& c = table.at(chosen).at(held);
+    const auto& b = table.at(best).at(held);
+    std::printf("  held out %-6s chosen %-20s fuzzy %6.2f / Weinberg %6.2f   its own best: %-20s %6.2f / %6.2f\n",
+                held.c_str(), chosen.c_str(), c.first, c.second, best.c_str(), b.first, b.second);
+  }
 }
 
 int chooseSettings(const fs::path& dir) {
@@ -436,24 +473,15 @@ int chooseSettings(const fs::path& dir) {
     }
     std::printf("  %d\n", ahead);
   }
-  std::printf("\nleave-one-person-out choice (lowest mean fuzzy/Weinberg ratio on the other people)\n");
-  for (const std::string& held : people) {
-    std::string chosen, best;
-    double chosenScore = 1e300, bestRatio = 1e300;
-    for (const auto& [setting, byPerson] : table) {
-      if (byPerson.size() != people.size()) continue;  // every person measured
-      double score = 0.0;
-      for (const auto& [person, v] : byPerson)
-        if (person != held) score += v.first / v.second;
-      if (score < chosenScore) chosenScore = score, chosen = setting;
-      const auto& own = byPerson.at(held);
-      if (own.first / own.second < bestRatio) bestRatio = own.first / own.second, best = setting;
-    }
-    const auto& c = table.at(chosen).at(held);
-    const auto& b = table.at(best).at(held);
-    std::printf("  held out %-6s chosen %-18s fuzzy %6.2f / Weinberg %6.2f   its own best: %-18s %6.2f / %6.2f\n",
-                held.c_str(), chosen.c_str(), c.first, c.second, best.c_str(), b.first, b.second);
-  }
+  printChoice(table, people, "mean of the fuzzy/Weinberg CV RMSE ratios", [](const CvFigures& v, double& num, double& den) {
+    num += v.first / v.second;
+    den += 1.0;
+  });
+  printChoice(table, people, "the pooled fuzzy/Weinberg CV MSE (every step alike)",
+              [](const CvFigures& v, double& num, double& den) {
+                num += v.steps * v.first * v.first;
+                den += v.steps * v.second * v.second;
+              });
   return 0;
 }
 
@@ -512,6 +540,12 @@ int main(int argc, char** argv) {
       cvAll.push_back(leaveOneWalkOut(p, pr));
       const auto fitted = inSample(p, pr);
       report(law.name, law.formula, cvAll.back(), &fitted);
+      std::vector<const Step*> all;
+      for (const Step& s : p.steps) all.push_back(&s);
+      const Eigen::VectorXd c = fitLaw(law, all);
+      std::printf("%24s coefficients on all walks:", "");
+      for (Eigen::Index j = 0; j < c.size(); ++j) std::printf(" %.3f", c(j));
+      std::printf("\n");
     }
     cvAll.push_back(leaveOneWalkOut(p, anchorPredict));
     const auto anchorFitted = inSample(p, anchorPredict);

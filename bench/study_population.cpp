@@ -11,7 +11,7 @@
 //                    [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE]
 //                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only]
 //                    [--smoothness W] [--strength-power P] [--anchor W] [--anchor-reach CELLS]
-//                    [--steps-csv FILE]
+//                    [--steps-csv FILE] [--grid-over-model]
 //   study_population --fit-prior OUT.json [--population development] [--people N] [--options ...]
 //
 // --smoothness, --strength-power, --anchor, --anchor-reach: those objective
@@ -66,6 +66,7 @@ struct Settings {
   double pull = -1.0;    // < 0: the options' own
   bool scales = false;      // fit the length and strength scales first
   bool scalesOnly = false;  // ... and nothing else
+  bool gridOverModel = false;  // the grids cover the start's input ranges too
   std::vector<double> pullCandidates;  // the pull chosen by leave-one-walk-out among these
   double anchor = -1.0;         // < 0: the options' own anchor weight
   double anchorReach = -1.0;    // < 0: the options' own
@@ -79,7 +80,7 @@ struct Settings {
                "study_population: %s\nusage: study_population [--population development|held-out] [--people N] "
                "[--first K] [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE] [--start MODEL] "
                "[--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
-               "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--fit-prior OUT.json]\n",
+               "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--grid-over-model] [--fit-prior OUT.json]\n",
                problem.c_str());
   std::exit(2);
 }
@@ -134,6 +135,8 @@ Settings parse(int argc, char** argv) {
       s.scales = true;
     } else if (a == "--scales-only") {
       s.scales = s.scalesOnly = true;
+    } else if (a == "--grid-over-model") {
+      s.gridOverModel = true;
     } else if (a == "--pull-cv") {
       const std::string v = value();
       for (std::size_t at = 0; at < v.size();) {
@@ -231,6 +234,7 @@ tuning::TuneOptions optionsFor(const Settings& s) {
   options.fitScales = s.scales;
   options.scalesOnly = s.scalesOnly;
   options.pullCandidates = s.pullCandidates;
+  options.gridOverModel = s.gridOverModel;
   return options;
 }
 

@@ -46,6 +46,7 @@ constexpr const char* kTuneHelp =
     "                    [--recommended] [--rules] [--monotone] [--huber DELTA] [--pull W]\n"
     "                    [--transient-weight W] [--smoothness W] [--strength-power P] [--anchor W]\n"
     "                    [--starts N] [--ensemble N] [--workers N] [--fit-scales] [--scales-only] [--pull-cv W1,W2,...]\n"
+    "                    [--grid-over-model]\n"
     "                    [--no-cv] [--one-per-length]\n"
     "                    [--update-profile] [--quiet]\n"
     "\n"
@@ -91,6 +92,9 @@ constexpr const char* kTuneHelp =
     "                     frequency and their product, terms chosen by leave-one-trial-\n"
     "                     out, fitted on the same steps), grid points weighted by their\n"
     "                     distance from the steps: it holds the gaps between walks, cm^2 (0)\n"
+    "  --grid-over-model  the smoothness, anchor and ensemble grids cover the starting\n"
+    "                     model's input ranges as well as the steps' (a walk unlike\n"
+    "                     the tuning walks then lies where the anchor holds the surface)\n"
     "  --starts N         multi-start: tune N times (the start, then N-1 random moves of\n"
     "                     it, seeded by --seed), keep the lowest objective (1)\n"
     "  --ensemble N       tune N members (the start, then N-1 random moves of it by up to\n"
@@ -264,6 +268,7 @@ tuning::TuneOptions tuneOptionsFromArgs(const Args& args) {
   if (args.flag("monotone")) options.monotone = true;
   if (args.flag("fit-scales")) options.fitScales = true;
   if (args.flag("scales-only")) options.fitScales = options.scalesOnly = true;
+  if (args.flag("grid-over-model")) options.gridOverModel = true;
   if (auto list = args.get("pull-cv")) {
     std::stringstream ss(*list);
     std::string item;
@@ -290,6 +295,7 @@ std::vector<std::string> tuningNotes(const tuning::TuneOptions& options, const t
        << (options.objective.smoothnessWeight > 0.0
                ? ", smoothness " + std::to_string(options.objective.smoothnessWeight).substr(0, 4)
                : "")
+       << (options.gridOverModel ? ", grids over the model's input ranges" : "")
        << ", " << result.evaluations << " evaluations in " << result.seconds
        << " s (" << result.stopReason << "); objective " << result.startObjective << " -> " << result.finalObjective
        << " cm^2" << (options.objective.huberDeltaCm ? " (Huber)" : "") << ". Start: " << startName << ".";
@@ -333,7 +339,7 @@ int cmdTune(const std::vector<std::string>& argv) {
                    "min-width", "huber", "pull", "transient-weight", "smoothness", "strength-power", "anchor", "starts", "ensemble",
                    "workers", "pull-cv"},
                   {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended", "fit-scales",
-                   "scales-only", "one-per-length"});
+                   "scales-only", "one-per-length", "grid-over-model"});
   if (args.help()) {
     printTuneHelp();
     return 0;

@@ -30,13 +30,20 @@ std::vector<std::pair<double, double>> Objective::gather(const std::vector<Trial
   for (const TrialData& t : trials)
     for (const signal::StepFeatures& s : t.steps) in.emplace_back(s.frequencyHz, s.strengthG);
   if (options.smoothnessWeight > 0.0 || options.anchorWeight > 0.0) {
-    const auto grid = inputGrid(trials, options.smoothnessGrid, options.smoothnessStrengthPower);
+    const auto grid = inputGrid(trials, options.smoothnessGrid, options.smoothnessStrengthPower, options.gridCover);
     in.insert(in.end(), grid.begin(), grid.end());
   }
   return in;
 }
 
-std::vector<std::pair<double, double>> Objective::inputGrid(const std::vector<TrialData>& trials, int n, double strengthPower) {
+InputBox inputBoxOf(const fis::Engine& model) {
+  const fis::Variable& f = model.inputs.at(0);
+  const fis::Variable& g = model.inputs.at(1);
+  return {f.min, f.max, g.min, g.max};
+}
+
+std::vector<std::pair<double, double>> Objective::inputGrid(const std::vector<TrialData>& trials, int n, double strengthPower,
+                                                            const std::optional<InputBox>& cover) {
   if (n < 3 || n > 200)  // checked before the grid is allocated
     throw TrainingDataError("the smoothness grid must have 3 to 200 points a side, got " + std::to_string(n));
   std::vector<double> f;
@@ -51,9 +58,15 @@ std::vector<std::pair<double, double>> Objective::inputGrid(const std::vector<Tr
     }
   std::vector<std::pair<double, double>> grid;
   if (f.size() < 2) return grid;
-  const double f0 = quantile(f, 0.02), f1 = quantile(f, 0.98);
-  const double g1 = quantile(g, 0.98);
-  const double g0 = std::max(quantile(g, 0.02), 1e-3 * g1);  // geometric spacing needs g0 > 0
+  double f0 = quantile(f, 0.02), f1 = quantile(f, 0.98);
+  double g0 = quantile(g, 0.02), g1 = quantile(g, 0.98);
+  if (cover) {
+    f0 = std::min(f0, cover->frequencyLoHz);
+    f1 = std::max(f1, cover->frequencyHiHz);
+    g0 = std::min(g0, cover->strengthLoG);
+    g1 = std::max(g1, cover->strengthHiG);
+  }
+  g0 = std::max(g0, 1e-3 * g1);  // geometric spacing needs g0 > 0
   const auto strengthAt = [&](double t) {  // t in [0, 1]
     if (strengthPower <= 0.0) return g0 * std::pow(g1 / g0, t);
     const double u0 = std::pow(g0, strengthPower), u1 = std::pow(g1, strengthPower);
@@ -122,7 +135,7 @@ void Objective::fitAnchor(const std::vector<TrialData>& trials) {
   const std::vector<AnchorPoint> points = anchorPoints(trials, options_);
   const auto anchor = fitAnchorSurface(points);
   const int n = options_.smoothnessGrid;
-  const auto grid = inputGrid(trials, n, options_.smoothnessStrengthPower);
+  const auto grid = inputGrid(trials, n, options_.smoothnessStrengthPower, options_.gridCover);
   if (!anchor || grid.empty()) return;
   const double power = options_.smoothnessStrengthPower;
   const auto axis = [power](double g) { return power > 0.0 ? std::pow(g, power) : std::log(g); };

@@ -24,6 +24,17 @@
 
 namespace stepfis::tuning {
 
+// A rectangle of the inputs (frequency in Hz, strength in g).
+struct InputBox {
+  double frequencyLoHz = 0.0;
+  double frequencyHiHz = 0.0;
+  double strengthLoG = 0.0;
+  double strengthHiG = 0.0;
+};
+
+// The model's input ranges (its frequency and strength variables' min and max).
+[[nodiscard]] InputBox inputBoxOf(const fis::Engine& model);
+
 struct ObjectiveOptions {
   std::optional<double> huberDeltaCm;  // robust loss; none: squared error
   double pullWeight = 0.0;             // weight of the L2 pull towards the start (cm^2 per unit)
@@ -67,6 +78,12 @@ struct ObjectiveOptions {
   // 0: off).
   double anchorWeight = 0.0;
   double anchorReachCells = 1.0;
+  // The smoothness, anchor and ensemble grids span the tuning steps' inputs;
+  // with a cover they span the smallest box holding both. A walk unlike every
+  // tuning walk (a daily-life walk's slow, weak steps against short straight
+  // walks) then lies on the grids, where the anchor and the smoothness hold the
+  // surface, instead of where nothing does (docs/tuning.md, "Measured: mobgap-lab").
+  std::optional<InputBox> gridCover;
 };
 
 // A step's weight in J: 1, or transientWeight for the first initiationSteps
@@ -104,9 +121,11 @@ class Objective {
   // from its 2nd to its 98th percentile; row-major, frequency fastest. Empty
   // with fewer than 2 such steps. Throws TrainingDataError unless 3 <= n <= 200.
   // The smoothness term's grid, and the ensemble's fit (TuneOptions::ensemble).
-  // strengthPower > 0: strength evenly in g^strengthPower instead.
+  // strengthPower > 0: strength evenly in g^strengthPower instead. With a
+  // cover, the grid spans the smallest box holding the percentiles' and it.
   [[nodiscard]] static std::vector<std::pair<double, double>> inputGrid(const std::vector<TrialData>& trials, int n,
-                                                                        double strengthPower = 0.0);
+                                                                        double strengthPower = 0.0,
+                                                                        const std::optional<InputBox>& cover = std::nullopt);
 
  private:
   struct DistanceTrial {

@@ -334,7 +334,7 @@ TrialData medianSurfaceTrial(const std::vector<Run>& members, const std::vector<
 Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, const std::vector<Run>& members,
             const TuneOptions& options, ProgressSink& progress, double& spread, double& error) {
   auto points = Objective::gather(trials, ObjectiveOptions{});  // the steps
-  const auto grid = Objective::inputGrid(trials, options.distillGrid);
+  const auto grid = Objective::inputGrid(trials, options.distillGrid, 0.0, options.objective.gridCover);
   points.insert(points.end(), grid.begin(), grid.end());
   std::vector<std::vector<double>> predicted;  // members x points
   for (const Run& m : members) predicted.push_back(predict(m.model, points));
@@ -464,6 +464,12 @@ TuneResult tune(const fis::Engine& given, const std::vector<TrialData>& trials, 
   if (options.searchRules && !fis::ruleTableOf(given))
     throw std::invalid_argument("the rule search needs rules that form a frequency x strength table (plain AND rules, weight 1, "
                                 "one per cell); this model's rules do not");
+
+  if (options.gridOverModel && !options.objective.gridCover) {
+    TuneOptions covered = options;
+    covered.objective.gridCover = inputBoxOf(given);
+    return tune(given, trials, covered, progress);
+  }
 
   TuneResult result;
   const auto began = Clock::now();

@@ -59,6 +59,9 @@ struct TuneOptions {
   // member, the same options otherwise; the left-out trial's data term of J),
   // and the lowest score's weight replaces objective.pullWeight.
   std::vector<double> pullCandidates;
+  // The grids (smoothness, anchor, ensemble) cover the starting model's input
+  // ranges as well as the steps' (ObjectiveOptions::gridCover).
+  bool gridOverModel = false;
 };
 
 struct TuneResult {

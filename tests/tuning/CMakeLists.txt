@@ -9,6 +9,7 @@ stepfis_add_gtest(test_tuning
   test_tune_options_check.cpp
   test_scale_fit.cpp
   test_walk_selection.cpp
+  test_grid_cover.cpp
   test_demo_subject.cpp
 )
 stepfis_add_gtest(test_tuning_cli test_cli_tune.cpp)
