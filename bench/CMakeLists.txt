@@ -23,6 +23,7 @@ else()
   message(STATUS "fuzzylite not found: bench_fuzzylite is not built (apt-get install libfuzzylite-dev)")
 endif()
 # Step-length laws on mobgap-lab's real per-step lengths (seconds): prints figures (docs/tuning.md).
-add_executable(study_mobgap study_mobgap.cpp)
+# The command line parsed by the CLI's own parser (src/cli/cli_args.cpp).
+add_executable(study_mobgap study_mobgap.cpp ${PROJECT_SOURCE_DIR}/src/cli/cli_args.cpp)
 target_link_libraries(study_mobgap PRIVATE stepfis_core stepfis_warnings Eigen3::Eigen)
 target_compile_definitions(study_mobgap PRIVATE STEPFIS_SHARED_DIR="${STEPFIS_SHARED_DIR}")

@@ -41,6 +41,7 @@
 
 #include <Eigen/Dense>
 
+#include "cli/cli_args.h"
 #include "io/atomic_file.h"
 #include "io/json_fields.h"
 #include "tuning/anchor_surface.h"
@@ -236,32 +237,27 @@ struct Settings {
   std::string stepsCsv;
   int bootstrap = 2000;
   std::string chooseAmong;
+  bool help = false;
 };
 
-[[noreturn]] void usage(const std::string& problem) {
-  std::fprintf(stderr,
-               "study_mobgap: %s\nusage: study_mobgap [--dataset DIR] [--report TUNE_REPORT.json]... [--steps-csv FILE] "
-               "[--bootstrap N]\n       study_mobgap --choose-among DIR\n",
-               problem.c_str());
-  std::exit(2);
-}
+constexpr const char* kUsage =
+    "usage: study_mobgap [--dataset DIR] [--report TUNE_REPORT.json]... [--steps-csv FILE] [--bootstrap N]\n"
+    "       study_mobgap --choose-among DIR\n";
 
+// Throws cli::UsageError naming the option.
 Settings parse(int argc, char** argv) {
+  const cli::Args args(std::vector<std::string>(argv + 1, argv + argc),
+                       {"dataset", "report", "steps-csv", "bootstrap", "choose-among"}, {"help"});
+  if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals().front() + "'");
   Settings s;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--dataset") s.dataset = value();
-    else if (a == "--report") s.reports.push_back(value());
-    else if (a == "--steps-csv") s.stepsCsv = value();
-    else if (a == "--choose-among") s.chooseAmong = value();
-    else if (a == "--bootstrap") {
-      s.bootstrap = std::atoi(value().c_str());
-      if (s.bootstrap < 1) usage("--bootstrap must be >= 1");
-    } else usage("unknown option '" + a + "'");
+  s.help = args.help();
+  if (auto d = args.get("dataset")) s.dataset = *d;
+  s.reports = args.all("report");
+  if (auto f = args.get("steps-csv")) s.stepsCsv = *f;
+  if (auto d = args.get("choose-among")) s.chooseAmong = *d;
+  if (auto n = args.optionalInteger("bootstrap")) {
+    if (*n < 1 || *n > 1000000) throw cli::UsageError("--bootstrap must be in 1..1000000");
+    s.bootstrap = static_cast<int>(*n);
   }
   return s;
 }
@@ -310,7 +306,8 @@ void addReport(std::vector<Person>& people, const std::string& file) {
         for (Step& s : p.steps) {
           if (s.trial != trial) continue;
           const auto i = static_cast<std::size_t>(s.reported["detected_index"]);
-          if (i >= lengths.size()) usage(file + ": trial '" + name + "' has fewer steps than this chain detects");
+          if (i >= lengths.size())
+            throw std::runtime_error(file + ": trial '" + name + "' has fewer steps than this chain detects");
           s.reported[key] = lengths[i];
         }
       }
@@ -486,7 +483,17 @@ int chooseSettings(const fs::path& dir) {
 }
 
 int main(int argc, char** argv) {
-  const Settings settings = parse(argc, argv);
+  Settings settings;
+  try {
+    settings = parse(argc, argv);
+  } catch (const cli::UsageError& e) {
+    std::fprintf(stderr, "study_mobgap: %s\n%s", e.what(), kUsage);
+    return 2;
+  }
+  if (settings.help) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
   if (!settings.chooseAmong.empty()) {
     try {
       return chooseSettings(settings.chooseAmong);
