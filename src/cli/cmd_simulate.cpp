@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "signal/mounting.h"
 #include "io/recording_writer.h"
+#include "io/atomic_file.h"
 #include "io/subject_profile.h"
 #include "sim/simulate.h"
 
@@ -110,14 +111,16 @@ std::uint64_t seedOption(const Args& a) {
   }
 }
 
-void addToProfile(const std::filesystem::path& profilePath, const std::filesystem::path& stem,
-                  const sim::SimulationOptions& o, const std::optional<std::string>& model) {
+// The profile with the trial added (read, and checked to be the trial's
+// subject, before anything is written).
+io::SubjectProfile profileWithTrial(const std::filesystem::path& profilePath, const std::filesystem::path& stem,
+                                    const sim::SimulationOptions& o, const std::optional<std::string>& model) {
   io::SubjectProfile profile;
   if (std::filesystem::exists(profilePath)) {
     profile = io::loadProfile(profilePath);
     if (profile.id != o.subject)
       throw std::runtime_error(profilePath.string() + ": profile is for subject '" + profile.id + "', the trial for '" +
-                               o.subject + "'");
+                               o.subject + "'; nothing was written");
   } else {
     profile.id = o.subject;
     profile.heightCm = o.body.heightCm;
@@ -131,7 +134,7 @@ void addToProfile(const std::filesystem::path& profilePath, const std::filesyste
   bool present = false;
   for (const auto& t : profile.trials) present = present || t == rel;
   if (!present) profile.trials.push_back(rel);
-  io::saveProfile(profile, profilePath);
+  return profile;
 }
 
 }  // namespace
@@ -232,12 +235,17 @@ int cmdSimulate(const std::vector<std::string>& argv) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  io::writeRecording(result.recording, stem);
-  printWritten(stem, result, o);
-  if (const auto profile = a.get("profile")) {
-    addToProfile(*profile, stem, o, a.get("profile-model"));
-    std::printf("added the trial to %s\n", profile->c_str());
+  // The recording and the profile it joins: both written or neither.
+  io::OutputBatch outputs;
+  io::addRecording(outputs, result.recording, stem);
+  const auto profilePath = a.get("profile");
+  if (profilePath) {
+    const io::SubjectProfile profile = profileWithTrial(*profilePath, stem, o, a.get("profile-model"));
+    outputs.add(*profilePath, io::profileText(profile, *profilePath));
   }
+  outputs.commit();
+  printWritten(stem, result, o);
+  if (profilePath) std::printf("added the trial to %s\n", profilePath->c_str());
   return 0;
 }
 

@@ -99,7 +99,13 @@ std::string samplesToCsv(const Recording& rec, SampleDigits digits) {
   return out;
 }
 
-void writeRecording(const Recording& rec, const std::filesystem::path& stemIn, SampleDigits digits) {
+void writeRecording(const Recording& rec, const std::filesystem::path& stem, SampleDigits digits) {
+  OutputBatch pair;  // both files or neither
+  addRecording(pair, rec, stem, digits);
+  pair.commit();
+}
+
+void addRecording(OutputBatch& batch, const Recording& rec, const std::filesystem::path& stemIn, SampleDigits digits) {
   std::filesystem::path stem = stemIn;
   if (stem.extension() == ".csv" || stem.extension() == ".json") stem.replace_extension();
   std::filesystem::path csv = stem, json = stem;
@@ -115,15 +121,12 @@ void writeRecording(const Recording& rec, const std::filesystem::path& stemIn, S
     if (k > 0 && !(s.t > rec.samples[k - 1].t))
       throw IoError(csv.string(), 0, "", "time is not strictly increasing at sample " + std::to_string(k) + "; nothing was written");
   }
-  // Compose both files, then write both or neither.
   const std::string csvText = samplesToCsv(rec, digits);
   nlohmann::json sidecar = trialInfoToJson(rec.info);
   if (rec.hasGyroscope) sidecar.erase("gyroscope"); else sidecar["gyroscope"] = false;
   const std::string jsonText = dumpJson(sidecar, json.string(), 1) + "\n";
-  OutputBatch pair;
-  pair.add(csv, csvText);
-  pair.add(json, jsonText);
-  pair.commit();
+  batch.add(csv, csvText);
+  batch.add(json, jsonText);
 }
 
 }  // namespace stepfis::io

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/atomic_file.h"
 #include "io/recording.h"
 
 namespace stepfis::io {
@@ -23,6 +24,10 @@ namespace stepfis::io {
 enum class SampleDigits { Six, RoundTrip };
 
 void writeRecording(const Recording& rec, const std::filesystem::path& stem, SampleDigits digits = SampleDigits::Six);
+// The same two files added to a batch, for a command whose outputs are all
+// written or none (the same checks, thrown before anything is added).
+void addRecording(OutputBatch& batch, const Recording& rec, const std::filesystem::path& stem,
+                  SampleDigits digits = SampleDigits::Six);
 
 // The sidecar object writeRecording writes (raw merged with the typed fields).
 [[nodiscard]] nlohmann::json trialInfoToJson(const TrialInfo& info);

@@ -56,8 +56,16 @@ TEST_F(SimulateCli, AddsTrialsToAProfile) {
   EXPECT_EQ(j["id"], "s1");
   ASSERT_EQ(j["trials"].size(), 2u);  // no duplicate
   EXPECT_EQ(j["trials"][0], "t1");
-  // A trial of another subject is refused.
+  // A trial of another subject is refused, and nothing of it is written.
+  const std::string before = io::readTextFile(profile);
   EXPECT_NE(run("--out " + (dir_ / "t3").string() + " --subject other --profile " + profile.string()), 0);
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "t3.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "t3.json"));
+  EXPECT_EQ(io::readTextFile(profile), before);
+  // A profile that cannot be written: the recording is not written either.
+  EXPECT_NE(run("--out " + (dir_ / "t4").string() + " --subject s1 --profile " + (dir_ / "no-such-dir" / "p.json").string()), 0);
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "t4.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "t4.json"));
 }
 
 TEST_F(SimulateCli, RefusesBadOptions) {
