@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -97,4 +98,22 @@ TEST(CliInspect, MeasuredRateIgnoresAGapAndMatchesTheChain) {
   ASSERT_EQ(steps.code, 0) << steps.err;
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(steps.out).at("sample_rate_hz").get<double>(),
                    j.at("measured_rate_hz").get<double>());
+}
+
+// Given the .csv of a trial whose sidecar is broken, the error is the
+// sidecar's own (what is wrong in which file), not "not a format stepfis
+// recognises" from the vendor-format detection.
+TEST(CliInspect, ABrokenSidecarIsNamedWhenTheCsvIsGiven) {
+  if (!fs::exists(stepfisBinary())) GTEST_SKIP() << stepfisBinary() << " not built";
+  const fs::path dir = scratch();
+  io::writeRecording(walk().recording, dir / "walk");
+  for (const char* broken : {"[1, 2]", "", "{\"format\": \"something-else/1\"}"}) {
+    {
+      std::ofstream(dir / "walk.json") << broken;
+    }
+    const CliRun r = runStepfis("inspect " + (dir / "walk.csv").string());
+    EXPECT_NE(r.code, 0) << broken;
+    EXPECT_NE(r.err.find("walk.json"), std::string::npos) << broken << ": " << r.err;
+    EXPECT_EQ(r.err.find("not a format stepfis recognises"), std::string::npos) << broken << ": " << r.err;
+  }
 }

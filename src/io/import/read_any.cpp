@@ -19,9 +19,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A CSV with a sidecar beside it is a trial when the sidecar says so or the
+// CSV has a trial's header: then a broken sidecar gets the trial reader's own
+// error (which field is wrong), not "not a format stepfis recognises".
 bool isStepfisTrial(const fs::path& file) {
   const RecordingPaths paths = recordingPaths(file);
-  return fs::exists(paths.json) && fs::exists(paths.csv) && readFileHead(paths.json).find("stepfis-trial/") != std::string::npos;
+  if (!fs::exists(paths.json) || !fs::exists(paths.csv)) return false;
+  return readFileHead(paths.json).find("stepfis-trial/") != std::string::npos ||
+         readFileHead(paths.csv).rfind("t,ax,ay,az", 0) == 0;
 }
 
 VendorFormat detectFolder(const fs::path& folder) {
