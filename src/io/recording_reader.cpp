@@ -19,6 +19,8 @@ namespace stepfis::io {
 
 namespace {
 
+constexpr int kMaxReferenceSteps = 1'000'000'000;  // fits an int; no recording holds more
+
 // Beyond any IMU's range (the widest parts measure +-400 g and +-40,000 deg/s):
 // such a value is a corrupt cell, not a measurement, and is refused.
 constexpr double kMaxAccelG = 1000.0;
@@ -178,7 +180,9 @@ void readWalkReference(const JsonFields& sc, TrialInfo& info) {
     if (!v->is_number_integer() && !(v->is_number() && std::floor(v->get<double>()) == v->get<double>()))
       sc.fail("reference_step_count", std::string("must be a whole number, not ") + (v->is_number() ? v->dump() : jsonTypeName(*v)));
     const double n = v->get<double>();
-    if (n < 0 || n > 1e9) sc.fail("reference_step_count", "must be >= 0, not " + v->dump());
+    if (n < 0) sc.fail("reference_step_count", "must be >= 0, not " + v->dump());
+    if (n > kMaxReferenceSteps)
+      sc.fail("reference_step_count", "must be at most " + std::to_string(kMaxReferenceSteps) + " (a step count), not " + v->dump());
     info.referenceStepCount = static_cast<int>(n);
   }
   info.referenceDistanceM = sc.number("reference_distance_m", false, true);

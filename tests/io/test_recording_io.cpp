@@ -177,6 +177,8 @@ TEST(RecordingReader, SidecarErrorsNameTheField) {
       {R"({"format": "stepfis-trial/1", "subject": "s", "kind": "free", "true_steps": [{"t_start": 1, "t_end": 2}]})", "true_steps[0].length_cm", "missing"},
       {R"({"format": "stepfis-trial/1", "subject": "s", "kind": "free", "walk_window_s": [5, 2]})", "walk_window_s", "end must be after start"},
       {R"({"format": "stepfis-trial/1", "subject": "s", "kind": "free", "reference_step_count": 12.5})", "reference_step_count", "whole number"},
+      {R"({"format": "stepfis-trial/1", "subject": "s", "kind": "free", "reference_step_count": -3})", "reference_step_count", "must be >= 0"},
+      {R"({"format": "stepfis-trial/1", "subject": "s", "kind": "free", "reference_step_count": 1e12})", "reference_step_count", "must be at most 1000000000"},
   };
   for (const auto& c : cases) {
     const IoError e = parseError(csvRows(3), c.json);
