@@ -11,14 +11,18 @@
 //                    [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE]
 //                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only]
 //                    [--smoothness W] [--strength-power P] [--anchor W] [--anchor-reach CELLS]
-//                    [--steps-csv FILE]
+//                    [--steps-csv FILE] [--law-copy | --law-only] [--law-fixed-rules] [--law-grid N] [--law-margin M]
+//                    [--law-evals N] [--law-csv FILE]
 //   study_population --fit-prior OUT.json [--population development] [--people N] [--options ...]
 //
 // --smoothness, --strength-power, --anchor, --anchor-reach: those objective
 // options instead of the recommended ones. --steps-csv: every step of every
 // walk (inputs, covered true length, the tuned estimates) for analysis.
 // The "anchor" columns: the subject's anchor surface alone (tuning::subjectAnchor)
-// as the step-length model.
+// as the step-length model. --law-copy: also the start fitted to that anchor
+// alone over the marker steps' operating region (tuning::fitModelToLaw; rules
+// searched as the options say unless --law-fixed-rules), its free-walk errors
+// and its departure from the anchor; --law-only: that and no tuning on the steps.
 // --start: the model every person's tuning starts from (and is pulled to);
 // default the paper-structure model. --fit-prior: one model tuned on all the
 // walks (marker and free) of the population's people together, written to OUT.
@@ -42,6 +46,7 @@
 #include "io/model_file.h"
 #include "pdr/run_pdr.h"
 #include "sim/population.h"
+#include "tuning/law_fit.h"
 #include "tuning/recommended_options.h"
 #include "tuning/trial_loader.h"
 #include "tuning/tuner.h"
@@ -72,6 +77,13 @@ struct Settings {
   double smoothness = -1.0;     // < 0: the options' own smoothness weight
   double strengthPower = -1.0;  // < 0: the options' own smoothness-grid spacing
   std::string stepsCsv;  // every step of every walk: inputs, target, tuned estimates
+  bool lawCopy = false;   // also: the start fitted to the anchor over the region alone (tuning/law_fit.h)
+  bool lawOnly = false;   // ... and no tuning on the steps
+  bool lawRules = true;   // the law copy searches the consequents too
+  int lawGrid = tuning::kLawGrid;
+  double lawMargin = tuning::kLawRegionMargin;
+  long lawEvals = 3000;
+  std::string lawCsv;  // the law and its copy on the region's grid and at the free steps
 };
 
 [[noreturn]] void usage(const std::string& problem) {
@@ -79,7 +91,8 @@ struct Settings {
                "study_population: %s\nusage: study_population [--population development|held-out] [--people N] "
                "[--first K] [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE] [--start MODEL] "
                "[--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
-               "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--fit-prior OUT.json]\n",
+               "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--law-copy | --law-only] [--law-fixed-rules] "
+               "[--law-grid N] [--law-margin M] [--law-evals N] [--law-csv FILE] [--fit-prior OUT.json]\n",
                problem.c_str());
   std::exit(2);
 }
@@ -126,6 +139,20 @@ Settings parse(int argc, char** argv) {
       s.strengthPower = std::atof(value().c_str());
     } else if (a == "--steps-csv") {
       s.stepsCsv = value();
+    } else if (a == "--law-copy") {
+      s.lawCopy = true;
+    } else if (a == "--law-only") {
+      s.lawCopy = s.lawOnly = true;
+    } else if (a == "--law-fixed-rules") {
+      s.lawRules = false;
+    } else if (a == "--law-grid") {
+      s.lawGrid = std::atoi(value().c_str());
+    } else if (a == "--law-margin") {
+      s.lawMargin = std::atof(value().c_str());
+    } else if (a == "--law-csv") {
+      s.lawCsv = value();
+    } else if (a == "--law-evals") {
+      s.lawEvals = std::atol(value().c_str());
     } else if (a == "--start") {
       s.start = value();
     } else if (a == "--fit-prior") {
@@ -274,10 +301,13 @@ struct PersonResult {
   sim::Person person;
   std::vector<double> fuzzy, weinberg, fuzzyThree;  // per free walk, signed %
   std::vector<double> anchor, anchorThree;  // the subject's anchor surface (tuning/anchor_surface.h) alone
+  std::vector<double> lawCopy;  // the start fitted to the anchor alone (--law-copy)
+  double lawRms = NAN, lawMax = NAN;
   double k = 0.0;
   double seconds = 0.0;
   double lengthScale = 1.0, strengthScale = 1.0, pull = 0.0;
   std::string stepRows;  // --steps-csv lines
+  std::string lawRows;   // --law-csv lines
 };
 
 // CSV lines: every step of the walks with its inputs, target and the tuned
@@ -305,8 +335,42 @@ std::string stepRows(const sim::Person& person, const std::vector<Walk>& walks, 
   return out;
 }
 
+// --law-copy: the start fitted to the subject's anchor surface over the
+// marker steps' operating region alone; its free-walk errors and its
+// departure from the anchor (RMS, max over the region's grid).
+void lawCopy(PersonResult& r, const fis::Engine& start, const std::vector<tuning::TrialData>& design,
+             const std::vector<Walk>& free, const tuning::TuneOptions& options, const Settings& s) {
+  const auto anchor = tuning::subjectAnchor(design, options.objective);
+  if (!anchor) return;
+  tuning::TuneOptions fit = options;
+  fit.searchRules = s.lawRules && options.searchRules;
+  fit.monotone = fit.searchRules && options.monotone;
+  fit.maxEvaluations = s.lawEvals;
+  tuning::NullProgress quiet;
+  const tuning::LawRegion region = tuning::operatingRegion(design, s.lawMargin);
+  const tuning::LawFit copy = tuning::fitModelToLaw(start, *anchor, region, fit, quiet, s.lawGrid);
+  r.lawCopy = freeErrors(free, pdr::StepLengthModel::fuzzy(copy.model, "law copy"));
+  r.lawRms = copy.rmsCm;
+  r.lawMax = copy.maxCm;
+  if (s.lawCsv.empty()) return;
+  // Every grid point of the region and every free-walk step: the law and the copy there.
+  fis::Evaluator ev(copy.model);
+  char buf[200];
+  for (const auto& [f, g] : tuning::regionGrid(region, s.lawGrid)) {
+    std::snprintf(buf, sizeof buf, "%s,grid,%.4f,%.4f,%.3f,%.3f\n", r.person.id.c_str(), f, g, anchor->lengthCm(f, g),
+                  ev.stepLength(f, g));
+    r.lawRows += buf;
+  }
+  for (const Walk& w : free)
+    for (const signal::StepFeatures& st : w.trial.steps) {
+      std::snprintf(buf, sizeof buf, "%s,%s,%.4f,%.4f,%.3f,%.3f\n", r.person.id.c_str(), w.plan.name.c_str(), st.frequencyHz,
+                    st.strengthG, anchor->lengthCm(st.frequencyHz, st.strengthG), ev.stepLength(st.frequencyHz, st.strengthG));
+      r.lawRows += buf;
+    }
+}
+
 PersonResult study(const sim::Person& person, const Settings& s) {
-  PersonResult r{person, {}, {}, {}, {}, {}, 0.0, 0.0, 1.0, 1.0, 0.0, {}};
+  PersonResult r{person, {}, {}, {}, {}, {}, {}, NAN, NAN, 0.0, 0.0, 1.0, 1.0, 0.0, {}, {}};
   const std::vector<Walk> markers = simulateWalks(sim::markerWalks(person));
   const std::vector<Walk> free = simulateWalks(sim::freeWalks(person));
   std::vector<tuning::TrialData> design;
@@ -314,6 +378,11 @@ PersonResult study(const sim::Person& person, const Settings& s) {
   const tuning::TuneOptions options = optionsFor(s);
   const fis::Engine start = startModel(s);
   tuning::NullProgress quiet;
+  if (s.lawCopy) lawCopy(r, start, design, free, options, s);
+  r.k = tuning::fitWeinberg(design).k;
+  r.weinberg = freeErrors(free, pdr::StepLengthModel::weinberg(r.k, "Weinberg"));
+  r.anchor = anchorErrors(free, design, options);
+  if (s.lawOnly) return r;
   const auto began = std::chrono::steady_clock::now();
   const tuning::TuneResult tuned = tuning::tune(start, design, options, quiet);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
@@ -321,9 +390,6 @@ PersonResult study(const sim::Person& person, const Settings& s) {
   r.lengthScale = tuned.lengthScale;
   r.strengthScale = tuned.strengthScale;
   r.pull = tuned.pullWeight;
-  r.k = tuning::fitWeinberg(design).k;
-  r.weinberg = freeErrors(free, pdr::StepLengthModel::weinberg(r.k, "Weinberg"));
-  r.anchor = anchorErrors(free, design, options);
   const std::vector<tuning::TrialData> threeTrials = threeWalks(person, markers, s.threeByNaturalCadence);
   if (s.three) {
     const tuning::TuneResult three = tuning::tune(start, threeTrials, options, quiet);
@@ -385,6 +451,21 @@ void summary(const std::vector<PersonResult>& results, const Settings& s) {
   if (s.three)
     std::printf("- the anchor surface alone (3 marker walks): mean %.2f %%, <= 2 %% for %d / %zu\n", anThree / n, anThreeIn,
                 results.size());
+  if (s.lawCopy) {
+    double lc = 0, rmsSum = 0, maxWorst = 0, gap = 0;
+    int lcIn = 0;
+    for (const PersonResult& r : results) {
+      lc += meanAbs(r.lawCopy);
+      lcIn += meanAbs(r.lawCopy) <= 1.4;
+      rmsSum += r.lawRms;
+      maxWorst = std::max(maxWorst, r.lawMax);
+      gap += std::abs(meanAbs(r.lawCopy) - meanAbs(r.anchor));
+    }
+    std::printf("- the start fitted to the anchor alone (law copy): mean %.2f %%, <= 1.4 %% for %d / %zu; "
+                "fuzzy - anchor over the region: RMS %.2f cm (mean over people), max %.2f cm (worst person); "
+                "mean |copy - anchor| of the per-person error %.2f points\n",
+                lc / n, lcIn, results.size(), rmsSum / n, maxWorst, gap / n);
+  }
   std::printf("- tuning time (11 walks) mean %.2f s\n", secs / n);
 }
 
@@ -395,8 +476,8 @@ int main(int argc, char** argv) {
   if (!s.fitPrior.empty()) return fitPrior(s);
   std::vector<PersonResult> results;
   std::printf("| person | height cm | sensor height cm | free step cm | cadence Hz | K | fuzzy free err %% | Weinberg %% | "
-              "fuzzy 3-walk %% | anchor %% | anchor 3-walk %% | scales s / c | pull | tune s |\n"
-              "|---|---:|---:|---:|---:|---:|---|---|---|---|---|---|---:|---:|\n");
+              "fuzzy 3-walk %% | anchor %% | anchor 3-walk %% | law copy %% | copy - anchor RMS / max cm | scales s / c | pull | tune s |\n"
+              "|---|---:|---:|---:|---:|---:|---|---|---|---|---|---|---|---|---:|---:|\n");
   for (int i = s.first; i < s.first + s.people; ++i) {
     const sim::Person person = sim::drawPerson(s.population, i);
     PersonResult r;
@@ -407,10 +488,11 @@ int main(int argc, char** argv) {
       r.person = person;
       r.fuzzy = r.weinberg = r.fuzzyThree = r.anchor = r.anchorThree = {std::numeric_limits<double>::infinity()};
     }
-    std::printf("| %s | %.1f | %.1f | %.1f | %.2f | %.2f | %s | %s | %s | %s | %s | %.3f / %.3f | %.3g | %.2f |\n",
+    std::printf("| %s | %.1f | %.1f | %.1f | %.2f | %.2f | %s | %s | %s | %s | %s | %s | %.2f / %.2f | %.3f / %.3f | %.3g | %.2f |\n",
                 person.id.c_str(), person.body.heightCm, 100.0 * person.body.legM(), 100.0 * person.freeStepLengthM,
                 person.freeCadenceHz, r.k, list(r.fuzzy).c_str(), list(r.weinberg).c_str(), list(r.fuzzyThree).c_str(),
-                list(r.anchor).c_str(), list(r.anchorThree).c_str(), r.lengthScale, r.strengthScale,
+                list(r.anchor).c_str(), list(r.anchorThree).c_str(), list(r.lawCopy).c_str(), r.lawRms, r.lawMax,
+                r.lengthScale, r.strengthScale,
                 r.pull, r.seconds);
     std::fflush(stdout);
     results.push_back(r);
@@ -420,6 +502,11 @@ int main(int argc, char** argv) {
     std::ofstream steps(s.stepsCsv);
     steps << "person,walk,marker,three,step,steps,frequency_hz,strength_g,weinberg_feature,target_cm,fuzzy_cm,fuzzy3_cm,weinberg_cm\n";
     for (const PersonResult& r : results) steps << r.stepRows;
+  }
+  if (!s.lawCsv.empty()) {
+    std::ofstream law(s.lawCsv);
+    law << "person,where,frequency_hz,strength_g,law_cm,copy_cm\n";
+    for (const PersonResult& r : results) law << r.lawRows;
   }
   if (!s.csv.empty()) {
     std::ofstream csv(s.csv);

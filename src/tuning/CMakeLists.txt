@@ -4,6 +4,7 @@ stepfis_add_library(stepfis_tuning SOURCES
   algorithms.cpp
   anchor_surface.cpp
   cross_validation.cpp
+  law_fit.cpp
   objective.cpp
   parallel_runs.cpp
   recommended_options.cpp

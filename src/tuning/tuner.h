@@ -59,6 +59,11 @@ struct TuneOptions {
   // member, the same options otherwise; the left-out trial's data term of J),
   // and the lowest score's weight replaces objective.pullWeight.
   std::vector<double> pullCandidates;
+  // Staged tuning from the subject's own law: the anchor surface
+  // (tuning/anchor_surface.h) fitted on the trials, the start fitted to it
+  // over the trials' operating region (tuning/law_fit.h), then the usual
+  // search from that copy and pulled towards it.
+  bool lawFirst = false;
 };
 
 struct TuneResult {
