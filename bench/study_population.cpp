@@ -11,7 +11,7 @@
 //                    [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE]
 //                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only]
 //                    [--smoothness W] [--strength-power P] [--anchor W] [--anchor-reach CELLS]
-//                    [--steps-csv FILE] [--law-copy | --law-only] [--law-fixed-rules] [--law-grid N] [--law-margin M]
+//                    [--steps-csv FILE] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] [--law-grid N] [--law-margin M]
 //                    [--law-evals N] [--law-csv FILE]
 //   study_population --fit-prior OUT.json [--population development] [--people N] [--options ...]
 //
@@ -23,6 +23,8 @@
 // alone over the marker steps' operating region (tuning::fitModelToLaw; rules
 // searched as the options say unless --law-fixed-rules), its free-walk errors
 // and its departure from the anchor; --law-only: that and no tuning on the steps.
+// --law-first: the staged tuning (stepfis tune --law-first); --law-first-only:
+// its first two stages (stepfis tune --law-only).
 // --start: the model every person's tuning starts from (and is pulled to);
 // default the paper-structure model. --fit-prior: one model tuned on all the
 // walks (marker and free) of the population's people together, written to OUT.
@@ -77,6 +79,8 @@ struct Settings {
   double smoothness = -1.0;     // < 0: the options' own smoothness weight
   double strengthPower = -1.0;  // < 0: the options' own smoothness-grid spacing
   std::string stepsCsv;  // every step of every walk: inputs, target, tuned estimates
+  bool lawFirst = false;  // the staged tuning (TuneOptions::lawFirst)
+  bool lawFirstOnly = false;  // ... its stages 1 and 2 only (TuneOptions::lawOnly)
   bool lawCopy = false;   // also: the start fitted to the anchor over the region alone (tuning/law_fit.h)
   bool lawOnly = false;   // ... and no tuning on the steps
   bool lawRules = true;   // the law copy searches the consequents too
@@ -91,7 +95,7 @@ struct Settings {
                "study_population: %s\nusage: study_population [--population development|held-out] [--people N] "
                "[--first K] [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE] [--start MODEL] "
                "[--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
-               "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--law-copy | --law-only] [--law-fixed-rules] "
+               "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] "
                "[--law-grid N] [--law-margin M] [--law-evals N] [--law-csv FILE] [--fit-prior OUT.json]\n",
                problem.c_str());
   std::exit(2);
@@ -139,6 +143,10 @@ Settings parse(int argc, char** argv) {
       s.strengthPower = std::atof(value().c_str());
     } else if (a == "--steps-csv") {
       s.stepsCsv = value();
+    } else if (a == "--law-first") {
+      s.lawFirst = true;
+    } else if (a == "--law-first-only") {
+      s.lawFirst = s.lawFirstOnly = true;
     } else if (a == "--law-copy") {
       s.lawCopy = true;
     } else if (a == "--law-only") {
@@ -258,6 +266,8 @@ tuning::TuneOptions optionsFor(const Settings& s) {
   options.fitScales = s.scales;
   options.scalesOnly = s.scalesOnly;
   options.pullCandidates = s.pullCandidates;
+  options.lawFirst = s.lawFirst;
+  options.lawOnly = s.lawFirstOnly;
   return options;
 }
 

@@ -46,7 +46,7 @@ constexpr const char* kTuneHelp =
     "                    [--recommended] [--rules] [--monotone] [--huber DELTA] [--pull W]\n"
     "                    [--transient-weight W] [--smoothness W] [--strength-power P] [--anchor W]\n"
     "                    [--starts N] [--ensemble N] [--workers N] [--fit-scales] [--scales-only] [--pull-cv W1,W2,...]\n"
-    "                    [--no-cv] [--one-per-length]\n"
+    "                    [--law-first] [--law-only] [--no-cv] [--one-per-length]\n"
     "                    [--update-profile] [--quiet]\n"
     "\n"
     "Tunes the subject's fuzzy step-length model on its trials: the step features are\n"
@@ -105,6 +105,10 @@ constexpr const char* kTuneHelp =
     "  --scales-only      --fit-scales and nothing else: the scaled starting model\n"
     "  --pull-cv LIST     choose the pull among these weights by leave-one-trial-out\n"
     "                     cross-validation on the trials (one member per fold)\n"
+    "  --law-first        staged: fit the subject's simple model (as --anchor) on the\n"
+    "                     trials, fit the starting model to it over the region the\n"
+    "                     steps occupy, then tune from that copy and pull towards it\n"
+    "  --law-only         --law-first's first two stages: the copy is the result\n"
     "  --no-cv            skip the leave-one-trial-out cross-validation (it tunes once per trial)\n"
     "  --update-profile   store the fitted Weinberg K in the profile (atomic rewrite)\n"
     "  --one-per-length   tune on one marker walk per design length only (3-walk tuning;\n"
@@ -264,6 +268,8 @@ tuning::TuneOptions tuneOptionsFromArgs(const Args& args) {
   if (args.flag("monotone")) options.monotone = true;
   if (args.flag("fit-scales")) options.fitScales = true;
   if (args.flag("scales-only")) options.fitScales = options.scalesOnly = true;
+  if (args.flag("law-first")) options.lawFirst = true;
+  if (args.flag("law-only")) options.lawFirst = options.lawOnly = true;
   if (auto list = args.get("pull-cv")) {
     std::stringstream ss(*list);
     std::string item;
@@ -304,6 +310,13 @@ std::vector<std::string> tuningNotes(const tuning::TuneOptions& options, const t
       << ".";
     notes.push_back(e.str());
   }
+  if (options.lawFirst) {
+    std::ostringstream e;
+    e.precision(3);
+    e << "Fitted to the subject's own law first (anchor surface over the steps' region; the copy differs from it by "
+      << result.lawDepartureCm << " cm RMS)" << (options.lawOnly ? "; the copy is the model." : ", then tuned from the copy.");
+    notes.push_back(e.str());
+  }
   if (!result.pullScores.empty()) {
     std::ostringstream e;
     e.precision(4);
@@ -333,7 +346,7 @@ int cmdTune(const std::vector<std::string>& argv) {
                    "min-width", "huber", "pull", "transient-weight", "smoothness", "strength-power", "anchor", "starts", "ensemble",
                    "workers", "pull-cv"},
                   {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended", "fit-scales",
-                   "scales-only", "one-per-length"});
+                   "scales-only", "one-per-length", "law-first", "law-only"});
   if (args.help()) {
     printTuneHelp();
     return 0;

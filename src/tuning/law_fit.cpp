@@ -156,7 +156,7 @@ LawFit fitModelToLaw(const fis::Engine& start, const AnchorSurface& law, const L
   fit.ensemble = 1;
   fit.fitScales = fit.scalesOnly = false;
   fit.pullCandidates.clear();
-  fit.lawFirst = false;
+  fit.lawFirst = fit.lawOnly = false;
   const TuneResult r = tune(start, {lawTrial(law, grid)}, fit, progress);
   LawFit out{r.model, 0.0, 0.0, r.ruleChanges, r.evaluations};
   std::tie(out.rmsCm, out.maxCm) = lawDeparture(r.model, law, grid);

@@ -38,6 +38,9 @@ struct LawRegion {
 
 inline constexpr double kLawRegionMargin = 0.05;
 inline constexpr int kLawGrid = 24;
+// The fit's evaluation budget in the staged tuning (at least): 3000 left the
+// copy 0.2 points further from the law's free-walk error (development people).
+inline constexpr long kLawFitEvaluations = 10000;
 
 // The region of the steps that have a target (or belong to a distance-only
 // trial). Throws TrainingDataError with fewer than 2 such steps.

@@ -56,6 +56,8 @@ std::optional<std::string> valueText(const TuneOptions& o, TuneOptionField field
     case F::DistillGrid: return std::to_string(o.distillGrid);
     case F::Workers: return std::to_string(o.workers);
     case F::ScalesOnly: return o.scalesOnly ? std::optional<std::string>("") : std::nullopt;
+    case F::LawFirst: return o.lawFirst ? std::optional<std::string>("") : std::nullopt;
+    case F::LawOnly: return o.lawOnly ? std::optional<std::string>("") : std::nullopt;
     case F::PullCandidates: {
       if (o.pullCandidates.empty()) return std::nullopt;
       std::string list;

@@ -76,6 +76,10 @@ Problem checkCombinations(const TuneOptions& o, const TuneOptionNamer& name) {
     return TuneOptionProblem{F::Ensemble, name(F::Ensemble) + " and " + name(F::Starts) + " do not combine: give one"};
   if (o.scalesOnly && !o.fitScales)
     return TuneOptionProblem{F::ScalesOnly, name(F::ScalesOnly) + " needs the scales fitted (--fit-scales)"};
+  if (o.lawOnly && !o.lawFirst)
+    return TuneOptionProblem{F::LawOnly, name(F::LawOnly) + " needs the staged tuning (" + name(F::LawFirst) + ")"};
+  if (o.lawFirst && o.scalesOnly)
+    return TuneOptionProblem{F::LawFirst, name(F::LawFirst) + " and " + name(F::ScalesOnly) + " do not combine: give one"};
   if (o.monotone && !o.searchRules)
     return TuneOptionProblem{F::Monotone,
                              name(F::Monotone) + " needs " + name(F::SearchRules) + " (it constrains the rule search)"};
@@ -108,6 +112,8 @@ std::string tuneOptionName(TuneOptionField field) {
     case TuneOptionField::Workers: return "worker threads";
     case TuneOptionField::ScalesOnly: return "scales only";
     case TuneOptionField::PullCandidates: return "pull candidates";
+    case TuneOptionField::LawFirst: return "law first";
+    case TuneOptionField::LawOnly: return "law only";
   }
   return "option";
 }
@@ -132,6 +138,8 @@ std::string cliOptionName(TuneOptionField field) {
     case TuneOptionField::Workers: return "--workers";
     case TuneOptionField::ScalesOnly: return "--scales-only";
     case TuneOptionField::PullCandidates: return "--pull-cv";
+    case TuneOptionField::LawFirst: return "--law-first";
+    case TuneOptionField::LawOnly: return "--law-only";
     case TuneOptionField::Rounds:
     case TuneOptionField::StartSpread:
     case TuneOptionField::MemberSpread:

@@ -38,6 +38,8 @@ enum class TuneOptionField {
   Workers,
   ScalesOnly,
   PullCandidates,
+  LawFirst,
+  LawOnly,
 };
 
 struct IntegerLimits {

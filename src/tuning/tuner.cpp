@@ -17,6 +17,7 @@
 #include "fis/rule_table.h"
 #include "fis/validation.h"
 #include "tuning/algorithms.h"
+#include "tuning/law_fit.h"
 #include "tuning/median.h"
 #include "tuning/tune_options_check.h"
 #include "tuning/parallel_runs.h"
@@ -426,9 +427,10 @@ TuneResult tuneWithChosenPull(const fis::Engine& given, const fis::Engine& start
   return out;
 }
 
-// TuneOptions::scalesOnly: the scaled prior as the result, nothing else moved.
-TuneResult scaledPriorResult(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
-                             TuneResult result, Clock::time_point began, ProgressSink& progress) {
+// The start as the result, nothing moved (TuneOptions::scalesOnly, lawOnly):
+// its J on the trials and a provenance note saying what made it.
+TuneResult startAsResult(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
+                         TuneResult result, Clock::time_point began, const std::string& stopReason) {
   const ParameterMap map(start, options.map);
   Objective j(trials, options.objective);
   result.model = start;
@@ -437,8 +439,15 @@ TuneResult scaledPriorResult(const fis::Engine& start, const std::vector<TrialDa
   result.startObjective = j.dataLoss(start);
   result.finalObjective = result.startObjective;
   result.evaluations = j.evaluations();
-  result.stopReason = "scales only";
+  result.stopReason = stopReason;
   result.seconds = std::chrono::duration<double>(Clock::now() - began).count();
+  return result;
+}
+
+// TuneOptions::scalesOnly: the scaled prior as the result, nothing else moved.
+TuneResult scaledPriorResult(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
+                             TuneResult result, Clock::time_point began, ProgressSink& progress) {
+  result = startAsResult(start, trials, options, std::move(result), began, "scales only");
   std::ostringstream note;
   note.precision(4);
   note << "scaled by stepfis (step length x " << result.lengthScale << ", strength x " << result.strengthScale << ", J "
@@ -447,6 +456,53 @@ TuneResult scaledPriorResult(const fis::Engine& start, const std::vector<TrialDa
       start.metadata.provenance.empty() ? note.str() : start.metadata.provenance + "; " + note.str();
   progress.report(1.0, "done: scales fitted", result.finalObjective);
   return result;
+}
+
+// TuneOptions::lawFirst, stages 1 and 2: the subject's anchor surface fitted
+// on the trials, and the start fitted to it over the trials' operating
+// region (its rules searched as the options say). The start itself when the
+// anchor cannot be fitted (fewer than 4 steps with a target).
+fis::Engine lawCopy(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
+                    ProgressSink& progress, TuneResult& result) {
+  const std::optional<AnchorSurface> law = subjectAnchor(trials, options.objective);
+  if (!law) return start;
+  TuneOptions fit = options;
+  fit.maxEvaluations = std::max(options.maxEvaluations, kLawFitEvaluations);
+  LawFit copy = fitModelToLaw(start, *law, operatingRegion(trials), fit, progress);
+  result.lawDepartureCm = copy.rmsCm;
+  std::ostringstream note;
+  note.precision(3);
+  note << "fitted by stepfis to the subject's law (anchor surface, " << law->terms << " terms) over the operating region, RMS "
+       << copy.rmsCm << " cm";
+  copy.model.metadata.provenance =
+      start.metadata.provenance.empty() ? note.str() : start.metadata.provenance + "; " + note.str();
+  return copy.model;
+}
+
+// TuneOptions::lawFirst: stages 1 and 2 (lawCopy), then, unless lawOnly, the
+// usual search (stage 3) from the copy and pulled towards it.
+TuneResult tuneFromLaw(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
+                       TuneResult staged, Clock::time_point began, ProgressSink& progress) {
+  SubProgress copySink(progress, 0.0, options.lawOnly ? 1.0 : 0.1, "fit to the subject's law: ");
+  const fis::Engine copy = lawCopy(start, trials, options, copySink, staged);
+  if (options.lawOnly) {
+    TuneResult out = startAsResult(copy, trials, options, std::move(staged), began, "law only");
+    progress.report(1.0, "done: fitted to the subject's law", out.finalObjective);
+    return out;
+  }
+  TuneOptions rest = options;
+  rest.lawFirst = false;
+  rest.fitScales = false;  // already applied to `start`
+  // The law chose the consequents; the pull holds only the terms, so a rule
+  // search here would leave the law unrestrained.
+  rest.searchRules = rest.monotone = false;
+  SubProgress restSink(progress, 0.1, 1.0, "");
+  TuneResult out = tune(copy, trials, rest, restSink);
+  out.lengthScale = staged.lengthScale;
+  out.strengthScale = staged.strengthScale;
+  out.lawDepartureCm = staged.lawDepartureCm;
+  out.seconds = std::chrono::duration<double>(Clock::now() - began).count();
+  return out;
 }
 
 }  // namespace
@@ -479,6 +535,8 @@ TuneResult tune(const fis::Engine& given, const std::vector<TrialData>& trials, 
   if (options.scalesOnly) return scaledPriorResult(start, trials, options, result, began, progress);
   if (!options.pullCandidates.empty() && trials.size() >= 2)
     return tuneWithChosenPull(given, start, trials, options, std::move(result), began, progress);
+  // After the pull's cross-validation: each fold makes its own law and copy.
+  if (options.lawFirst) return tuneFromLaw(start, trials, options, std::move(result), began, progress);
   result.pullWeight = options.objective.pullWeight;
   const bool isEnsemble = options.ensemble > 1;
   const int runs = isEnsemble ? options.ensemble : options.starts;

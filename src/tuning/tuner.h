@@ -62,8 +62,14 @@ struct TuneOptions {
   // Staged tuning from the subject's own law: the anchor surface
   // (tuning/anchor_surface.h) fitted on the trials, the start fitted to it
   // over the trials' operating region (tuning/law_fit.h), then the usual
-  // search from that copy and pulled towards it.
+  // search from that copy and pulled towards it (pullWeight, or the pull
+  // chosen by pullCandidates: each fold makes its own law and copy from the
+  // trials it keeps).
+  // With lawOnly the copy is the result (stages 1 and 2): on development
+  // people stage 3 took the free walks further from the law at any pull
+  // (docs/tuning.md, "Can the fuzzy structure follow the law?").
   bool lawFirst = false;
+  bool lawOnly = false;
 };
 
 struct TuneResult {
@@ -89,6 +95,8 @@ struct TuneResult {
   // With pullCandidates: the pull used and each candidate's CV score (cm^2).
   double pullWeight = 0.0;
   std::vector<double> pullScores;
+  // With lawFirst: the RMS of the law's copy minus the law over the operating region (cm).
+  double lawDepartureCm = 0.0;
 };
 
 // The one check of a TuneOptions (tune() calls it; the CLI and the workbench

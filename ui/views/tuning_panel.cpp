@@ -108,6 +108,8 @@ QString TuningPanel::fieldLabel(tuning::TuneOptionField field) {
     case F::Workers:
     case F::ScalesOnly:
     case F::PullCandidates:
+    case F::LawFirst:
+    case F::LawOnly:
     case F::StrengthSpacing:
     case F::Anchor: break;  // not on the panel
   }
