@@ -72,11 +72,18 @@ void ParameterMap::addBlock(int variable) {
     share[kk] = std::max(0.0, peaks[kk + 1] - peaks[kk] - minGap) / rest;
   }
   const double maxShare = *std::max_element(share.begin(), share.end());
+  // Only the shares' ratios matter: the largest at kStartShare, unless that
+  // would clamp the smallest at kMinGapShare (a tuned model's gaps can span
+  // the whole box), then scaled up as far as needed so the model is kept.
+  double minShare = maxShare;
+  for (double d : share)
+    if (d > 0.0) minShare = std::min(minShare, d);
+  double scale = maxShare > 0.0 ? kStartShare / maxShare : 0.0;
+  if (maxShare > 0.0 && minShare * scale < kMinGapShare) scale = std::min(1.0 / maxShare, kMinGapShare / minShare);
   for (int k = 0; k + 1 < n; ++k) {
     lower_.push_back(kMinGapShare);
     upper_.push_back(1.0);
-    initial_.push_back(maxShare > 0.0 ? clampTo(kStartShare * share[static_cast<std::size_t>(k)] / maxShare, kMinGapShare, 1.0)
-                                      : kStartShare);
+    initial_.push_back(maxShare > 0.0 ? clampTo(scale * share[static_cast<std::size_t>(k)], kMinGapShare, 1.0) : kStartShare);
     names_.push_back(v.name + ".gap[" + std::to_string(k) + "]");
   }
   if (!options_.freeFeet) return;

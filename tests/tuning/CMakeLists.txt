@@ -5,6 +5,7 @@ stepfis_add_gtest(test_tuning
   test_tuner.cpp
   test_smoothness.cpp
   test_anchor_surface.cpp
+  test_law_fit.cpp
   test_ensemble.cpp
   test_tune_options_check.cpp
   test_scale_fit.cpp

@@ -165,3 +165,20 @@ TEST(StepPredictor, TwoThreadsGiveTheSameAsOne) {
     for (std::size_t i = 0; i < av.size(); ++i) ASSERT_EQ(av[i], b[i]);
   }
 }
+
+TEST(ParameterMap, ATunedModelWhoseGapsSpanTheWholeBoxIsKept) {
+  const fis::Engine start = fis::paperTargetSubjectModel();
+  const stepfis::tuning::ParameterMap map(start, {});
+  // Every gap share at one end of its box or the other: ratios of 20 that
+  // the start's scaling (largest share at 0.5) would clamp.
+  std::vector<double> x = map.initial();
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = i % 2 == 0 ? map.lowerBounds()[i] : map.upperBounds()[i];
+  const fis::Engine tuned = map.apply(x);
+  const stepfis::tuning::ParameterMap again(tuned, {});
+  EXPECT_LT(again.projectionError(), 1e-9) << "a model the map made is one it can start from";
+  const fis::Engine back = again.apply(again.initial());
+  for (int v = 0; v < 2; ++v)
+    for (std::size_t t = 0; t < tuned.inputs[v].terms.size(); ++t)
+      for (std::size_t k = 0; k < 3; ++k)
+        EXPECT_NEAR(back.inputs[v].terms[t].params[k], tuned.inputs[v].terms[t].params[k], 1e-9);
+}
