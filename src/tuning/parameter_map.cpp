@@ -78,12 +78,15 @@ void ParameterMap::addBlock(int variable) {
   double minShare = maxShare;
   for (double d : share)
     if (d > 0.0) minShare = std::min(minShare, d);
-  double scale = maxShare > 0.0 ? kStartShare / maxShare : 0.0;
-  if (maxShare > 0.0 && minShare * scale < kMinGapShare) scale = std::min(1.0 / maxShare, kMinGapShare / minShare);
+  // (Written as before where nothing clamps: a start vector one rounding
+  // step away takes the optimiser elsewhere.)
+  const bool clamps = maxShare > 0.0 && kStartShare * minShare / maxShare < kMinGapShare;
+  const double top = clamps ? std::min(1.0, kMinGapShare * maxShare / minShare) : kStartShare;
   for (int k = 0; k + 1 < n; ++k) {
     lower_.push_back(kMinGapShare);
     upper_.push_back(1.0);
-    initial_.push_back(maxShare > 0.0 ? clampTo(scale * share[static_cast<std::size_t>(k)], kMinGapShare, 1.0) : kStartShare);
+    initial_.push_back(maxShare > 0.0 ? clampTo(top * share[static_cast<std::size_t>(k)] / maxShare, kMinGapShare, 1.0)
+                                      : kStartShare);
     names_.push_back(v.name + ".gap[" + std::to_string(k) + "]");
   }
   if (!options_.freeFeet) return;
