@@ -12,7 +12,7 @@
 //                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only]
 //                    [--smoothness W] [--strength-power P] [--anchor W] [--anchor-reach CELLS]
 //                    [--steps-csv FILE] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] [--law-grid N] [--law-margin M]
-//                    [--law-evals N] [--law-csv FILE]
+//                    [--law-evals N] [--law-ensemble N] [--law-csv FILE]
 //   study_population --fit-prior OUT.json [--population development] [--people N] [--options ...]
 //
 // --smoothness, --strength-power, --anchor, --anchor-reach: those objective
@@ -87,6 +87,7 @@ struct Settings {
   int lawGrid = tuning::kLawGrid;
   double lawMargin = tuning::kLawRegionMargin;
   long lawEvals = 3000;
+  int lawEnsemble = 1;  // the law copy as an ensemble's median (TuneOptions::ensemble)
   std::string lawCsv;  // the law and its copy on the region's grid and at the free steps
 };
 
@@ -96,7 +97,7 @@ struct Settings {
                "[--first K] [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE] [--start MODEL] "
                "[--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
                "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] "
-               "[--law-grid N] [--law-margin M] [--law-evals N] [--law-csv FILE] [--fit-prior OUT.json]\n",
+               "[--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE] [--fit-prior OUT.json]\n",
                problem.c_str());
   std::exit(2);
 }
@@ -159,6 +160,8 @@ Settings parse(int argc, char** argv) {
       s.lawMargin = std::atof(value().c_str());
     } else if (a == "--law-csv") {
       s.lawCsv = value();
+    } else if (a == "--law-ensemble") {
+      s.lawEnsemble = std::atoi(value().c_str());
     } else if (a == "--law-evals") {
       s.lawEvals = std::atol(value().c_str());
     } else if (a == "--start") {
@@ -356,6 +359,7 @@ void lawCopy(PersonResult& r, const fis::Engine& start, const std::vector<tuning
   fit.searchRules = s.lawRules && options.searchRules;
   fit.monotone = fit.searchRules && options.monotone;
   fit.maxEvaluations = s.lawEvals;
+  fit.ensemble = s.lawEnsemble;
   tuning::NullProgress quiet;
   const tuning::LawRegion region = tuning::operatingRegion(design, s.lawMargin);
   const tuning::LawFit copy = tuning::fitModelToLaw(start, *anchor, region, fit, quiet, s.lawGrid);

@@ -153,7 +153,6 @@ LawFit fitModelToLaw(const fis::Engine& start, const AnchorSurface& law, const L
   fit.objective = ObjectiveOptions{};  // the squared error alone, every grid point alike
   fit.objective.threads = options.objective.threads;
   fit.starts = 1;
-  fit.ensemble = 1;
   fit.fitScales = fit.scalesOnly = false;
   fit.pullCandidates.clear();
   fit.lawFirst = fit.lawOnly = false;

@@ -68,8 +68,8 @@ struct LawFit {
 
 // The start's terms (and consequents, when options.searchRules) fitted to the
 // law on an n x n grid over `region`: the squared error alone (no pull,
-// smoothness or anchor term, one run), with options' map, algorithm, rule
-// search, monotonicity and budget.
+// smoothness or anchor term), with options' map, algorithm, rule search,
+// monotonicity, budget and ensemble (one run unless options.ensemble > 1).
 [[nodiscard]] LawFit fitModelToLaw(const fis::Engine& start, const AnchorSurface& law, const LawRegion& region,
                                    const TuneOptions& options, ProgressSink& progress, int n = kLawGrid);
 

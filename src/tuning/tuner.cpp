@@ -468,6 +468,7 @@ fis::Engine lawCopy(const fis::Engine& start, const std::vector<TrialData>& tria
   if (!law) return start;
   TuneOptions fit = options;
   fit.maxEvaluations = std::max(options.maxEvaluations, kLawFitEvaluations);
+  fit.ensemble = 1;  // one run (an ensemble of copies: see docs/tuning.md)
   LawFit copy = fitModelToLaw(start, *law, operatingRegion(trials), fit, progress);
   result.lawDepartureCm = copy.rmsCm;
   std::ostringstream note;
