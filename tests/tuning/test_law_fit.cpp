@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <vector>
 
 #include "synthetic_fixture.h"
 
 #include "fis/evaluator.h"
 #include "fis/paper_model.h"
+#include "io/model_file.h"
 #include "tuning/law_fit.h"
 #include "tuning/objective.h"
 #include "tuning/tune_options_check.h"
@@ -127,4 +129,16 @@ TEST(LawFirst, OptionsAreChecked) {
   ASSERT_TRUE(p.has_value());
   EXPECT_EQ(p->field, TuneOptionField::LawFirst);
   EXPECT_EQ(tuneOptionName(TuneOptionField::LawFirst), "law first");
+}
+
+TEST(LawFit, TheShippedWideOutputStartIsThePaperStructureWithTheWiderUniverse) {
+  const auto path = std::filesystem::path(STEPFIS_SOURCE_DIR) / "fis_models" / "paper-structure-wide-output.json";
+  fis::Engine shipped = io::loadModel(path);
+  fis::Engine expected = wideOutputModel();
+  shipped.metadata = expected.metadata;  // its own name and notes
+  for (std::size_t t = 0; t < expected.output.terms.size(); ++t)
+    for (std::size_t k = 0; k < 3; ++k)
+      EXPECT_NEAR(shipped.output.terms[t].params[k], expected.output.terms[t].params[k], 1e-9);
+  shipped.output.terms = expected.output.terms;
+  EXPECT_TRUE(shipped == expected) << "only the step-length universe and its terms differ from the paper-structure model";
 }
