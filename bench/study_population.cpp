@@ -11,8 +11,8 @@
 //                    [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE]
 //                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only]
 //                    [--smoothness W] [--strength-power P] [--anchor W] [--anchor-reach CELLS]
-//                    [--steps-csv FILE] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] [--law-grid N] [--law-margin M]
-//                    [--law-evals N] [--law-ensemble N] [--law-csv FILE]
+//                    [--steps-csv FILE] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only]
+//                    [--law-fixed-rules] [--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE]
 //   study_population --fit-prior OUT.json [--population development] [--people N] [--options ...]
 //
 // --smoothness, --strength-power, --anchor, --anchor-reach: those objective
@@ -73,6 +73,7 @@ struct Settings {
   double pull = -1.0;    // < 0: the options' own
   bool scales = false;      // fit the length and strength scales first
   bool scalesOnly = false;  // ... and nothing else
+  bool gridOverModel = false;  // the grids cover the start's input ranges too
   std::vector<double> pullCandidates;  // the pull chosen by leave-one-walk-out among these
   double anchor = -1.0;         // < 0: the options' own anchor weight
   double anchorReach = -1.0;    // < 0: the options' own
@@ -96,7 +97,7 @@ struct Settings {
                "study_population: %s\nusage: study_population [--population development|held-out] [--people N] "
                "[--first K] [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE] [--start MODEL] "
                "[--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
-               "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] "
+               "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] "
                "[--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE] [--fit-prior OUT.json]\n",
                problem.c_str());
   std::exit(2);
@@ -172,6 +173,8 @@ Settings parse(int argc, char** argv) {
       s.scales = true;
     } else if (a == "--scales-only") {
       s.scales = s.scalesOnly = true;
+    } else if (a == "--grid-over-model") {
+      s.gridOverModel = true;
     } else if (a == "--pull-cv") {
       const std::string v = value();
       for (std::size_t at = 0; at < v.size();) {
@@ -269,6 +272,7 @@ tuning::TuneOptions optionsFor(const Settings& s) {
   options.fitScales = s.scales;
   options.scalesOnly = s.scalesOnly;
   options.pullCandidates = s.pullCandidates;
+  options.gridOverModel = s.gridOverModel;
   options.lawFirst = s.lawFirst;
   options.lawOnly = s.lawFirstOnly;
   return options;

@@ -59,6 +59,9 @@ struct TuneOptions {
   // member, the same options otherwise; the left-out trial's data term of J),
   // and the lowest score's weight replaces objective.pullWeight.
   std::vector<double> pullCandidates;
+  // The grids (smoothness, anchor, ensemble) cover the starting model's input
+  // ranges as well as the steps' (ObjectiveOptions::gridCover).
+  bool gridOverModel = false;
   // Staged tuning from the subject's own law: the anchor surface
   // (tuning/anchor_surface.h) fitted on the trials, the start fitted to it
   // over the trials' operating region (tuning/law_fit.h), then the usual
