@@ -9,7 +9,7 @@
 //
 //   study_population [--population development|held-out] [--people N] [--first K]
 //                    [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE]
-//                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only]
+//                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--pull-cv-folds trials|lengths] [--scales | --scales-only]
 //                    [--smoothness W] [--strength-power P] [--anchor W] [--anchor-reach CELLS]
 //                    [--steps-csv FILE] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only]
 //                    [--law-fixed-rules] [--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE]
@@ -80,6 +80,7 @@ struct Settings {
   double smoothness = -1.0;     // < 0: the options' own smoothness weight
   double strengthPower = -1.0;  // < 0: the options' own smoothness-grid spacing
   std::string stepsCsv;  // every step of every walk: inputs, target, tuned estimates
+  tuning::PullFolds pullFolds = tuning::PullFolds::Trials;  // what --pull-cv leaves out
   bool lawFirst = false;  // the staged tuning (TuneOptions::lawFirst)
   bool lawFirstOnly = false;  // ... its stages 1 and 2 only (TuneOptions::lawOnly)
   bool lawCopy = false;   // also: the start fitted to the anchor over the region alone (tuning/law_fit.h)
@@ -96,7 +97,7 @@ struct Settings {
   std::fprintf(stderr,
                "study_population: %s\nusage: study_population [--population development|held-out] [--people N] "
                "[--first K] [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE] [--start MODEL] "
-               "[--pull W] [--pull-cv W1,W2,...] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
+               "[--pull W] [--pull-cv W1,W2,...] [--pull-cv-folds trials|lengths] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
                "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] "
                "[--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE] [--fit-prior OUT.json]\n",
                problem.c_str());
@@ -145,6 +146,11 @@ Settings parse(int argc, char** argv) {
       s.strengthPower = std::atof(value().c_str());
     } else if (a == "--steps-csv") {
       s.stepsCsv = value();
+    } else if (a == "--pull-cv-folds") {
+      const std::string v = value();
+      if (v == "trials") s.pullFolds = tuning::PullFolds::Trials;
+      else if (v == "lengths") s.pullFolds = tuning::PullFolds::Lengths;
+      else usage("--pull-cv-folds is trials or lengths, not '" + v + "'");
     } else if (a == "--law-first") {
       s.lawFirst = true;
     } else if (a == "--law-first-only") {
@@ -273,6 +279,7 @@ tuning::TuneOptions optionsFor(const Settings& s) {
   options.scalesOnly = s.scalesOnly;
   options.pullCandidates = s.pullCandidates;
   options.gridOverModel = s.gridOverModel;
+  options.pullFolds = s.pullFolds;
   options.lawFirst = s.lawFirst;
   options.lawOnly = s.lawFirstOnly;
   return options;

@@ -46,7 +46,7 @@ constexpr const char* kTuneHelp =
     "                    [--recommended] [--rules] [--monotone] [--huber DELTA] [--pull W]\n"
     "                    [--transient-weight W] [--smoothness W] [--strength-power P] [--anchor W]\n"
     "                    [--starts N] [--ensemble N] [--workers N] [--fit-scales] [--scales-only] [--pull-cv W1,W2,...]\n"
-    "                    [--grid-over-model] [--law-first] [--law-only]\n"
+    "                    [--pull-cv-folds trials|lengths] [--grid-over-model] [--law-first] [--law-only]\n"
     "                    [--no-cv] [--one-per-length]\n"
     "                    [--update-profile] [--quiet]\n"
     "\n"
@@ -109,6 +109,8 @@ constexpr const char* kTuneHelp =
     "  --scales-only      --fit-scales and nothing else: the scaled starting model\n"
     "  --pull-cv LIST     choose the pull among these weights by leave-one-trial-out\n"
     "                     cross-validation on the trials (one member per fold)\n"
+    "  --pull-cv-folds K  what --pull-cv leaves out: 'trials' (one at a time, default)\n"
+    "                     or 'lengths' (each marker length's walks together)\n"
     "  --law-first        staged: fit the subject's simple model (as --anchor) on the\n"
     "                     trials, fit the starting model to it over the region the\n"
     "                     steps occupy, then tune from that copy and pull towards it\n"
@@ -273,6 +275,11 @@ tuning::TuneOptions tuneOptionsFromArgs(const Args& args) {
   if (args.flag("fit-scales")) options.fitScales = true;
   if (args.flag("scales-only")) options.fitScales = options.scalesOnly = true;
   if (args.flag("grid-over-model")) options.gridOverModel = true;
+  if (auto folds = args.get("pull-cv-folds")) {
+    if (*folds == "trials") options.pullFolds = tuning::PullFolds::Trials;
+    else if (*folds == "lengths") options.pullFolds = tuning::PullFolds::Lengths;
+    else throw UsageError("--pull-cv-folds is 'trials' or 'lengths', not '" + *folds + "'");
+  }
   if (args.flag("law-first")) options.lawFirst = true;
   if (args.flag("law-only")) options.lawFirst = options.lawOnly = true;
   if (auto list = args.get("pull-cv")) {
@@ -326,7 +333,8 @@ std::vector<std::string> tuningNotes(const tuning::TuneOptions& options, const t
   if (!result.pullScores.empty()) {
     std::ostringstream e;
     e.precision(4);
-    e << "Pull chosen by leave-one-trial-out: " << result.pullWeight << " (CV data term per candidate:";
+    e << "Pull chosen by " << (options.pullFolds == tuning::PullFolds::Lengths ? "leave-one-length-out" : "leave-one-trial-out")
+      << ": " << result.pullWeight << " (CV data term per candidate:";
     for (std::size_t i = 0; i < result.pullScores.size(); ++i)
       e << ' ' << options.pullCandidates[i] << " -> " << result.pullScores[i] << " cm^2" << (i + 1 < result.pullScores.size() ? "," : ")");
     notes.push_back(e.str());
@@ -402,7 +410,7 @@ int cmdTune(const std::vector<std::string>& argv) {
   const Args args(argv,
                   {"profile", "sensor-to-body", "trials", "model", "out", "report", "algorithm", "max-evals", "max-time", "seed", "free",
                    "min-width", "huber", "pull", "transient-weight", "smoothness", "strength-power", "anchor", "starts", "ensemble",
-                   "workers", "pull-cv"},
+                   "workers", "pull-cv", "pull-cv-folds"},
                   {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended", "fit-scales",
                    "scales-only", "one-per-length", "grid-over-model", "law-first", "law-only"});
   if (args.help()) {

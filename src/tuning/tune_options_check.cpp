@@ -114,6 +114,7 @@ std::string tuneOptionName(TuneOptionField field) {
     case TuneOptionField::PullCandidates: return "pull candidates";
     case TuneOptionField::LawFirst: return "law first";
     case TuneOptionField::LawOnly: return "law only";
+    case TuneOptionField::PullFolds: return "pull CV folds";
   }
   return "option";
 }
@@ -140,6 +141,7 @@ std::string cliOptionName(TuneOptionField field) {
     case TuneOptionField::PullCandidates: return "--pull-cv";
     case TuneOptionField::LawFirst: return "--law-first";
     case TuneOptionField::LawOnly: return "--law-only";
+    case TuneOptionField::PullFolds: return "--pull-cv-folds";
     case TuneOptionField::Rounds:
     case TuneOptionField::StartSpread:
     case TuneOptionField::MemberSpread:

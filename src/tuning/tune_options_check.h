@@ -40,6 +40,7 @@ enum class TuneOptionField {
   PullCandidates,
   LawFirst,
   LawOnly,
+  PullFolds,
 };
 
 struct IntegerLimits {

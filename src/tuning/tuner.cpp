@@ -20,6 +20,7 @@
 #include "tuning/law_fit.h"
 #include "tuning/median.h"
 #include "tuning/tune_options_check.h"
+#include "tuning/walk_selection.h"
 #include "tuning/parallel_runs.h"
 #include "tuning/scale_fit.h"
 
@@ -364,13 +365,33 @@ Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, cons
   return out;
 }
 
-// TuneOptions::pullCandidates: each candidate's leave-one-trial-out score,
-// the left-out trial's data term of J under the model tuned without it (one
-// member per fold; folds on the worker threads).
+// The pull's cross-validation folds (TuneOptions::pullFolds): each trial
+// alone, or each marker length's walks together (the walks without a marker
+// length each alone); by trial when there are fewer than two lengths.
+std::vector<std::vector<std::size_t>> pullFoldsOf(const std::vector<TrialData>& trials, PullFolds kind) {
+  std::vector<std::vector<std::size_t>> folds;
+  if (kind == PullFolds::Lengths) folds = lengthGroups(trials);
+  if (folds.size() < 2) {
+    folds.clear();
+    for (std::size_t i = 0; i < trials.size(); ++i) folds.push_back({i});
+    return folds;
+  }
+  std::vector<bool> grouped(trials.size(), false);
+  for (const auto& f : folds)
+    for (std::size_t i : f) grouped[i] = true;
+  for (std::size_t i = 0; i < trials.size(); ++i)
+    if (!grouped[i]) folds.push_back({i});
+  return folds;
+}
+
+// TuneOptions::pullCandidates: each candidate's cross-validated score, the
+// left-out fold's data term of J under the model tuned without it, weighted
+// by its steps (one member per fold; folds on the worker threads).
 std::vector<double> pullScores(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
                                ProgressSink& progress) {
   const auto& candidates = options.pullCandidates;
-  const int folds = static_cast<int>(trials.size());
+  const std::vector<std::vector<std::size_t>> foldTrials = pullFoldsOf(trials, options.pullFolds);
+  const int folds = static_cast<int>(foldTrials.size());
   const int jobs = static_cast<int>(candidates.size()) * folds;
   std::vector<double> loss(static_cast<std::size_t>(jobs), 0.0);
   std::vector<double> weight(static_cast<std::size_t>(folds), 0.0);
@@ -378,24 +399,28 @@ std::vector<double> pullScores(const fis::Engine& start, const std::vector<Trial
   const int threads = workerCount(options.workers, jobs);
   runParallel(jobs, threads, [&](int job) {
     if (progress.cancelled()) return;
-    const int c = job / folds, out = job % folds;
+    const int c = job / folds;
+    const auto out = static_cast<std::size_t>(job % folds);
     TuneOptions fold = options;
     fold.pullCandidates.clear();
     fold.objective.pullWeight = candidates[static_cast<std::size_t>(c)];
     fold.ensemble = 1;
     fold.workers = 1;
     if (threads > 1) fold.objective.threads = 1;
-    std::vector<TrialData> train;
-    for (int i = 0; i < folds; ++i)
-      if (i != out) train.push_back(trials[static_cast<std::size_t>(i)]);
+    std::vector<bool> leftOut(trials.size(), false);
+    for (std::size_t i : foldTrials[out]) leftOut[i] = true;
+    std::vector<TrialData> train, left;
+    for (std::size_t i = 0; i < trials.size(); ++i) (leftOut[i] ? left : train).push_back(trials[i]);
     const TuneResult tuned = tune(start, train, fold, shares.slot(job, "pull CV: "));
     ObjectiveOptions judge = options.objective;
     judge.smoothnessWeight = 0.0;
     judge.anchorWeight = 0.0;
     judge.threads = 1;
-    Objective left({trials[static_cast<std::size_t>(out)]}, judge);
-    loss[static_cast<std::size_t>(job)] = left.dataLoss(tuned.model);
-    weight[static_cast<std::size_t>(out)] = static_cast<double>(trials[static_cast<std::size_t>(out)].stepCount());
+    Objective held(left, judge);
+    loss[static_cast<std::size_t>(job)] = held.dataLoss(tuned.model);
+    double steps = 0.0;
+    for (const TrialData& t : left) steps += static_cast<double>(t.stepCount());
+    weight[out] = steps;
   });
   std::vector<double> scores(candidates.size(), 0.0);
   double total = 0.0;

@@ -14,6 +14,12 @@
 namespace stepfis::tuning {
 
 
+// How the pull's cross-validation (TuneOptions::pullCandidates) leaves walks
+// out: one trial at a time, or one marker length's walks at a time (a free
+// walk's steps lie between the design lengths: leaving a length out asks for
+// that interpolation).
+enum class PullFolds : unsigned char { Trials, Lengths };
+
 struct TuneOptions {
   std::string algorithm = "LN_BOBYQA";  // see availableAlgorithms()
   long maxEvaluations = 3000;           // objective evaluations in all (NLopt and rule search)
@@ -59,6 +65,7 @@ struct TuneOptions {
   // member, the same options otherwise; the left-out trial's data term of J),
   // and the lowest score's weight replaces objective.pullWeight.
   std::vector<double> pullCandidates;
+  PullFolds pullFolds = PullFolds::Trials;
   // The grids (smoothness, anchor, ensemble) cover the starting model's input
   // ranges as well as the steps' (ObjectiveOptions::gridCover).
   bool gridOverModel = false;

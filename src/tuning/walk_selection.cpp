@@ -9,9 +9,6 @@
 
 namespace stepfis::tuning {
 
-namespace {
-
-// Groups of indices with the same design length, shortest length first.
 std::vector<std::vector<std::size_t>> lengthGroups(const std::vector<TrialData>& trials) {
   std::vector<std::pair<double, std::size_t>> marked;
   for (std::size_t i = 0; i < trials.size(); ++i)
@@ -28,8 +25,6 @@ std::vector<std::vector<std::size_t>> lengthGroups(const std::vector<TrialData>&
   }
   return groups;
 }
-
-}  // namespace
 
 double walkStepFrequencyHz(const TrialData& trial) {
   std::vector<double> f;

@@ -14,6 +14,11 @@ namespace stepfis::tuning {
 // length: 30 and 30.5 cm markers are the same length laid out twice.
 inline constexpr double kSameMarkerLengthTolerance = 0.05;
 
+// Groups of indices into `trials` with the same marker length (within
+// kSameMarkerLengthTolerance), shortest length first; walks without a marker
+// length or steps are in none.
+[[nodiscard]] std::vector<std::vector<std::size_t>> lengthGroups(const std::vector<TrialData>& trials);
+
 // A walk's step frequency (Hz): the median of its detected steps' (Eq. 6); NaN without steps.
 [[nodiscard]] double walkStepFrequencyHz(const TrialData& trial);
 

@@ -12,6 +12,7 @@
 #include "tuning/progress.h"
 #include "tuning/scale_fit.h"
 #include "tuning/tuner.h"
+#include "tuning/walk_selection.h"
 
 using namespace stepfis;
 using namespace stepfis::tuning;
@@ -87,4 +88,31 @@ TEST(PullByCrossValidation, TheLowestScoringCandidateIsUsed) {
   EXPECT_TRUE(fis::validate(r.model).ok());
   o.pullCandidates = {-1.0};
   EXPECT_THROW((void)tune(fis::paperTargetSubjectModel(), few, o, quiet), std::invalid_argument);
+}
+
+// TuneOptions::pullFolds: leaving a marker length's walks out together is
+// another cross-validation (other scores); with one length it is the same as
+// leaving one trial out.
+TEST(PullByCrossValidation, LengthFoldsLeaveALengthOutAndFallBackToTrials) {
+  const std::vector<TrialData>& all = trials();
+  ASSERT_EQ(lengthGroups(all).size(), 3u) << "30, 60 and 90 cm";
+  const std::vector<TrialData> twoLengths = {all[0], all[1], all[4], all[5]};
+  ASSERT_EQ(lengthGroups(twoLengths).size(), 2u);
+  TuneOptions o;
+  o.maxEvaluations = 150;
+  o.pullCandidates = {0.0, 1000.0};
+  NullProgress quiet;
+  const TuneResult byTrial = tune(fis::paperTargetSubjectModel(), twoLengths, o, quiet);
+  o.pullFolds = PullFolds::Lengths;
+  const TuneResult byLength = tune(fis::paperTargetSubjectModel(), twoLengths, o, quiet);
+  ASSERT_EQ(byLength.pullScores.size(), 2u);
+  for (double s : byLength.pullScores) EXPECT_TRUE(std::isfinite(s) && s > 0.0);
+  EXPECT_NE(byLength.pullScores[0], byTrial.pullScores[0]);
+  // Predicting a length no kept walk has is harder than a walk whose length others share.
+  EXPECT_GT(byLength.pullScores[0], byTrial.pullScores[0]);
+  const std::vector<TrialData> oneLength = {all[0], all[1], all[2]};
+  const TuneResult oneByLength = tune(fis::paperTargetSubjectModel(), oneLength, o, quiet);
+  o.pullFolds = PullFolds::Trials;
+  const TuneResult oneByTrial = tune(fis::paperTargetSubjectModel(), oneLength, o, quiet);
+  EXPECT_EQ(oneByLength.pullScores, oneByTrial.pullScores);
 }

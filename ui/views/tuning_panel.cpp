@@ -110,6 +110,7 @@ QString TuningPanel::fieldLabel(tuning::TuneOptionField field) {
     case F::PullCandidates:
     case F::LawFirst:
     case F::LawOnly:
+    case F::PullFolds:
     case F::StrengthSpacing:
     case F::Anchor: break;  // not on the panel
   }
