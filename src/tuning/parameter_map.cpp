@@ -72,10 +72,20 @@ void ParameterMap::addBlock(int variable) {
     share[kk] = std::max(0.0, peaks[kk + 1] - peaks[kk] - minGap) / rest;
   }
   const double maxShare = *std::max_element(share.begin(), share.end());
+  // Only the shares' ratios matter: the largest at kStartShare, unless that
+  // would clamp the smallest at kMinGapShare (a tuned model's gaps can span
+  // the whole box), then scaled up as far as needed so the model is kept.
+  double minShare = maxShare;
+  for (double d : share)
+    if (d > 0.0) minShare = std::min(minShare, d);
+  // (Written as before where nothing clamps: a start vector one rounding
+  // step away takes the optimiser elsewhere.)
+  const bool clamps = maxShare > 0.0 && kStartShare * minShare / maxShare < kMinGapShare;
+  const double top = clamps ? std::min(1.0, kMinGapShare * maxShare / minShare) : kStartShare;
   for (int k = 0; k + 1 < n; ++k) {
     lower_.push_back(kMinGapShare);
     upper_.push_back(1.0);
-    initial_.push_back(maxShare > 0.0 ? clampTo(kStartShare * share[static_cast<std::size_t>(k)] / maxShare, kMinGapShare, 1.0)
+    initial_.push_back(maxShare > 0.0 ? clampTo(top * share[static_cast<std::size_t>(k)] / maxShare, kMinGapShare, 1.0)
                                       : kStartShare);
     names_.push_back(v.name + ".gap[" + std::to_string(k) + "]");
   }

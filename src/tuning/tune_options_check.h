@@ -38,6 +38,9 @@ enum class TuneOptionField {
   Workers,
   ScalesOnly,
   PullCandidates,
+  LawFirst,
+  LawOnly,
+  PullFolds,
 };
 
 struct IntegerLimits {

@@ -17,8 +17,10 @@
 #include "fis/rule_table.h"
 #include "fis/validation.h"
 #include "tuning/algorithms.h"
+#include "tuning/law_fit.h"
 #include "tuning/median.h"
 #include "tuning/tune_options_check.h"
+#include "tuning/walk_selection.h"
 #include "tuning/parallel_runs.h"
 #include "tuning/scale_fit.h"
 
@@ -363,13 +365,33 @@ Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, cons
   return out;
 }
 
-// TuneOptions::pullCandidates: each candidate's leave-one-trial-out score,
-// the left-out trial's data term of J under the model tuned without it (one
-// member per fold; folds on the worker threads).
+// The pull's cross-validation folds (TuneOptions::pullFolds): each trial
+// alone, or each marker length's walks together (the walks without a marker
+// length each alone); by trial when there are fewer than two lengths.
+std::vector<std::vector<std::size_t>> pullFoldsOf(const std::vector<TrialData>& trials, PullFolds kind) {
+  std::vector<std::vector<std::size_t>> folds;
+  if (kind == PullFolds::Lengths) folds = lengthGroups(trials);
+  if (folds.size() < 2) {
+    folds.clear();
+    for (std::size_t i = 0; i < trials.size(); ++i) folds.push_back({i});
+    return folds;
+  }
+  std::vector<bool> grouped(trials.size(), false);
+  for (const auto& f : folds)
+    for (std::size_t i : f) grouped[i] = true;
+  for (std::size_t i = 0; i < trials.size(); ++i)
+    if (!grouped[i]) folds.push_back({i});
+  return folds;
+}
+
+// TuneOptions::pullCandidates: each candidate's cross-validated score, the
+// left-out fold's data term of J under the model tuned without it, weighted
+// by its steps (one member per fold; folds on the worker threads).
 std::vector<double> pullScores(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
                                ProgressSink& progress) {
   const auto& candidates = options.pullCandidates;
-  const int folds = static_cast<int>(trials.size());
+  const std::vector<std::vector<std::size_t>> foldTrials = pullFoldsOf(trials, options.pullFolds);
+  const int folds = static_cast<int>(foldTrials.size());
   const int jobs = static_cast<int>(candidates.size()) * folds;
   std::vector<double> loss(static_cast<std::size_t>(jobs), 0.0);
   std::vector<double> weight(static_cast<std::size_t>(folds), 0.0);
@@ -377,24 +399,28 @@ std::vector<double> pullScores(const fis::Engine& start, const std::vector<Trial
   const int threads = workerCount(options.workers, jobs);
   runParallel(jobs, threads, [&](int job) {
     if (progress.cancelled()) return;
-    const int c = job / folds, out = job % folds;
+    const int c = job / folds;
+    const auto out = static_cast<std::size_t>(job % folds);
     TuneOptions fold = options;
     fold.pullCandidates.clear();
     fold.objective.pullWeight = candidates[static_cast<std::size_t>(c)];
     fold.ensemble = 1;
     fold.workers = 1;
     if (threads > 1) fold.objective.threads = 1;
-    std::vector<TrialData> train;
-    for (int i = 0; i < folds; ++i)
-      if (i != out) train.push_back(trials[static_cast<std::size_t>(i)]);
+    std::vector<bool> leftOut(trials.size(), false);
+    for (std::size_t i : foldTrials[out]) leftOut[i] = true;
+    std::vector<TrialData> train, left;
+    for (std::size_t i = 0; i < trials.size(); ++i) (leftOut[i] ? left : train).push_back(trials[i]);
     const TuneResult tuned = tune(start, train, fold, shares.slot(job, "pull CV: "));
     ObjectiveOptions judge = options.objective;
     judge.smoothnessWeight = 0.0;
     judge.anchorWeight = 0.0;
     judge.threads = 1;
-    Objective left({trials[static_cast<std::size_t>(out)]}, judge);
-    loss[static_cast<std::size_t>(job)] = left.dataLoss(tuned.model);
-    weight[static_cast<std::size_t>(out)] = static_cast<double>(trials[static_cast<std::size_t>(out)].stepCount());
+    Objective held(left, judge);
+    loss[static_cast<std::size_t>(job)] = held.dataLoss(tuned.model);
+    double steps = 0.0;
+    for (const TrialData& t : left) steps += static_cast<double>(t.stepCount());
+    weight[out] = steps;
   });
   std::vector<double> scores(candidates.size(), 0.0);
   double total = 0.0;
@@ -426,9 +452,10 @@ TuneResult tuneWithChosenPull(const fis::Engine& given, const fis::Engine& start
   return out;
 }
 
-// TuneOptions::scalesOnly: the scaled prior as the result, nothing else moved.
-TuneResult scaledPriorResult(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
-                             TuneResult result, Clock::time_point began, ProgressSink& progress) {
+// The start as the result, nothing moved (TuneOptions::scalesOnly, lawOnly):
+// its J on the trials and a provenance note saying what made it.
+TuneResult startAsResult(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
+                         TuneResult result, Clock::time_point began, const std::string& stopReason) {
   const ParameterMap map(start, options.map);
   Objective j(trials, options.objective);
   result.model = start;
@@ -437,8 +464,15 @@ TuneResult scaledPriorResult(const fis::Engine& start, const std::vector<TrialDa
   result.startObjective = j.dataLoss(start);
   result.finalObjective = result.startObjective;
   result.evaluations = j.evaluations();
-  result.stopReason = "scales only";
+  result.stopReason = stopReason;
   result.seconds = std::chrono::duration<double>(Clock::now() - began).count();
+  return result;
+}
+
+// TuneOptions::scalesOnly: the scaled prior as the result, nothing else moved.
+TuneResult scaledPriorResult(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
+                             TuneResult result, Clock::time_point began, ProgressSink& progress) {
+  result = startAsResult(start, trials, options, std::move(result), began, "scales only");
   std::ostringstream note;
   note.precision(4);
   note << "scaled by stepfis (step length x " << result.lengthScale << ", strength x " << result.strengthScale << ", J "
@@ -447,6 +481,54 @@ TuneResult scaledPriorResult(const fis::Engine& start, const std::vector<TrialDa
       start.metadata.provenance.empty() ? note.str() : start.metadata.provenance + "; " + note.str();
   progress.report(1.0, "done: scales fitted", result.finalObjective);
   return result;
+}
+
+// TuneOptions::lawFirst, stages 1 and 2: the subject's anchor surface fitted
+// on the trials, and the start fitted to it over the trials' operating
+// region (its rules searched as the options say). The start itself when the
+// anchor cannot be fitted (fewer than 4 steps with a target).
+fis::Engine lawCopy(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
+                    ProgressSink& progress, TuneResult& result) {
+  const std::optional<AnchorSurface> law = subjectAnchor(trials, options.objective);
+  if (!law) return start;
+  TuneOptions fit = options;
+  fit.maxEvaluations = std::max(options.maxEvaluations, kLawFitEvaluations);
+  fit.ensemble = 1;  // one run (an ensemble of copies: see docs/tuning.md)
+  LawFit copy = fitModelToLaw(start, *law, operatingRegion(trials), fit, progress);
+  result.lawDepartureCm = copy.rmsCm;
+  std::ostringstream note;
+  note.precision(3);
+  note << "fitted by stepfis to the subject's law (anchor surface, " << law->terms << " terms) over the operating region, RMS "
+       << copy.rmsCm << " cm";
+  copy.model.metadata.provenance =
+      start.metadata.provenance.empty() ? note.str() : start.metadata.provenance + "; " + note.str();
+  return copy.model;
+}
+
+// TuneOptions::lawFirst: stages 1 and 2 (lawCopy), then, unless lawOnly, the
+// usual search (stage 3) from the copy and pulled towards it.
+TuneResult tuneFromLaw(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
+                       TuneResult staged, Clock::time_point began, ProgressSink& progress) {
+  SubProgress copySink(progress, 0.0, options.lawOnly ? 1.0 : 0.1, "fit to the subject's law: ");
+  const fis::Engine copy = lawCopy(start, trials, options, copySink, staged);
+  if (options.lawOnly) {
+    TuneResult out = startAsResult(copy, trials, options, std::move(staged), began, "law only");
+    progress.report(1.0, "done: fitted to the subject's law", out.finalObjective);
+    return out;
+  }
+  TuneOptions rest = options;
+  rest.lawFirst = false;
+  rest.fitScales = false;  // already applied to `start`
+  // The law chose the consequents; the pull holds only the terms, so a rule
+  // search here would leave the law unrestrained.
+  rest.searchRules = rest.monotone = false;
+  SubProgress restSink(progress, 0.1, 1.0, "");
+  TuneResult out = tune(copy, trials, rest, restSink);
+  out.lengthScale = staged.lengthScale;
+  out.strengthScale = staged.strengthScale;
+  out.lawDepartureCm = staged.lawDepartureCm;
+  out.seconds = std::chrono::duration<double>(Clock::now() - began).count();
+  return out;
 }
 
 }  // namespace
@@ -485,6 +567,8 @@ TuneResult tune(const fis::Engine& given, const std::vector<TrialData>& trials, 
   if (options.scalesOnly) return scaledPriorResult(start, trials, options, result, began, progress);
   if (!options.pullCandidates.empty() && trials.size() >= 2)
     return tuneWithChosenPull(given, start, trials, options, std::move(result), began, progress);
+  // After the pull's cross-validation: each fold makes its own law and copy.
+  if (options.lawFirst) return tuneFromLaw(start, trials, options, std::move(result), began, progress);
   result.pullWeight = options.objective.pullWeight;
   const bool isEnsemble = options.ensemble > 1;
   const int runs = isEnsemble ? options.ensemble : options.starts;

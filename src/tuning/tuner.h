@@ -14,6 +14,12 @@
 namespace stepfis::tuning {
 
 
+// How the pull's cross-validation (TuneOptions::pullCandidates) leaves walks
+// out: one trial at a time, or one marker length's walks at a time (a free
+// walk's steps lie between the design lengths: leaving a length out asks for
+// that interpolation).
+enum class PullFolds : unsigned char { Trials, Lengths };
+
 struct TuneOptions {
   std::string algorithm = "LN_BOBYQA";  // see availableAlgorithms()
   long maxEvaluations = 3000;           // objective evaluations in all (NLopt and rule search)
@@ -59,9 +65,21 @@ struct TuneOptions {
   // member, the same options otherwise; the left-out trial's data term of J),
   // and the lowest score's weight replaces objective.pullWeight.
   std::vector<double> pullCandidates;
+  PullFolds pullFolds = PullFolds::Trials;
   // The grids (smoothness, anchor, ensemble) cover the starting model's input
   // ranges as well as the steps' (ObjectiveOptions::gridCover).
   bool gridOverModel = false;
+  // Staged tuning from the subject's own law: the anchor surface
+  // (tuning/anchor_surface.h) fitted on the trials, the start fitted to it
+  // over the trials' operating region (tuning/law_fit.h), then the usual
+  // search from that copy and pulled towards it (pullWeight, or the pull
+  // chosen by pullCandidates: each fold makes its own law and copy from the
+  // trials it keeps).
+  // With lawOnly the copy is the result (stages 1 and 2): on development
+  // people stage 3 took the free walks further from the law at any pull
+  // (docs/tuning.md, "Can the fuzzy structure follow the law?").
+  bool lawFirst = false;
+  bool lawOnly = false;
 };
 
 struct TuneResult {
@@ -87,6 +105,8 @@ struct TuneResult {
   // With pullCandidates: the pull used and each candidate's CV score (cm^2).
   double pullWeight = 0.0;
   std::vector<double> pullScores;
+  // With lawFirst: the RMS of the law's copy minus the law over the operating region (cm).
+  double lawDepartureCm = 0.0;
 };
 
 // The one check of a TuneOptions (tune() calls it; the CLI and the workbench
