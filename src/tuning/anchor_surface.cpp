@@ -38,7 +38,7 @@ std::optional<AnchorSurface> fitTerms(std::span<const AnchorPoint> points, int k
     b += p.weight * p.targetCm * t;
     ++used;
   }
-  if (used < kMaxTerms) return std::nullopt;
+  if (used <= k) return std::nullopt;  // at least one point more than terms: a fit, not an interpolation
   const Eigen::FullPivLU<Normal> lu(a);
   if (!lu.isInvertible()) return std::nullopt;
   const Column x = lu.solve(b);

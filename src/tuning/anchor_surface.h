@@ -42,8 +42,9 @@ struct AnchorPoint {
 
 // Weighted least squares with the number of terms chosen by leave-one-trial-
 // out (the lowest weighted squared error on the trials left out; with one
-// trial, 2 terms). Points with a non-finite target, weight <= 0 or strength
-// <= 0 are skipped. nullopt with fewer than 4 usable points.
+// trial, 2 terms; a k-term fit needs more than k usable points, so 3 points
+// give 2 terms). Points with a non-finite target, weight <= 0 or strength
+// <= 0 are skipped. nullopt with fewer than 3 usable points.
 [[nodiscard]] std::optional<AnchorSurface> fitAnchorSurface(std::span<const AnchorPoint> points);
 
 }  // namespace stepfis::tuning

@@ -56,10 +56,18 @@ TEST(AnchorSurface, DropsTermsTheTrialsDoNotSupport) {
   EXPECT_NEAR(fit->lengthCm(1.75, 14.0), 20.0 + 25.0 * std::pow(14.0, kAnchorStrengthPower), 0.2);
 }
 
-TEST(AnchorSurface, NeedsFourUsablePoints) {
+TEST(AnchorSurface, NeedsMoreUsablePointsThanTerms) {
   std::vector<AnchorPoint> few = {{1.0, 3.0, 30.0, 1.0, 0}, {1.5, 9.0, 60.0, 1.0, 1}, {2.0, 20.0, NAN, 1.0, 2},
                                   {2.0, 20.0, 90.0, 0.0, 2}, {2.0, 0.0, 90.0, 1.0, 2}};
-  EXPECT_FALSE(fitAnchorSurface(few));
+  EXPECT_FALSE(fitAnchorSurface(few)) << "2 usable points";
+  // A third usable point (a walk of 3 steps, as a small real fold has): the
+  // 2-term law, not nothing; the 3- and 4-term fits are not attempted.
+  const auto law = [](double g) { return -50.0 + 62.0 * std::pow(g, kAnchorStrengthPower); };
+  few = {{1.0, 3.0, law(3.0), 1.0, 0}, {1.5, 9.0, law(9.0), 1.0, 0}, {2.0, 20.0, law(20.0), 1.0, 0}};
+  const auto fit = fitAnchorSurface(few);
+  ASSERT_TRUE(fit);
+  EXPECT_EQ(fit->terms, 2);
+  EXPECT_NEAR(fit->lengthCm(1.2, 12.0), law(12.0), 1e-6);
 }
 
 TEST(AnchorTerm, ZeroWeightLeavesTheObjectiveAsItWas) {
