@@ -633,6 +633,25 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QVERIFY(modelJson(window_->document()) != start);
   }
 
+  void tuningPanelRunsTheCopyOfTheSubjectsLaw() {
+    openDemo();
+    TuningPanel* panel = window_->tuningPanel();
+    auto* law = panel->findChild<QComboBox*>(QStringLiteral("lawStart"));
+    QVERIFY(law);
+    law->setCurrentIndex(2);  // the copy only: stages 1 and 2 of --law-first
+    QSignalSpy finished(panel, &TuningPanel::tuningFinished);
+    QVERIFY(panel->startTuning());
+    QVERIFY(finished.wait(120000));
+    QCOMPARE(finished.front().front().toBool(), true);
+    QVERIFY(panel->hasResult());
+    const auto& result = panel->pendingResult()->outcome().result;
+    QVERIFY(result);
+    // The same run as `stepfis tune --law-only`: the copy, and how far it is from the law.
+    QCOMPARE(QString::fromStdString(result->stopReason), QStringLiteral("law only"));
+    QVERIFY(result->lawDepartureCm > 0.0 && result->lawDepartureCm < 5.0);
+    law->setCurrentIndex(0);
+  }
+
   void tuningPanelOffersTheRecommendedOptionsAndTheSmoothnessTerm() {
     TuningPanel* panel = window_->tuningPanel();
     auto* smoothness = panel->findChild<QDoubleSpinBox*>(QStringLiteral("smoothness"));
@@ -671,6 +690,18 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(o.map.freeOutput, r.map.freeOutput);
     QCOMPARE(o.map.minWidth, r.map.minWidth);
     QCOMPARE(o.seed, r.seed);
+    // The opt-in start from the subject's own law (stepfis tune --law-first / --law-only).
+    auto* law = panel->findChild<QComboBox*>(QStringLiteral("lawStart"));
+    QVERIFY(law);
+    QCOMPARE(o.lawFirst, r.lawFirst);
+    QCOMPARE(o.lawOnly, r.lawOnly);
+    law->setCurrentIndex(1);
+    QVERIFY(panel->options().lawFirst && !panel->options().lawOnly);
+    law->setCurrentIndex(2);
+    QVERIFY(panel->options().lawFirst && panel->options().lawOnly);
+    QVERIFY(!tuning::validateTuneOptions(panel->options()));
+    QTest::mouseClick(recommended, Qt::LeftButton);
+    QCOMPARE(law->currentIndex(), 0);
   }
 
   void tuningPanelTakesItsLimitsAndChecksFromTheTuningOptions() {

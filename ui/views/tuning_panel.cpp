@@ -108,7 +108,7 @@ QString TuningPanel::fieldLabel(tuning::TuneOptionField field) {
     case F::Workers:
     case F::ScalesOnly:
     case F::PullCandidates:
-    case F::LawFirst:
+    case F::LawFirst: return tr("start from the subject's law");
     case F::LawOnly:
     case F::PullFolds:
     case F::StrengthSpacing:
@@ -143,6 +143,19 @@ QGroupBox* TuningPanel::buildFreeBox(const tuning::TuneOptions& defaults) {
   freeLayout->addRow(rules_);
   freeLayout->addRow(monotone_);
   return freeBox;
+}
+
+// stepfis tune --law-first / --law-only: an opt-in, not the recommendation
+// (docs/tuning.md, "Can the fuzzy structure follow the law?").
+QComboBox* TuningPanel::buildLawChoice(QWidget* parent) {
+  lawStart_ = new QComboBox(parent);
+  lawStart_->setObjectName(QStringLiteral("lawStart"));
+  lawStart_->addItems({tr("no"), tr("copy of it, then tune"), tr("copy of it only")});
+  lawStart_->setToolTip(tr("Fit the subject's own 2-4-number law of step length (in frequency and strength^0.25) on "
+                           "the walks, make the model a copy of it over the region the steps cover, then tune from "
+                           "that copy (or keep the copy). Opt-in: on the simulated population it lowers the free-walk "
+                           "error, but misses the demo's Table 4 as a copy only (docs/tuning.md)"));
+  return lawStart_;
 }
 
 // Algorithm, loss and regularisation, starts / ensemble and Recommended.
@@ -211,6 +224,7 @@ QGroupBox* TuningPanel::buildAlgorithmBox(const tuning::TuneOptions& defaults) {
   algoLayout->addRow(fieldLabel(F::Smoothness), smoothness_);
   algoLayout->addRow(fieldLabel(F::Starts), starts_);
   algoLayout->addRow(fieldLabel(F::Ensemble), ensemble_);
+  algoLayout->addRow(fieldLabel(F::LawFirst), buildLawChoice(algoBox));
   algoLayout->addRow(recommended_);
   return algoBox;
 }
@@ -388,6 +402,8 @@ tuning::TuneOptions TuningPanel::options() const {
   o.objective.threads = 1;  // the other core stays with the window (and the rest of the machine)
   o.searchRules = rules_->isChecked();
   o.monotone = monotone_->isChecked();
+  o.lawFirst = lawStart_->currentIndex() > 0;
+  o.lawOnly = lawStart_->currentIndex() == 2;
   return o;
 }
 
@@ -407,6 +423,7 @@ void TuningPanel::setRecommended() {
   ensemble_->setValue(r.ensemble);
   rules_->setChecked(r.searchRules);
   monotone_->setChecked(r.monotone);
+  lawStart_->setCurrentIndex(r.lawOnly ? 2 : r.lawFirst ? 1 : 0);
   maxEvals_->setValue(static_cast<int>(r.maxEvaluations));
   maxTime_->setValue(r.maxTimeS);
   seed_->setValue(static_cast<int>(r.seed));
