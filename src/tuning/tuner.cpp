@@ -531,11 +531,8 @@ TuneResult tuneFromLaw(const fis::Engine& start, const std::vector<TrialData>& t
   return out;
 }
 
-}  // namespace
-
-TuneResult tune(const fis::Engine& given, const std::vector<TrialData>& trials, const TuneOptions& options,
-                ProgressSink& progress) {
-  // A clear error before any work.
+// A clear error before any work.
+void checkTuneInputs(const fis::Engine& given, const std::vector<TrialData>& trials, const TuneOptions& options) {
   if (const auto problem = validateTuneOptions(options, tuneOptionName)) throw std::invalid_argument(problem->message);
   if (trials.empty()) throw TrainingDataError("no trials to tune on");
   const fis::ValidationReport report = fis::validate(given);
@@ -546,55 +543,39 @@ TuneResult tune(const fis::Engine& given, const std::vector<TrialData>& trials, 
   if (options.searchRules && !fis::ruleTableOf(given))
     throw std::invalid_argument("the rule search needs rules that form a frequency x strength table (plain AND rules, weight 1, "
                                 "one per cell); this model's rules do not");
+}
 
-  if (options.gridOverModel && !options.objective.gridCover) {
-    TuneOptions covered = options;
-    covered.objective.gridCover = inputBoxOf(given);
-    return tune(given, trials, covered, progress);
-  }
-
-  TuneResult result;
-  const auto began = Clock::now();
-  // The search starts from (and is pulled towards) the prior, or the prior
-  // scaled to the subject.
-  fis::Engine start = given;
-  if (options.fitScales) {
-    const ScaleFit fit = fitScales(given, trials, options.objective);
-    start = scaledModel(given, fit.scales);
-    result.lengthScale = fit.scales.length;
-    result.strengthScale = fit.scales.strength;
-  }
-  if (options.scalesOnly) return scaledPriorResult(start, trials, options, result, began, progress);
-  if (!options.pullCandidates.empty() && trials.size() >= 2)
-    return tuneWithChosenPull(given, start, trials, options, std::move(result), began, progress);
-  // After the pull's cross-validation: each fold makes its own law and copy.
-  if (options.lawFirst) return tuneFromLaw(start, trials, options, std::move(result), began, progress);
-  result.pullWeight = options.objective.pullWeight;
+// The `runs` searches (starts, or ensemble members) on options.workers
+// threads, sharing the bar up to runs/slots; a run cancelled before it began
+// stays empty.
+std::vector<std::optional<Run>> searchRuns(const fis::Engine& start, const std::vector<TrialData>& trials,
+                                           const TuneOptions& options, ProgressSink& progress, int runs, int slots) {
   const bool isEnsemble = options.ensemble > 1;
-  const int runs = isEnsemble ? options.ensemble : options.starts;
-  const int slots = runs + (isEnsemble ? 1 : 0);  // progress: the ensemble's fit takes one more
   std::vector<std::optional<Run>> finished(static_cast<std::size_t>(runs));
-  double startObjective = 0.0;
-  {
-    const int threads = workerCount(options.workers, runs);
-    // Runs on several threads each evaluate on one: the cores are taken.
-    TuneOptions runOptions = options;
-    if (threads > 1) runOptions.objective.threads = 1;
-    ParallelProgress shares(progress, 0.0, static_cast<double>(runs) / slots, runs);
-    const std::string kind = isEnsemble ? "member " : "start ";
-    runParallel(runs, threads, [&](int s) {
-      if (s > 0 && progress.cancelled()) return;
-      ProgressSink& sink = runs == 1 ? progress : shares.slot(s, kind + std::to_string(s + 1) + "/" + std::to_string(runs) + ": ");
-      finished[static_cast<std::size_t>(s)] = searchRun(start, trials, runOptions, sink, s);
-      // A finished run is a full share of the bar, whatever its last report said
-      // (an early stop reports less; ParallelProgress forwards a slot's 1.0 at once).
-      if (runs > 1) sink.report(1.0, "done", finished[static_cast<std::size_t>(s)]->objective);
-    });
-    startObjective = finished.front() ? finished.front()->startObjective : 0.0;
-  }
+  const int threads = workerCount(options.workers, runs);
+  // Runs on several threads each evaluate on one: the cores are taken.
+  TuneOptions runOptions = options;
+  if (threads > 1) runOptions.objective.threads = 1;
+  ParallelProgress shares(progress, 0.0, static_cast<double>(runs) / slots, runs);
+  const std::string kind = isEnsemble ? "member " : "start ";
+  runParallel(runs, threads, [&](int s) {
+    if (s > 0 && progress.cancelled()) return;
+    ProgressSink& sink =
+        runs == 1 ? progress : shares.slot(s, kind + std::to_string(s + 1) + "/" + std::to_string(runs) + ": ");
+    finished[static_cast<std::size_t>(s)] = searchRun(start, trials, runOptions, sink, s);
+    // A finished run is a full share of the bar, whatever its last report said
+    // (an early stop reports less; ParallelProgress forwards a slot's 1.0 at once).
+    if (runs > 1) sink.report(1.0, "done", finished[static_cast<std::size_t>(s)]->objective);
+  });
+  return finished;
+}
+
+// The finished runs worth keeping, in start order whichever finished first:
+// every ensemble member, or the multi-start's lowest J. `evaluations` gets
+// the evaluations of all finished runs.
+std::vector<Run> keptRuns(std::vector<std::optional<Run>>& finished, bool isEnsemble, long& evaluations) {
   std::vector<Run> done;
-  long evaluations = 0;
-  for (std::optional<Run>& run : finished) {  // in start order, whichever finished first
+  for (std::optional<Run>& run : finished) {
     if (!run) continue;
     evaluations += run->evaluations;
     if (isEnsemble)
@@ -602,6 +583,37 @@ TuneResult tune(const fis::Engine& given, const std::vector<TrialData>& trials, 
     else if (done.empty() || run->objective < done.front().objective)
       done.assign(1, std::move(*run));
   }
+  return done;
+}
+
+// The provenance note of a tuned model (appended to the start's).
+std::string tunedNote(const TuneOptions& options, const TuneResult& result, std::size_t trialCount) {
+  const bool isEnsemble = options.ensemble > 1;
+  std::ostringstream note;
+  note.precision(4);
+  note << "tuned by stepfis (" << options.algorithm << (options.searchRules ? " + rule search" : "")
+       << (isEnsemble ? ", fitted to the median of " + std::to_string(options.ensemble) + " members" : "")
+       << (options.fitScales
+               ? ", from the start scaled (step length x " + std::to_string(result.lengthScale).substr(0, 5) +
+                     ", strength x " + std::to_string(result.strengthScale).substr(0, 5) + ")"
+               : "")
+       << ", " << result.evaluations << " evaluations, J " << result.startObjective << " -> " << result.finalObjective
+       << " cm^2) on " << trialCount << " trial(s)";
+  return note.str();
+}
+
+// The usual tuning: multi-start, or an ensemble fitted to its median
+// surface, from `start` (the prior, or the prior scaled to the subject).
+TuneResult tuneByRuns(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options,
+                      TuneResult result, Clock::time_point began, ProgressSink& progress) {
+  result.pullWeight = options.objective.pullWeight;
+  const bool isEnsemble = options.ensemble > 1;
+  const int runs = isEnsemble ? options.ensemble : options.starts;
+  const int slots = runs + (isEnsemble ? 1 : 0);  // progress: the ensemble's fit takes one more
+  std::vector<std::optional<Run>> finished = searchRuns(start, trials, options, progress, runs, slots);
+  const double startObjective = finished.front() ? finished.front()->startObjective : 0.0;
+  long evaluations = 0;
+  std::vector<Run> done = keptRuns(finished, isEnsemble, evaluations);
   // Multi-start (and a cancelled ensemble) keeps the lowest J found.
   Run best = *std::min_element(done.begin(), done.end(), [](const Run& a, const Run& b) { return a.objective < b.objective; });
   const ParameterMap map(start, options.map);
@@ -627,20 +639,40 @@ TuneResult tune(const fis::Engine& given, const std::vector<TrialData>& trials, 
   result.projectionError = map.projectionError();
   const fis::ValidationReport check = fis::validate(result.model);
   if (!check.ok()) throw std::logic_error("tuning produced an invalid model (a bug in the parameter map):\n" + check.summary());
-  std::ostringstream note;
-  note.precision(4);
-  note << "tuned by stepfis (" << options.algorithm << (options.searchRules ? " + rule search" : "")
-       << (isEnsemble ? ", fitted to the median of " + std::to_string(options.ensemble) + " members" : "")
-       << (options.fitScales ? ", from the start scaled (step length x " + std::to_string(result.lengthScale).substr(0, 5) +
-                                   ", strength x " + std::to_string(result.strengthScale).substr(0, 5) + ")"
-                             : "")
-       << ", "
-       << result.evaluations << " evaluations, J " << result.startObjective << " -> " << result.finalObjective
-       << " cm^2) on " << trials.size() << " trial(s)";
-  result.model.metadata.provenance =
-      start.metadata.provenance.empty() ? note.str() : start.metadata.provenance + "; " + note.str();
+  const std::string note = tunedNote(options, result, trials.size());
+  result.model.metadata.provenance = start.metadata.provenance.empty() ? note : start.metadata.provenance + "; " + note;
   progress.report(1.0, "done: " + std::to_string(result.evaluations) + " evaluations", result.finalObjective);
   return result;
+}
+
+}  // namespace
+
+TuneResult tune(const fis::Engine& given, const std::vector<TrialData>& trials, const TuneOptions& options,
+                ProgressSink& progress) {
+  checkTuneInputs(given, trials, options);
+  if (options.gridOverModel && !options.objective.gridCover) {
+    TuneOptions covered = options;
+    covered.objective.gridCover = inputBoxOf(given);
+    return tune(given, trials, covered, progress);
+  }
+
+  TuneResult result;
+  const auto began = Clock::now();
+  // The search starts from (and is pulled towards) the prior, or the prior
+  // scaled to the subject.
+  fis::Engine start = given;
+  if (options.fitScales) {
+    const ScaleFit fit = fitScales(given, trials, options.objective);
+    start = scaledModel(given, fit.scales);
+    result.lengthScale = fit.scales.length;
+    result.strengthScale = fit.scales.strength;
+  }
+  if (options.scalesOnly) return scaledPriorResult(start, trials, options, result, began, progress);
+  if (!options.pullCandidates.empty() && trials.size() >= 2)
+    return tuneWithChosenPull(given, start, trials, options, std::move(result), began, progress);
+  // After the pull's cross-validation: each fold makes its own law and copy.
+  if (options.lawFirst) return tuneFromLaw(start, trials, options, std::move(result), began, progress);
+  return tuneByRuns(start, trials, options, std::move(result), began, progress);
 }
 
 }  // namespace stepfis::tuning
