@@ -403,6 +403,93 @@ void printLeaveOnePersonOut(const std::map<std::string, std::map<std::string, do
   }
 }
 
+using CvByLaw = std::map<std::string, std::map<std::string, double>>;  // law -> person -> CV RMSE
+
+// One law's line: its CV RMSE split into between and within walks, the
+// 5-95 % bootstrap interval of its difference to Weinberg's, its in-sample RMSE.
+void reportLaw(const Person& p, const std::string& name, const std::string& formula, const std::vector<double>& cv,
+               const std::vector<double>& fitted, const std::vector<double>& wbCv, int bootstrap, CvByLaw& cvRmse) {
+  const Split s = split(p, cv);
+  const auto [lo, hi] = bootstrapDifference(p, cv, wbCv, bootstrap);
+  std::printf("%-22s %-36s CV %6.2f (bias %5.2f, scatter %5.2f) vs Weinberg [%+5.2f, %+5.2f]", name.c_str(),
+              formula.c_str(), s.rmse, s.bias, s.scatter, lo, hi);
+  std::printf("  in-sample %5.2f", split(p, fitted).rmse);
+  if (s.steps < static_cast<int>(p.steps.size())) std::printf("  (only %d steps: a fold cannot be fitted)", s.steps);
+  std::printf("\n");
+  cvRmse[name][p.id] = s.steps == static_cast<int>(p.steps.size()) ? s.rmse : kNaN;
+}
+
+// Every law's leave-one-walk-out estimates, then the anchor's (last), each
+// reported; a law's line is followed by its coefficients on all walks.
+std::vector<std::vector<double>> reportLaws(const Person& p, const std::vector<double>& wbCv, int bootstrap,
+                                            CvByLaw& cvRmse) {
+  std::vector<std::vector<double>> cvAll;
+  for (const Law& law : laws()) {
+    const Predictor pr = [&](const auto& f, const auto& j) { return fitAndPredict(law, f, j); };
+    cvAll.push_back(leaveOneWalkOut(p, pr));
+    const auto fitted = inSample(p, pr);
+    reportLaw(p, law.name, law.formula, cvAll.back(), fitted, wbCv, bootstrap, cvRmse);
+    std::vector<const Step*> all;
+    for (const Step& s : p.steps) all.push_back(&s);
+    const Eigen::VectorXd c = fitLaw(law, all);
+    std::printf("%24s coefficients on all walks:", "");
+    for (Eigen::Index j = 0; j < c.size(); ++j) std::printf(" %.3f", c(j));
+    std::printf("\n");
+  }
+  cvAll.push_back(leaveOneWalkOut(p, anchorPredict));
+  const auto anchorFitted = inSample(p, anchorPredict);
+  reportLaw(p, "anchor-chosen", "tuning::fitAnchorSurface (2-4 terms)", cvAll.back(), anchorFitted, wbCv, bootstrap,
+            cvRmse);
+  return cvAll;
+}
+
+// The per-walk splits of Weinberg's and the anchor's CV errors, and of the
+// tune reports' (when added), with the reports' difference to Weinberg's.
+void printWalkSplits(const Person& p, const std::vector<double>& wbCv, const std::vector<double>& anchorCv,
+                     int bootstrap) {
+  std::printf("per-walk split of the CV errors (walks in the order above)\n");
+  printSplit("weinberg", "CV", split(p, wbCv));
+  printSplit("anchor-chosen", "CV", split(p, anchorCv));
+  for (const char* key : {"cv_fuzzy", "cv_weinberg"}) {
+    if (!p.steps.front().reported.contains(key)) continue;
+    std::vector<double> est;
+    for (const Step& s : p.steps) est.push_back(s.reported.at(key));
+    printSplit(key, "report", split(p, est));
+    const auto [lo, hi] = bootstrapDifference(p, est, wbCv, bootstrap);
+    std::printf("  %s minus this program's Weinberg CV: 5-95 %% [%+5.2f, %+5.2f] cm\n", key, lo, hi);
+  }
+}
+
+// One row per step: where it sits, its target, and every law's CV estimate.
+void writeSteps(std::ofstream& csv, const Person& p, const std::vector<std::vector<double>>& cvAll) {
+  for (std::size_t i = 0; i < p.steps.size(); ++i) {
+    const Step& s = p.steps[i];
+    csv << p.id << "," << p.trials[static_cast<std::size_t>(s.trial)] << "," << s.frequencyHz << "," << s.strengthG
+        << "," << s.rangeG << "," << s.targetCm;
+    for (const auto& e : cvAll) csv << "," << e[i];
+    csv << "\n";
+  }
+}
+
+// One person's study: the spread and folds, Weinberg in-sample and
+// leave-one-walk-out, every law against it; the steps to `csv` when open.
+void studyPerson(const Person& p, int bootstrap, std::ofstream& csv, CvByLaw& cvRmse) {
+  printSpread(p);
+  printFolds(p);
+  const Predictor weinberg = [&](const auto& f, const auto& j) { return fitAndPredict(laws()[1], f, j); };
+  const auto wbAll = inSample(p, weinberg);
+  const Split wbIn = split(p, wbAll);
+  std::printf("Weinberg fitted on all walks: residual RMSE %.2f = between walks %.2f (+) within walks %.2f cm\n",
+              wbIn.rmse, wbIn.bias, wbIn.scatter);
+  const auto wbCv = leaveOneWalkOut(p, weinberg);
+  std::printf("laws, leave-one-walk-out (bootstrap: 5-95 %% of CV RMSE minus Weinberg's, %d resamplings of steps)\n",
+              bootstrap);
+  cvRmse["weinberg"][p.id] = split(p, wbCv).rmse;
+  const std::vector<std::vector<double>> cvAll = reportLaws(p, wbCv, bootstrap, cvRmse);
+  printWalkSplits(p, wbCv, cvAll.back(), bootstrap);
+  if (csv) writeSteps(csv, p, cvAll);
+}
+
 }  // namespace
 
 struct CvFigures {
@@ -517,66 +604,8 @@ int main(int argc, char** argv) {
     for (const Law& law : laws()) csv << ",cv_" << law.name;
     csv << ",cv_anchor-chosen\n";
   }
-  std::map<std::string, std::map<std::string, double>> cvRmse;  // law -> person -> CV RMSE
-  for (const Person& p : people) {
-    printSpread(p);
-    printFolds(p);
-    const Predictor weinberg = [&](const auto& f, const auto& j) { return fitAndPredict(laws()[1], f, j); };
-    const auto wbAll = inSample(p, weinberg);
-    const Split wbIn = split(p, wbAll);
-    std::printf("Weinberg fitted on all walks: residual RMSE %.2f = between walks %.2f (+) within walks %.2f cm\n",
-                wbIn.rmse, wbIn.bias, wbIn.scatter);
-    const auto wbCv = leaveOneWalkOut(p, weinberg);
-    std::printf("laws, leave-one-walk-out (bootstrap: 5-95 %% of CV RMSE minus Weinberg's, %d resamplings of steps)\n",
-                settings.bootstrap);
-    std::vector<std::vector<double>> cvAll;
-    const auto report = [&](const std::string& name, const std::string& formula, const std::vector<double>& cv,
-                            const std::vector<double>* fitted) {
-      const Split s = split(p, cv);
-      const auto [lo, hi] = bootstrapDifference(p, cv, wbCv, settings.bootstrap);
-      std::printf("%-22s %-36s CV %6.2f (bias %5.2f, scatter %5.2f) vs Weinberg [%+5.2f, %+5.2f]", name.c_str(),
-                  formula.c_str(), s.rmse, s.bias, s.scatter, lo, hi);
-      if (fitted) std::printf("  in-sample %5.2f", split(p, *fitted).rmse);
-      if (s.steps < static_cast<int>(p.steps.size())) std::printf("  (only %d steps: a fold cannot be fitted)", s.steps);
-      std::printf("\n");
-      cvRmse[name][p.id] = s.steps == static_cast<int>(p.steps.size()) ? s.rmse : kNaN;
-    };
-    cvRmse["weinberg"][p.id] = split(p, wbCv).rmse;
-    for (const Law& law : laws()) {
-      const Predictor pr = [&](const auto& f, const auto& j) { return fitAndPredict(law, f, j); };
-      cvAll.push_back(leaveOneWalkOut(p, pr));
-      const auto fitted = inSample(p, pr);
-      report(law.name, law.formula, cvAll.back(), &fitted);
-      std::vector<const Step*> all;
-      for (const Step& s : p.steps) all.push_back(&s);
-      const Eigen::VectorXd c = fitLaw(law, all);
-      std::printf("%24s coefficients on all walks:", "");
-      for (Eigen::Index j = 0; j < c.size(); ++j) std::printf(" %.3f", c(j));
-      std::printf("\n");
-    }
-    cvAll.push_back(leaveOneWalkOut(p, anchorPredict));
-    const auto anchorFitted = inSample(p, anchorPredict);
-    report("anchor-chosen", "tuning::fitAnchorSurface (2-4 terms)", cvAll.back(), &anchorFitted);
-    std::printf("per-walk split of the CV errors (walks in the order above)\n");
-    printSplit("weinberg", "CV", split(p, wbCv));
-    printSplit("anchor-chosen", "CV", split(p, cvAll.back()));
-    for (const char* key : {"cv_fuzzy", "cv_weinberg"}) {
-      if (!p.steps.front().reported.contains(key)) continue;
-      std::vector<double> est;
-      for (const Step& s : p.steps) est.push_back(s.reported.at(key));
-      printSplit(key, "report", split(p, est));
-      const auto [lo, hi] = bootstrapDifference(p, est, wbCv, settings.bootstrap);
-      std::printf("  %s minus this program's Weinberg CV: 5-95 %% [%+5.2f, %+5.2f] cm\n", key, lo, hi);
-    }
-    if (csv)
-      for (std::size_t i = 0; i < p.steps.size(); ++i) {
-        const Step& s = p.steps[i];
-        csv << p.id << "," << p.trials[static_cast<std::size_t>(s.trial)] << "," << s.frequencyHz << "," << s.strengthG
-            << "," << s.rangeG << "," << s.targetCm;
-        for (const auto& e : cvAll) csv << "," << e[i];
-        csv << "\n";
-      }
-  }
+  CvByLaw cvRmse;
+  for (const Person& p : people) studyPerson(p, settings.bootstrap, csv, cvRmse);
   std::vector<std::string> order;
   for (const Law& law : laws()) order.push_back(law.name);
   order.push_back("anchor-chosen");
