@@ -38,6 +38,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -104,95 +105,129 @@ struct Settings {
   std::exit(2);
 }
 
+// The value of an option (the argument after it); usage() when there is none.
+using OptionValue = std::function<std::string()>;
+
+// The population, the runs and the tuning's weights; false: not one of them.
+bool parseRunOption(const std::string& a, const OptionValue& value, Settings& s) {
+  if (a == "--population") {
+    const std::string v = value();
+    if (v == "development") s.population = sim::PopulationKind::Development;
+    else if (v == "held-out") s.population = sim::PopulationKind::HeldOut;
+    else usage("--population is development or held-out, not '" + v + "'");
+  } else if (a == "--people") {
+    s.people = std::atoi(value().c_str());
+    if (s.people < 1 || s.people > 1000) usage("--people must be in 1..1000");
+  } else if (a == "--first") {
+    s.first = std::atoi(value().c_str());
+    if (s.first < 0) usage("--first must be >= 0");
+  } else if (a == "--options") {
+    const std::string v = value();
+    if (v == "recommended") s.recommended = true;
+    else if (v == "default") s.recommended = false;
+    else usage("--options is recommended or default, not '" + v + "'");
+  } else if (a == "--workers") {
+    s.workers = std::atoi(value().c_str());
+  } else if (a == "--no-three") {
+    s.three = false;
+  } else if (a == "--three-by-natural-cadence") {
+    s.threeByNaturalCadence = true;
+  } else if (a == "--csv") {
+    s.csv = value();
+  } else if (a == "--anchor-reach") {
+    s.anchorReach = std::atof(value().c_str());
+  } else if (a == "--anchor") {
+    s.anchor = std::atof(value().c_str());
+  } else if (a == "--smoothness") {
+    s.smoothness = std::atof(value().c_str());
+  } else if (a == "--strength-power") {
+    s.strengthPower = std::atof(value().c_str());
+  } else if (a == "--steps-csv") {
+    s.stepsCsv = value();
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// The subject's law: the staged tuning and the law copy; false: not one of them.
+bool parseLawOption(const std::string& a, const OptionValue& value, Settings& s) {
+  if (a == "--law-first") {
+    s.lawFirst = true;
+  } else if (a == "--law-first-only") {
+    s.lawFirst = s.lawFirstOnly = true;
+  } else if (a == "--law-copy") {
+    s.lawCopy = true;
+  } else if (a == "--law-only") {
+    s.lawCopy = s.lawOnly = true;
+  } else if (a == "--law-fixed-rules") {
+    s.lawRules = false;
+  } else if (a == "--law-grid") {
+    s.lawGrid = std::atoi(value().c_str());
+  } else if (a == "--law-margin") {
+    s.lawMargin = std::atof(value().c_str());
+  } else if (a == "--law-csv") {
+    s.lawCsv = value();
+  } else if (a == "--law-ensemble") {
+    s.lawEnsemble = std::atoi(value().c_str());
+  } else if (a == "--law-evals") {
+    s.lawEvals = std::atol(value().c_str());
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// "W1,W2,...": each field as atof reads it.
+std::vector<double> numberList(const std::string& v) {
+  std::vector<double> out;
+  for (std::size_t at = 0; at < v.size();) {
+    const std::size_t comma = std::min(v.find(',', at), v.size());
+    out.push_back(std::atof(v.substr(at, comma - at).c_str()));
+    at = comma + 1;
+  }
+  return out;
+}
+
+// The start, its scales and the pull towards it; false: not one of them.
+bool parseStartOption(const std::string& a, const OptionValue& value, Settings& s) {
+  if (a == "--start") {
+    s.start = value();
+  } else if (a == "--fit-prior") {
+    s.fitPrior = value();
+  } else if (a == "--scales") {
+    s.scales = true;
+  } else if (a == "--scales-only") {
+    s.scales = s.scalesOnly = true;
+  } else if (a == "--grid-over-model") {
+    s.gridOverModel = true;
+  } else if (a == "--pull-cv") {
+    const std::vector<double> candidates = numberList(value());
+    s.pullCandidates.insert(s.pullCandidates.end(), candidates.begin(), candidates.end());
+  } else if (a == "--pull-cv-folds") {
+    const std::string v = value();
+    if (v == "trials") s.pullFolds = tuning::PullFolds::Trials;
+    else if (v == "lengths") s.pullFolds = tuning::PullFolds::Lengths;
+    else usage("--pull-cv-folds is trials or lengths, not '" + v + "'");
+  } else if (a == "--pull") {
+    s.pull = std::atof(value().c_str());
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// The settings of the command line; usage() (exit 2) at the first bad argument.
 Settings parse(int argc, char** argv) {
   Settings s;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    const auto value = [&]() -> std::string {
+    const OptionValue value = [&]() -> std::string {
       if (i + 1 >= argc) usage(a + " needs a value");
       return argv[++i];
     };
-    if (a == "--population") {
-      const std::string v = value();
-      if (v == "development") s.population = sim::PopulationKind::Development;
-      else if (v == "held-out") s.population = sim::PopulationKind::HeldOut;
-      else usage("--population is development or held-out, not '" + v + "'");
-    } else if (a == "--people") {
-      s.people = std::atoi(value().c_str());
-      if (s.people < 1 || s.people > 1000) usage("--people must be in 1..1000");
-    } else if (a == "--first") {
-      s.first = std::atoi(value().c_str());
-      if (s.first < 0) usage("--first must be >= 0");
-    } else if (a == "--options") {
-      const std::string v = value();
-      if (v == "recommended") s.recommended = true;
-      else if (v == "default") s.recommended = false;
-      else usage("--options is recommended or default, not '" + v + "'");
-    } else if (a == "--workers") {
-      s.workers = std::atoi(value().c_str());
-    } else if (a == "--no-three") {
-      s.three = false;
-    } else if (a == "--three-by-natural-cadence") {
-      s.threeByNaturalCadence = true;
-    } else if (a == "--csv") {
-      s.csv = value();
-    } else if (a == "--anchor-reach") {
-      s.anchorReach = std::atof(value().c_str());
-    } else if (a == "--anchor") {
-      s.anchor = std::atof(value().c_str());
-    } else if (a == "--smoothness") {
-      s.smoothness = std::atof(value().c_str());
-    } else if (a == "--strength-power") {
-      s.strengthPower = std::atof(value().c_str());
-    } else if (a == "--steps-csv") {
-      s.stepsCsv = value();
-    } else if (a == "--pull-cv-folds") {
-      const std::string v = value();
-      if (v == "trials") s.pullFolds = tuning::PullFolds::Trials;
-      else if (v == "lengths") s.pullFolds = tuning::PullFolds::Lengths;
-      else usage("--pull-cv-folds is trials or lengths, not '" + v + "'");
-    } else if (a == "--law-first") {
-      s.lawFirst = true;
-    } else if (a == "--law-first-only") {
-      s.lawFirst = s.lawFirstOnly = true;
-    } else if (a == "--law-copy") {
-      s.lawCopy = true;
-    } else if (a == "--law-only") {
-      s.lawCopy = s.lawOnly = true;
-    } else if (a == "--law-fixed-rules") {
-      s.lawRules = false;
-    } else if (a == "--law-grid") {
-      s.lawGrid = std::atoi(value().c_str());
-    } else if (a == "--law-margin") {
-      s.lawMargin = std::atof(value().c_str());
-    } else if (a == "--law-csv") {
-      s.lawCsv = value();
-    } else if (a == "--law-ensemble") {
-      s.lawEnsemble = std::atoi(value().c_str());
-    } else if (a == "--law-evals") {
-      s.lawEvals = std::atol(value().c_str());
-    } else if (a == "--start") {
-      s.start = value();
-    } else if (a == "--fit-prior") {
-      s.fitPrior = value();
-    } else if (a == "--scales") {
-      s.scales = true;
-    } else if (a == "--scales-only") {
-      s.scales = s.scalesOnly = true;
-    } else if (a == "--grid-over-model") {
-      s.gridOverModel = true;
-    } else if (a == "--pull-cv") {
-      const std::string v = value();
-      for (std::size_t at = 0; at < v.size();) {
-        const std::size_t comma = std::min(v.find(',', at), v.size());
-        s.pullCandidates.push_back(std::atof(v.substr(at, comma - at).c_str()));
-        at = comma + 1;
-      }
-    } else if (a == "--pull") {
-      s.pull = std::atof(value().c_str());
-    } else {
+    if (!parseRunOption(a, value, s) && !parseLawOption(a, value, s) && !parseStartOption(a, value, s))
       usage("unknown argument '" + a + "'");
-    }
   }
   return s;
 }
