@@ -496,6 +496,7 @@ fis::Engine lawCopy(const fis::Engine& start, const std::vector<TrialData>& tria
   fit.ensemble = 1;  // one run (an ensemble of copies: see docs/tuning.md)
   LawFit copy = fitModelToLaw(start, *law, operatingRegion(trials), fit, progress);
   result.lawDepartureCm = copy.rmsCm;
+  result.evaluations = copy.evaluations;  // counted in the run's total
   std::ostringstream note;
   note.precision(3);
   note << "fitted by stepfis to the subject's law (anchor surface, " << law->terms << " terms) over the operating region, RMS "
@@ -511,8 +512,10 @@ TuneResult tuneFromLaw(const fis::Engine& start, const std::vector<TrialData>& t
                        TuneResult staged, Clock::time_point began, ProgressSink& progress) {
   SubProgress copySink(progress, 0.0, options.lawOnly ? 1.0 : 0.1, "fit to the subject's law: ");
   const fis::Engine copy = lawCopy(start, trials, options, copySink, staged);
+  const long copyEvaluations = staged.evaluations;
   if (options.lawOnly) {
     TuneResult out = startAsResult(copy, trials, options, std::move(staged), began, "law only");
+    out.evaluations += copyEvaluations;
     progress.report(1.0, "done: fitted to the subject's law", out.finalObjective);
     return out;
   }
@@ -527,6 +530,7 @@ TuneResult tuneFromLaw(const fis::Engine& start, const std::vector<TrialData>& t
   out.lengthScale = staged.lengthScale;
   out.strengthScale = staged.strengthScale;
   out.lawDepartureCm = staged.lawDepartureCm;
+  out.evaluations += copyEvaluations;
   out.seconds = std::chrono::duration<double>(Clock::now() - began).count();
   return out;
 }
