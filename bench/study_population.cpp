@@ -52,6 +52,7 @@
 #include "tuning/law_fit.h"
 #include "tuning/recommended_options.h"
 #include "tuning/trial_loader.h"
+#include "tuning/tune_options_check.h"
 #include "tuning/tuner.h"
 #include "tuning/walk_selection.h"
 #include "tuning/weinberg.h"
@@ -94,14 +95,15 @@ struct Settings {
   std::string lawCsv;  // the law and its copy on the region's grid and at the free steps
 };
 
-[[noreturn]] void usage(const std::string& problem) {
-  std::fprintf(stderr,
-               "study_population: %s\nusage: study_population [--population development|held-out] [--people N] "
+constexpr const char* kUsage =
+    "usage: study_population [--population development|held-out] [--people N] "
                "[--first K] [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE] [--start MODEL] "
                "[--pull W] [--pull-cv W1,W2,...] [--pull-cv-folds trials|lengths] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
                "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] "
-               "[--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE] [--fit-prior OUT.json]\n",
-               problem.c_str());
+               "[--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE] [--fit-prior OUT.json]\n";
+
+[[noreturn]] void usage(const std::string& problem) {
+  std::fprintf(stderr, "study_population: %s\n%s", problem.c_str(), kUsage);
   std::exit(2);
 }
 
@@ -226,6 +228,10 @@ Settings parse(int argc, char** argv) {
       if (i + 1 >= argc) usage(a + " needs a value");
       return argv[++i];
     };
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      std::exit(0);
+    }
     if (!parseRunOption(a, value, s) && !parseLawOption(a, value, s) && !parseStartOption(a, value, s))
       usage("unknown argument '" + a + "'");
   }
@@ -533,6 +539,8 @@ void summary(const std::vector<PersonResult>& results, const Settings& s) {
 
 int main(int argc, char** argv) {
   const Settings s = parse(argc, argv);
+  // A bad setting is refused before anything runs (not once per person).
+  if (const auto problem = tuning::validateTuneOptions(optionsFor(s))) usage(problem->message);
   if (!s.fitPrior.empty()) return fitPrior(s);
   std::vector<PersonResult> results;
   std::printf("| person | height cm | sensor height cm | free step cm | cadence Hz | K | fuzzy free err %% | Weinberg %% | "
