@@ -1,5 +1,7 @@
 #include "views/membership_chart.h"
 
+#include "views/variable_label.h"
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -208,8 +210,7 @@ void MembershipChart::paintGrid(QPainter& g, const QRectF& r) const {
 // The variable's name and unit under the axis, with a count of the samples when there are any.
 void MembershipChart::paintTitle(QPainter& g, const QRectF& r) const {
   const QFontMetrics fm(font());
-  QString title = QString::fromStdString(variable_.name) +
-                  (variable_.unit.empty() ? QString() : QStringLiteral(" (%1)").arg(QString::fromStdString(variable_.unit)));
+  QString title = variableLabel(variable_);
   if (!samples_.empty()) {
     const int peak = histogram_.empty() ? 0 : *std::max_element(histogram_.begin(), histogram_.end());
     title += tr("   |   %1 %2 (rug, histogram: tallest bar %3)").arg(rugTicks_).arg(samplesWhat_).arg(peak);

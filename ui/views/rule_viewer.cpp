@@ -1,5 +1,7 @@
 #include "views/rule_viewer.h"
 
+#include "views/variable_label.h"
+
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -10,6 +12,7 @@
 #include <QScrollArea>
 #include <QShowEvent>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "document/model_document.h"
@@ -20,7 +23,8 @@
 namespace stepfis::ui {
 
 namespace {
-constexpr int kRowHeight = 26;
+constexpr int kRowHeight = 26;     // at least; taller rows when there is room
+constexpr int kMaxRowHeight = 64;  // four firing rules would otherwise fill a tenth of the panel
 constexpr int kHeaderHeight = 22;
 constexpr int kLabelWidth = 92;
 // Firing below this is rounding noise (a neighbour's membership at a term's
@@ -88,6 +92,14 @@ QSize RuleViewerCanvas::sizeHint() const {
   return {640, kHeaderHeight + rows * kRowHeight + 24};
 }
 
+// The rows share the height the canvas is given (the scroll area stretches it
+// to the viewport), between kRowHeight and kMaxRowHeight.
+double RuleViewerCanvas::rowHeight() const {
+  const int rows = static_cast<int>(shownRules().size()) + 2;  // + aggregate (double height)
+  const double room = (height() - kHeaderHeight - 24.0) / rows;
+  return std::clamp(room, static_cast<double>(kRowHeight), static_cast<double>(kMaxRowHeight));
+}
+
 void RuleViewerCanvas::paintEvent(QPaintEvent* /*event*/) {
   QPainter g(this);
   g.fillRect(rect(), palette().color(QPalette::Base));
@@ -101,6 +113,7 @@ void RuleViewerCanvas::paintEvent(QPaintEvent* /*event*/) {
   const int nIn = engine_.inputCount();
   const int cols = nIn + 1;
   const double gap = 8.0;
+  const double rowH = rowHeight();
   const double colW = (width() - kLabelWidth - gap * (cols + 1)) / cols;
   const auto colLeft = [&](int c) { return kLabelWidth + gap + c * (colW + gap); };
 
@@ -120,7 +133,7 @@ void RuleViewerCanvas::paintEvent(QPaintEvent* /*event*/) {
     const fis::Rule& rule = engine_.rules[static_cast<std::size_t>(r)];
     const double w = eval_->firing[static_cast<std::size_t>(r)];
     g.setPen(w >= kFires ? palette().color(QPalette::Text) : palette().color(QPalette::PlaceholderText));
-    g.drawText(QRectF(0, y, kLabelWidth, kRowHeight - 3), Qt::AlignLeft | Qt::AlignVCenter,
+    g.drawText(QRectF(0, y, kLabelWidth, rowH - 3), Qt::AlignLeft | Qt::AlignVCenter,
                QStringLiteral("%1: %2").arg(r + 1).arg(w, 0, 'f', 2));
     for (int c = 0; c < nIn; ++c) {
       const fis::Variable& v = engine_.inputs[static_cast<std::size_t>(c)];
@@ -128,18 +141,18 @@ void RuleViewerCanvas::paintEvent(QPaintEvent* /*event*/) {
       const fis::Term* term = t >= 0 ? &v.terms[static_cast<std::size_t>(t)] : nullptr;
       const double x = eval_->inputsUsed[static_cast<std::size_t>(c)];
       const double mu = term != nullptr ? term->membership(x) : 0.0;
-      drawTerm(g, QRectF(colLeft(c), y, colW, kRowHeight - 3), term, v.min, v.max, mu, termColor(t, v.termCount()), x);
+      drawTerm(g, QRectF(colLeft(c), y, colW, rowH - 3), term, v.min, v.max, mu, termColor(t, v.termCount()), x);
     }
     const fis::Term& out = engine_.output.terms[static_cast<std::size_t>(rule.outputTerm)];
-    drawTerm(g, QRectF(colLeft(nIn), y, colW, kRowHeight - 3), &out, engine_.output.min, engine_.output.max, w,
+    drawTerm(g, QRectF(colLeft(nIn), y, colW, rowH - 3), &out, engine_.output.min, engine_.output.max, w,
              termColor(rule.outputTerm, nOut), std::nan(""));
-    y += kRowHeight;
+    y += rowH;
   }
 
   // The aggregate: max of the clipped terms, and the centroid.
-  const QRectF agg(colLeft(nIn), y + 4, colW, 2 * kRowHeight - 6);
+  const QRectF agg(colLeft(nIn), y + 4, colW, 2 * rowH - 6);
   g.setPen(palette().color(QPalette::Text));
-  g.drawText(QRectF(colLeft(0), y + 4, colLeft(nIn) - colLeft(0) - gap, 2 * kRowHeight - 6), Qt::AlignRight | Qt::AlignVCenter,
+  g.drawText(QRectF(colLeft(0), y + 4, colLeft(nIn) - colLeft(0) - gap, 2 * rowH - 6), Qt::AlignRight | Qt::AlignVCenter,
              eval_->noRuleFired ? tr("no rule fires: fallback %1").arg(eval_->value, 0, 'f', 1)
                                 : tr("aggregate, centroid = %1 %2").arg(eval_->value, 0, 'f', 2).arg(QString::fromStdString(engine_.output.unit)));
   g.setPen(QPen(QColor(0, 0, 0, 80), 1.0));
@@ -247,8 +260,8 @@ void RuleViewer::refreshPicker() {
     return;
   }
   pickerStale_ = false;
-  picker_->setGrid(computeSurface(e, 31), QString::fromStdString(e.inputs.empty() ? std::string() : e.inputs[0].name),
-                   QString::fromStdString(e.inputs.size() < 2 ? std::string() : e.inputs[1].name), {});
+  picker_->setGrid(computeSurface(e, 31), e.inputs.empty() ? QString() : variableLabel(e.inputs[0]),
+                   e.inputs.size() < 2 ? QString() : variableLabel(e.inputs[1]), {});
 }
 
 void RuleViewer::showEvent(QShowEvent* event) {

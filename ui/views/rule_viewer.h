@@ -32,6 +32,7 @@ class RuleViewerCanvas : public QWidget {
 
  private:
   [[nodiscard]] std::vector<int> shownRules() const;
+  [[nodiscard]] double rowHeight() const;
   fis::Engine engine_;
   std::optional<fis::Evaluation> eval_;
   bool onlyFiring_ = false;

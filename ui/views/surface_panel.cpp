@@ -14,14 +14,9 @@
 #include "views/error_legend.h"
 #include "views/heat_map_view.h"
 #include "views/surface_3d_view.h"
+#include "views/variable_label.h"
 
 namespace stepfis::ui {
-
-namespace {
-QString axisLabel(const fis::Variable& v) {
-  return QString::fromStdString(v.name) + (v.unit.empty() ? QString() : QStringLiteral(" (%1)").arg(QString::fromStdString(v.unit)));
-}
-}  // namespace
 
 SurfacePanel::SurfacePanel(ModelDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   heatMap_ = new HeatMapView(this);
@@ -152,9 +147,9 @@ void SurfacePanel::recompute() {
     emit recomputed();
     return;
   }
-  const QString x = axisLabel(e.inputs[0]);
-  const QString y = axisLabel(e.inputs[1]);
-  const QString z = axisLabel(e.output);
+  const QString x = variableLabel(e.inputs[0]);
+  const QString y = variableLabel(e.inputs[1]);
+  const QString z = variableLabel(e.output);
   heatMap_->setGrid(grid_, x, y, z);
   surface3d_->setGrid(grid_, x, y, z);
   double lo = grid_.z.front(), hi = grid_.z.front();
