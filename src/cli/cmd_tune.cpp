@@ -304,7 +304,9 @@ std::vector<std::string> tuningNotes(const tuning::TuneOptions& options, const t
        << (options.objective.transientWeight != 1.0
                ? ", transient-step weight " + std::to_string(options.objective.transientWeight).substr(0, 4)
                : "")
-       << (options.objective.pullWeight > 0.0 ? ", pull " + std::to_string(options.objective.pullWeight).substr(0, 4) : "")
+       << (!result.pullScores.empty()         ? ", pull " + std::to_string(result.pullWeight).substr(0, 4) + " (chosen, below)"
+           : options.objective.pullWeight > 0.0 ? ", pull " + std::to_string(options.objective.pullWeight).substr(0, 4)
+                                                : "")
        << (options.objective.smoothnessWeight > 0.0
                ? ", smoothness " + std::to_string(options.objective.smoothnessWeight).substr(0, 4)
                : "")
