@@ -286,6 +286,20 @@ class TestWorkbench : public QObject {
     QCOMPARE(window_->liveFitPanel()->heatMap()->grid().z, computeSurface(doc().engine(), kSurfaceGridPoints).z);
   }
 
+  // A few firing rules use the room (they were 26 px rows in a tall panel);
+  // all 35 keep the compact height and scroll.
+  void ruleViewerRowsShareTheHeight() {
+    RuleViewerCanvas canvas;
+    canvas.resize(640, 700);
+    const auto eval = doc().evaluateAt(1.66, 12.35);
+    canvas.setContent(doc().engine(), eval, true);
+    QVERIFY2(canvas.rowHeight() > 40.0, qPrintable(QString::number(canvas.rowHeight())));
+    QVERIFY(canvas.rowHeight() <= 64.0);
+    canvas.setContent(doc().engine(), eval, false);
+    canvas.resize(640, std::max(700, canvas.minimumHeight()));
+    QCOMPARE(canvas.rowHeight(), 26.0);
+  }
+
   void dragIsLimitedByTheNeighbouringVertex() {
     MembershipChart* chart = window_->membershipEditor()->editor(0)->chart();
     const auto c = doc().engine().inputs[0].terms[2].params[2];

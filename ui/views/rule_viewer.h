@@ -26,13 +26,14 @@ class RuleViewerCanvas : public QWidget {
   explicit RuleViewerCanvas(QWidget* parent = nullptr);
   void setContent(const fis::Engine& engine, const std::optional<fis::Evaluation>& evaluation, bool onlyFiring);
   [[nodiscard]] QSize sizeHint() const override;
+  // Rows share the canvas' height, within [26, 64] px.
+  [[nodiscard]] double rowHeight() const;
 
  protected:
   void paintEvent(QPaintEvent* event) override;
 
  private:
   [[nodiscard]] std::vector<int> shownRules() const;
-  [[nodiscard]] double rowHeight() const;
   fis::Engine engine_;
   std::optional<fis::Evaluation> eval_;
   bool onlyFiring_ = false;
