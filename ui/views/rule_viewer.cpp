@@ -11,6 +11,7 @@
 #include <QPainterPath>
 #include <QScrollArea>
 #include <QShowEvent>
+#include <QStringList>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -26,7 +27,7 @@ namespace {
 constexpr int kRowHeight = 26;     // at least; taller rows when there is room
 constexpr int kMaxRowHeight = 64;  // four firing rules would otherwise fill a tenth of the panel
 constexpr int kHeaderHeight = 22;
-constexpr int kLabelWidth = 92;
+constexpr int kLabelWidth = 104;  // "VL & VW -> MS" fits
 // Firing below this is rounding noise (a neighbour's membership at a term's
 // peak is 0 up to 1e-16): shown and counted as not firing.
 constexpr double kFires = 1e-9;
@@ -92,6 +93,24 @@ QSize RuleViewerCanvas::sizeHint() const {
   return {640, kHeaderHeight + rows * kRowHeight + 24};
 }
 
+// "L & SW -> M": the rule's antecedent terms and its consequent ("-" for an
+// input the rule does not test, "|" for OR, "not" for a negated term).
+QString RuleViewerCanvas::ruleInWords(const fis::Rule& rule) const {
+  QStringList parts;
+  for (int c = 0; c < engine_.inputCount(); ++c) {
+    const fis::Antecedent& a = rule.antecedents[static_cast<std::size_t>(c)];
+    if (a.term < 0) {
+      parts << QStringLiteral("-");
+      continue;
+    }
+    const QString name = QString::fromStdString(engine_.inputs[static_cast<std::size_t>(c)].terms[static_cast<std::size_t>(a.term)].name);
+    parts << (a.negated ? QStringLiteral("not ") + name : name);
+  }
+  const QString out = QString::fromStdString(engine_.output.terms[static_cast<std::size_t>(rule.outputTerm)].name);
+  const QString joint = rule.connective == fis::Connective::Or ? QStringLiteral(" | ") : QStringLiteral(" & ");
+  return parts.join(joint) + QStringLiteral(" \u2192 ") + out;
+}
+
 // The rows share the height the canvas is given (the scroll area stretches it
 // to the viewport), between kRowHeight and kMaxRowHeight.
 double RuleViewerCanvas::rowHeight() const {
@@ -133,8 +152,10 @@ void RuleViewerCanvas::paintEvent(QPaintEvent* /*event*/) {
     const fis::Rule& rule = engine_.rules[static_cast<std::size_t>(r)];
     const double w = eval_->firing[static_cast<std::size_t>(r)];
     g.setPen(w >= kFires ? palette().color(QPalette::Text) : palette().color(QPalette::PlaceholderText));
-    g.drawText(QRectF(0, y, kLabelWidth, rowH - 3), Qt::AlignLeft | Qt::AlignVCenter,
-               QStringLiteral("%1: %2").arg(r + 1).arg(w, 0, 'f', 2));
+    // Rule number and firing strength; the rule in term names below when the row has room.
+    QString label = QStringLiteral("%1: %2").arg(r + 1).arg(w, 0, 'f', 2);
+    if (rowH - 3 >= 2 * fm.height()) label += QLatin1Char('\n') + ruleInWords(rule);
+    g.drawText(QRectF(0, y, kLabelWidth, rowH - 3), Qt::AlignLeft | Qt::AlignVCenter, label);
     for (int c = 0; c < nIn; ++c) {
       const fis::Variable& v = engine_.inputs[static_cast<std::size_t>(c)];
       const int t = rule.antecedents[static_cast<std::size_t>(c)].term;

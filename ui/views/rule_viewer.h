@@ -34,6 +34,7 @@ class RuleViewerCanvas : public QWidget {
 
  private:
   [[nodiscard]] std::vector<int> shownRules() const;
+  [[nodiscard]] QString ruleInWords(const fis::Rule& rule) const;
   fis::Engine engine_;
   std::optional<fis::Evaluation> eval_;
   bool onlyFiring_ = false;
