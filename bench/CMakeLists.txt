@@ -27,3 +27,7 @@ endif()
 add_executable(study_mobgap study_mobgap.cpp ${PROJECT_SOURCE_DIR}/src/cli/cli_args.cpp)
 target_link_libraries(study_mobgap PRIVATE stepfis_core stepfis_warnings Eigen3::Eigen)
 target_compile_definitions(study_mobgap PRIVATE STEPFIS_SHARED_DIR="${STEPFIS_SHARED_DIR}")
+# The simulator against mobgap-lab's real steps at matched length and cadence (seconds): figures for docs/simulator.md.
+add_executable(study_sim_vs_real study_sim_vs_real.cpp ${PROJECT_SOURCE_DIR}/src/cli/cli_args.cpp)
+target_link_libraries(study_sim_vs_real PRIVATE stepfis_core stepfis_warnings Eigen3::Eigen)
+target_compile_definitions(study_sim_vs_real PRIVATE STEPFIS_SHARED_DIR="${STEPFIS_SHARED_DIR}")

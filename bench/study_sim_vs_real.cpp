@@ -1,0 +1,404 @@
+// The simulator against mobgap-lab's real steps (lower-back IMU,
+// motion-capture step lengths): for every real step with a true length, a
+// simulated person of the same height, mass and sensor height walks straight
+// at that step's true length and detected cadence; the same chain
+// (tuning::trialFromRecording, as `stepfis tune` and study_mobgap) gives the
+// simulated steps' features. Printed per person: the strength ratio sim / real
+// at matched (length, cadence), the slopes of ln g on ln L and ln f in both,
+// and the step-length laws judged leave-one-walk-out in both (the real walks'
+// folds; each real step's simulated twin is in its walk's fold).
+//
+//   study_sim_vs_real [--dataset DIR] [--steps N] [--min-length-cm L] [--cadence detected|true] [--steps-csv FILE]
+//
+// --steps: steps of each simulated walk (default 12; the first three and the
+// last two, initiation and stopping, are left out of the comparison).
+// --min-length-cm: real steps shorter than L left out of everything (the
+// shuffles of turns, which a straight twin does not walk).
+// --cadence: the twin's cadence, the real step's detected frequency (default)
+// or 1 / its motion-capture duration. The line "real*" is the real slopes
+// with the motion-capture frequency.
+// --steps-csv: one line per real step with its simulated twin.
+//
+// A program that prints figures for docs/simulator.md, not a benchmark.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "cli/cli_args.h"
+#include "io/recording_reader.h"
+#include "signal/mounting.h"
+#include "sim/simulate.h"
+#include "tuning/trial_loader.h"
+
+using namespace stepfis;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Features {
+  double f = kNaN, g = kNaN, range = kNaN, lengthCm = kNaN;
+};
+
+struct Step {
+  int walk = 0;
+  bool steady = false;  // at least three true steps from its bout's start and two from its end
+  Features real;
+  Features sim;         // the middle steady step of the twin walk
+  double simMedianG = kNaN;  // median strength of the twin walk's steady steps
+  double trueFrequencyHz = kNaN;  // 1 / the matched true step's duration (motion capture)
+  double simTrueFrequencyHz = kNaN;  // the same for the twin's middle steady step
+};
+
+struct Person {
+  std::string id;
+  double heightCm = 170.0, massKg = 65.0, sensorHeightCm = 0.0;
+  std::vector<std::string> walks;
+  std::vector<Step> steps;
+};
+
+// Index of the true step a detected step overlaps most; -1 when none.
+int matchTrueStep(const std::vector<io::TrueStep>& truth, const signal::StepFeatures& s) {
+  int best = -1;
+  double bestOverlap = 0.0;
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    const double o = std::min(truth[k].tEnd, s.tEnd) - std::max(truth[k].tStart, s.tStart);
+    if (o > bestOverlap) bestOverlap = o, best = static_cast<int>(k);
+  }
+  return best;
+}
+
+// Position of true step k in its bout (true steps that follow on without a gap).
+std::pair<int, int> boutPosition(const std::vector<io::TrueStep>& truth, int k) {
+  int start = k, end = k;
+  while (start > 0 && std::abs(truth[static_cast<std::size_t>(start - 1)].tEnd - truth[static_cast<std::size_t>(start)].tStart) < 1e-6) --start;
+  while (end + 1 < static_cast<int>(truth.size()) &&
+         std::abs(truth[static_cast<std::size_t>(end)].tEnd - truth[static_cast<std::size_t>(end + 1)].tStart) < 1e-6)
+    ++end;
+  return {k - start, end - k};
+}
+
+Features featuresOf(const signal::StepFeatures& s, double lengthCm) {
+  return {s.frequencyHz, s.strengthG, s.verticalMaxG - s.verticalMinG, lengthCm};
+}
+
+std::vector<Person> loadPeople(const fs::path& dataset, double minLengthCm) {
+  std::map<std::string, Person> byId;
+  for (const fs::path& r : tuning::walkRecordingsIn(dataset)) {
+    const std::string stem = r.stem().string();
+    Person& p = byId[stem.substr(0, stem.find('-'))];
+    p.id = stem.substr(0, stem.find('-'));
+    const io::Recording rec = io::readRecording(r);
+    p.heightCm = rec.info.subjectHeightCm.value_or(170.0);
+    p.massKg = rec.info.subjectMassKg.value_or(65.0);
+    p.sensorHeightCm = rec.info.raw.value("sensor_height_cm", 0.0);
+    io::SubjectProfile profile;
+    profile.id = "mobgap-" + p.id;
+    const tuning::TrialData trial = tuning::trialFromRecording(rec, tuning::loadOptionsFor(profile));
+    for (std::size_t i = 0; i < trial.steps.size(); ++i) {
+      if (std::isnan(trial.targetCm[i])) continue;
+      const int k = matchTrueStep(rec.info.trueSteps, trial.steps[i]);
+      const auto [fromStart, toEnd] = boutPosition(rec.info.trueSteps, k);
+      Step s;
+      s.walk = static_cast<int>(p.walks.size());
+      s.steady = fromStart >= 3 && toEnd >= 2;
+      s.real = featuresOf(trial.steps[i], trial.targetCm[i]);
+      const auto& t = rec.info.trueSteps[static_cast<std::size_t>(k)];
+      s.trueFrequencyHz = 1.0 / (t.tEnd - t.tStart);
+      if (s.real.lengthCm >= minLengthCm) p.steps.push_back(s);
+    }
+    p.walks.push_back(trial.name);
+  }
+  std::vector<Person> people;
+  for (auto& [id, p] : byId) people.push_back(std::move(p));
+  return people;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The twin of a real step: a straight walk at its length and cadence.
+void simulateTwin(const Person& p, Step& s, int steps, bool trueCadence, std::uint64_t seed) {
+  sim::SimulationOptions o;
+  o.kind = io::RecordingKind::Free;
+  o.subject = "sim-" + p.id;
+  o.body.heightCm = p.heightCm;
+  o.body.massKg = p.massKg;
+  o.body.legLengthM = p.sensorHeightCm / 100.0;
+  o.stepLengthCm = s.real.lengthCm;
+  o.cadenceHz = trueCadence ? s.trueFrequencyHz : s.real.f;
+  o.steps = steps;
+  o.seed = seed;
+  o.mounting = signal::parseSensorToBody("+z,-y,+x");  // as the real sensor; noise, no module errors
+  io::Recording rec;
+  try {
+    rec = sim::simulate(o).recording;
+  } catch (const std::invalid_argument& e) {  // a step the simulator cannot walk (a 3 cm shuffle): no twin
+    std::printf("%s %s: no twin (%s)\n", p.id.c_str(), p.walks[static_cast<std::size_t>(s.walk)].c_str(), e.what());
+    return;
+  }
+  io::SubjectProfile profile;
+  profile.id = o.subject;
+  tuning::TrialData trial;
+  try {
+    trial = tuning::trialFromRecording(rec, tuning::loadOptionsFor(profile), nullptr, o.subject);
+  } catch (const tuning::TrainingDataError& e) {
+    std::printf("%s %s: the twin of a %.1f cm step at %.2f Hz gives no steps (%s)\n", p.id.c_str(),
+                p.walks[static_cast<std::size_t>(s.walk)].c_str(), s.real.lengthCm, s.real.f, e.what());
+    return;
+  }
+  const int n = static_cast<int>(rec.info.trueSteps.size());
+  std::vector<double> g;
+  for (std::size_t i = 0; i < trial.steps.size(); ++i) {
+    if (std::isnan(trial.targetCm[i])) continue;
+    const int k = matchTrueStep(rec.info.trueSteps, trial.steps[i]);
+    if (k < 3 || k > n - 3) continue;
+    g.push_back(trial.steps[i].strengthG);
+    if (k != n / 2) continue;
+    s.sim = featuresOf(trial.steps[i], trial.targetCm[i]);
+    const auto& t = rec.info.trueSteps[static_cast<std::size_t>(k)];
+    s.simTrueFrequencyHz = 1.0 / (t.tEnd - t.tStart);
+  }
+  if (!g.empty()) s.simMedianG = median(g);
+}
+
+// Ordinary least squares with standard errors of the coefficients.
+struct Fit {
+  Eigen::VectorXd coef, se;
+};
+
+Fit ols(const Eigen::MatrixXd& a, const Eigen::VectorXd& b) {
+  Fit f;
+  f.coef = a.colPivHouseholderQr().solve(b);
+  const Eigen::VectorXd r = b - a * f.coef;
+  const double dof = static_cast<double>(a.rows() - a.cols());
+  const double s2 = dof > 0 ? r.squaredNorm() / dof : kNaN;
+  const Eigen::MatrixXd cov = (a.transpose() * a).inverse() * s2;
+  f.se = cov.diagonal().cwiseSqrt();
+  return f;
+}
+
+// ln g = a + b ln L + c ln f over the steps (real or simulated features).
+Fit strengthSlopes(const std::vector<const Features*>& x) {
+  Eigen::MatrixXd a(static_cast<Eigen::Index>(x.size()), 3);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(x.size()));
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    a(r, 0) = 1.0;
+    a(r, 1) = std::log(x[i]->lengthCm);
+    a(r, 2) = std::log(x[i]->f);
+    b(r) = std::log(x[i]->g);
+  }
+  return ols(a, b);
+}
+
+struct Law {
+  const char* name;
+  std::function<std::vector<double>(const Features&)> basis;
+  bool logTarget = false;
+};
+
+std::vector<Law> laws() {
+  const auto u = [](const Features& s) { return std::pow(s.g, 0.25); };
+  return {
+      {"constant", [](const Features&) { return std::vector<double>{1.0}; }},
+      {"K (amax-amin)^0.25", [](const Features& s) { return std::vector<double>{std::pow(s.range, 0.25)}; }},
+      {"K g^0.25", [=](const Features& s) { return std::vector<double>{u(s)}; }},
+      {"b0 + b1 g^0.25", [=](const Features& s) { return std::vector<double>{1.0, u(s)}; }},
+      {"anchor-4 b0+b1u+b2f+b3fu", [=](const Features& s) { return std::vector<double>{1.0, u(s), s.f, s.f * u(s)}; }},
+      {"ln L = a + b ln g + c ln f",
+       [](const Features& s) { return std::vector<double>{1.0, std::log(s.g), std::log(s.f)}; }, true},
+  };
+}
+
+// Leave-one-walk-out RMSE (cm) of a law on the real or the simulated features.
+double leaveOneWalkOut(const Person& p, const Law& law, bool simulated) {
+  const auto feat = [&](const Step& s) -> const Features& { return simulated ? s.sim : s.real; };
+  double sq = 0.0;
+  int n = 0;
+  for (std::size_t w = 0; w < p.walks.size(); ++w) {
+    std::vector<const Step*> fit;
+    for (const Step& s : p.steps)
+      if (s.walk != static_cast<int>(w) && std::isfinite(feat(s).g)) fit.push_back(&s);
+    if (fit.empty()) continue;
+    const auto k = static_cast<Eigen::Index>(law.basis(feat(*fit.front())).size());
+    Eigen::MatrixXd a(static_cast<Eigen::Index>(fit.size()), k);
+    Eigen::VectorXd b(static_cast<Eigen::Index>(fit.size()));
+    for (std::size_t i = 0; i < fit.size(); ++i) {
+      const auto row = law.basis(feat(*fit[i]));
+      for (Eigen::Index j = 0; j < k; ++j) a(static_cast<Eigen::Index>(i), j) = row[static_cast<std::size_t>(j)];
+      const double target = feat(*fit[i]).lengthCm;
+      b(static_cast<Eigen::Index>(i)) = law.logTarget ? std::log(target) : target;
+    }
+    const Eigen::VectorXd c = a.completeOrthogonalDecomposition().solve(b);  // minimum norm, as study_mobgap
+    for (const Step& s : p.steps) {
+      if (s.walk != static_cast<int>(w) || !std::isfinite(feat(s).g)) continue;
+      const auto row = law.basis(feat(s));
+      double v = 0.0;
+      for (Eigen::Index j = 0; j < c.size(); ++j) v += c(j) * row[static_cast<std::size_t>(j)];
+      const double r = (law.logTarget ? std::exp(v) : v) - feat(s).lengthCm;
+      sq += r * r;
+      ++n;
+    }
+  }
+  return n ? std::sqrt(sq / n) : kNaN;
+}
+
+// Median and 10-90 % of sim / real strength over the steps that pass `keep`.
+void printRatio(const char* label, const Person& p, const std::function<bool(const Step&)>& keep) {
+  std::vector<double> r;
+  for (const Step& s : p.steps)
+    if (keep(s) && std::isfinite(s.simMedianG)) r.push_back(s.simMedianG / s.real.g);
+  if (r.empty()) return;
+  std::sort(r.begin(), r.end());
+  const auto q = [&](double f) { return r[static_cast<std::size_t>(std::lround(f * static_cast<double>(r.size() - 1)))]; };
+  double lm = 0.0, lv = 0.0;
+  for (double x : r) lm += std::log(x);
+  lm /= static_cast<double>(r.size());
+  for (double x : r) lv += (std::log(x) - lm) * (std::log(x) - lm);
+  const double sd = r.size() > 1 ? std::sqrt(lv / static_cast<double>(r.size() - 1)) : 0.0;
+  std::printf("  %-8s %3zu steps: sim/real strength median %.2f [10-90 %%: %.2f-%.2f], geometric mean %.2f "
+              "(sd of ln %.2f, se of the mean ln %.3f)\n",
+              label, r.size(), q(0.5), q(0.1), q(0.9), std::exp(lm), sd, sd / std::sqrt(static_cast<double>(r.size())));
+}
+
+// How far the detected step frequency is from the true one: sd of ln(detected / true).
+void printFrequencyError(const Person& p) {
+  const auto sd = [](const std::vector<double>& v) {
+    double m = 0.0, q = 0.0;
+    for (double x : v) m += x;
+    m /= static_cast<double>(v.size());
+    for (double x : v) q += (x - m) * (x - m);
+    return v.size() > 1 ? std::sqrt(q / static_cast<double>(v.size() - 1)) : kNaN;
+  };
+  std::vector<double> real, sim;
+  for (const Step& s : p.steps) {
+    real.push_back(std::log(s.real.f / s.trueFrequencyHz));
+    if (std::isfinite(s.sim.f)) sim.push_back(std::log(s.sim.f / s.simTrueFrequencyHz));
+  }
+  std::printf("  detected vs true step frequency: sd of ln(detected / true) real %.3f, sim %.3f\n", sd(real),
+              sim.empty() ? kNaN : sd(sim));
+}
+
+void printSlopes(const char* label, const std::vector<const Features*>& x) {
+  if (x.size() < 5) return;
+  const Fit f = strengthSlopes(x);
+  std::printf("  %-6s ln g = %+.2f %+.2f (se %.2f) ln L %+.2f (se %.2f) ln f   [%zu steps]\n", label, f.coef(0), f.coef(1),
+              f.se(1), f.coef(2), f.se(2), x.size());
+}
+
+void report(const Person& p) {
+  std::printf("\n== %s: height %.0f cm, mass %.0f kg, sensor %.1f cm; %zu real steps with truth in %zu walks\n",
+              p.id.c_str(), p.heightCm, p.massKg, p.sensorHeightCm, p.steps.size(), p.walks.size());
+  printRatio("all", p, [](const Step&) { return true; });
+  printRatio("steady", p, [](const Step& s) { return s.steady; });
+  printRatio("edge", p, [](const Step& s) { return !s.steady; });
+  printRatio("L<30", p, [](const Step& s) { return s.real.lengthCm < 30.0; });
+  printRatio("L30-50", p, [](const Step& s) { return s.real.lengthCm >= 30.0 && s.real.lengthCm < 50.0; });
+  printRatio("L>=50", p, [](const Step& s) { return s.real.lengthCm >= 50.0; });
+  std::vector<const Features*> real, sim;
+  for (const Step& s : p.steps) {
+    real.push_back(&s.real);
+    if (std::isfinite(s.sim.g)) sim.push_back(&s.sim);
+  }
+  printFrequencyError(p);
+  printSlopes("real", real);
+  std::vector<Features> withTrueF;
+  for (const Step& s : p.steps) withTrueF.push_back({s.trueFrequencyHz, s.real.g, s.real.range, s.real.lengthCm});
+  std::vector<const Features*> realTrueF;
+  for (const Features& f : withTrueF) realTrueF.push_back(&f);
+  printSlopes("real*", realTrueF);
+  printSlopes("sim", sim);
+  std::printf("  leave-one-walk-out RMSE cm (real / sim):\n");
+  for (const Law& law : laws())
+    std::printf("    %-28s %6.2f / %6.2f\n", law.name, leaveOneWalkOut(p, law, false), leaveOneWalkOut(p, law, true));
+}
+
+enum class Source : unsigned char { Real, RealTrueFrequency, Sim };
+
+// Pooled slopes with one intercept per person.
+void printPooledSlopes(const std::vector<Person>& people, Source source) {
+  struct Row {
+    int person;
+    double lnL, lnF, lnG;
+  };
+  std::vector<Row> x;
+  for (std::size_t i = 0; i < people.size(); ++i)
+    for (const Step& s : people[i].steps) {
+      const Features& f = source == Source::Sim ? s.sim : s.real;
+      const double freq = source == Source::RealTrueFrequency ? s.trueFrequencyHz : f.f;
+      if (std::isfinite(f.g)) x.push_back({static_cast<int>(i), std::log(f.lengthCm), std::log(freq), std::log(f.g)});
+    }
+  const auto np = static_cast<Eigen::Index>(people.size());
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(x.size()), np + 2);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(x.size()));
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    a(r, x[i].person) = 1.0;
+    a(r, np) = x[i].lnL;
+    a(r, np + 1) = x[i].lnF;
+    b(r) = x[i].lnG;
+  }
+  const Fit f = ols(a, b);
+  const char* label = source == Source::Sim ? "sim" : source == Source::Real ? "real" : "real*";
+  std::printf("  %-6s d ln g / d ln L %+.2f (se %.2f), d ln g / d ln f %+.2f (se %.2f)   [%zu steps, one intercept per person]\n",
+              label, f.coef(np), f.se(np), f.coef(np + 1), f.se(np + 1), x.size());
+}
+
+void writeCsv(const std::vector<Person>& people, const std::string& file) {
+  std::ofstream out(file);
+  out << "person,walk,steady,f_real,f_true,g_real,range_real,L_real_cm,g_sim_median,f_sim,f_sim_true,g_sim,range_sim,"
+         "L_sim_cm\n";
+  for (const Person& p : people)
+    for (const Step& s : p.steps)
+      out << p.id << ',' << p.walks[static_cast<std::size_t>(s.walk)] << ',' << s.steady << ',' << s.real.f << ',' << s.trueFrequencyHz
+          << ',' << s.real.g << ',' << s.real.range << ',' << s.real.lengthCm << ',' << s.simMedianG << ',' << s.sim.f << ',' << s.simTrueFrequencyHz
+          << ',' << s.sim.g << ',' << s.sim.range << ',' << s.sim.lengthCm << '\n';
+  if (!out) throw std::runtime_error(file + ": cannot write");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  const cli::Args args(std::vector<std::string>(argv + 1, argv + argc), {"dataset", "steps", "steps-csv", "min-length-cm", "cadence"}, {"help"});
+  if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals().front() + "'");
+  if (args.help()) {
+    std::printf("usage: study_sim_vs_real [--dataset DIR] [--steps N] [--min-length-cm L] [--cadence detected|true] [--steps-csv FILE]\n");
+    return 0;
+  }
+  const fs::path dataset = args.get("dataset").value_or((fs::path(STEPFIS_SHARED_DIR) / "datasets" / "mobgap-lab").string());
+  const auto steps = args.optionalInteger("steps").value_or(12);
+  if (steps < 8 || steps > 200) throw cli::UsageError("--steps must be in 8..200");
+  const double minLengthCm = args.optionalNumber("min-length-cm").value_or(0.0);
+  const std::string cadence = args.get("cadence").value_or("detected");
+  if (cadence != "detected" && cadence != "true") throw cli::UsageError("--cadence must be 'detected' or 'true'");
+  std::vector<Person> people = loadPeople(dataset, minLengthCm);
+  std::uint64_t seed = 5000;
+  for (Person& p : people)
+    for (Step& s : p.steps) simulateTwin(p, s, static_cast<int>(steps), cadence == "true", ++seed);
+  for (const Person& p : people) report(p);
+  std::printf("\npooled over the people:\n");
+  printPooledSlopes(people, Source::Real);
+  printPooledSlopes(people, Source::RealTrueFrequency);
+  printPooledSlopes(people, Source::Sim);
+  if (auto f = args.get("steps-csv")) writeCsv(people, *f);
+  return 0;
+} catch (const cli::UsageError& e) {
+  std::fprintf(stderr, "study_sim_vs_real: %s\n", e.what());
+  return 2;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "study_sim_vs_real: %s\n", e.what());
+  return 1;
+}
