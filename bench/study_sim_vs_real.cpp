@@ -8,12 +8,14 @@
 // and the step-length laws judged leave-one-walk-out in both (the real walks'
 // folds; each real step's simulated twin is in its walk's fold).
 //
-//   study_sim_vs_real [--dataset DIR] [--steps N] [--min-length-cm L] [--cadence detected|true] [--steps-csv FILE]
+//   study_sim_vs_real [--dataset DIR] [--steps N] [--min-length-cm L] [--cadence detected|true] [--steady-only] [--steps-csv FILE]
 //
 // --steps: steps of each simulated walk (default 12; the first three and the
 // last two, initiation and stopping, are left out of the comparison).
 // --min-length-cm: real steps shorter than L left out of everything (the
 // shuffles of turns, which a straight twin does not walk).
+// --steady-only: only real steps at least three from their bout's start and
+// two from its end (no initiation or stopping).
 // --cadence: the twin's cadence, the real step's detected frequency (default)
 // or 1 / its motion-capture duration. The line "real*" is the real slopes
 // with the motion-capture frequency.
@@ -91,7 +93,7 @@ Features featuresOf(const signal::StepFeatures& s, double lengthCm) {
   return {s.frequencyHz, s.strengthG, s.verticalMaxG - s.verticalMinG, lengthCm};
 }
 
-std::vector<Person> loadPeople(const fs::path& dataset, double minLengthCm) {
+std::vector<Person> loadPeople(const fs::path& dataset, double minLengthCm, bool steadyOnly) {
   std::map<std::string, Person> byId;
   for (const fs::path& r : tuning::walkRecordingsIn(dataset)) {
     const std::string stem = r.stem().string();
@@ -114,7 +116,7 @@ std::vector<Person> loadPeople(const fs::path& dataset, double minLengthCm) {
       s.real = featuresOf(trial.steps[i], trial.targetCm[i]);
       const auto& t = rec.info.trueSteps[static_cast<std::size_t>(k)];
       s.trueFrequencyHz = 1.0 / (t.tEnd - t.tStart);
-      if (s.real.lengthCm >= minLengthCm) p.steps.push_back(s);
+      if (s.real.lengthCm >= minLengthCm && (s.steady || !steadyOnly)) p.steps.push_back(s);
     }
     p.walks.push_back(trial.name);
   }
@@ -300,6 +302,10 @@ void printSlopes(const char* label, const std::vector<const Features*>& x) {
 }
 
 void report(const Person& p) {
+  if (p.steps.empty()) {
+    std::printf("\n== %s: no real steps pass the selection\n", p.id.c_str());
+    return;
+  }
   std::printf("\n== %s: height %.0f cm, mass %.0f kg, sensor %.1f cm; %zu real steps with truth in %zu walks\n",
               p.id.c_str(), p.heightCm, p.massKg, p.sensorHeightCm, p.steps.size(), p.walks.size());
   printRatio("all", p, [](const Step&) { return true; });
@@ -335,13 +341,18 @@ void printPooledSlopes(const std::vector<Person>& people, Source source) {
     double lnL, lnF, lnG;
   };
   std::vector<Row> x;
-  for (std::size_t i = 0; i < people.size(); ++i)
-    for (const Step& s : people[i].steps) {
+  int np = 0;  // people with steps: one intercept each
+  for (const Person& p : people) {
+    bool any = false;
+    for (const Step& s : p.steps) {
       const Features& f = source == Source::Sim ? s.sim : s.real;
       const double freq = source == Source::RealTrueFrequency ? s.trueFrequencyHz : f.f;
-      if (std::isfinite(f.g)) x.push_back({static_cast<int>(i), std::log(f.lengthCm), std::log(freq), std::log(f.g)});
+      if (!std::isfinite(f.g)) continue;
+      x.push_back({np, std::log(f.lengthCm), std::log(freq), std::log(f.g)});
+      any = true;
     }
-  const auto np = static_cast<Eigen::Index>(people.size());
+    np += any;
+  }
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(x.size()), np + 2);
   Eigen::VectorXd b(static_cast<Eigen::Index>(x.size()));
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -372,10 +383,10 @@ void writeCsv(const std::vector<Person>& people, const std::string& file) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  const cli::Args args(std::vector<std::string>(argv + 1, argv + argc), {"dataset", "steps", "steps-csv", "min-length-cm", "cadence"}, {"help"});
+  const cli::Args args(std::vector<std::string>(argv + 1, argv + argc), {"dataset", "steps", "steps-csv", "min-length-cm", "cadence"}, {"help", "steady-only"});
   if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals().front() + "'");
   if (args.help()) {
-    std::printf("usage: study_sim_vs_real [--dataset DIR] [--steps N] [--min-length-cm L] [--cadence detected|true] [--steps-csv FILE]\n");
+    std::printf("usage: study_sim_vs_real [--dataset DIR] [--steps N] [--min-length-cm L] [--cadence detected|true] [--steady-only] [--steps-csv FILE]\n");
     return 0;
   }
   const fs::path dataset = args.get("dataset").value_or((fs::path(STEPFIS_SHARED_DIR) / "datasets" / "mobgap-lab").string());
@@ -384,7 +395,7 @@ int main(int argc, char** argv) try {
   const double minLengthCm = args.optionalNumber("min-length-cm").value_or(0.0);
   const std::string cadence = args.get("cadence").value_or("detected");
   if (cadence != "detected" && cadence != "true") throw cli::UsageError("--cadence must be 'detected' or 'true'");
-  std::vector<Person> people = loadPeople(dataset, minLengthCm);
+  std::vector<Person> people = loadPeople(dataset, minLengthCm, args.flag("steady-only"));
   std::uint64_t seed = 5000;
   for (Person& p : people)
     for (Step& s : p.steps) simulateTwin(p, s, static_cast<int>(steps), cadence == "true", ++seed);
