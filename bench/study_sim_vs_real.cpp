@@ -9,6 +9,7 @@
 // folds; each real step's simulated twin is in its walk's fold).
 //
 //   study_sim_vs_real [--dataset DIR] [--steps N] [--min-length-cm L] [--cadence detected|true] [--steady-only] [--steps-csv FILE]
+//                     [--design [--design-height-cm H] [--design-seed S] [--time-error SD]]
 //
 // --steps: steps of each simulated walk (default 12; the first three and the
 // last two, initiation and stopping, are left out of the comparison).
@@ -20,6 +21,11 @@
 // or 1 / its motion-capture duration. The line "real*" is the real slopes
 // with the motion-capture frequency.
 // --steps-csv: one line per real step with its simulated twin.
+// --design: also the population study's design question on one simulated
+// person, with the simulator's strength and with a cadence-free one (see
+// printDesignWhatIf); --time-error: the ln sd of the step-time error added in
+// its third version (default 0.15, the real detector's on steady steps);
+// --design-height-cm (170) and --design-seed (9000): the person and its walks.
 //
 // A program that prints figures for docs/simulator.md, not a benchmark.
 #include <algorithm>
@@ -38,6 +44,7 @@
 #include "io/recording_reader.h"
 #include "signal/mounting.h"
 #include "sim/simulate.h"
+#include "tuning/anchor_surface.h"
 #include "tuning/trial_loader.h"
 
 using namespace stepfis;
@@ -225,32 +232,40 @@ std::vector<Law> laws() {
   };
 }
 
+// Least squares of the law's coefficients (minimum norm, as study_mobgap).
+Eigen::VectorXd fitLaw(const Law& law, const std::vector<const Features*>& fit) {
+  const auto k = static_cast<Eigen::Index>(law.basis(*fit.front()).size());
+  Eigen::MatrixXd a(static_cast<Eigen::Index>(fit.size()), k);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(fit.size()));
+  for (std::size_t i = 0; i < fit.size(); ++i) {
+    const auto row = law.basis(*fit[i]);
+    for (Eigen::Index j = 0; j < k; ++j) a(static_cast<Eigen::Index>(i), j) = row[static_cast<std::size_t>(j)];
+    b(static_cast<Eigen::Index>(i)) = law.logTarget ? std::log(fit[i]->lengthCm) : fit[i]->lengthCm;
+  }
+  return a.completeOrthogonalDecomposition().solve(b);
+}
+
+double predictLaw(const Law& law, const Eigen::VectorXd& c, const Features& s) {
+  const auto row = law.basis(s);
+  double v = 0.0;
+  for (Eigen::Index j = 0; j < c.size(); ++j) v += c(j) * row[static_cast<std::size_t>(j)];
+  return law.logTarget ? std::exp(v) : v;
+}
+
 // Leave-one-walk-out RMSE (cm) of a law on the real or the simulated features.
 double leaveOneWalkOut(const Person& p, const Law& law, bool simulated) {
   const auto feat = [&](const Step& s) -> const Features& { return simulated ? s.sim : s.real; };
   double sq = 0.0;
   int n = 0;
   for (std::size_t w = 0; w < p.walks.size(); ++w) {
-    std::vector<const Step*> fit;
+    std::vector<const Features*> fit;
     for (const Step& s : p.steps)
-      if (s.walk != static_cast<int>(w) && std::isfinite(feat(s).g)) fit.push_back(&s);
+      if (s.walk != static_cast<int>(w) && std::isfinite(feat(s).g)) fit.push_back(&feat(s));
     if (fit.empty()) continue;
-    const auto k = static_cast<Eigen::Index>(law.basis(feat(*fit.front())).size());
-    Eigen::MatrixXd a(static_cast<Eigen::Index>(fit.size()), k);
-    Eigen::VectorXd b(static_cast<Eigen::Index>(fit.size()));
-    for (std::size_t i = 0; i < fit.size(); ++i) {
-      const auto row = law.basis(feat(*fit[i]));
-      for (Eigen::Index j = 0; j < k; ++j) a(static_cast<Eigen::Index>(i), j) = row[static_cast<std::size_t>(j)];
-      const double target = feat(*fit[i]).lengthCm;
-      b(static_cast<Eigen::Index>(i)) = law.logTarget ? std::log(target) : target;
-    }
-    const Eigen::VectorXd c = a.completeOrthogonalDecomposition().solve(b);  // minimum norm, as study_mobgap
+    const Eigen::VectorXd c = fitLaw(law, fit);
     for (const Step& s : p.steps) {
       if (s.walk != static_cast<int>(w) || !std::isfinite(feat(s).g)) continue;
-      const auto row = law.basis(feat(s));
-      double v = 0.0;
-      for (Eigen::Index j = 0; j < c.size(); ++j) v += c(j) * row[static_cast<std::size_t>(j)];
-      const double r = (law.logTarget ? std::exp(v) : v) - feat(s).lengthCm;
+      const double r = predictLaw(law, c, feat(s)) - feat(s).lengthCm;
       sq += r * r;
       ++n;
     }
@@ -368,6 +383,127 @@ void printPooledSlopes(const std::vector<Person>& people, Source source) {
               label, f.coef(np), f.se(np), f.coef(np + 1), f.se(np + 1), x.size());
 }
 
+// The population study's question on one simulated 170 cm person: each law
+// fitted on the design walks (30 / 60 / 90 cm x 1.0-2.5 Hz, 20 steps) and
+// judged on validation walks (30.5 / 61 / 91.5 cm, 50 steps) and a free walk at
+// the natural cadence. Three versions of the same simulated steps: as
+// simulated; with the strength made cadence-free at a given length, g (f /
+// 1.75 Hz)^-c (c the simulator's own cadence exponent on the design walks), as
+// on real steps; and that plus a real-sized error of the detected step time
+// (sd `timeErrorSd` in ln; the strength is a sum over the step, so it scales
+// with the step time).
+struct SimWalk {
+  std::string name;
+  bool design = false;
+  std::vector<Features> steps;
+};
+
+std::vector<Features> simulatedSteps(const sim::SimulationOptions& o) {
+  const io::Recording rec = sim::simulate(o).recording;
+  io::SubjectProfile profile;
+  profile.id = o.subject;
+  const tuning::TrialData trial = tuning::trialFromRecording(rec, tuning::loadOptionsFor(profile), nullptr, o.subject);
+  std::vector<Features> out;
+  for (std::size_t i = 0; i < trial.steps.size(); ++i)
+    if (std::isfinite(trial.targetCm[i])) out.push_back(featuresOf(trial.steps[i], trial.targetCm[i]));
+  return out;
+}
+
+std::vector<SimWalk> designAndJudgeWalks(double heightCm, std::uint64_t seed) {
+  sim::SimulationOptions base;
+  base.body.heightCm = heightCm;
+  base.subject = "sim-design";
+  base.mounting = signal::parseSensorToBody("+z,-y,+x");
+  std::vector<SimWalk> walks;
+  char name[64];
+  for (double l : {30.0, 60.0, 90.0})
+    for (double f : {1.0, 1.5, 2.0, 2.5}) {
+      if (l == 90.0 && f == 2.5) continue;  // past the walk-to-run transition, as the population's design
+      sim::SimulationOptions o = base;
+      o.stepLengthCm = l;
+      o.cadenceHz = f;
+      o.seed = ++seed;
+      std::snprintf(name, sizeof name, "design-%.0fcm-%.1fhz", l, f);
+      walks.push_back({name, true, simulatedSteps(o)});
+    }
+  for (double l : {30.5, 61.0, 91.5}) {
+    sim::SimulationOptions o = base;
+    o.stepLengthCm = l;
+    o.steps = 50;
+    o.seed = ++seed;
+    std::snprintf(name, sizeof name, "validation-%.1fcm", l);
+    walks.push_back({name, false, simulatedSteps(o)});
+  }
+  sim::SimulationOptions o = base;
+  o.kind = io::RecordingKind::Free;
+  o.steps = 50;
+  o.seed = ++seed;
+  walks.push_back({"free-straight", false, simulatedSteps(o)});
+  return walks;
+}
+
+void printDesignWhatIf(double heightCm, std::uint64_t seed, double timeErrorSd) {
+  const std::vector<SimWalk> walks = designAndJudgeWalks(heightCm, seed);
+  std::vector<const Features*> design;
+  for (const SimWalk& w : walks)
+    if (w.design)
+      for (const Features& f : w.steps) design.push_back(&f);
+  const double c = strengthSlopes(design).coef(2);
+  std::printf("\ndesign what-if (%.0f cm, seeds from %llu): the simulator's d ln g / d ln f on its design walks %.2f\n",
+              heightCm, static_cast<unsigned long long>(seed), c);
+  const char* versions[] = {"as simulated", "strength cadence-free", "cadence-free + step-time error"};
+  sim::Random rng(seed, 77);
+  for (int v = 0; v < 3; ++v) {
+    std::vector<SimWalk> changed = walks;
+    for (SimWalk& w : changed)
+      for (Features& f : w.steps) {
+        if (v >= 1) f.g *= std::pow(f.f / 1.75, -c);
+        if (v == 2) {
+          const double e = timeErrorSd * rng.normal();
+          f.f *= std::exp(e);
+          f.g *= std::exp(-e);
+        }
+      }
+    std::vector<const Features*> fit;
+    for (const SimWalk& w : changed)
+      if (w.design)
+        for (const Features& f : w.steps) fit.push_back(&f);
+    std::printf("  %s: fitted on %zu design steps; judged: RMSE cm over the judged walks' steps, then each walk's mean error %%\n",
+                versions[v], fit.size());
+    const auto judge = [&](const std::string& label, const std::function<double(const Features&)>& estimate) {
+      double sq = 0.0;
+      int n = 0;
+      std::string perWalk;
+      for (const SimWalk& w : changed) {
+        if (w.design) continue;
+        double est = 0.0, truth = 0.0;
+        for (const Features& f : w.steps) {
+          const double e = estimate(f);
+          sq += (e - f.lengthCm) * (e - f.lengthCm);
+          ++n;
+          est += e;
+          truth += f.lengthCm;
+        }
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "  %s %+6.1f", w.name.c_str(), 100.0 * (est / truth - 1.0));
+        perWalk += buf;
+      }
+      std::printf("    %-32s %6.2f %s\n", label.c_str(), std::sqrt(sq / n), perWalk.c_str());
+    };
+    for (const Law& law : laws()) {
+      const Eigen::VectorXd coef = fitLaw(law, fit);
+      judge(law.name, [&](const Features& f) { return predictLaw(law, coef, f); });
+    }
+    std::vector<tuning::AnchorPoint> points;
+    for (std::size_t i = 0; i < changed.size(); ++i)
+      if (changed[i].design)
+        for (const Features& f : changed[i].steps) points.push_back({f.f, f.g, f.lengthCm, 1.0, static_cast<int>(i)});
+    if (const auto surface = tuning::fitAnchorSurface(points))
+      judge("anchor surface (" + std::to_string(surface->terms) + " terms by LOTO)",
+            [&](const Features& f) { return surface->lengthCm(f.f, f.g); });
+  }
+}
+
 void writeCsv(const std::vector<Person>& people, const std::string& file) {
   std::ofstream out(file);
   out << "person,walk,steady,f_real,f_true,g_real,range_real,L_real_cm,g_sim_median,f_sim,f_sim_true,g_sim,range_sim,"
@@ -383,10 +519,10 @@ void writeCsv(const std::vector<Person>& people, const std::string& file) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  const cli::Args args(std::vector<std::string>(argv + 1, argv + argc), {"dataset", "steps", "steps-csv", "min-length-cm", "cadence"}, {"help", "steady-only"});
+  const cli::Args args(std::vector<std::string>(argv + 1, argv + argc), {"dataset", "steps", "steps-csv", "min-length-cm", "cadence", "time-error", "design-height-cm", "design-seed"}, {"help", "steady-only", "design"});
   if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals().front() + "'");
   if (args.help()) {
-    std::printf("usage: study_sim_vs_real [--dataset DIR] [--steps N] [--min-length-cm L] [--cadence detected|true] [--steady-only] [--steps-csv FILE]\n");
+    std::printf("usage: study_sim_vs_real [--dataset DIR] [--steps N] [--min-length-cm L] [--cadence detected|true] [--steady-only] [--steps-csv FILE] [--design [--design-height-cm H] [--design-seed S] [--time-error SD]]\n");
     return 0;
   }
   const fs::path dataset = args.get("dataset").value_or((fs::path(STEPFIS_SHARED_DIR) / "datasets" / "mobgap-lab").string());
@@ -405,6 +541,10 @@ int main(int argc, char** argv) try {
   printPooledSlopes(people, Source::RealTrueFrequency);
   printPooledSlopes(people, Source::Sim);
   if (auto f = args.get("steps-csv")) writeCsv(people, *f);
+  if (args.flag("design"))
+    printDesignWhatIf(args.optionalNumber("design-height-cm").value_or(170.0),
+                      static_cast<std::uint64_t>(args.optionalInteger("design-seed").value_or(9000)),
+                      args.optionalNumber("time-error").value_or(0.15));
   return 0;
 } catch (const cli::UsageError& e) {
   std::fprintf(stderr, "study_sim_vs_real: %s\n", e.what());
