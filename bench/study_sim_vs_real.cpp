@@ -8,7 +8,8 @@
 // and the step-length laws judged leave-one-walk-out in both (the real walks'
 // folds; each real step's simulated twin is in its walk's fold).
 //
-//   study_sim_vs_real [--dataset DIR] [--steps N] [--min-length-cm L] [--cadence detected|true] [--steady-only] [--steps-csv FILE]
+//   study_sim_vs_real [--dataset DIR] [--steps N] [--min-length-cm L] [--cadence detected|true] [--steady-only]
+//   [--steps-csv FILE]
 //                     [--design [--design-height-cm H] [--design-seed S] [--time-error SD]]
 //
 // --steps: steps of each simulated walk (default 12; the first three and the
@@ -62,9 +63,9 @@ struct Step {
   int walk = 0;
   bool steady = false;  // at least three true steps from its bout's start and two from its end
   Features real;
-  Features sim;         // the middle steady step of the twin walk
-  double simMedianG = kNaN;  // median strength of the twin walk's steady steps
-  double trueFrequencyHz = kNaN;  // 1 / the matched true step's duration (motion capture)
+  Features sim;                      // the middle steady step of the twin walk
+  double simMedianG = kNaN;          // median strength of the twin walk's steady steps
+  double trueFrequencyHz = kNaN;     // 1 / the matched true step's duration (motion capture)
   double simTrueFrequencyHz = kNaN;  // the same for the twin's middle steady step
 };
 
@@ -89,7 +90,9 @@ int matchTrueStep(const std::vector<io::TrueStep>& truth, const signal::StepFeat
 // Position of true step k in its bout (true steps that follow on without a gap).
 std::pair<int, int> boutPosition(const std::vector<io::TrueStep>& truth, int k) {
   int start = k, end = k;
-  while (start > 0 && std::abs(truth[static_cast<std::size_t>(start - 1)].tEnd - truth[static_cast<std::size_t>(start)].tStart) < 1e-6) --start;
+  while (start > 0 && std::abs(truth[static_cast<std::size_t>(start - 1)].tEnd -
+                               truth[static_cast<std::size_t>(start)].tStart) < 1e-6)
+    --start;
   while (end + 1 < static_cast<int>(truth.size()) &&
          std::abs(truth[static_cast<std::size_t>(end)].tEnd - truth[static_cast<std::size_t>(end + 1)].tStart) < 1e-6)
     ++end;
@@ -225,10 +228,19 @@ std::vector<Law> laws() {
       {"constant", [](const Features&) { return std::vector<double>{1.0}; }},
       {"K (amax-amin)^0.25", [](const Features& s) { return std::vector<double>{std::pow(s.range, 0.25)}; }},
       {"K g^0.25", [=](const Features& s) { return std::vector<double>{u(s)}; }},
-      {"b0 + b1 g^0.25", [=](const Features& s) { return std::vector<double>{1.0, u(s)}; }},
-      {"anchor-4 b0+b1u+b2f+b3fu", [=](const Features& s) { return std::vector<double>{1.0, u(s), s.f, s.f * u(s)}; }},
+      {"b0 + b1 g^0.25",
+       [=](const Features& s) {
+         return std::vector<double>{1.0, u(s)};
+       }},
+      {"anchor-4 b0+b1u+b2f+b3fu",
+       [=](const Features& s) {
+         return std::vector<double>{1.0, u(s), s.f, s.f * u(s)};
+       }},
       {"ln L = a + b ln g + c ln f",
-       [](const Features& s) { return std::vector<double>{1.0, std::log(s.g), std::log(s.f)}; }, true},
+       [](const Features& s) {
+         return std::vector<double>{1.0, std::log(s.g), std::log(s.f)};
+       },
+       true},
   };
 }
 
@@ -280,15 +292,18 @@ void printRatio(const char* label, const Person& p, const std::function<bool(con
     if (keep(s) && std::isfinite(s.simMedianG)) r.push_back(s.simMedianG / s.real.g);
   if (r.empty()) return;
   std::sort(r.begin(), r.end());
-  const auto q = [&](double f) { return r[static_cast<std::size_t>(std::lround(f * static_cast<double>(r.size() - 1)))]; };
+  const auto q = [&](double f) {
+    return r[static_cast<std::size_t>(std::lround(f * static_cast<double>(r.size() - 1)))];
+  };
   double lm = 0.0, lv = 0.0;
   for (double x : r) lm += std::log(x);
   lm /= static_cast<double>(r.size());
   for (double x : r) lv += (std::log(x) - lm) * (std::log(x) - lm);
   const double sd = r.size() > 1 ? std::sqrt(lv / static_cast<double>(r.size() - 1)) : 0.0;
-  std::printf("  %-8s %3zu steps: sim/real strength median %.2f [10-90 %%: %.2f-%.2f], geometric mean %.2f "
-              "(sd of ln %.2f, se of the mean ln %.3f)\n",
-              label, r.size(), q(0.5), q(0.1), q(0.9), std::exp(lm), sd, sd / std::sqrt(static_cast<double>(r.size())));
+  std::printf(
+      "  %-8s %3zu steps: sim/real strength median %.2f [10-90 %%: %.2f-%.2f], geometric mean %.2f "
+      "(sd of ln %.2f, se of the mean ln %.3f)\n",
+      label, r.size(), q(0.5), q(0.1), q(0.9), std::exp(lm), sd, sd / std::sqrt(static_cast<double>(r.size())));
 }
 
 // How far the detected step frequency is from the true one: sd of ln(detected / true).
@@ -312,8 +327,8 @@ void printFrequencyError(const Person& p) {
 void printSlopes(const char* label, const std::vector<const Features*>& x) {
   if (x.size() < 5) return;
   const Fit f = strengthSlopes(x);
-  std::printf("  %-6s ln g = %+.2f %+.2f (se %.2f) ln L %+.2f (se %.2f) ln f   [%zu steps]\n", label, f.coef(0), f.coef(1),
-              f.se(1), f.coef(2), f.se(2), x.size());
+  std::printf("  %-6s ln g = %+.2f %+.2f (se %.2f) ln L %+.2f (se %.2f) ln f   [%zu steps]\n", label, f.coef(0),
+              f.coef(1), f.se(1), f.coef(2), f.se(2), x.size());
 }
 
 void report(const Person& p) {
@@ -379,8 +394,10 @@ void printPooledSlopes(const std::vector<Person>& people, Source source) {
   }
   const Fit f = ols(a, b);
   const char* label = source == Source::Sim ? "sim" : source == Source::Real ? "real" : "real*";
-  std::printf("  %-6s d ln g / d ln L %+.2f (se %.2f), d ln g / d ln f %+.2f (se %.2f)   [%zu steps, one intercept per person]\n",
-              label, f.coef(np), f.se(np), f.coef(np + 1), f.se(np + 1), x.size());
+  std::printf(
+      "  %-6s d ln g / d ln L %+.2f (se %.2f), d ln g / d ln f %+.2f (se %.2f)   [%zu steps, one intercept per "
+      "person]\n",
+      label, f.coef(np), f.se(np), f.coef(np + 1), f.se(np + 1), x.size());
 }
 
 // The population study's question on one simulated 170 cm person: each law
@@ -468,8 +485,10 @@ void printDesignWhatIf(double heightCm, std::uint64_t seed, double timeErrorSd) 
     for (const SimWalk& w : changed)
       if (w.design)
         for (const Features& f : w.steps) fit.push_back(&f);
-    std::printf("  %s: fitted on %zu design steps; judged: RMSE cm over the judged walks' steps, then each walk's mean error %%\n",
-                versions[v], fit.size());
+    std::printf(
+        "  %s: fitted on %zu design steps; judged: RMSE cm over the judged walks' steps, then each walk's mean error "
+        "%%\n",
+        versions[v], fit.size());
     const auto judge = [&](const std::string& label, const std::function<double(const Features&)>& estimate) {
       double sq = 0.0;
       int n = 0;
@@ -510,22 +529,29 @@ void writeCsv(const std::vector<Person>& people, const std::string& file) {
          "L_sim_cm\n";
   for (const Person& p : people)
     for (const Step& s : p.steps)
-      out << p.id << ',' << p.walks[static_cast<std::size_t>(s.walk)] << ',' << s.steady << ',' << s.real.f << ',' << s.trueFrequencyHz
-          << ',' << s.real.g << ',' << s.real.range << ',' << s.real.lengthCm << ',' << s.simMedianG << ',' << s.sim.f << ',' << s.simTrueFrequencyHz
-          << ',' << s.sim.g << ',' << s.sim.range << ',' << s.sim.lengthCm << '\n';
+      out << p.id << ',' << p.walks[static_cast<std::size_t>(s.walk)] << ',' << s.steady << ',' << s.real.f << ','
+          << s.trueFrequencyHz << ',' << s.real.g << ',' << s.real.range << ',' << s.real.lengthCm << ','
+          << s.simMedianG << ',' << s.sim.f << ',' << s.simTrueFrequencyHz << ',' << s.sim.g << ',' << s.sim.range
+          << ',' << s.sim.lengthCm << '\n';
   if (!out) throw std::runtime_error(file + ": cannot write");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) try {
-  const cli::Args args(std::vector<std::string>(argv + 1, argv + argc), {"dataset", "steps", "steps-csv", "min-length-cm", "cadence", "time-error", "design-height-cm", "design-seed"}, {"help", "steady-only", "design"});
+  const cli::Args args(
+      std::vector<std::string>(argv + 1, argv + argc),
+      {"dataset", "steps", "steps-csv", "min-length-cm", "cadence", "time-error", "design-height-cm", "design-seed"},
+      {"help", "steady-only", "design"});
   if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals().front() + "'");
   if (args.help()) {
-    std::printf("usage: study_sim_vs_real [--dataset DIR] [--steps N] [--min-length-cm L] [--cadence detected|true] [--steady-only] [--steps-csv FILE] [--design [--design-height-cm H] [--design-seed S] [--time-error SD]]\n");
+    std::printf(
+        "usage: study_sim_vs_real [--dataset DIR] [--steps N] [--min-length-cm L] [--cadence detected|true] "
+        "[--steady-only] [--steps-csv FILE] [--design [--design-height-cm H] [--design-seed S] [--time-error SD]]\n");
     return 0;
   }
-  const fs::path dataset = args.get("dataset").value_or((fs::path(STEPFIS_SHARED_DIR) / "datasets" / "mobgap-lab").string());
+  const fs::path dataset =
+      args.get("dataset").value_or((fs::path(STEPFIS_SHARED_DIR) / "datasets" / "mobgap-lab").string());
   const auto steps = args.optionalInteger("steps").value_or(12);
   if (steps < 8 || steps > 200) throw cli::UsageError("--steps must be in 8..200");
   const double minLengthCm = args.optionalNumber("min-length-cm").value_or(0.0);
