@@ -41,6 +41,7 @@
 
 #include <Eigen/Dense>
 
+#include "minimum_norm_fit.h"
 #include "cli/cli_args.h"
 #include "io/atomic_file.h"
 #include "io/json_fields.h"
@@ -102,16 +103,7 @@ std::vector<Law> laws() {
 
 // Least squares of the law's coefficients on `fit`.
 Eigen::VectorXd fitLaw(const Law& law, const std::vector<const Step*>& fit) {
-  const auto k = static_cast<Eigen::Index>(law.basis(*fit.front()).size());
-  Eigen::MatrixXd a(static_cast<Eigen::Index>(fit.size()), k);
-  Eigen::VectorXd b(static_cast<Eigen::Index>(fit.size()));
-  for (std::size_t i = 0; i < fit.size(); ++i) {
-    const auto row = law.basis(*fit[i]);
-    for (Eigen::Index j = 0; j < k; ++j) a(static_cast<Eigen::Index>(i), j) = row[static_cast<std::size_t>(j)];
-    b(static_cast<Eigen::Index>(i)) = law.logTarget ? std::log(fit[i]->targetCm) : fit[i]->targetCm;
-  }
-  // Minimum-norm solution: one short straight walk does not determine the frequency terms.
-  return a.completeOrthogonalDecomposition().solve(b);
+  return bench::minimumNormFit(fit, law.basis, [&](const Step& s) { return law.logTarget ? std::log(s.targetCm) : s.targetCm; });
 }
 
 // The law fitted on `fit`; its estimates for `judge` (cm).

@@ -41,6 +41,7 @@
 
 #include <Eigen/Dense>
 
+#include "minimum_norm_fit.h"
 #include "cli/cli_args.h"
 #include "io/recording_reader.h"
 #include "signal/mounting.h"
@@ -244,17 +245,9 @@ std::vector<Law> laws() {
   };
 }
 
-// Least squares of the law's coefficients (minimum norm, as study_mobgap).
+// Least squares of the law's coefficients (minimum norm).
 Eigen::VectorXd fitLaw(const Law& law, const std::vector<const Features*>& fit) {
-  const auto k = static_cast<Eigen::Index>(law.basis(*fit.front()).size());
-  Eigen::MatrixXd a(static_cast<Eigen::Index>(fit.size()), k);
-  Eigen::VectorXd b(static_cast<Eigen::Index>(fit.size()));
-  for (std::size_t i = 0; i < fit.size(); ++i) {
-    const auto row = law.basis(*fit[i]);
-    for (Eigen::Index j = 0; j < k; ++j) a(static_cast<Eigen::Index>(i), j) = row[static_cast<std::size_t>(j)];
-    b(static_cast<Eigen::Index>(i)) = law.logTarget ? std::log(fit[i]->lengthCm) : fit[i]->lengthCm;
-  }
-  return a.completeOrthogonalDecomposition().solve(b);
+  return bench::minimumNormFit(fit, law.basis, [&](const Features& s) { return law.logTarget ? std::log(s.lengthCm) : s.lengthCm; });
 }
 
 double predictLaw(const Law& law, const Eigen::VectorXd& c, const Features& s) {
