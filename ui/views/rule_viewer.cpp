@@ -176,6 +176,13 @@ void RuleViewerCanvas::paintEvent(QPaintEvent* /*event*/) {
   g.drawText(QRectF(colLeft(0), y + 4, colLeft(nIn) - colLeft(0) - gap, 2 * rowH - 6), Qt::AlignRight | Qt::AlignVCenter,
              eval_->noRuleFired ? tr("no rule fires: fallback %1").arg(eval_->value, 0, 'f', 1)
                                 : tr("aggregate, centroid = %1 %2").arg(eval_->value, 0, 'f', 2).arg(QString::fromStdString(engine_.output.unit)));
+  paintAggregate(g, agg);
+}
+
+// The aggregated output (max of the clipped terms), the centroid as a red
+// line, the output range under it.
+void RuleViewerCanvas::paintAggregate(QPainter& g, const QRectF& agg) const {
+  const QFontMetrics fm(font());
   g.setPen(QPen(QColor(0, 0, 0, 80), 1.0));
   g.drawRect(agg);
   constexpr int kSamples = 200;

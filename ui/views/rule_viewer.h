@@ -4,6 +4,7 @@
 // the point, the output term clipped at the rule's firing strength, and at
 // the bottom the aggregate with its centroid -- the step length.
 
+#include <QRectF>
 #include <QWidget>
 #include <optional>
 
@@ -12,6 +13,8 @@
 class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
+
+class QPainter;
 
 namespace stepfis::ui {
 
@@ -35,6 +38,7 @@ class RuleViewerCanvas : public QWidget {
  private:
   [[nodiscard]] std::vector<int> shownRules() const;
   [[nodiscard]] QString ruleInWords(const fis::Rule& rule) const;
+  void paintAggregate(QPainter& g, const QRectF& area) const;
   fis::Engine engine_;
   std::optional<fis::Evaluation> eval_;
   bool onlyFiring_ = false;
