@@ -11,6 +11,7 @@
 
 #include "fis/engine.h"
 #include "tuning/anchor_surface.h"
+#include "tuning/objective.h"
 #include "tuning/progress.h"
 #include "tuning/trial_data.h"
 
@@ -25,9 +26,7 @@ struct TuneOptions;
 // steps are strong), so the box's corners are places nobody walks where the
 // law leaves the output's range; the hull keeps the gaps between the design
 // lengths, where the law is needed.
-struct LawRegion {
-  double frequencyLoHz = 0.0, frequencyHiHz = 0.0;
-  double strengthLoG = 0.0, strengthHiG = 0.0;
+struct LawRegion : InputBox {  // the box, and the hull within it
   // The hull's corners counter-clockwise, in box coordinates (0..1 each way);
   // empty: the whole box.
   std::vector<std::pair<double, double>> hull;
