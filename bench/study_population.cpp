@@ -208,9 +208,9 @@ bool parseStartOption(const std::string& a, const OptionValue& value, Settings& 
     s.pullCandidates.insert(s.pullCandidates.end(), candidates.begin(), candidates.end());
   } else if (a == "--pull-cv-folds") {
     const std::string v = value();
-    if (v == "trials") s.pullFolds = tuning::PullFolds::Trials;
-    else if (v == "lengths") s.pullFolds = tuning::PullFolds::Lengths;
-    else usage("--pull-cv-folds is trials or lengths, not '" + v + "'");
+    const auto kind = tuning::parsePullFolds(v);
+    if (!kind) usage("--pull-cv-folds is trials or lengths, not '" + v + "'");
+    s.pullFolds = *kind;
   } else if (a == "--pull") {
     s.pull = std::atof(value().c_str());
   } else {

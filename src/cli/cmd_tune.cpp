@@ -276,9 +276,9 @@ tuning::TuneOptions tuneOptionsFromArgs(const Args& args) {
   if (args.flag("scales-only")) options.fitScales = options.scalesOnly = true;
   if (args.flag("grid-over-model")) options.gridOverModel = true;
   if (auto folds = args.get("pull-cv-folds")) {
-    if (*folds == "trials") options.pullFolds = tuning::PullFolds::Trials;
-    else if (*folds == "lengths") options.pullFolds = tuning::PullFolds::Lengths;
-    else throw UsageError("--pull-cv-folds is 'trials' or 'lengths', not '" + *folds + "'");
+    const auto kind = tuning::parsePullFolds(*folds);
+    if (!kind) throw UsageError("--pull-cv-folds is 'trials' or 'lengths', not '" + *folds + "'");
+    options.pullFolds = *kind;
   }
   if (args.flag("law-first")) options.lawFirst = true;
   if (args.flag("law-only")) options.lawFirst = options.lawOnly = true;

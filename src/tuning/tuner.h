@@ -2,7 +2,9 @@
 // Per-subject tuning: NLopt over the term parameters (ParameterMap), and,
 // optionally, a discrete search over the rule consequents, alternating.
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fis/engine.h"
@@ -19,6 +21,16 @@ namespace stepfis::tuning {
 // walk's steps lie between the design lengths: leaving a length out asks for
 // that interpolation).
 enum class PullFolds : unsigned char { Trials, Lengths };
+
+// "trials" / "lengths": the option's words (CLI, study tools, reports).
+[[nodiscard]] inline std::string_view pullFoldsName(PullFolds f) noexcept {
+  return f == PullFolds::Lengths ? "lengths" : "trials";
+}
+[[nodiscard]] inline std::optional<PullFolds> parsePullFolds(std::string_view text) noexcept {
+  if (text == "trials") return PullFolds::Trials;
+  if (text == "lengths") return PullFolds::Lengths;
+  return std::nullopt;
+}
 
 struct TuneOptions {
   std::string algorithm = "LN_BOBYQA";  // see availableAlgorithms()
