@@ -41,6 +41,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -181,16 +182,6 @@ bool parseLawOption(const std::string& a, const OptionValue& value, Settings& s)
 }
 
 // "W1,W2,...": each field as atof reads it.
-std::vector<double> numberList(const std::string& v) {
-  std::vector<double> out;
-  for (std::size_t at = 0; at < v.size();) {
-    const std::size_t comma = std::min(v.find(',', at), v.size());
-    out.push_back(std::atof(v.substr(at, comma - at).c_str()));
-    at = comma + 1;
-  }
-  return out;
-}
-
 // The start, its scales and the pull towards it; false: not one of them.
 bool parseStartOption(const std::string& a, const OptionValue& value, Settings& s) {
   if (a == "--start") {
@@ -204,7 +195,12 @@ bool parseStartOption(const std::string& a, const OptionValue& value, Settings& 
   } else if (a == "--grid-over-model") {
     s.gridOverModel = true;
   } else if (a == "--pull-cv") {
-    const std::vector<double> candidates = numberList(value());
+    std::vector<double> candidates;
+    try {
+      candidates = tuning::parseWeightList(value());
+    } catch (const std::invalid_argument& e) {
+      usage(std::string("--pull-cv: ") + e.what());
+    }
     s.pullCandidates.insert(s.pullCandidates.end(), candidates.begin(), candidates.end());
   } else if (a == "--pull-cv-folds") {
     const std::string v = value();

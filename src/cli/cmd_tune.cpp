@@ -283,9 +283,11 @@ tuning::TuneOptions tuneOptionsFromArgs(const Args& args) {
   if (args.flag("law-first")) options.lawFirst = true;
   if (args.flag("law-only")) options.lawFirst = options.lawOnly = true;
   if (auto list = args.get("pull-cv")) {
-    std::stringstream ss(*list);
-    std::string item;
-    while (std::getline(ss, item, ',')) options.pullCandidates.push_back(parseNumber("--pull-cv", item));
+    try {
+      options.pullCandidates = tuning::parseWeightList(*list);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--pull-cv: ") + e.what());
+    }
     if (options.pullCandidates.empty()) throw UsageError("--pull-cv needs a comma-separated list of weights");
   }
   if (const auto problem = tuning::validateTuneOptions(options)) throw UsageError(problem->message);

@@ -61,9 +61,7 @@ std::optional<std::string> valueText(const TuneOptions& o, TuneOptionField field
     case F::PullFolds: return std::string(pullFoldsName(o.pullFolds));
     case F::PullCandidates: {
       if (o.pullCandidates.empty()) return std::nullopt;
-      std::string list;
-      for (double w : o.pullCandidates) list += (list.empty() ? "" : ",") + number(w);
-      return list;
+      return weightListText(o.pullCandidates);
     }
   }
   return std::nullopt;

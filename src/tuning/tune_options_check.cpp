@@ -1,5 +1,6 @@
 #include "tuning/tune_options_check.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -170,6 +171,33 @@ bool withinLimits(double value, NumberLimits limits) {
   const bool aboveMin = limits.minIncluded ? value >= limits.min : value > limits.min;
   const bool belowMax = limits.maxIncluded ? value <= limits.max : value < limits.max;
   return aboveMin && belowMax;
+}
+
+std::vector<double> parseWeightList(std::string_view text) {
+  std::vector<double> weights;
+  const auto trimmed = [](std::string_view s) {
+    while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+    while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+    return s;
+  };
+  if (trimmed(text).empty()) return weights;
+  for (std::size_t begin = 0;;) {
+    const std::size_t comma = text.find(',', begin);
+    const std::string_view item = trimmed(text.substr(begin, comma == std::string_view::npos ? comma : comma - begin));
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (item.empty() || ec != std::errc() || end != item.data() + item.size())
+      throw std::invalid_argument("'" + std::string(item) + "' is not a number");
+    weights.push_back(v);
+    if (comma == std::string_view::npos) return weights;
+    begin = comma + 1;
+  }
+}
+
+std::string weightListText(const std::vector<double>& weights) {
+  std::string text;
+  for (double w : weights) text += (text.empty() ? "" : ",") + number(w);
+  return text;
 }
 
 }  // namespace stepfis::tuning

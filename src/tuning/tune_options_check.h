@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "tuning/tuner.h"
 
@@ -96,6 +97,15 @@ using TuneOptionNamer = std::function<std::string(TuneOptionField)>;
 // "[1, 1000]", "[0, 0.5)": the interval as the messages write it.
 [[nodiscard]] std::string describeLimits(IntegerLimits limits);
 [[nodiscard]] std::string describeLimits(NumberLimits limits);
+
+// "5,1000,1e5" (spaces allowed around each item): the pull candidates as the
+// CLI's --pull-cv and the panel's field take them. Throws
+// std::invalid_argument "'x' is not a number" naming the first bad item;
+// an empty text gives no weights (the caller says what it needs). The values'
+// limits are validateTuneOptions()'s to check.
+[[nodiscard]] std::vector<double> parseWeightList(std::string_view text);
+// The list back as the CLI writes it ("5,1000,100000").
+[[nodiscard]] std::string weightListText(const std::vector<double>& weights);
 
 // Whether `value` lies within the limits.
 [[nodiscard]] bool withinLimits(long value, IntegerLimits limits);

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include "tuning/recommended_options.h"
@@ -126,4 +129,25 @@ TEST(RecommendedSettings, ListExactlyWhereRecommendedDiffersFromTheDefaults) {
   EXPECT_EQ(o.objective.smoothnessWeight, r.objective.smoothnessWeight);
   EXPECT_EQ(o.objective.transientWeight, r.objective.transientWeight);
   EXPECT_EQ(o.ensemble, r.ensemble);
+}
+
+TEST(PullCandidateList, ReadsCommaSeparatedNumbersWithSpaces) {
+  EXPECT_EQ(parseWeightList("5,1000,1e5"), (std::vector<double>{5.0, 1000.0, 100000.0}));
+  EXPECT_EQ(parseWeightList(" 5 , 1000 "), (std::vector<double>{5.0, 1000.0}));
+  EXPECT_TRUE(parseWeightList("").empty());
+  EXPECT_TRUE(parseWeightList("   ").empty());
+  EXPECT_EQ(weightListText({5.0, 1000.0, 100000.0}), "5,1000,100000");
+  EXPECT_EQ(parseWeightList(weightListText({0.5, 2.0})), (std::vector<double>{0.5, 2.0}));
+}
+
+TEST(PullCandidateList, NamesTheFirstItemThatIsNotANumber) {
+  for (const auto& [text, item] : std::vector<std::pair<std::string, std::string>>{
+           {"5,abc,7", "'abc'"}, {"5,,7", "''"}, {"5,", "''"}, {"5 1000", "'5 1000'"}, {"1e5x", "'1e5x'"}}) {
+    try {
+      (void)parseWeightList(text);
+      ADD_FAILURE() << text << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(item + " is not a number"), std::string::npos) << text << ": " << e.what();
+    }
+  }
 }

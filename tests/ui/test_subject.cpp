@@ -20,6 +20,9 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QDoubleSpinBox>
+#include <QToolButton>
+#include <QLineEdit>
+#include <QGroupBox>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QProgressBar>
@@ -733,6 +736,65 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     const QString status = panel->statusLabel()->text();
     QVERIFY2(status.contains(TuningPanel::fieldLabel(tuning::TuneOptionField::Monotone)), qPrintable(status));
     QVERIFY2(status.contains(TuningPanel::fieldLabel(tuning::TuneOptionField::SearchRules)), qPrintable(status));
+  }
+
+  void tuningPanelOffersTheOptInOptionsBehindMoreOptions() {
+    TuningPanel* panel = window_->tuningPanel();
+    auto* more = panel->findChild<QToolButton*>(QStringLiteral("moreOptions"));
+    auto* box = panel->findChild<QGroupBox*>(QStringLiteral("optInTuning"));
+    auto* scales = panel->findChild<QComboBox*>(QStringLiteral("scales"));
+    auto* anchor = panel->findChild<QDoubleSpinBox*>(QStringLiteral("anchor"));
+    auto* power = panel->findChild<QDoubleSpinBox*>(QStringLiteral("strengthPower"));
+    auto* grid = panel->findChild<QCheckBox*>(QStringLiteral("gridOverModel"));
+    auto* pulls = panel->findChild<QLineEdit*>(QStringLiteral("pullCandidates"));
+    auto* folds = panel->findChild<QComboBox*>(QStringLiteral("pullFolds"));
+    auto* recommended = panel->findChild<QPushButton*>(QStringLiteral("recommended"));
+    QVERIFY(more && box && scales && anchor && power && grid && pulls && folds && recommended);
+    // Shut until asked for: most runs need none of them.
+    QVERIFY(box->isHidden());
+    more->click();
+    QVERIFY(!box->isHidden());
+    QCOMPARE(anchor->maximum(), tuning::kAnchorLimits.max);
+    QCOMPARE(power->maximum(), tuning::kStrengthSpacingLimits.max);
+    // The same fields as stepfis tune --fit-scales --anchor 10 --strength-power 0.33
+    // --grid-over-model --pull-cv 5,1000 --pull-cv-folds lengths.
+    scales->setCurrentIndex(1);
+    anchor->setValue(10.0);
+    power->setValue(0.33);
+    grid->setChecked(true);
+    pulls->setText(QStringLiteral("5, 1000"));
+    folds->setCurrentIndex(1);
+    tuning::TuneOptions o = panel->options();
+    QVERIFY(o.fitScales && !o.scalesOnly);
+    QCOMPARE(o.objective.anchorWeight, 10.0);
+    QCOMPARE(o.objective.smoothnessStrengthPower, 0.33);
+    QVERIFY(o.gridOverModel);
+    QCOMPARE(o.pullCandidates, (std::vector<double>{5.0, 1000.0}));
+    QCOMPARE(o.pullFolds, tuning::PullFolds::Lengths);
+    QVERIFY(!tuning::validateTuneOptions(o));
+    scales->setCurrentIndex(2);
+    QVERIFY(panel->options().fitScales && panel->options().scalesOnly);
+    // A list that does not read is refused before a run, naming the field and the item.
+    openDemo();
+    pulls->setText(QStringLiteral("5,lots"));
+    QVERIFY(!panel->startTuning());
+    QVERIFY(!panel->isRunning());
+    const QString status = panel->statusLabel()->text();
+    QVERIFY2(status.contains(TuningPanel::fieldLabel(tuning::TuneOptionField::PullCandidates)), qPrintable(status));
+    QVERIFY2(status.contains(QStringLiteral("'lots' is not a number")), qPrintable(status));
+    // Recommended sets them back to what recommendedOptions() says.
+    QTest::mouseClick(recommended, Qt::LeftButton);
+    o = panel->options();
+    const tuning::TuneOptions r = tuning::recommendedOptions();
+    QCOMPARE(o.fitScales, r.fitScales);
+    QCOMPARE(o.objective.anchorWeight, r.objective.anchorWeight);
+    QCOMPARE(o.objective.smoothnessStrengthPower, r.objective.smoothnessStrengthPower);
+    QCOMPARE(o.gridOverModel, r.gridOverModel);
+    QCOMPARE(o.pullCandidates, r.pullCandidates);
+    QCOMPARE(o.pullFolds, r.pullFolds);
+    QVERIFY(pulls->text().isEmpty());
+    more->click();
+    QVERIFY(box->isHidden());
   }
 
   void ensembleRunShowsItsMembersAndTheirMedian() {

@@ -21,6 +21,8 @@ stepfis_ui_library(stepfis_ui_views
   trajectory_view.cpp
   compare_difference_map.cpp
   compare_view.cpp
+  tune_option_label.cpp
+  opt_in_tuning_box.cpp
   tuning_panel.cpp
   export_panel.cpp
 )

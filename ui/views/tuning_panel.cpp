@@ -10,8 +10,11 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QTableWidget>
+#include <QToolButton>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 #include <QElapsedTimer>
@@ -26,7 +29,10 @@
 #include "tuning/tune_options_check.h"
 #include "tuning/walk_selection.h"
 #include "tuning/weinberg.h"
+#include "views/limit_spin_boxes.h"
+#include "views/opt_in_tuning_box.h"
 #include "views/time_series_chart.h"
+#include "views/tune_option_label.h"
 
 namespace stepfis::ui {
 
@@ -46,17 +52,6 @@ class HandlerTimer {
   QElapsedTimer clock_;
 };
 QString fixed(double v, int digits = 2) { return std::isnan(v) ? QStringLiteral("-") : QString::number(v, 'f', digits); }
-
-void setLimits(QSpinBox* box, tuning::IntegerLimits limits) {
-  box->setRange(static_cast<int>(limits.min), static_cast<int>(limits.max));
-}
-
-// An excluded end moves in by the box's last decimal.
-void setLimits(QDoubleSpinBox* box, tuning::NumberLimits limits, int decimals) {
-  box->setDecimals(decimals);
-  const double step = std::pow(10.0, -decimals);
-  box->setRange(limits.minIncluded ? limits.min : limits.min + step, limits.maxIncluded ? limits.max : limits.max - step);
-}
 
 QString qstring(const std::string& s) { return QString::fromStdString(s); }
 
@@ -85,37 +80,7 @@ double distanceErrorPct(const tuning::ReportRow& row, const tuning::TrialEstimat
 }
 }  // namespace
 
-QString TuningPanel::fieldLabel(tuning::TuneOptionField field) {
-  using F = tuning::TuneOptionField;
-  switch (field) {
-    case F::Algorithm: return tr("NLopt algorithm");
-    case F::MaxEvaluations: return tr("max. evaluations");
-    case F::MaxTime: return tr("max. time");
-    case F::Seed: return tr("seed");
-    case F::MinWidth: return tr("min. peak spacing (of range)");
-    case F::HuberDelta: return tr("Huber delta");
-    case F::Pull: return tr("pull to start (cm²)");
-    case F::TransientWeight: return tr("transient-step weight");
-    case F::Smoothness: return tr("surface smoothness");
-    case F::SearchRules: return tr("search the rule consequents too");
-    case F::Monotone: return tr("rule search keeps the table monotone");
-    case F::Starts: return tr("starts");
-    case F::Ensemble: return tr("ensemble members");
-    case F::Rounds:
-    case F::StartSpread:
-    case F::MemberSpread:
-    case F::DistillGrid:
-    case F::Workers:
-    case F::ScalesOnly:
-    case F::PullCandidates:
-    case F::LawFirst: return tr("start from the subject's law");
-    case F::LawOnly:
-    case F::PullFolds:
-    case F::StrengthSpacing:
-    case F::Anchor: break;  // not on the panel
-  }
-  return qstring(tuning::tuneOptionName(field));
-}
+QString TuningPanel::fieldLabel(tuning::TuneOptionField field) { return tuneOptionLabel(field); }
 
 // The free variables: which terms move, their minimum width, the rule search.
 QGroupBox* TuningPanel::buildFreeBox(const tuning::TuneOptions& defaults) {
@@ -143,19 +108,6 @@ QGroupBox* TuningPanel::buildFreeBox(const tuning::TuneOptions& defaults) {
   freeLayout->addRow(rules_);
   freeLayout->addRow(monotone_);
   return freeBox;
-}
-
-// stepfis tune --law-first / --law-only: an opt-in, not the recommendation
-// (docs/tuning.md, "Can the fuzzy structure follow the law?").
-QComboBox* TuningPanel::buildLawChoice(QWidget* parent) {
-  lawStart_ = new QComboBox(parent);
-  lawStart_->setObjectName(QStringLiteral("lawStart"));
-  lawStart_->addItems({tr("no"), tr("copy of it, then tune"), tr("copy of it only")});
-  lawStart_->setToolTip(tr("Fit the subject's own 2-4-number law of step length (in frequency and strength^0.25) on "
-                           "the walks, make the model a copy of it over the region the steps cover, then tune from "
-                           "that copy (or keep the copy). Opt-in: on the simulated population it lowers the free-walk "
-                           "error, but misses the demo's Table 4 as a copy only (docs/tuning.md)"));
-  return lawStart_;
 }
 
 // Algorithm, loss and regularisation, starts / ensemble and Recommended.
@@ -224,7 +176,6 @@ QGroupBox* TuningPanel::buildAlgorithmBox(const tuning::TuneOptions& defaults) {
   algoLayout->addRow(fieldLabel(F::Smoothness), smoothness_);
   algoLayout->addRow(fieldLabel(F::Starts), starts_);
   algoLayout->addRow(fieldLabel(F::Ensemble), ensemble_);
-  algoLayout->addRow(fieldLabel(F::LawFirst), buildLawChoice(algoBox));
   algoLayout->addRow(recommended_);
   return algoBox;
 }
@@ -247,6 +198,44 @@ QGroupBox* TuningPanel::buildLimitBox(const tuning::TuneOptions& defaults) {
   limitLayout->addRow(fieldLabel(F::MaxTime), maxTime_);
   limitLayout->addRow(fieldLabel(F::Seed), seed_);
   return limitBox;
+}
+
+// The options' column: free variables, algorithm, limits, the opt-in
+// options behind a disclosure button (shut: most runs need none of them),
+// and Run / Cancel / Apply / Discard. It scrolls when the window is short.
+QWidget* TuningPanel::buildOptionColumn(const tuning::TuneOptions& defaults) {
+  auto* column = new QWidget;
+  auto* layout = new QVBoxLayout(column);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(buildFreeBox(defaults));
+  layout->addWidget(buildAlgorithmBox(defaults));
+  layout->addWidget(buildLimitBox(defaults));
+  auto* more = new QToolButton(column);
+  more->setObjectName(QStringLiteral("moreOptions"));
+  more->setText(tr("&More options (opt-in)"));
+  more->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  more->setArrowType(Qt::RightArrow);
+  more->setCheckable(true);
+  more->setAutoRaise(true);
+  optIn_ = new OptInTuningBox(defaults, column);
+  optIn_->setVisible(false);
+  connect(more, &QToolButton::toggled, this, [this, more](bool open) {
+    more->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
+    optIn_->setVisible(open);
+  });
+  layout->addWidget(more);
+  layout->addWidget(optIn_);
+  layout->addLayout(buildButtons());
+  layout->addStretch();
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidget(column);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Expanding);
+  // As wide as the column, plus the scroll bar it may need.
+  scroll->setMinimumWidth(column->sizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
+  return scroll;
 }
 
 // Run, Cancel, Apply, Discard.
@@ -303,23 +292,12 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
     : QWidget(parent), doc_(doc), session_(session) {
   const tuning::TuneOptions defaults;
   // Built in this order: it is the tab order.
-  QGroupBox* freeBox = buildFreeBox(defaults);
-  QGroupBox* algoBox = buildAlgorithmBox(defaults);
-  QGroupBox* limitBox = buildLimitBox(defaults);
-  QHBoxLayout* buttons = buildButtons();
+  QWidget* left = buildOptionColumn(defaults);
   QGroupBox* walkBox = buildWalkBox();
-
-  auto* left = new QVBoxLayout;
-  left->addWidget(freeBox);
-  left->addWidget(algoBox);
-  left->addWidget(limitBox);
-  left->addLayout(buttons);
-  left->addStretch();
-
   QVBoxLayout* right = buildResultColumn(walkBox);
 
   auto* layout = new QHBoxLayout(this);
-  layout->addLayout(left, 0);
+  layout->addWidget(left, 0);
   layout->addLayout(right, 1);
 
   connect(session_, &SubjectSession::subjectChanged, this, [this] { unticked_.clear(); });  // a new subject: all ticked
@@ -402,8 +380,7 @@ tuning::TuneOptions TuningPanel::options() const {
   o.objective.threads = 1;  // the other core stays with the window (and the rest of the machine)
   o.searchRules = rules_->isChecked();
   o.monotone = monotone_->isChecked();
-  o.lawFirst = lawStart_->currentIndex() > 0;
-  o.lawOnly = lawStart_->currentIndex() == 2;
+  optIn_->writeTo(o);
   return o;
 }
 
@@ -423,7 +400,7 @@ void TuningPanel::setRecommended() {
   ensemble_->setValue(r.ensemble);
   rules_->setChecked(r.searchRules);
   monotone_->setChecked(r.monotone);
-  lawStart_->setCurrentIndex(r.lawOnly ? 2 : r.lawFirst ? 1 : 0);
+  optIn_->setFrom(r);
   maxEvals_->setValue(static_cast<int>(r.maxEvaluations));
   maxTime_->setValue(r.maxTimeS);
   seed_->setValue(static_cast<int>(r.seed));
@@ -448,6 +425,10 @@ bool TuningPanel::startTuning() {
   }
   if (!doc_->canEvaluate()) {
     status_->setText(tr("The model is not valid; fix it first (see the Validation panel)."));
+    return false;
+  }
+  if (const auto problem = optIn_->problem()) {
+    status_->setText(tr("Cannot tune: %1.").arg(*problem));
     return false;
   }
   const tuning::TuneOptions chosen = options();

@@ -36,6 +36,7 @@ class QVBoxLayout;
 namespace stepfis::ui {
 
 class ModelDocument;
+class OptInTuningBox;
 class SubjectSession;
 class TimeSeriesChart;
 class TuningRun;
@@ -108,7 +109,7 @@ class TuningPanel : public QWidget {
   void onProgress(double fraction, const QString& message, double objective, double elapsedS);
   [[nodiscard]] QGroupBox* buildFreeBox(const tuning::TuneOptions& defaults);
   [[nodiscard]] QGroupBox* buildAlgorithmBox(const tuning::TuneOptions& defaults);
-  [[nodiscard]] QComboBox* buildLawChoice(QWidget* parent);
+  [[nodiscard]] QWidget* buildOptionColumn(const tuning::TuneOptions& defaults);
   [[nodiscard]] QGroupBox* buildLimitBox(const tuning::TuneOptions& defaults);
   [[nodiscard]] QHBoxLayout* buildButtons();
   [[nodiscard]] QVBoxLayout* buildResultColumn(QGroupBox* walkBox);
@@ -138,7 +139,7 @@ class TuningPanel : public QWidget {
   QDoubleSpinBox* smoothness_;
   QSpinBox* starts_;
   QSpinBox* ensemble_;
-  QComboBox* lawStart_;  // no, copy then tune (lawFirst), copy only (lawOnly)
+  OptInTuningBox* optIn_;
   QPushButton* recommended_;
   QSpinBox* maxEvals_;
   QDoubleSpinBox* maxTime_;
