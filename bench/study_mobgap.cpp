@@ -479,7 +479,7 @@ void studyPerson(const Person& p, int bootstrap, std::ofstream& csv, CvByLaw& cv
   cvRmse["weinberg"][p.id] = split(p, wbCv).rmse;
   const std::vector<std::vector<double>> cvAll = reportLaws(p, wbCv, bootstrap, cvRmse);
   printWalkSplits(p, wbCv, cvAll.back(), bootstrap);
-  if (csv) writeSteps(csv, p, cvAll);
+  if (csv.is_open()) writeSteps(csv, p, cvAll);  // a default-constructed stream tests true
 }
 
 }  // namespace
@@ -592,6 +592,10 @@ int main(int argc, char** argv) {
   std::ofstream csv;
   if (!settings.stepsCsv.empty()) {
     csv.open(settings.stepsCsv);
+    if (!csv) {
+      std::fprintf(stderr, "study_mobgap: cannot write %s\n", settings.stepsCsv.c_str());
+      return 1;
+    }
     csv << "person,trial,frequency_hz,strength_g,range_g,target_cm";
     for (const Law& law : laws()) csv << ",cv_" << law.name;
     csv << ",cv_anchor-chosen\n";
