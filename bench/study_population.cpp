@@ -7,7 +7,7 @@
 // --three-by-natural-cadence the one nearest the person's natural cadence for
 // it, which only the simulator knows).
 //
-//   study_population [--population development|held-out] [--people N] [--first K]
+//   study_population [--population development|held-out] [--gait-model pendulum|fitted] [--people N] [--first K]
 //                    [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE]
 //                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--pull-cv-folds trials|lengths] [--scales | --scales-only]
 //                    [--smoothness W] [--strength-power P] [--anchor W] [--anchor-reach CELLS]
@@ -15,6 +15,9 @@
 //                    [--law-fixed-rules] [--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE]
 //   study_population --fit-prior OUT.json [--population development] [--people N] [--options ...]
 //
+// --gait-model: how the simulated people walk (sim::GaitModel; default
+// pendulum, the populations of earlier sessions; fitted: per-person gait
+// styles from ranges fitted to real steps, docs/simulator.md).
 // --smoothness, --strength-power, --anchor, --anchor-reach: those objective
 // options instead of the recommended ones. --steps-csv: every step of every
 // walk (inputs, covered true length, the tuned estimates) for analysis.
@@ -63,6 +66,7 @@ namespace {
 
 struct Settings {
   sim::PopulationKind population = sim::PopulationKind::HeldOut;
+  sim::GaitModel gaitModel = sim::GaitModel::Pendulum;  // how the simulated people walk
   int people = 20;
   int first = 0;
   bool recommended = true;
@@ -96,7 +100,7 @@ struct Settings {
 };
 
 constexpr const char* kUsage =
-    "usage: study_population [--population development|held-out] [--people N] "
+    "usage: study_population [--population development|held-out] [--gait-model pendulum|fitted] [--people N] "
                "[--first K] [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE] [--start MODEL] "
                "[--pull W] [--pull-cv W1,W2,...] [--pull-cv-folds trials|lengths] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
                "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] "
@@ -117,6 +121,11 @@ bool parseRunOption(const std::string& a, const OptionValue& value, Settings& s)
     if (v == "development") s.population = sim::PopulationKind::Development;
     else if (v == "held-out") s.population = sim::PopulationKind::HeldOut;
     else usage("--population is development or held-out, not '" + v + "'");
+  } else if (a == "--gait-model") {
+    const std::string v = value();
+    const auto model = sim::parseGaitModel(v);
+    if (!model) usage("--gait-model is one of " + std::string(sim::kGaitModelList) + ", not '" + v + "'");
+    s.gaitModel = *model;
   } else if (a == "--people") {
     s.people = std::atoi(value().c_str());
     if (s.people < 1 || s.people > 1000) usage("--people must be in 1..1000");
@@ -332,7 +341,7 @@ fis::Engine startModel(const Settings& s) { return s.start.empty() ? fis::paperT
 int fitPrior(const Settings& s) {
   std::vector<tuning::TrialData> all;
   for (int i = s.first; i < s.first + s.people; ++i) {
-    const sim::Person person = sim::drawPerson(s.population, i);
+    const sim::Person person = sim::drawPerson(s.population, i, s.gaitModel);
     for (const auto& plans : {sim::markerWalks(person), sim::freeWalks(person)})
       for (Walk& w : simulateWalks(plans)) {
         w.trial.name = person.id + "/" + w.trial.name;
@@ -501,7 +510,8 @@ void summary(const std::vector<PersonResult>& results, const Settings& s) {
       threeIn += meanAbs(r.fuzzyThree) <= 2.0;
     }
   }
-  std::printf("\n%s population, people %d..%d, options %s%s%s, start %s:\n", sim::populationName(s.population), s.first + 1,
+  std::printf("\n%s population (gait model %s), people %d..%d, options %s%s%s, start %s:\n", sim::populationName(s.population),
+              sim::gaitModelName(s.gaitModel), s.first + 1,
               s.first + s.people, s.recommended ? "recommended" : "default", s.scalesOnly ? " + scales only" : (s.scales ? " + scales" : ""),
               s.pull >= 0.0 ? (", pull " + std::to_string(s.pull)).c_str() : "",
               s.start.empty() ? "paper-structure model" : s.start.c_str());
@@ -547,7 +557,7 @@ int main(int argc, char** argv) {
               "fuzzy 3-walk %% | anchor %% | anchor 3-walk %% | law copy %% | copy - anchor RMS / max cm | scales s / c | pull | tune s |\n"
               "|---|---:|---:|---:|---:|---:|---|---|---|---|---|---|---|---|---:|---:|\n");
   for (int i = s.first; i < s.first + s.people; ++i) {
-    const sim::Person person = sim::drawPerson(s.population, i);
+    const sim::Person person = sim::drawPerson(s.population, i, s.gaitModel);
     PersonResult r;
     try {
       r = study(person, s);

@@ -36,6 +36,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -143,7 +144,10 @@ double median(std::vector<double> v) {
 }
 
 // The twin of a real step: a straight walk at its length and cadence.
-void simulateTwin(const Person& p, Step& s, int steps, bool trueCadence, std::uint64_t seed) {
+void simulateTwin(const Person& p, Step& s, int steps, bool trueCadence, const sim::GaitStyle& style,
+                  std::uint64_t seed, bool quiet) {
+  s.sim = Features{};
+  s.simMedianG = s.simTrueFrequencyHz = kNaN;
   sim::SimulationOptions o;
   o.kind = io::RecordingKind::Free;
   o.subject = "sim-" + p.id;
@@ -154,12 +158,14 @@ void simulateTwin(const Person& p, Step& s, int steps, bool trueCadence, std::ui
   o.cadenceHz = trueCadence ? s.trueFrequencyHz : s.real.f;
   o.steps = steps;
   o.seed = seed;
+  o.gait = style;
   o.mounting = signal::parseSensorToBody("+z,-y,+x");  // as the real sensor; noise, no module errors
   io::Recording rec;
   try {
     rec = sim::simulate(o).recording;
   } catch (const std::invalid_argument& e) {  // a step the simulator cannot walk (a 3 cm shuffle): no twin
-    std::printf("%s %s: no twin (%s)\n", p.id.c_str(), p.walks[static_cast<std::size_t>(s.walk)].c_str(), e.what());
+    if (!quiet)
+      std::printf("%s %s: no twin (%s)\n", p.id.c_str(), p.walks[static_cast<std::size_t>(s.walk)].c_str(), e.what());
     return;
   }
   io::SubjectProfile profile;
@@ -168,7 +174,8 @@ void simulateTwin(const Person& p, Step& s, int steps, bool trueCadence, std::ui
   try {
     trial = tuning::trialFromRecording(rec, tuning::loadOptionsFor(profile), nullptr, o.subject);
   } catch (const tuning::TrainingDataError& e) {
-    std::printf("%s %s: the twin of a %.1f cm step at %.2f Hz gives no steps (%s)\n", p.id.c_str(),
+    if (!quiet)
+      std::printf("%s %s: the twin of a %.1f cm step at %.2f Hz gives no steps (%s)\n", p.id.c_str(),
                 p.walks[static_cast<std::size_t>(s.walk)].c_str(), s.real.lengthCm, s.real.f, e.what());
     return;
   }
@@ -357,17 +364,22 @@ void report(const Person& p) {
 
 enum class Source : unsigned char { Real, RealTrueFrequency, Sim };
 
-// Pooled slopes with one intercept per person.
-void printPooledSlopes(const std::vector<Person>& people, Source source) {
+// Pooled slopes ln g = a_person + b ln L + c ln f, one intercept per person.
+struct PooledSlopes {
+  double b = kNaN, bSe = kNaN, c = kNaN, cSe = kNaN;
+  std::size_t steps = 0;
+};
+
+PooledSlopes pooledSlopes(const std::vector<const Person*>& people, Source source) {
   struct Row {
     int person;
     double lnL, lnF, lnG;
   };
   std::vector<Row> x;
   int np = 0;  // people with steps: one intercept each
-  for (const Person& p : people) {
+  for (const Person* p : people) {
     bool any = false;
-    for (const Step& s : p.steps) {
+    for (const Step& s : p->steps) {
       const Features& f = source == Source::Sim ? s.sim : s.real;
       const double freq = source == Source::RealTrueFrequency ? s.trueFrequencyHz : f.f;
       if (!std::isfinite(f.g)) continue;
@@ -376,6 +388,7 @@ void printPooledSlopes(const std::vector<Person>& people, Source source) {
     }
     np += any;
   }
+  if (static_cast<int>(x.size()) < np + 4) return {};
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(x.size()), np + 2);
   Eigen::VectorXd b(static_cast<Eigen::Index>(x.size()));
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -386,11 +399,134 @@ void printPooledSlopes(const std::vector<Person>& people, Source source) {
     b(r) = x[i].lnG;
   }
   const Fit f = ols(a, b);
+  return {f.coef(np), f.se(np), f.coef(np + 1), f.se(np + 1), x.size()};
+}
+
+void printPooledSlopes(const std::vector<Person>& people, Source source) {
+  std::vector<const Person*> all;
+  for (const Person& p : people) all.push_back(&p);
+  const PooledSlopes f = pooledSlopes(all, source);
   const char* label = source == Source::Sim ? "sim" : source == Source::Real ? "real" : "real*";
   std::printf(
       "  %-6s d ln g / d ln L %+.2f (se %.2f), d ln g / d ln f %+.2f (se %.2f)   [%zu steps, one intercept per "
       "person]\n",
-      label, f.coef(np), f.se(np), f.coef(np + 1), f.se(np + 1), x.size());
+      label, f.b, f.bSe, f.c, f.cSe, f.steps);
+}
+
+// Sample sd and its standard error (normal approximation, sd / sqrt(2 (n - 1))).
+std::pair<double, double> sdWithError(const std::vector<double>& v) {
+  if (v.size() < 3) return {kNaN, kNaN};
+  double m = 0.0, q = 0.0;
+  for (double x : v) m += x;
+  m /= static_cast<double>(v.size());
+  for (double x : v) q += (x - m) * (x - m);
+  const double sd = std::sqrt(q / static_cast<double>(v.size() - 1));
+  return {sd, sd / std::sqrt(2.0 * static_cast<double>(v.size() - 1))};
+}
+
+// How well the twins of some people agree with their real steps: the cadence
+// slope (detected cadence, as the tuner sees it), the step-timing error of the
+// detector and the strength level.
+struct Agreement {
+  PooledSlopes real, sim;
+  double timingReal = kNaN, timingRealSe = kNaN, timingSim = kNaN, timingSimSe = kNaN;
+  double level = kNaN;  // geometric mean of twin / real strength
+  // Distance of sim from real in standard errors, slope and timing combined.
+  [[nodiscard]] double misfit() const {
+    const double zc = (sim.c - real.c) / std::hypot(sim.cSe, real.cSe);
+    const double zt = (timingSim - timingReal) / std::hypot(timingSimSe, timingRealSe);
+    return zc * zc + zt * zt;
+  }
+};
+
+Agreement agreementOf(const std::vector<const Person*>& people) {
+  Agreement a;
+  a.real = pooledSlopes(people, Source::Real);
+  a.sim = pooledSlopes(people, Source::Sim);
+  std::vector<double> real, sim;
+  double lnRatio = 0.0;
+  int n = 0;
+  for (const Person* p : people)
+    for (const Step& s : p->steps) {
+      real.push_back(std::log(s.real.f / s.trueFrequencyHz));
+      if (std::isfinite(s.sim.f)) sim.push_back(std::log(s.sim.f / s.simTrueFrequencyHz));
+      if (std::isfinite(s.simMedianG)) lnRatio += std::log(s.simMedianG / s.real.g), ++n;
+    }
+  std::tie(a.timingReal, a.timingRealSe) = sdWithError(real);
+  std::tie(a.timingSim, a.timingSimSe) = sdWithError(sim);
+  a.level = n ? std::exp(lnRatio / n) : kNaN;
+  return a;
+}
+
+struct TwinSettings {
+  int steps = 12;
+  bool trueCadence = false;
+};
+
+// Every real step's twin walked with this gait style (the same seeds for every style).
+void simulateTwins(std::vector<Person>& people, const TwinSettings& t, const sim::GaitStyle& style, bool quiet) {
+  std::uint64_t seed = 5000;
+  for (Person& p : people)
+    for (Step& s : p.steps) simulateTwin(p, s, t.steps, t.trueCadence, style, ++seed, quiet);
+}
+
+// The gait styles tried by the fit: bounce cadence exponent 0-2 by 0.125,
+// mid-stance jitter 0-0.16 by 0.01.
+std::vector<sim::GaitStyle> styleGrid() {
+  std::vector<sim::GaitStyle> grid;
+  for (int i = 0; i <= 16; ++i)
+    for (int j = 0; j <= 16; ++j) grid.push_back({0.125 * i, 0.01 * j});
+  return grid;
+}
+
+void printAgreement(const char* label, const sim::GaitStyle& style, const Agreement& a) {
+  std::printf(
+      "  %-22s e %.3f jitter %.2f: c real %+.2f (%.2f) sim %+.2f (%.2f); b real %+.2f sim %+.2f; timing sd real %.3f "
+      "sim %.3f; level %.2f; misfit %.1f\n",
+      label, style.bounceCadenceExponent, style.midStanceJitter, a.real.c, a.real.cSe, a.sim.c, a.sim.cSe, a.real.b,
+      a.sim.b, a.timingReal, a.timingSim, a.level, a.misfit());
+}
+
+// Leave one person out: the style with the least misfit on the other people,
+// then that style's agreement on the person left out, beside the style fitted
+// on everyone (in-sample).
+void printGaitFit(std::vector<Person>& people, const TwinSettings& t) {
+  const std::vector<sim::GaitStyle> grid = styleGrid();
+  std::vector<std::vector<Agreement>> byStyle;  // [style][0..n-1: each person alone, n: everyone, n+1+h: all but h]
+  const std::size_t n = people.size();
+  for (const sim::GaitStyle& style : grid) {
+    simulateTwins(people, t, style, true);
+    std::vector<Agreement> row;
+    std::vector<const Person*> all;
+    for (const Person& p : people) row.push_back(agreementOf({&p})), all.push_back(&p);
+    row.push_back(agreementOf(all));
+    for (std::size_t h = 0; h < n; ++h) {
+      std::vector<const Person*> others;
+      for (std::size_t k = 0; k < n; ++k)
+        if (k != h) others.push_back(&people[k]);
+      row.push_back(agreementOf(others));
+    }
+    byStyle.push_back(std::move(row));
+  }
+  const auto best = [&](std::size_t column) {
+    std::size_t b = 0;
+    for (std::size_t i = 1; i < grid.size(); ++i)
+      if (byStyle[i][column].misfit() < byStyle[b][column].misfit()) b = i;
+    return b;
+  };
+  std::printf("\ngait style fitted to the real steps (grid: exponent 0-2 by 0.125, jitter 0-0.16 by 0.01; misfit = "
+              "z^2 of the cadence slope + z^2 of the timing sd):\n");
+  const std::size_t everyone = best(n);
+  printAgreement("fitted on everyone:", grid[everyone], byStyle[everyone][n]);
+  for (std::size_t h = 0; h < n; ++h) {
+    std::printf(" %s:\n", people[h].id.c_str());
+    const std::size_t others = best(n + 1 + h), own = best(h);
+    printAgreement("fitted on the others", grid[others], byStyle[others][n + 1 + h]);
+    printAgreement("-> held out", grid[others], byStyle[others][h]);
+    printAgreement("in-sample (everyone's)", grid[everyone], byStyle[everyone][h]);
+    printAgreement("own best", grid[own], byStyle[own][h]);
+  }
+  printAgreement("pendulum (old):", grid[0], byStyle[0][n]);
 }
 
 // The population study's question on one simulated 170 cm person: each law
@@ -534,13 +670,15 @@ void writeCsv(const std::vector<Person>& people, const std::string& file) {
 int main(int argc, char** argv) try {
   const cli::Args args(
       std::vector<std::string>(argv + 1, argv + argc),
-      {"dataset", "steps", "steps-csv", "min-length-cm", "cadence", "time-error", "design-height-cm", "design-seed"},
-      {"help", "steady-only", "design"});
+      {"dataset", "steps", "steps-csv", "min-length-cm", "cadence", "time-error", "design-height-cm", "design-seed",
+       "bounce-cadence-exponent", "mid-stance-jitter"},
+      {"help", "steady-only", "design", "fit-gait"});
   if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals().front() + "'");
   if (args.help()) {
     std::printf(
         "usage: study_sim_vs_real [--dataset DIR] [--steps N] [--min-length-cm L] [--cadence detected|true] "
-        "[--steady-only] [--steps-csv FILE] [--design [--design-height-cm H] [--design-seed S] [--time-error SD]]\n");
+        "[--steady-only] [--steps-csv FILE] [--bounce-cadence-exponent E] [--mid-stance-jitter S] [--fit-gait] "
+        "[--design [--design-height-cm H] [--design-seed S] [--time-error SD]]\n");
     return 0;
   }
   const fs::path dataset =
@@ -551,9 +689,15 @@ int main(int argc, char** argv) try {
   const std::string cadence = args.get("cadence").value_or("detected");
   if (cadence != "detected" && cadence != "true") throw cli::UsageError("--cadence must be 'detected' or 'true'");
   std::vector<Person> people = loadPeople(dataset, minLengthCm, args.flag("steady-only"));
-  std::uint64_t seed = 5000;
-  for (Person& p : people)
-    for (Step& s : p.steps) simulateTwin(p, s, static_cast<int>(steps), cadence == "true", ++seed);
+  const TwinSettings twins{static_cast<int>(steps), cadence == "true"};
+  sim::GaitStyle style;
+  style.bounceCadenceExponent = args.optionalNumber("bounce-cadence-exponent").value_or(0.0);
+  style.midStanceJitter = args.optionalNumber("mid-stance-jitter").value_or(0.0);
+  if (args.flag("fit-gait")) printGaitFit(people, twins);
+  simulateTwins(people, twins, style, false);
+  if (!style.isPendulum())
+    std::printf("twins' gait style: bounce cadence exponent %.3f, mid-stance jitter %.3f\n", style.bounceCadenceExponent,
+                style.midStanceJitter);
   for (const Person& p : people) report(p);
   std::printf("\npooled over the people:\n");
   printPooledSlopes(people, Source::Real);

@@ -52,6 +52,11 @@ subject:
   --height-cm H              (default 170)
   --mass-kg M                (default 65)
   --leg-length-cm L          pendulum length: sensor height (default 0.6 x height)
+  --bounce-cadence-exponent E  at a fixed step length the pelvis drop scales
+                             as (f / natural cadence)^-E; 0: the pendulum's
+                             drop at every cadence                (default 0)
+  --mid-stance-jitter S      sd of mid-stance's place in a step, fraction of
+                             the step from halfway, 0..0.2        (default 0)
 
 sensor:
   --rate HZ                  sample rate                       (default 100)
@@ -166,6 +171,11 @@ void readBodyAndMounting(const Args& a, sim::SimulationOptions& o) {
   o.body.heightCm = positiveNumber(a, "height-cm", 170.0);
   o.body.massKg = positiveNumber(a, "mass-kg", 65.0);
   o.body.legLengthM = positiveNumber(a, "leg-length-cm", 0.0) / 100.0;
+  if (const auto e = a.optionalNumber("bounce-cadence-exponent")) {
+    if (!std::isfinite(*e)) throw UsageError("--bounce-cadence-exponent must be finite");
+    o.gait.bounceCadenceExponent = *e;
+  }
+  o.gait.midStanceJitter = positiveNumber(a, "mid-stance-jitter", 0.0);
   o.rateHz = positiveNumber(a, "rate", 100.0);
   if (auto m = a.get("mounting")) {
     try {
@@ -214,7 +224,7 @@ int cmdSimulate(const std::vector<std::string>& argv) {
   const Args a(argv,
                {"out", "kind", "subject", "step-length-cm", "cadence-hz", "steps", "course", "laps", "turn-radius-m",
                 "standing-s", "duration-s", "variability", "turntable-rate-dps", "seed", "notes", "height-cm", "mass-kg",
-                "leg-length-cm", "rate", "mounting", "tilt-deg", "module-errors", "accel-noise", "gyro-noise",
+                "leg-length-cm", "bounce-cadence-exponent", "mid-stance-jitter", "rate", "mounting", "tilt-deg", "module-errors", "accel-noise", "gyro-noise",
                 "gyro-drift", "accel-lsb", "gyro-lsb", "profile", "profile-model"},
                {"ideal"});
   if (a.help()) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -46,6 +47,19 @@ double naturalCadenceHz(const SubjectBody& body, double stepLengthM) noexcept {
   return f0 * std::pow(std::max(stepLengthM, 0.05) / naturalStepLengthM(body), 0.3);
 }
 
+double bounceCadenceFactor(const GaitStyle& style, const SubjectBody& body, double cadenceHz) noexcept {
+  const double reference = naturalCadenceHz(body, naturalStepLengthM(body));
+  return std::pow(cadenceHz / reference, -style.bounceCadenceExponent);  // exactly 1 for exponent 0
+}
+
+double stanceWarpCoefficient(double midStanceShift) noexcept {
+  return -midStanceShift / (1.0 + std::cos(2.0 * std::numbers::pi * midStanceShift));
+}
+
+double stanceWarp(double phi, double midStanceShift) noexcept {
+  return phi + stanceWarpCoefficient(midStanceShift) * (1.0 - std::cos(2.0 * std::numbers::pi * phi));
+}
+
 namespace {
 
 void checkGaitSpec(const GaitSpec& spec, bool courseHasLength) {
@@ -54,6 +68,11 @@ void checkGaitSpec(const GaitSpec& spec, bool courseHasLength) {
   if (!(spec.cadenceHz >= 0.3 && spec.cadenceHz <= 4.0))
     throw std::invalid_argument("cadence " + std::to_string(spec.cadenceHz) + " Hz is outside 0.3..4 Hz");
   if (!courseHasLength && spec.steps < 4) throw std::invalid_argument("a walk needs at least 4 steps");
+  if (!(spec.style.bounceCadenceExponent >= -1.0 && spec.style.bounceCadenceExponent <= 3.0))
+    throw std::invalid_argument("bounce cadence exponent " + std::to_string(spec.style.bounceCadenceExponent) +
+                                " is outside -1..3");
+  if (!(spec.style.midStanceJitter >= 0.0 && spec.style.midStanceJitter <= 1.0))
+    throw std::invalid_argument("mid-stance jitter " + std::to_string(spec.style.midStanceJitter) + " is outside 0..1");
 }
 
 // Random draws per step index, made up front so that the number of steps
@@ -168,12 +187,22 @@ void placeHeelStrikes(GaitPlan& plan, const GaitSpec& spec, const SubjectBody& b
     const auto& d = draws[k];
     auto vary = [&](int i) { return 1.0 + spec.amplitudeCv * std::clamp(d.amp[i], -3.0, 3.0); };
     node.speedMps = (1.0 + fluct) * 0.5 * (vPrev + vNext);
-    node.dropM = pendulumDrop(leg, prev.lengthM) * vary(0);
+    node.dropM = pendulumDrop(leg, prev.lengthM) * vary(0) * bounceCadenceFactor(spec.style, body, f);
     node.swayM = std::clamp(0.02 * std::pow(1.8 / f, 0.7), 0.008, 0.05) * vary(1);
     node.yawDeg = 4.0 * (l / 0.65) * vary(2);
     node.rollDeg = 3.5 * std::sqrt(l / 0.65) * vary(3);
     node.pitchDeg = 1.5 * std::sqrt(l / 0.65) * vary(4);
     node.impactG = (0.2 + 0.2 * 0.5 * (vPrev + vNext)) * massFactor * vary(5);
+  }
+}
+
+// Where each step's mid-stance falls. Drawn after everything else from the
+// same stream, so a pendulum gait (no jitter) keeps every other draw.
+void placeMidStances(GaitPlan& plan, const GaitSpec& spec, Random& rng) {
+  constexpr double kMaxShift = 0.18;  // keeps the walker's phase warp monotone (its slope >= 0.2)
+  for (PlannedStep& st : plan.steps) {
+    const double n = rng.normal();
+    st.midStanceShift = std::clamp(spec.style.midStanceJitter * n, -kMaxShift, kMaxShift);
   }
 }
 
@@ -186,7 +215,13 @@ void capHeelStrikeSpeeds(GaitPlan& plan) {
     auto& a = plan.nodes[i].speedMps;
     auto& b = plan.nodes[i + 1].speedMps;
     // u(phase) >= 2 L - T max(a, b) (walker.cpp), so cap both at 1.9 L / T.
-    const double limit = 1.9 * st.lengthM / T;
+    // A shifted mid-stance deepens the speed's dip by up to 1 + 2 pi |c|
+    // (stanceWarp's slope): the cap 0.95 F / (F - 1) L / T, F = 2 (1 + 2 pi |c|).
+    double limit = 1.9 * st.lengthM / T;
+    if (st.midStanceShift != 0.0) {
+      const double F = 2.0 * (1.0 + 2.0 * std::numbers::pi * std::abs(stanceWarpCoefficient(st.midStanceShift)));
+      limit = 0.95 * F / (F - 1.0) * st.lengthM / T;
+    }
     a = std::min(a, limit);
     b = std::min(b, limit);
   }
@@ -207,6 +242,7 @@ GaitPlan planGait(const GaitSpec& spec, const SubjectBody& body, const Course& c
   GaitPlan plan;
   placeSteps(plan, spec.startTimeS, target, len, dur);
   placeHeelStrikes(plan, spec, body, draws);
+  placeMidStances(plan, spec, rng);
   capHeelStrikeSpeeds(plan);
   return plan;
 }

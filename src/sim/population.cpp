@@ -9,8 +9,26 @@ namespace stepfis::sim {
 
 namespace {
 
-// Random streams of a person's draw (separate from the walks' own seeds).
+// Random streams of a person's draw (separate from the walks' own seeds); the
+// gait style has its own, so that the gait model leaves the rest of the person alone.
 constexpr std::uint64_t kPersonStream = 11;
+constexpr std::uint64_t kGaitStyleStream = 12;
+
+// Ranges of the fitted gait model (docs/simulator.md, "Gait styles fitted to
+// real steps"): each held-out fold of mobgap-lab's three people (steps of
+// 30 cm and more) chose an exponent of 1.25-1.375 and a jitter of 0.12-0.14 on
+// the other two; the ranges are those choices widened by one grid step.
+constexpr double kBounceExponentRange[] = {1.125, 1.5};
+constexpr double kMidStanceJitterRange[] = {0.11, 0.15};
+
+GaitStyle drawGaitStyle(GaitModel model, std::uint64_t seed) {
+  GaitStyle style;
+  if (model == GaitModel::Pendulum) return style;
+  Random rng(seed, kGaitStyleStream);
+  style.bounceCadenceExponent = rng.uniform(kBounceExponentRange[0], kBounceExponentRange[1]);
+  style.midStanceJitter = rng.uniform(kMidStanceJitterRange[0], kMidStanceJitterRange[1]);
+  return style;
+}
 
 std::string format(const char* fmt, double a, double b) {
   char buf[64];
@@ -24,6 +42,7 @@ SimulationOptions walkOptions(const Person& p, std::uint64_t seed) {
   o.body = p.body;
   o.seed = seed;
   o.variability = p.variability;
+  o.gait = p.gait;
   o.mounting = signal::parseSensorToBody(kPopulationMounting);
   o.sensor.tiltDeg = p.tiltDeg;
   return o;
@@ -39,7 +58,15 @@ const char* populationName(PopulationKind kind) noexcept {
   return kind == PopulationKind::Development ? "development" : "held-out";
 }
 
-Person drawPerson(PopulationKind kind, int index) {
+const char* gaitModelName(GaitModel model) noexcept { return model == GaitModel::Pendulum ? "pendulum" : "fitted"; }
+
+std::optional<GaitModel> parseGaitModel(std::string_view name) noexcept {
+  for (GaitModel m : {GaitModel::Pendulum, GaitModel::Fitted})
+    if (name == gaitModelName(m)) return m;
+  return std::nullopt;
+}
+
+Person drawPerson(PopulationKind kind, int index, GaitModel gait) {
   const std::uint64_t seed = populationSeedBase(kind) + 1000u * static_cast<std::uint64_t>(index);
   Random rng(seed, kPersonStream);
   Person p;
@@ -57,6 +84,7 @@ Person drawPerson(PopulationKind kind, int index) {
   p.freeCadenceHz = naturalCadenceHz(p.body, p.freeStepLengthM) * rng.uniform(0.94, 1.06);
   p.variability = rng.uniform(0.7, 1.4);
   p.tiltDeg = rng.uniform(-5.0, 5.0);
+  p.gait = drawGaitStyle(gait, seed);
   return p;
 }
 

@@ -8,7 +8,9 @@
 // person and the same walks.
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/simulate.h"
@@ -19,6 +21,17 @@ namespace stepfis::sim {
 // report on. Their seeds never overlap (PopulationKind::seedBase).
 enum class PopulationKind : unsigned char { Development, HeldOut };
 
+// How the people walk (sim::GaitStyle per person). Pendulum: every person the
+// plain inverted pendulum, the populations of sessions 6-9 (their figures).
+// Fitted: each person's bounce cadence exponent and mid-stance jitter drawn
+// from ranges fitted to mobgap-lab's real steps (docs/simulator.md, "Gait
+// styles fitted to real steps"); bodies and walks are the same as Pendulum's.
+enum class GaitModel : unsigned char { Pendulum, Fitted };
+
+[[nodiscard]] const char* gaitModelName(GaitModel model) noexcept;
+[[nodiscard]] std::optional<GaitModel> parseGaitModel(std::string_view name) noexcept;
+inline constexpr const char* kGaitModelList = "pendulum, fitted";
+
 struct Person {
   std::string id;
   SubjectBody body;
@@ -26,6 +39,7 @@ struct Person {
   double freeCadenceHz = 0.0;
   double variability = 1.0;      // scales the simulator's step-to-step variability
   double tiltDeg = 0.0;          // sensor misalignment about body y not in sensor_to_body
+  GaitStyle gait;                // the population's GaitModel decides it
   std::uint64_t seed = 0;        // first seed of this person's walks
 };
 
@@ -44,8 +58,8 @@ inline constexpr const char* kPopulationMounting = "-z,+y,+x";
 [[nodiscard]] std::uint64_t populationSeedBase(PopulationKind kind) noexcept;
 [[nodiscard]] const char* populationName(PopulationKind kind) noexcept;
 
-// Person `index` (0-based) of a population.
-[[nodiscard]] Person drawPerson(PopulationKind kind, int index);
+// Person `index` (0-based) of a population; the gait model changes only Person::gait.
+[[nodiscard]] Person drawPerson(PopulationKind kind, int index, GaitModel gait = GaitModel::Pendulum);
 
 // The person's marker walks: 20 steps at 30 / 60 / 90 cm and 1.0 / 1.5 / 2.0 /
 // 2.5 Hz (90 cm at 2.5 Hz left out: past the walk-to-run transition).

@@ -49,6 +49,10 @@ void checkOptions(const SimulationOptions& o) {
   if (!(o.variability >= 0.0 && o.variability <= 5.0)) throw std::invalid_argument("--variability must be within 0..5");
   if (!(o.staticDurationS >= 1.0 && o.staticDurationS <= 7200.0))
     throw std::invalid_argument("--duration-s must be within 1..7200");
+  if (!(o.gait.bounceCadenceExponent >= -1.0 && o.gait.bounceCadenceExponent <= 3.0))
+    throw std::invalid_argument("--bounce-cadence-exponent must be within -1..3");
+  if (!(o.gait.midStanceJitter >= 0.0 && o.gait.midStanceJitter <= 0.2))
+    throw std::invalid_argument("--mid-stance-jitter must be within 0..0.2");
   if (o.subject.empty()) throw std::invalid_argument("--subject must not be empty");
 }
 
@@ -101,6 +105,7 @@ SimulationResult simulateWalk(const SimulationOptions& o) {
   spec.timeCv = (marker ? 0.015 : 0.025) * o.variability;
   spec.amplitudeCv = 0.08 * o.variability;
   spec.startTimeS = o.standingS;
+  spec.style = o.gait;  // a gait style, not scaled by the variability
   Random gaitRng(o.seed, kGaitStream);
   GaitPlan plan = planGait(spec, o.body, course, gaitRng);
   Random walkerRng(o.seed, kWalkerStream);
@@ -131,6 +136,9 @@ SimulationResult simulateWalk(const SimulationOptions& o) {
   sim["cadence_imposed"] = o.cadenceHz.has_value();
   sim["leg_length_cm"] = round(o.body.legM() * 100.0, 1);
   sim["variability"] = o.variability;
+  if (!o.gait.isPendulum())  // absent for the pendulum: older recordings and the demo subject stay as they were
+    sim["gait_style"] = {{"bounce_cadence_exponent", o.gait.bounceCadenceExponent},
+                         {"mid_stance_jitter", o.gait.midStanceJitter}};
   sim["end_position_m"] = {round(end.x, 4), round(end.y, 4)};
   const SensorErrorModel sensor = mountedSensor(o);
   sim["sensor"] = sensorJson(sensor);

@@ -29,7 +29,8 @@ struct SimulationOptions {
   double rateHz = 100.0;
   double standingS = 3.0;         // quiet standing before and after a walk
   double staticDurationS = 60.0;  // kind static
-  double variability = 1.0;       // scales the step-to-step variability (0: none)
+  double variability = 1.0;       // scales the step-to-step variability (0: none) but not gait.midStanceJitter
+  GaitStyle gait;                 // default: the plain pendulum
   SensorErrorModel sensor;        // errors default to identity; see SensorErrorModel::paperModuleErrors()
   signal::Rotation mounting;  // sensor_to_body written to the sidecar (walks and static); identity: "+x,+y,+z"
   double turntableRateDps = 300.0;

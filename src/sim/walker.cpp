@@ -48,9 +48,11 @@ double Walker::distanceAt(double t) const {
   const double phi = (t - st.tStart) / T;
   // Forward travel per unit phase u(phi) = a + (b - a) smoothstep(phi) + m (1 - cos 2 pi phi):
   // a, b the heel-strike speeds (times T), m chosen so that the step covers its length.
+  // The dip m (1 - cos) follows the step's mid-stance (stanceWarp): slowest where the pelvis is highest.
   const double a = plan_.nodes[n].speedMps * T, b = plan_.nodes[n + 1].speedMps * T;
   const double m = st.lengthM - 0.5 * (a + b);
-  return st.sStart + a * phi + (b - a) * smoothstepIntegral(phi) + m * (phi - std::sin(2.0 * kPi * phi) / (2.0 * kPi));
+  const double psi = stanceWarp(phi, st.midStanceShift);
+  return st.sStart + a * phi + (b - a) * smoothstepIntegral(phi) + m * (psi - std::sin(2.0 * kPi * psi) / (2.0 * kPi));
 }
 
 Pose Walker::poseAt(double t) const {
@@ -62,10 +64,11 @@ Pose Walker::poseAt(double t) const {
     const PlannedStep& st = plan_.steps[n];
     const double phi = (t - st.tStart) / (st.tEnd - st.tStart);
     const double w = smoothstep(phi);
+    const double psi = stanceWarp(phi, st.midStanceShift);
     const HeelStrikeNode& p = plan_.nodes[n];
     const HeelStrikeNode& q = plan_.nodes[n + 1];
     // Inverted pendulum: at leg length in mid-stance, lowest at heel strike.
-    z = leg - blend(p.dropM, q.dropM, w) * 0.5 * (1.0 + std::cos(2.0 * kPi * phi));
+    z = leg - blend(p.dropM, q.dropM, w) * 0.5 * (1.0 + std::cos(2.0 * kPi * psi));
     // Half the step frequency: the pelvis moves over the stance leg, rotates
     // with the swing leg, drops on the swing side.
     const double stride = kPi * (static_cast<double>(n) + phi);
@@ -73,7 +76,7 @@ Pose Walker::poseAt(double t) const {
     yaw = blend(p.yawDeg, q.yawDeg, w) * kDeg * std::cos(stride);
     roll = blend(p.rollDeg, q.rollDeg, w) * kDeg * std::sin(stride - 0.4);
     // Once per step: the pelvis tilts forward as the body rolls over the stance leg.
-    pitch = blend(p.pitchDeg, q.pitchDeg, w) * kDeg * std::sin(2.0 * kPi * phi);
+    pitch = blend(p.pitchDeg, q.pitchDeg, w) * kDeg * std::sin(2.0 * kPi * psi);
   }
   // Gait initiation: the weight shift before the first toe-off rolls and
   // turns the pelvis (a smooth bump: no jump in angle or rate).
