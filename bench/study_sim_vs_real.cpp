@@ -69,6 +69,9 @@ struct Step {
   double simMedianG = kNaN;          // median strength of the twin walk's steady steps
   double trueFrequencyHz = kNaN;     // 1 / the matched true step's duration (motion capture)
   double simTrueFrequencyHz = kNaN;  // the same for the twin's middle steady step
+  // 1 / the time between the true mid-steps nearest the detected step's ends:
+  // what a detector that finds every mid-stance exactly would give.
+  double midFrequencyHz = kNaN, simMidFrequencyHz = kNaN;
 };
 
 struct Person {
@@ -87,6 +90,21 @@ int matchTrueStep(const std::vector<io::TrueStep>& truth, const signal::StepFeat
     if (o > bestOverlap) bestOverlap = o, best = static_cast<int>(k);
   }
   return best;
+}
+
+// 1 / the time between the midpoints of the true steps nearest a detected
+// step's start and end; NaN when both are the same midpoint.
+double midStepFrequencyHz(const std::vector<io::TrueStep>& truth, const signal::StepFeatures& s) {
+  const auto nearest = [&](double t) {
+    double best = kNaN, bestDistance = 1e9;
+    for (const auto& k : truth) {
+      const double m = 0.5 * (k.tStart + k.tEnd);
+      if (std::abs(m - t) < bestDistance) bestDistance = std::abs(m - t), best = m;
+    }
+    return best;
+  };
+  const double a = nearest(s.tStart), b = nearest(s.tEnd);
+  return b > a ? 1.0 / (b - a) : kNaN;
 }
 
 // Position of true step k in its bout (true steps that follow on without a gap).
@@ -128,6 +146,7 @@ std::vector<Person> loadPeople(const fs::path& dataset, double minLengthCm, bool
       s.real = featuresOf(trial.steps[i], trial.targetCm[i]);
       const auto& t = rec.info.trueSteps[static_cast<std::size_t>(k)];
       s.trueFrequencyHz = 1.0 / (t.tEnd - t.tStart);
+      s.midFrequencyHz = midStepFrequencyHz(rec.info.trueSteps, trial.steps[i]);
       if (s.real.lengthCm >= minLengthCm && (s.steady || !steadyOnly)) p.steps.push_back(s);
     }
     p.walks.push_back(trial.name);
@@ -147,7 +166,7 @@ double median(std::vector<double> v) {
 void simulateTwin(const Person& p, Step& s, int steps, bool trueCadence, const sim::GaitStyle& style,
                   std::uint64_t seed, bool quiet) {
   s.sim = Features{};
-  s.simMedianG = s.simTrueFrequencyHz = kNaN;
+  s.simMedianG = s.simTrueFrequencyHz = s.simMidFrequencyHz = kNaN;
   sim::SimulationOptions o;
   o.kind = io::RecordingKind::Free;
   o.subject = "sim-" + p.id;
@@ -190,6 +209,7 @@ void simulateTwin(const Person& p, Step& s, int steps, bool trueCadence, const s
     s.sim = featuresOf(trial.steps[i], trial.targetCm[i]);
     const auto& t = rec.info.trueSteps[static_cast<std::size_t>(k)];
     s.simTrueFrequencyHz = 1.0 / (t.tEnd - t.tStart);
+    s.simMidFrequencyHz = midStepFrequencyHz(rec.info.trueSteps, trial.steps[i]);
   }
   if (!g.empty()) s.simMedianG = median(g);
 }
@@ -306,7 +326,10 @@ void printRatio(const char* label, const Person& p, const std::function<bool(con
       label, r.size(), q(0.5), q(0.1), q(0.9), std::exp(lm), sd, sd / std::sqrt(static_cast<double>(r.size())));
 }
 
-// How far the detected step frequency is from the true one: sd of ln(detected / true).
+// How far the detected step frequency is from the true one, sd of
+// ln(detected / true), and its two parts: the detector's (detected against the
+// true mid-step to mid-step interval) and the gait's (that interval against the
+// matched heel-strike step: neighbouring steps of unequal length in time).
 void printFrequencyError(const Person& p) {
   const auto sd = [](const std::vector<double>& v) {
     double m = 0.0, q = 0.0;
@@ -315,13 +338,25 @@ void printFrequencyError(const Person& p) {
     for (double x : v) q += (x - m) * (x - m);
     return v.size() > 1 ? std::sqrt(q / static_cast<double>(v.size() - 1)) : kNaN;
   };
-  std::vector<double> real, sim;
+  std::vector<double> real, sim, realDetector, realGait, simDetector, simGait;
   for (const Step& s : p.steps) {
     real.push_back(std::log(s.real.f / s.trueFrequencyHz));
-    if (std::isfinite(s.sim.f)) sim.push_back(std::log(s.sim.f / s.simTrueFrequencyHz));
+    if (std::isfinite(s.midFrequencyHz)) {
+      realDetector.push_back(std::log(s.real.f / s.midFrequencyHz));
+      realGait.push_back(std::log(s.midFrequencyHz / s.trueFrequencyHz));
+    }
+    if (!std::isfinite(s.sim.f)) continue;
+    sim.push_back(std::log(s.sim.f / s.simTrueFrequencyHz));
+    if (std::isfinite(s.simMidFrequencyHz)) {
+      simDetector.push_back(std::log(s.sim.f / s.simMidFrequencyHz));
+      simGait.push_back(std::log(s.simMidFrequencyHz / s.simTrueFrequencyHz));
+    }
   }
-  std::printf("  detected vs true step frequency: sd of ln(detected / true) real %.3f, sim %.3f\n", sd(real),
-              sim.empty() ? kNaN : sd(sim));
+  const auto sdOf = [&](const std::vector<double>& v) { return v.size() > 1 ? sd(v) : kNaN; };
+  std::printf(
+      "  detected vs true step frequency: sd of ln(detected / true) real %.3f, sim %.3f; detector part (detected / "
+      "true mid-step interval) real %.3f, sim %.3f; gait part (mid-step interval / true step) real %.3f, sim %.3f\n",
+      sdOf(real), sdOf(sim), sdOf(realDetector), sdOf(simDetector), sdOf(realGait), sdOf(simGait));
 }
 
 void printSlopes(const char* label, const std::vector<const Features*>& x) {
@@ -362,7 +397,7 @@ void report(const Person& p) {
     std::printf("    %-28s %6.2f / %6.2f\n", law.name, leaveOneWalkOut(p, law, false), leaveOneWalkOut(p, law, true));
 }
 
-enum class Source : unsigned char { Real, RealTrueFrequency, Sim };
+enum class Source : unsigned char { Real, RealTrueFrequency, Sim, SimTrueFrequency };
 
 // Pooled slopes ln g = a_person + b ln L + c ln f, one intercept per person.
 struct PooledSlopes {
@@ -380,8 +415,11 @@ PooledSlopes pooledSlopes(const std::vector<const Person*>& people, Source sourc
   for (const Person* p : people) {
     bool any = false;
     for (const Step& s : p->steps) {
-      const Features& f = source == Source::Sim ? s.sim : s.real;
-      const double freq = source == Source::RealTrueFrequency ? s.trueFrequencyHz : f.f;
+      const bool simulated = source == Source::Sim || source == Source::SimTrueFrequency;
+      const Features& f = simulated ? s.sim : s.real;
+      const double freq = source == Source::RealTrueFrequency ? s.trueFrequencyHz
+                          : source == Source::SimTrueFrequency ? s.simTrueFrequencyHz
+                                                               : f.f;
       if (!std::isfinite(f.g)) continue;
       x.push_back({np, std::log(f.lengthCm), std::log(freq), std::log(f.g)});
       any = true;
@@ -406,7 +444,7 @@ void printPooledSlopes(const std::vector<Person>& people, Source source) {
   std::vector<const Person*> all;
   for (const Person& p : people) all.push_back(&p);
   const PooledSlopes f = pooledSlopes(all, source);
-  const char* label = source == Source::Sim ? "sim" : source == Source::Real ? "real" : "real*";
+  const char* label = source == Source::Sim ? "sim" : source == Source::Real ? "real" : source == Source::SimTrueFrequency ? "sim*" : "real*";
   std::printf(
       "  %-6s d ln g / d ln L %+.2f (se %.2f), d ln g / d ln f %+.2f (se %.2f)   [%zu steps, one intercept per "
       "person]\n",
@@ -425,35 +463,59 @@ std::pair<double, double> sdWithError(const std::vector<double>& v) {
 }
 
 // How well the twins of some people agree with their real steps: the cadence
-// slope (detected cadence, as the tuner sees it), the step-timing error of the
-// detector and the strength level.
+// slope on the detected cadence (as the tuner sees it) and on the true one,
+// the step-timing error split into the detector's and the gait's parts
+// (printFrequencyError), and the strength level.
+struct Spread {
+  double real = kNaN, realSe = kNaN, sim = kNaN, simSe = kNaN;
+  [[nodiscard]] double z() const { return (sim - real) / std::hypot(simSe, realSe); }
+};
+
 struct Agreement {
-  PooledSlopes real, sim;
-  double timingReal = kNaN, timingRealSe = kNaN, timingSim = kNaN, timingSimSe = kNaN;
+  PooledSlopes real, realStar, sim, simStar;
+  Spread timing, detector, gait;
   double level = kNaN;  // geometric mean of twin / real strength
-  // Distance of sim from real in standard errors, slope and timing combined.
+  // Distance of sim from real in standard errors: both slopes, both timing parts.
   [[nodiscard]] double misfit() const {
     const double zc = (sim.c - real.c) / std::hypot(sim.cSe, real.cSe);
-    const double zt = (timingSim - timingReal) / std::hypot(timingSimSe, timingRealSe);
-    return zc * zc + zt * zt;
+    const double zs = (simStar.c - realStar.c) / std::hypot(simStar.cSe, realStar.cSe);
+    return zc * zc + zs * zs + detector.z() * detector.z() + gait.z() * gait.z();
   }
 };
+
+Spread spreadOf(const std::vector<double>& real, const std::vector<double>& sim) {
+  Spread s;
+  std::tie(s.real, s.realSe) = sdWithError(real);
+  std::tie(s.sim, s.simSe) = sdWithError(sim);
+  return s;
+}
 
 Agreement agreementOf(const std::vector<const Person*>& people) {
   Agreement a;
   a.real = pooledSlopes(people, Source::Real);
+  a.realStar = pooledSlopes(people, Source::RealTrueFrequency);
   a.sim = pooledSlopes(people, Source::Sim);
-  std::vector<double> real, sim;
+  a.simStar = pooledSlopes(people, Source::SimTrueFrequency);
+  std::vector<double> real, sim, realDetector, simDetector, realGait, simGait;
   double lnRatio = 0.0;
   int n = 0;
   for (const Person* p : people)
     for (const Step& s : p->steps) {
       real.push_back(std::log(s.real.f / s.trueFrequencyHz));
+      if (std::isfinite(s.midFrequencyHz)) {
+        realDetector.push_back(std::log(s.real.f / s.midFrequencyHz));
+        realGait.push_back(std::log(s.midFrequencyHz / s.trueFrequencyHz));
+      }
       if (std::isfinite(s.sim.f)) sim.push_back(std::log(s.sim.f / s.simTrueFrequencyHz));
+      if (std::isfinite(s.sim.f) && std::isfinite(s.simMidFrequencyHz)) {
+        simDetector.push_back(std::log(s.sim.f / s.simMidFrequencyHz));
+        simGait.push_back(std::log(s.simMidFrequencyHz / s.simTrueFrequencyHz));
+      }
       if (std::isfinite(s.simMedianG)) lnRatio += std::log(s.simMedianG / s.real.g), ++n;
     }
-  std::tie(a.timingReal, a.timingRealSe) = sdWithError(real);
-  std::tie(a.timingSim, a.timingSimSe) = sdWithError(sim);
+  a.timing = spreadOf(real, sim);
+  a.detector = spreadOf(realDetector, simDetector);
+  a.gait = spreadOf(realGait, simGait);
   a.level = n ? std::exp(lnRatio / n) : kNaN;
   return a;
 }
@@ -471,20 +533,24 @@ void simulateTwins(std::vector<Person>& people, const TwinSettings& t, const sim
 }
 
 // The gait styles tried by the fit: bounce cadence exponent 0-2 by 0.125,
-// mid-stance jitter 0-0.16 by 0.01.
+// mid-stance jitter 0-0.16 by 0.02, free step-time cv 0 (the simulator's
+// 0.025) and 0.05-0.15 by 0.025.
 std::vector<sim::GaitStyle> styleGrid() {
   std::vector<sim::GaitStyle> grid;
   for (int i = 0; i <= 16; ++i)
-    for (int j = 0; j <= 16; ++j) grid.push_back({0.125 * i, 0.01 * j});
+    for (int j = 0; j <= 8; ++j)
+      for (double cv : {0.0, 0.05, 0.075, 0.1, 0.125, 0.15}) grid.push_back({0.125 * i, 0.02 * j, cv});
   return grid;
 }
 
 void printAgreement(const char* label, const sim::GaitStyle& style, const Agreement& a) {
   std::printf(
-      "  %-22s e %.3f jitter %.2f: c real %+.2f (%.2f) sim %+.2f (%.2f); b real %+.2f sim %+.2f; timing sd real %.3f "
-      "sim %.3f; level %.2f; misfit %.1f\n",
-      label, style.bounceCadenceExponent, style.midStanceJitter, a.real.c, a.real.cSe, a.sim.c, a.sim.cSe, a.real.b,
-      a.sim.b, a.timingReal, a.timingSim, a.level, a.misfit());
+      "  %-22s e %.3f jitter %.2f time cv %.3f: c real %+.2f (%.2f) sim %+.2f (%.2f); c* real %+.2f (%.2f) sim %+.2f "
+      "(%.2f); b real %+.2f sim %+.2f; timing sd real / sim %.3f / %.3f, detector %.3f / %.3f, gait %.3f / %.3f; "
+      "level %.2f; misfit %.1f\n",
+      label, style.bounceCadenceExponent, style.midStanceJitter, style.freeStepTimeCv, a.real.c, a.real.cSe, a.sim.c,
+      a.sim.cSe, a.realStar.c, a.realStar.cSe, a.simStar.c, a.simStar.cSe, a.real.b, a.sim.b, a.timing.real,
+      a.timing.sim, a.detector.real, a.detector.sim, a.gait.real, a.gait.sim, a.level, a.misfit());
 }
 
 // Leave one person out: the style with the least misfit on the other people,
@@ -514,8 +580,9 @@ void printGaitFit(std::vector<Person>& people, const TwinSettings& t) {
       if (byStyle[i][column].misfit() < byStyle[b][column].misfit()) b = i;
     return b;
   };
-  std::printf("\ngait style fitted to the real steps (grid: exponent 0-2 by 0.125, jitter 0-0.16 by 0.01; misfit = "
-              "z^2 of the cadence slope + z^2 of the timing sd):\n");
+  std::printf("\ngait style fitted to the real steps (grid: exponent 0-2 by 0.125, jitter 0-0.16 by 0.02, free step-time "
+              "cv 0 / 0.05-0.15 by 0.025; misfit = sum of z^2 of the cadence slopes c and c* and the detector and gait "
+              "timing sds):\n");
   const std::size_t everyone = best(n);
   printAgreement("fitted on everyone:", grid[everyone], byStyle[everyone][n]);
   for (std::size_t h = 0; h < n; ++h) {
@@ -671,13 +738,13 @@ int main(int argc, char** argv) try {
   const cli::Args args(
       std::vector<std::string>(argv + 1, argv + argc),
       {"dataset", "steps", "steps-csv", "min-length-cm", "cadence", "time-error", "design-height-cm", "design-seed",
-       "bounce-cadence-exponent", "mid-stance-jitter"},
+       "bounce-cadence-exponent", "mid-stance-jitter", "free-step-time-cv"},
       {"help", "steady-only", "design", "fit-gait"});
   if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals().front() + "'");
   if (args.help()) {
     std::printf(
         "usage: study_sim_vs_real [--dataset DIR] [--steps N] [--min-length-cm L] [--cadence detected|true] "
-        "[--steady-only] [--steps-csv FILE] [--bounce-cadence-exponent E] [--mid-stance-jitter S] [--fit-gait] "
+        "[--steady-only] [--steps-csv FILE] [--bounce-cadence-exponent E] [--mid-stance-jitter S] [--free-step-time-cv C] [--fit-gait] "
         "[--design [--design-height-cm H] [--design-seed S] [--time-error SD]]\n");
     return 0;
   }
@@ -693,16 +760,18 @@ int main(int argc, char** argv) try {
   sim::GaitStyle style;
   style.bounceCadenceExponent = args.optionalNumber("bounce-cadence-exponent").value_or(0.0);
   style.midStanceJitter = args.optionalNumber("mid-stance-jitter").value_or(0.0);
+  style.freeStepTimeCv = args.optionalNumber("free-step-time-cv").value_or(0.0);
   if (args.flag("fit-gait")) printGaitFit(people, twins);
   simulateTwins(people, twins, style, false);
   if (!style.isPendulum())
-    std::printf("twins' gait style: bounce cadence exponent %.3f, mid-stance jitter %.3f\n", style.bounceCadenceExponent,
-                style.midStanceJitter);
+    std::printf("twins' gait style: bounce cadence exponent %.3f, mid-stance jitter %.3f, step-time cv %.3f\n",
+                style.bounceCadenceExponent, style.midStanceJitter, style.freeStepTimeCv);
   for (const Person& p : people) report(p);
   std::printf("\npooled over the people:\n");
   printPooledSlopes(people, Source::Real);
   printPooledSlopes(people, Source::RealTrueFrequency);
   printPooledSlopes(people, Source::Sim);
+  printPooledSlopes(people, Source::SimTrueFrequency);
   if (auto f = args.get("steps-csv")) writeCsv(people, *f);
   if (args.flag("design"))
     printDesignWhatIf(args.optionalNumber("design-height-cm").value_or(170.0),

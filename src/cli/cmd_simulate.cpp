@@ -57,6 +57,8 @@ subject:
                              drop at every cadence                (default 0)
   --mid-stance-jitter S      sd of mid-stance's place in a step, fraction of
                              the step from halfway, 0..0.2        (default 0)
+  --free-step-time-cv C      step-time cv of a free walk, 0..0.3; 0: 0.025 x
+                             variability (marker walks keep theirs) (default 0)
 
 sensor:
   --rate HZ                  sample rate                       (default 100)
@@ -176,6 +178,7 @@ void readBodyAndMounting(const Args& a, sim::SimulationOptions& o) {
     o.gait.bounceCadenceExponent = *e;
   }
   o.gait.midStanceJitter = positiveNumber(a, "mid-stance-jitter", 0.0);
+  o.gait.freeStepTimeCv = positiveNumber(a, "free-step-time-cv", 0.0);
   o.rateHz = positiveNumber(a, "rate", 100.0);
   if (auto m = a.get("mounting")) {
     try {
@@ -224,7 +227,7 @@ int cmdSimulate(const std::vector<std::string>& argv) {
   const Args a(argv,
                {"out", "kind", "subject", "step-length-cm", "cadence-hz", "steps", "course", "laps", "turn-radius-m",
                 "standing-s", "duration-s", "variability", "turntable-rate-dps", "seed", "notes", "height-cm", "mass-kg",
-                "leg-length-cm", "bounce-cadence-exponent", "mid-stance-jitter", "rate", "mounting", "tilt-deg", "module-errors", "accel-noise", "gyro-noise",
+                "leg-length-cm", "bounce-cadence-exponent", "mid-stance-jitter", "free-step-time-cv", "rate", "mounting", "tilt-deg", "module-errors", "accel-noise", "gyro-noise",
                 "gyro-drift", "accel-lsb", "gyro-lsb", "profile", "profile-model"},
                {"ideal"});
   if (a.help()) {

@@ -37,7 +37,13 @@ struct GaitStyle {
   // The forward speed's dip follows mid-stance, and with it the step
   // detector's boundaries (valleys of the forward velocity).
   double midStanceJitter = 0.0;
-  [[nodiscard]] bool isPendulum() const noexcept { return bounceCadenceExponent == 0.0 && midStanceJitter == 0.0; }
+  // Step-to-step coefficient of variation of the step time on self-paced
+  // (free) walks; 0: the simulator's own (2.5 % x variability). Walks on a
+  // metronome (marker walks) keep theirs (1.5 % x variability).
+  double freeStepTimeCv = 0.0;
+  [[nodiscard]] bool isPendulum() const noexcept {
+    return bounceCadenceExponent == 0.0 && midStanceJitter == 0.0 && freeStepTimeCv == 0.0;
+  }
 };
 
 struct GaitSpec {

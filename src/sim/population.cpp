@@ -16,10 +16,13 @@ constexpr std::uint64_t kGaitStyleStream = 12;
 
 // Ranges of the fitted gait model (docs/simulator.md, "Gait styles fitted to
 // real steps"): each held-out fold of mobgap-lab's three people (steps of
-// 30 cm and more) chose an exponent of 1.25-1.375 and a jitter of 0.12-0.14 on
-// the other two; the ranges are those choices widened by one grid step.
-constexpr double kBounceExponentRange[] = {1.125, 1.5};
-constexpr double kMidStanceJitterRange[] = {0.11, 0.15};
+// 30 cm and more) chose on the other two an exponent of 1.0-1.125, a jitter
+// of 0.08-0.12 and a free step-time cv of 0.075-0.10; the ranges are those
+// choices widened by one grid step each way. One range for everyone: three
+// people cannot tell one person's gait from another's.
+constexpr double kBounceExponentRange[] = {0.875, 1.25};
+constexpr double kMidStanceJitterRange[] = {0.06, 0.14};
+constexpr double kFreeStepTimeCvRange[] = {0.05, 0.125};
 
 GaitStyle drawGaitStyle(GaitModel model, std::uint64_t seed) {
   GaitStyle style;
@@ -27,6 +30,7 @@ GaitStyle drawGaitStyle(GaitModel model, std::uint64_t seed) {
   Random rng(seed, kGaitStyleStream);
   style.bounceCadenceExponent = rng.uniform(kBounceExponentRange[0], kBounceExponentRange[1]);
   style.midStanceJitter = rng.uniform(kMidStanceJitterRange[0], kMidStanceJitterRange[1]);
+  style.freeStepTimeCv = rng.uniform(kFreeStepTimeCvRange[0], kFreeStepTimeCvRange[1]);
   return style;
 }
 

@@ -53,6 +53,8 @@ void checkOptions(const SimulationOptions& o) {
     throw std::invalid_argument("--bounce-cadence-exponent must be within -1..3");
   if (!(o.gait.midStanceJitter >= 0.0 && o.gait.midStanceJitter <= 0.2))
     throw std::invalid_argument("--mid-stance-jitter must be within 0..0.2");
+  if (!(o.gait.freeStepTimeCv >= 0.0 && o.gait.freeStepTimeCv <= 0.3))
+    throw std::invalid_argument("--free-step-time-cv must be within 0..0.3");
   if (o.subject.empty()) throw std::invalid_argument("--subject must not be empty");
 }
 
@@ -103,6 +105,7 @@ SimulationResult simulateWalk(const SimulationOptions& o) {
   // Floor markers hold the length; free walking varies more.
   spec.lengthCv = (marker ? 0.02 : 0.03) * o.variability;
   spec.timeCv = (marker ? 0.015 : 0.025) * o.variability;
+  if (!marker && o.gait.freeStepTimeCv > 0.0) spec.timeCv = o.gait.freeStepTimeCv;
   spec.amplitudeCv = 0.08 * o.variability;
   spec.startTimeS = o.standingS;
   spec.style = o.gait;  // a gait style, not scaled by the variability
@@ -138,7 +141,8 @@ SimulationResult simulateWalk(const SimulationOptions& o) {
   sim["variability"] = o.variability;
   if (!o.gait.isPendulum())  // absent for the pendulum: older recordings and the demo subject stay as they were
     sim["gait_style"] = {{"bounce_cadence_exponent", o.gait.bounceCadenceExponent},
-                         {"mid_stance_jitter", o.gait.midStanceJitter}};
+                         {"mid_stance_jitter", o.gait.midStanceJitter},
+                         {"free_step_time_cv", o.gait.freeStepTimeCv}};
   sim["end_position_m"] = {round(end.x, 4), round(end.y, 4)};
   const SensorErrorModel sensor = mountedSensor(o);
   sim["sensor"] = sensorJson(sensor);
