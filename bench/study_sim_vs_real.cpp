@@ -9,9 +9,14 @@
 // folds; each real step's simulated twin is in its walk's fold).
 //
 //   study_sim_vs_real [--dataset DIR] [--steps N] [--min-length-cm L] [--cadence detected|true] [--steady-only]
-//   [--steps-csv FILE]
+//   [--steps-csv FILE] [--bounce-cadence-exponent E] [--mid-stance-jitter S] [--free-step-time-cv C] [--fit-gait]
 //                     [--design [--design-height-cm H] [--design-seed S] [--time-error SD]]
 //
+// --bounce-cadence-exponent, --mid-stance-jitter, --free-step-time-cv: the
+// twins' gait style (sim::GaitStyle; default the plain pendulum). --fit-gait:
+// first the leave-one-person-out fit of that style on a grid (printGaitFit):
+// for each person, the style that agrees best with the other people's real
+// steps, and how it agrees with this person's.
 // --steps: steps of each simulated walk (default 12; the first three and the
 // last two, initiation and stopping, are left out of the comparison).
 // --min-length-cm: real steps shorter than L left out of everything (the
@@ -20,7 +25,7 @@
 // two from its end (no initiation or stopping).
 // --cadence: the twin's cadence, the real step's detected frequency (default)
 // or 1 / its motion-capture duration. The line "real*" is the real slopes
-// with the motion-capture frequency.
+// with the motion-capture frequency, "sim*" the twins' with their true one.
 // --steps-csv: one line per real step with its simulated twin.
 // --design: also the population study's design question on one simulated
 // person, with the simulator's strength and with a cadence-free one (see
