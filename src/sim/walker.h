@@ -6,6 +6,8 @@
 // obliquity (roll) at half the step frequency, tilt (pitch) at the step
 // frequency, heel-strike transients, a little postural sway when standing, and
 // the sensor on the back of the waist (a lever arm behind the pelvis centre).
+// The plan's gait style (GaitStyle) sets the drop's cadence factor and where
+// mid-stance falls in each step (the bounce, tilt and speed dip follow it).
 // Pose frames are the body frame (x forward, y left, z up).
 
 #include "sim/course.h"
