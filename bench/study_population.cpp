@@ -11,7 +11,7 @@
 //                    [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE]
 //                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--pull-cv-folds trials|lengths] [--scales | --scales-only]
 //                    [--smoothness W] [--strength-power P] [--anchor W] [--anchor-reach CELLS]
-//                    [--steps-csv FILE] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only]
+//                    [--steps-csv FILE] [--feature-span step|pair|centred] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only]
 //                    [--law-fixed-rules] [--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE]
 //   study_population --fit-prior OUT.json [--population development] [--people N] [--options ...]
 //
@@ -52,6 +52,7 @@
 #include "fis/paper_model.h"
 #include "io/model_file.h"
 #include "pdr/run_pdr.h"
+#include "signal/step_matching.h"
 #include "sim/population.h"
 #include "tuning/law_fit.h"
 #include "tuning/recommended_options.h"
@@ -86,6 +87,7 @@ struct Settings {
   double anchorReach = -1.0;    // < 0: the options' own
   double smoothness = -1.0;     // < 0: the options' own smoothness weight
   double strengthPower = -1.0;  // < 0: the options' own smoothness-grid spacing
+  signal::SignalConfig chain;  // --feature-span
   std::string stepsCsv;  // every step of every walk: inputs, target, tuned estimates
   tuning::PullFolds pullFolds = tuning::PullFolds::Trials;  // what --pull-cv leaves out
   bool lawFirst = false;  // the staged tuning (TuneOptions::lawFirst)
@@ -104,7 +106,7 @@ constexpr const char* kUsage =
     "usage: study_population [--population development|held-out] [--gait-model pendulum|fitted] [--people N] "
                "[--first K] [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE] [--start MODEL] "
                "[--pull W] [--pull-cv W1,W2,...] [--pull-cv-folds trials|lengths] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
-               "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] "
+               "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--feature-span step|pair|centred] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] "
                "[--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE] [--fit-prior OUT.json]\n";
 
 [[noreturn]] void usage(const std::string& problem) {
@@ -154,6 +156,11 @@ bool parseRunOption(const std::string& a, const OptionValue& value, Settings& s)
     s.smoothness = std::atof(value().c_str());
   } else if (a == "--strength-power") {
     s.strengthPower = std::atof(value().c_str());
+  } else if (a == "--feature-span") {
+    const std::string name = value();
+    const auto span = signal::parseStepFeatureSpan(name);
+    if (!span) throw std::invalid_argument("--feature-span is step, pair or centred, not " + name);
+    s.chain.featureSpan = *span;
   } else if (a == "--steps-csv") {
     s.stepsCsv = value();
   } else {
@@ -247,13 +254,16 @@ struct Walk {
   sim::PlannedWalk plan;
   io::Recording recording;
   tuning::TrialData trial;
+  signal::SignalConfig chain;  // the chain the trial's steps came from, and the PDR's
 };
 
-std::vector<Walk> simulateWalks(const std::vector<sim::PlannedWalk>& plans) {
+std::vector<Walk> simulateWalks(const std::vector<sim::PlannedWalk>& plans, const signal::SignalConfig& chain) {
   std::vector<Walk> out;
+  tuning::LoadOptions load;
+  load.signal = chain;
   for (const sim::PlannedWalk& p : plans) {
-    Walk w{p, sim::simulate(p.options).recording, {}};
-    w.trial = tuning::trialFromRecording(w.recording, tuning::LoadOptions{}, nullptr, p.name);
+    Walk w{p, sim::simulate(p.options).recording, {}, chain};
+    w.trial = tuning::trialFromRecording(w.recording, load, nullptr, p.name);
     out.push_back(std::move(w));
   }
   return out;
@@ -265,6 +275,7 @@ std::vector<double> freeErrors(const std::vector<Walk>& free, const pdr::StepLen
   pdr::PdrOptions po;
   po.keepHeadingTrace = false;
   for (const Walk& w : free) {
+    po.signal = w.chain;
     const pdr::PdrResult r = pdr::runPdr(w.recording, subject::Subject{}, model, po);
     out.push_back(100.0 * *r.distanceErrorM / *r.referenceDistanceM);
   }
@@ -339,7 +350,7 @@ int fitPrior(const Settings& s) {
   for (int i = s.first; i < s.first + s.people; ++i) {
     const sim::Person person = sim::drawPerson(s.population, i, s.gaitModel);
     for (const auto& plans : {sim::markerWalks(person), sim::freeWalks(person)})
-      for (Walk& w : simulateWalks(plans)) {
+      for (Walk& w : simulateWalks(plans, s.chain)) {
         w.trial.name = person.id + "/" + w.trial.name;
         all.push_back(std::move(w.trial));
       }
@@ -380,16 +391,46 @@ struct PersonResult {
   std::string lawRows;   // --law-csv lines
 };
 
+// The true timing around a detected step: its matched true step (duration,
+// length) and the interval between the mid-points of the true steps holding
+// its two ends (what the step would last if its valleys sat exactly at
+// mid-step); NaN where a true step is missing.
+struct TrueTiming {
+  double stepS = NAN, lengthCm = NAN, midIntervalS = NAN;
+};
+
+TrueTiming trueTiming(const signal::StepFeatures& st, const std::vector<signal::TrueStep>& truth, int matched) {
+  TrueTiming out;
+  if (matched >= 0) {
+    out.stepS = truth[matched].tEnd - truth[matched].tStart;
+    out.lengthCm = truth[matched].lengthCm;
+  }
+  const auto holding = [&](double t) -> const signal::TrueStep* {
+    for (const signal::TrueStep& s : truth)
+      if (t >= s.tStart && t < s.tEnd) return &s;
+    return nullptr;
+  };
+  const signal::TrueStep* a = holding(st.tStart);
+  const signal::TrueStep* b = holding(st.tEnd);
+  if (a && b) out.midIntervalS = 0.5 * (b->tStart + b->tEnd) - 0.5 * (a->tStart + a->tEnd);
+  return out;
+}
+
 // CSV lines: every step of the walks with its inputs, target and the tuned
 // models' estimates (the three-walk model's column empty without it).
-std::string stepRows(const sim::Person& person, const std::vector<Walk>& walks, const fis::Engine& model,
-                     const fis::Engine* three, double k, const std::vector<tuning::TrialData>& threeTrials) {
+std::string stepRows(const sim::Person& person, const std::vector<Walk>& walks, const std::vector<Walk>& markers,
+                     const fis::Engine& model, const fis::Engine* three, double k,
+                     const std::vector<tuning::TrialData>& threeTrials) {
   fis::Evaluator eval(model);
+  std::vector<tuning::TrialData> design;
+  for (const Walk& w : markers) design.push_back(w.trial);
+  const auto anchor = tuning::subjectAnchor(design, tuning::recommendedOptions().objective);
   std::optional<fis::Evaluator> eval3;
   if (three) eval3.emplace(*three);
   std::string out;
   char buf[320];
-  for (const Walk& w : walks)
+  for (const Walk& w : walks) {
+    const std::vector<int> matched = signal::matchStepsToTruth(w.trial.steps, w.recording.info.trueSteps);
     for (std::size_t i = 0; i < w.trial.steps.size(); ++i) {
       const signal::StepFeatures& st = w.trial.steps[i];
       const double target = i < w.trial.targetCm.size() ? w.trial.targetCm[i] : NAN;
@@ -397,11 +438,14 @@ std::string stepRows(const sim::Person& person, const std::vector<Walk>& walks, 
       const double l3 = eval3 ? eval3->evaluate(in) : NAN;
       const bool inThree = std::any_of(threeTrials.begin(), threeTrials.end(),
                                        [&](const tuning::TrialData& t) { return t.name == w.trial.name; });
-      std::snprintf(buf, sizeof buf, "%s,%s,%d,%d,%zu,%zu,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f\n", person.id.c_str(),
-                    w.plan.name.c_str(), w.plan.marker ? 1 : 0, inThree ? 1 : 0, i, w.trial.steps.size(), st.frequencyHz, st.strengthG,
-                    st.weinbergFeature(), target, eval.evaluate(in), l3, k * st.weinbergFeature());
+      const TrueTiming tt = trueTiming(st, w.recording.info.trueSteps, matched[i]);
+      std::snprintf(buf, sizeof buf, "%s,%s,%d,%d,%zu,%zu,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f,%d,%.4f,%.4f,%.4f,%.4f\n",
+                    person.id.c_str(), w.plan.name.c_str(), w.plan.marker ? 1 : 0, inThree ? 1 : 0, i, w.trial.steps.size(),
+                    st.frequencyHz, st.strengthG, st.weinbergFeature(), target, eval.evaluate(in), l3, k * st.weinbergFeature(),
+                    w.trial.trueStepCount, tt.stepS, tt.lengthCm, tt.midIntervalS, anchor ? anchor->lengthCm(in[0], in[1]) : NAN);
       out += buf;
     }
+  }
   return out;
 }
 
@@ -442,8 +486,8 @@ void lawCopy(PersonResult& r, const fis::Engine& start, const std::vector<tuning
 
 PersonResult study(const sim::Person& person, const Settings& s) {
   PersonResult r{person, {}, {}, {}, {}, {}, {}, NAN, NAN, 0.0, 0.0, 1.0, 1.0, 0.0, {}, {}};
-  const std::vector<Walk> markers = simulateWalks(sim::markerWalks(person));
-  const std::vector<Walk> free = simulateWalks(sim::freeWalks(person));
+  const std::vector<Walk> markers = simulateWalks(sim::markerWalks(person), s.chain);
+  const std::vector<Walk> free = simulateWalks(sim::freeWalks(person), s.chain);
   std::vector<tuning::TrialData> design;
   for (const Walk& w : markers) design.push_back(w.trial);
   const tuning::TuneOptions options = optionsFor(s);
@@ -467,11 +511,11 @@ PersonResult study(const sim::Person& person, const Settings& s) {
     r.fuzzyThree = freeErrors(free, pdr::StepLengthModel::fuzzy(three.model, "tuned on 3 walks"));
     r.anchorThree = anchorErrors(free, threeTrials, options);
     if (!s.stepsCsv.empty())
-      r.stepRows = stepRows(person, markers, tuned.model, &three.model, r.k, threeTrials) +
-                   stepRows(person, free, tuned.model, &three.model, r.k, threeTrials);
+      r.stepRows = stepRows(person, markers, markers, tuned.model, &three.model, r.k, threeTrials) +
+                   stepRows(person, free, markers, tuned.model, &three.model, r.k, threeTrials);
   } else if (!s.stepsCsv.empty()) {
-    r.stepRows = stepRows(person, markers, tuned.model, nullptr, r.k, threeTrials) +
-                   stepRows(person, free, tuned.model, nullptr, r.k, threeTrials);
+    r.stepRows = stepRows(person, markers, markers, tuned.model, nullptr, r.k, threeTrials) +
+                   stepRows(person, free, markers, tuned.model, nullptr, r.k, threeTrials);
   }
   return r;
 }
@@ -506,8 +550,9 @@ void summary(const std::vector<PersonResult>& results, const Settings& s) {
       threeIn += meanAbs(r.fuzzyThree) <= 2.0;
     }
   }
-  std::printf("\n%s population (gait model %s), people %d..%d, options %s%s%s, start %s:\n", sim::populationName(s.population),
-              sim::gaitModelName(s.gaitModel), s.first + 1,
+  std::printf("\n%s population (gait model %s, feature span %s), people %d..%d, options %s%s%s, start %s:\n",
+              sim::populationName(s.population), sim::gaitModelName(s.gaitModel),
+              signal::stepFeatureSpanName(s.chain.featureSpan), s.first + 1,
               s.first + s.people, s.recommended ? "recommended" : "default", s.scalesOnly ? " + scales only" : (s.scales ? " + scales" : ""),
               s.pull >= 0.0 ? (", pull " + std::to_string(s.pull)).c_str() : "",
               s.start.empty() ? "paper-structure model" : s.start.c_str());
@@ -574,7 +619,8 @@ int main(int argc, char** argv) {
   summary(results, s);
   if (!s.stepsCsv.empty()) {
     std::ofstream steps(s.stepsCsv);
-    steps << "person,walk,marker,three,step,steps,frequency_hz,strength_g,weinberg_feature,target_cm,fuzzy_cm,fuzzy3_cm,weinberg_cm\n";
+    steps << "person,walk,marker,three,step,steps,frequency_hz,strength_g,weinberg_feature,target_cm,fuzzy_cm,fuzzy3_cm,"
+             "weinberg_cm,true_steps,true_step_s,true_length_cm,true_mid_interval_s,anchor_cm\n";
     for (const PersonResult& r : results) steps << r.stepRows;
   }
   if (!s.lawCsv.empty()) {

@@ -47,6 +47,7 @@ constexpr const char* kTuneHelp =
     "                    [--transient-weight W] [--smoothness W] [--strength-power P] [--anchor W]\n"
     "                    [--starts N] [--ensemble N] [--workers N] [--fit-scales] [--scales-only] [--pull-cv W1,W2,...]\n"
     "                    [--pull-cv-folds trials|lengths] [--grid-over-model] [--law-first] [--law-only]\n"
+    "                    [--feature-span step|pair|centred]\n"
     "                    [--no-cv] [--one-per-length]\n"
     "                    [--update-profile] [--quiet]\n"
     "\n"
@@ -92,6 +93,10 @@ constexpr const char* kTuneHelp =
     "                     frequency and their product, terms chosen by leave-one-trial-\n"
     "                     out, fitted on the same steps), grid points weighted by their\n"
     "                     distance from the steps: it holds the gaps between walks, cm^2 (0)\n"
+    "  --feature-span S   the steps' frequency and strength over: 'step' (the paper,\n"
+    "                     default), 'pair' (the step and the one before) or 'centred'\n"
+    "                     (1/4, 1/2, 1/4 over the steps before and after); the model\n"
+    "                     then expects the same span when it is used\n"
     "  --grid-over-model  the smoothness, anchor and ensemble grids cover the starting\n"
     "                     model's input ranges as well as the steps' (a walk unlike\n"
     "                     the tuning walks then lies where the anchor holds the surface)\n"
@@ -214,6 +219,17 @@ void parseFree(const std::string& text, tuning::ParameterMapOptions& map) {
     else if (item == "length" || item == "step_length") map.freeOutput = true;
     else throw UsageError("--free: unknown variable '" + item + "'; use frequency, strength, length (comma-separated) or none");
   }
+}
+
+// The signal chain's settings the command line changes: --feature-span.
+signal::SignalConfig signalConfigFromArgs(const Args& args) {
+  signal::SignalConfig config;
+  if (const auto name = args.get("feature-span")) {
+    const auto span = signal::parseStepFeatureSpan(*name);
+    if (!span) throw UsageError("--feature-span is 'step', 'pair' or 'centred', not '" + *name + "'");
+    config.featureSpan = *span;
+  }
+  return config;
 }
 
 // The trials `--one-per-length` keeps (tuning::onePerLength, the panel's rule).
@@ -414,7 +430,7 @@ int cmdTune(const std::vector<std::string>& argv) {
   const Args args(argv,
                   {"profile", "sensor-to-body", "trials", "model", "out", "report", "algorithm", "max-evals", "max-time", "seed", "free",
                    "min-width", "huber", "pull", "transient-weight", "smoothness", "strength-power", "anchor", "starts", "ensemble",
-                   "workers", "pull-cv", "pull-cv-folds"},
+                   "workers", "pull-cv", "pull-cv-folds", "feature-span"},
                   {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended", "fit-scales",
                    "scales-only", "one-per-length", "grid-over-model", "law-first", "law-only"});
   if (args.help()) {
@@ -435,7 +451,7 @@ int cmdTune(const std::vector<std::string>& argv) {
   if (!updateProfile) inputs.push_back(profileFile);  // else it is an output, checked against the others
   const StartModel start = startModelOf(who, inputs);
 
-  std::vector<tuning::TrialData> trials = loadTuningTrials(who, trialArgs, !quiet, inputs);
+  std::vector<tuning::TrialData> trials = loadTuningTrials(who, trialArgs, !quiet, inputs, signalConfigFromArgs(args));
   if (args.flag("one-per-length")) trials = onePerLengthOf(std::move(trials), quiet);
   std::vector<std::filesystem::path> outputs = {out};
   if (auto r = args.get("report")) outputs.emplace_back(*r);

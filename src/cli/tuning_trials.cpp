@@ -9,11 +9,13 @@
 namespace stepfis::cli {
 
 std::vector<tuning::TrialData> loadTuningTrials(const subject::Subject& who, const std::vector<std::string>& explicitTrials,
-                                                bool verbose, std::vector<std::filesystem::path>& inputFiles) {
+                                                bool verbose, std::vector<std::filesystem::path>& inputFiles,
+                                                const signal::SignalConfig& signal) {
   const std::vector<std::filesystem::path> paths =
       explicitTrials.empty() ? tuning::profileTrials(*who.profile, who.profileFile) : tuning::expandTrialPaths(explicitTrials);
   tuning::LoadOptions options;
   options.subject = who;
+  options.signal = signal;
   std::vector<tuning::TrialData> trials;
   for (const auto& p : paths) {
     const io::RecordingPaths files = io::recordingPaths(p);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "signal/signal_config.h"
 #include "subject/subject.h"
 #include "tuning/trial_data.h"
 
@@ -15,6 +16,7 @@ namespace stepfis::cli {
 // The trials' .csv and .json files are appended to inputFiles (outputs must not replace them).
 [[nodiscard]] std::vector<tuning::TrialData> loadTuningTrials(const subject::Subject& who,
                                                               const std::vector<std::string>& explicitTrials, bool verbose,
-                                                              std::vector<std::filesystem::path>& inputFiles);
+                                                              std::vector<std::filesystem::path>& inputFiles,
+                                                              const signal::SignalConfig& signal = {});
 
 }  // namespace stepfis::cli

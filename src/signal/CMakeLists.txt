@@ -12,6 +12,7 @@ stepfis_add_library(stepfis_signal SOURCES
   stride_autocorrelation.cpp
   plausibility.cpp
   step_matching.cpp
+  step_feature_span.cpp
   sample_rate.cpp
   resample.cpp
   PUBLIC Eigen3::Eigen

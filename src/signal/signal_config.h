@@ -4,6 +4,8 @@
 // velocity drift control, step-time limits) the choice is ours and is
 // explained here and in docs/signal-chain.md.
 
+#include "signal/step_feature_span.h"
+
 namespace stepfis::signal {
 
 struct SignalConfig {
@@ -191,6 +193,13 @@ struct SignalConfig {
   // express it at this reference rate (multiply by referenceRate / fs) so a
   // model made at 100 Hz works at any rate.
   double strengthReferenceRateHz = 100.0;
+
+  // Over how many steps frequency and strength are taken
+  // (signal/step_feature_span.h). Step: the paper's per-step Eq. 6 and 7.
+  // The others average each step with its neighbours, against the
+  // step-to-step shift of the valleys at mid-stance (docs/signal-chain.md,
+  // "Step features over the stride"); opt-in.
+  StepFeatureSpan featureSpan = StepFeatureSpan::Step;
 
   // A time step longer than this many nominal periods is a gap: the velocity
   // and the extremum search restart (integrating across a gap is meaningless).

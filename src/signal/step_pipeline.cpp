@@ -44,7 +44,8 @@ StepPipeline::StepPipeline(double sampleRateHz, const SensorCalibration& calibra
       attitude_(config.attitudeCrossoverHz, config.attitudeDamping),
       static_(config.staticThresholdG, config.staticHoldS, config.staticGyroThresholdDps),
       extrema_(config.extremumMinDeltaMps, config.extremumMinIntervalS),
-      stride_(sampleRateHz, strideSearch(sampleRateHz, config)) {
+      stride_(sampleRateHz, strideSearch(sampleRateHz, config)),
+      span_(config.featureSpan) {
   strideOn_ = config.mergeStrideStepRatio > 0.0 || config.splitStrideStepRatio > 0.0;
   requirePositive(config.staticThresholdG, "staticThresholdG");
   requirePositive(config.velocityLeakTimeConstantS, "velocityLeakTimeConstantS");
@@ -95,6 +96,7 @@ void StepPipeline::reset() noexcept {
   recentIntervalsS_ = {};
   splitsInRow_ = 0;
   queueHead_ = queueSize_ = 0;
+  span_.reset();
   index_ = 0;
   vx_ = 0.0;
   gaps_ = 0;
@@ -163,19 +165,22 @@ void StepPipeline::emitPart(const Interval& iv, double fromFrac, double toFrac, 
   ++queueSize_;
 }
 
+// The next ready step through the feature span (SignalConfig::featureSpan),
+// which may hold it for one step.
 std::optional<StepFeatures> StepPipeline::popReady(bool* initiation) noexcept {
   if (queueSize_ == 0) return std::nullopt;
   const ReadyStep& r = queue_[queueHead_];
   queueHead_ = (queueHead_ + 1) % queue_.size();
   --queueSize_;
-  if (initiation) *initiation = r.initiation;
-  return r.features;
+  return span_.push(r.features, r.initiation, initiation);
 }
 
 std::optional<StepFeatures> StepPipeline::drain(bool* initiation) noexcept {
   releaseShort();
   flushPending();
-  return popReady(initiation);
+  while (queueSize_ > 0)
+    if (auto step = popReady(initiation)) return step;
+  return span_.flush(initiation);
 }
 
 // Whether Vx, between the interval's two valleys, falls by at least

@@ -30,6 +30,7 @@
 #include "signal/sensor_calibration.h"
 #include "signal/signal_config.h"
 #include "signal/static_detector.h"
+#include "signal/step_feature_span.h"
 #include "signal/step_features.h"
 #include "signal/stride_autocorrelation.h"
 
@@ -153,6 +154,7 @@ class StepPipeline {
   };
   std::array<ReadyStep, 8> queue_{};  // steps ready to hand out, one per push
   std::size_t queueHead_ = 0, queueSize_ = 0;
+  StepSpanFilter span_;  // SignalConfig::featureSpan, after the queue
   int gaps_ = 0;
   int rejectedLong_ = 0;
   int splitSteps_ = 0;
