@@ -15,3 +15,5 @@ stepfis_add_gtest(test_resample test_resample.cpp)
 stepfis_add_gtest(test_mounting_real test_mounting_rotation.cpp test_mounting_confidence.cpp test_mounting_standing.cpp)
 stepfis_add_gtest(test_plausibility test_plausibility.cpp)
 stepfis_add_gtest(test_real_walks test_real_walks.cpp)
+# The feature span: per-step features over the step pair or the centred stride.
+stepfis_add_gtest(test_step_feature_span test_step_feature_span.cpp)

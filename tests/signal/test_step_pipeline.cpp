@@ -455,6 +455,35 @@ TEST(StepPipeline, MarksTheInitiationStepAndDrainsWhatItHolds) {
   EXPECT_EQ(drained, 1);
 }
 
+TEST(StepPipeline, TheFeatureSpanKeepsEveryStepAndItsTimes) {
+  // Steps out of the centred stride come one step later, the last at drain();
+  // the count and the valley times are those of the per-step chain.
+  const auto samples = walk(100.0, 24, 1.7);
+  const auto all = [&](StepFeatureSpan span) {
+    SignalConfig cfg;
+    cfg.featureSpan = span;
+    StepPipeline p(100.0, {}, Rotation::identity(), cfg);
+    std::vector<StepFeatures> steps;
+    for (const auto& x : samples)
+      if (auto o = p.push(x); o.step) steps.push_back(*o.step);
+    while (const auto f = p.drain()) steps.push_back(*f);
+    return steps;
+  };
+  const auto plain = all(StepFeatureSpan::Step);
+  ASSERT_GT(plain.size(), 20U);
+  for (StepFeatureSpan span : {StepFeatureSpan::PreviousPair, StepFeatureSpan::CentredStride}) {
+    const auto spanned = all(span);
+    ASSERT_EQ(spanned.size(), plain.size()) << stepFeatureSpanName(span);
+    for (std::size_t i = 0; i < plain.size(); ++i) {
+      EXPECT_EQ(spanned[i].tStart, plain[i].tStart) << i;
+      EXPECT_EQ(spanned[i].tEnd, plain[i].tEnd) << i;
+      if (i >= 2 && i + 2 < plain.size()) {
+        EXPECT_NEAR(spanned[i].frequencyHz, 1.7, 0.03 * 1.7) << i;
+      }
+    }
+  }
+}
+
 TEST(StrideAutocorrelation, FindsTheStrideOfAnAsymmetricGait) {
   // Steps of 0.6 and 0.5 s alternating (stride 1.1 s), the second foot's
   // vertical swing half as large: the stride, not the step, is the peak.
