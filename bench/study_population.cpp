@@ -11,7 +11,7 @@
 //                    [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE]
 //                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--pull-cv-folds trials|lengths] [--scales | --scales-only]
 //                    [--smoothness W] [--strength-power P] [--anchor W] [--anchor-reach CELLS]
-//                    [--steps-csv FILE] [--feature-span step|pair|centred] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only]
+//                    [--steps-csv FILE] [--feature-span step|pair|centred] [--no-merge] [--no-stride-split] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only]
 //                    [--law-fixed-rules] [--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE]
 //   study_population --fit-prior OUT.json [--population development] [--people N] [--options ...]
 //
@@ -20,7 +20,13 @@
 // styles from ranges fitted to real steps, docs/simulator.md).
 // --smoothness, --strength-power, --anchor, --anchor-reach: those objective
 // options instead of the recommended ones. --steps-csv: every step of every
-// walk (inputs, covered true length, the tuned estimates) for analysis.
+// walk (inputs, covered true length, the tuned estimates, the matched true
+// step's time and length, the interval between the true mid-steps at the
+// step's two valleys, the anchor's estimate) for analysis.
+// --feature-span: SignalConfig::featureSpan for every walk (tuning and PDR).
+// --no-merge: the chain without its merge of short intervals
+// (mergeShortIntervalRatio = mergeStrideStepRatio = 0); --no-stride-split:
+// splitStrideStepRatio = 0. Both for the diagnosis in docs/signal-chain.md.
 // The "anchor" columns: the subject's anchor surface alone (tuning::subjectAnchor)
 // as the step-length model. --law-copy: also the start fitted to that anchor
 // alone over the marker steps' operating region (tuning::fitModelToLaw; rules
@@ -106,7 +112,7 @@ constexpr const char* kUsage =
     "usage: study_population [--population development|held-out] [--gait-model pendulum|fitted] [--people N] "
                "[--first K] [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE] [--start MODEL] "
                "[--pull W] [--pull-cv W1,W2,...] [--pull-cv-folds trials|lengths] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
-               "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--feature-span step|pair|centred] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] "
+               "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--feature-span step|pair|centred] [--no-merge] [--no-stride-split] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] "
                "[--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE] [--fit-prior OUT.json]\n";
 
 [[noreturn]] void usage(const std::string& problem) {
@@ -159,8 +165,13 @@ bool parseRunOption(const std::string& a, const OptionValue& value, Settings& s)
   } else if (a == "--feature-span") {
     const std::string name = value();
     const auto span = signal::parseStepFeatureSpan(name);
-    if (!span) throw std::invalid_argument("--feature-span is step, pair or centred, not " + name);
+    if (!span) usage("--feature-span is step, pair or centred, not '" + name + "'");
     s.chain.featureSpan = *span;
+  } else if (a == "--no-merge") {
+    s.chain.mergeShortIntervalRatio = 0.0;
+    s.chain.mergeStrideStepRatio = 0.0;
+  } else if (a == "--no-stride-split") {
+    s.chain.splitStrideStepRatio = 0.0;
   } else if (a == "--steps-csv") {
     s.stepsCsv = value();
   } else {
