@@ -4,6 +4,7 @@ add_executable(stepfis
   cli_args.cpp
   commands.cpp
   subject_args.cpp
+  signal_args.cpp
   tuning_trials.cpp
   cmd_eval.cpp
   cmd_surface.cpp

@@ -11,6 +11,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/signal_args.h"
 #include "cli/subject_args.h"
 #include "io/atomic_file.h"
 #include "io/import/read_any.h"
@@ -26,7 +27,7 @@ namespace {
 
 constexpr const char* kPdrHelp = R"(usage: stepfis pdr RECORDING [--profile P] [--model M] [--length fuzzy|weinberg|truth]
                    [--weinberg-k K] [--sensor-to-body AXES] [--gyro-range-dps R]
-                   [--out TRACK.csv] [--json] [--bouts]
+                   [--out TRACK.csv] [--json] [--bouts] [--feature-span step|pair|centred]
 
 Runs the paper's pedestrian dead reckoning over a recording (a vendor file that
 `stepfis import` reads works too, with its defaults; RECORDING is the
@@ -216,10 +217,11 @@ void printPdrText(const io::Recording& rec, const pdr::PdrResult& r, const std::
 }  // namespace
 
 int cmdPdr(const std::vector<std::string>& argv) {
-  const Args args(argv, {"profile", "model", "length", "weinberg-k", "sensor-to-body", "gyro-range-dps", "out"},
+  const Args args(argv, {"profile", "model", "length", "weinberg-k", "sensor-to-body", "gyro-range-dps", "out", "feature-span"},
                   {"json", "bouts"});
   if (args.help()) {
     std::fputs(kPdrHelp, stdout);
+    std::fputs(kFeatureSpanHelp, stdout);
     return 0;
   }
   args.expectPositionals({"RECORDING"});
@@ -229,6 +231,7 @@ int cmdPdr(const std::vector<std::string>& argv) {
   const io::Recording rec = io::readAnyRecording(args.positionals()[0]);
 
   pdr::PdrOptions options;
+  options.signal = signalConfigFromArgs(args);
   std::vector<std::string> notes;
   if (!who.profile) notes.push_back("no --profile: identity sensor calibration");
   options.pdr.gyroRangeDps = cli.gyroRangeDps;

@@ -12,6 +12,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/signal_args.h"
 #include "cli/subject_args.h"
 #include "fis/evaluator.h"
 #include "io/import/read_any.h"
@@ -26,7 +27,7 @@ namespace {
 
 constexpr const char* kStepsHelp =
     "usage: stepfis steps RECORDING [--profile PROFILE] [--model MODEL] [--weinberg-k K]\n"
-    "                     [--sensor-to-body AXES] [--json]\n"
+    "                     [--sensor-to-body AXES] [--json] [--feature-span step|pair|centred]\n"
     "\n"
     "Runs the step-detection chain (calibration, 5 Hz low-pass, complementary\n"
     "filter, static detection, forward velocity, peaks and valleys; see\n"
@@ -158,9 +159,10 @@ void printStepsText(const StepsReport& report) {
 }  // namespace
 
 int cmdSteps(const std::vector<std::string>& argv) {
-  const Args args(argv, {"profile", "model", "weinberg-k", "sensor-to-body"}, {"json"});
+  const Args args(argv, {"profile", "model", "weinberg-k", "sensor-to-body", "feature-span"}, {"json"});
   if (args.help()) {
     std::fputs(kStepsHelp, stdout);
+    std::fputs(kFeatureSpanHelp, stdout);
     return 0;
   }
   args.expectPositionals({"RECORDING"});
@@ -171,7 +173,7 @@ int cmdSteps(const std::vector<std::string>& argv) {
   fis::Evaluator fuzzy(model.engine);
   const subject::Sourced<double> weinberg = subject::resolveWeinbergK(who);
 
-  const subject::ProcessedRecording result = subject::processRecording(rec, who);
+  const subject::ProcessedRecording result = subject::processRecording(rec, who, subject::ProcessOptions{signalConfigFromArgs(args)});
   const signal::Mounting& mounting = result.mounting();
   const StepTable table = stepLengths(result.steps, fuzzy, weinberg.value);
   const StepsReport report{rec,

@@ -16,6 +16,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/signal_args.h"
 #include "cli/subject_args.h"
 #include "cli/tuning_trials.h"
 #include "fis/paper_model.h"
@@ -93,10 +94,6 @@ constexpr const char* kTuneHelp =
     "                     frequency and their product, terms chosen by leave-one-trial-\n"
     "                     out, fitted on the same steps), grid points weighted by their\n"
     "                     distance from the steps: it holds the gaps between walks, cm^2 (0)\n"
-    "  --feature-span S   the steps' frequency and strength over: 'step' (the paper,\n"
-    "                     default), 'pair' (the step and the one before) or 'centred'\n"
-    "                     (1/4, 1/2, 1/4 over the steps before and after); the model\n"
-    "                     then expects the same span when it is used\n"
     "  --grid-over-model  the smoothness, anchor and ensemble grids cover the starting\n"
     "                     model's input ranges as well as the steps' (a walk unlike\n"
     "                     the tuning walks then lies where the anchor holds the surface)\n"
@@ -221,17 +218,6 @@ void parseFree(const std::string& text, tuning::ParameterMapOptions& map) {
   }
 }
 
-// The signal chain's settings the command line changes: --feature-span.
-signal::SignalConfig signalConfigFromArgs(const Args& args) {
-  signal::SignalConfig config;
-  if (const auto name = args.get("feature-span")) {
-    const auto span = signal::parseStepFeatureSpan(*name);
-    if (!span) throw UsageError("--feature-span is 'step', 'pair' or 'centred', not '" + *name + "'");
-    config.featureSpan = *span;
-  }
-  return config;
-}
-
 // The trials `--one-per-length` keeps (tuning::onePerLength, the panel's rule).
 std::vector<tuning::TrialData> onePerLengthOf(std::vector<tuning::TrialData> trials, bool quiet) {
   const std::vector<std::size_t> keep = tuning::onePerLength(trials);
@@ -251,6 +237,7 @@ void printTuneHelp() {
   const std::string marker = "{recommended}";
   help.replace(help.find(marker), marker.size(), recommendedHelpLines());
   std::fputs(help.c_str(), stdout);
+  std::fputs(kFeatureSpanHelp, stdout);
   std::printf("\nalgorithms:\n");
   for (const auto& a : tuning::availableAlgorithms())
     std::printf("  %-14.*s %.*s\n", static_cast<int>(a.name.size()), a.name.data(), static_cast<int>(a.description.size()),
