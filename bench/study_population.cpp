@@ -10,7 +10,7 @@
 //   study_population [--population development|held-out] [--people N] [--first K]
 //                    [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE]
 //                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--pull-cv-folds trials|lengths] [--scales | --scales-only]
-//                    [--smoothness W] [--strength-power P] [--anchor W] [--anchor-reach CELLS]
+//                    [--smoothness W] [--strength-power P] [--anchor W] [--anchor-reach CELLS] [--free-weights]
 //                    [--steps-csv FILE] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only]
 //                    [--law-fixed-rules] [--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE]
 //   study_population --fit-prior OUT.json [--population development] [--people N] [--options ...]
@@ -18,6 +18,8 @@
 // --smoothness, --strength-power, --anchor, --anchor-reach: those objective
 // options instead of the recommended ones. --steps-csv: every step of every
 // walk (inputs, covered true length, the tuned estimates) for analysis.
+// --free-weights: the rule weights move too (stepfis tune --free-weights), in
+// every tuning and in the law copy.
 // The "anchor" columns: the subject's anchor surface alone (tuning::subjectAnchor)
 // as the step-length model. --law-copy: also the start fitted to that anchor
 // alone over the marker steps' operating region (tuning::fitModelToLaw; rules
@@ -82,6 +84,7 @@ struct Settings {
   double smoothness = -1.0;     // < 0: the options' own smoothness weight
   double strengthPower = -1.0;  // < 0: the options' own smoothness-grid spacing
   std::string stepsCsv;  // every step of every walk: inputs, target, tuned estimates
+  bool freeWeights = false;  // the rule weights move too (ParameterMapOptions::freeWeights)
   tuning::PullFolds pullFolds = tuning::PullFolds::Trials;  // what --pull-cv leaves out
   bool lawFirst = false;  // the staged tuning (TuneOptions::lawFirst)
   bool lawFirstOnly = false;  // ... its stages 1 and 2 only (TuneOptions::lawOnly)
@@ -99,7 +102,7 @@ constexpr const char* kUsage =
     "usage: study_population [--population development|held-out] [--people N] "
                "[--first K] [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE] [--start MODEL] "
                "[--pull W] [--pull-cv W1,W2,...] [--pull-cv-folds trials|lengths] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
-               "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] "
+               "[--anchor W] [--anchor-reach CELLS] [--free-weights] [--steps-csv FILE] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] "
                "[--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE] [--fit-prior OUT.json]\n";
 
 [[noreturn]] void usage(const std::string& problem) {
@@ -146,6 +149,8 @@ bool parseRunOption(const std::string& a, const OptionValue& value, Settings& s)
     s.strengthPower = std::atof(value().c_str());
   } else if (a == "--steps-csv") {
     s.stepsCsv = value();
+  } else if (a == "--free-weights") {
+    s.freeWeights = true;
   } else {
     return false;
   }
@@ -323,6 +328,7 @@ tuning::TuneOptions optionsFor(const Settings& s) {
   options.pullFolds = s.pullFolds;
   options.lawFirst = s.lawFirst;
   options.lawOnly = s.lawFirstOnly;
+  options.map.freeWeights = s.freeWeights;
   return options;
 }
 

@@ -47,6 +47,7 @@ constexpr const char* kTuneHelp =
     "                    [--transient-weight W] [--smoothness W] [--strength-power P] [--anchor W]\n"
     "                    [--starts N] [--ensemble N] [--workers N] [--fit-scales] [--scales-only] [--pull-cv W1,W2,...]\n"
     "                    [--pull-cv-folds trials|lengths] [--grid-over-model] [--law-first] [--law-only]\n"
+    "                    [--free-weights]\n"
     "                    [--no-cv] [--one-per-length]\n"
     "                    [--update-profile] [--quiet]\n"
     "\n"
@@ -71,6 +72,8 @@ constexpr const char* kTuneHelp =
     "  --free LIST        variables whose terms move: any of frequency, strength, length\n"
     "                     (default all three; 'none' tunes only the rules)\n"
     "  --fixed-feet       move only the peaks (terms stay a Ruspini partition)\n"
+    "  --free-weights     also move each rule's weight, in [{min-weight}, 1] (the factor on its\n"
+    "                     firing strength): one more degree of freedom per table cell\n"
     "  --min-width F      minimum spacing of neighbouring peaks, fraction of the range (0.02)\n"
     "  --recommended      the options recommended for design walks (docs/tuning.md):\n"
     "{recommended}; options given beside it override its values\n"
@@ -234,6 +237,10 @@ void printTuneHelp() {
   std::string help = kTuneHelp;
   const std::string marker = "{recommended}";
   help.replace(help.find(marker), marker.size(), recommendedHelpLines());
+  const std::string weightMarker = "{min-weight}";
+  char floor[32];
+  std::snprintf(floor, sizeof floor, "%g", tuning::kMinRuleWeight);
+  help.replace(help.find(weightMarker), weightMarker.size(), floor);
   std::fputs(help.c_str(), stdout);
   std::printf("\nalgorithms:\n");
   for (const auto& a : tuning::availableAlgorithms())
@@ -257,6 +264,7 @@ tuning::TuneOptions tuneOptionsFromArgs(const Args& args) {
   if (auto s = args.optionalInteger("seed")) options.seed = static_cast<unsigned>(std::clamp<long>(*s, -1, UINT_MAX));
   if (auto f = args.get("free")) parseFree(*f, options.map);
   options.map.freeFeet = !args.flag("fixed-feet");
+  if (args.flag("free-weights")) options.map.freeWeights = true;
   if (auto w = args.optionalNumber("min-width")) options.map.minWidth = *w;
   if (auto h = args.optionalNumber("huber")) options.objective.huberDeltaCm = *h;
   if (auto p = args.optionalNumber("pull")) options.objective.pullWeight = *p;
@@ -311,6 +319,7 @@ std::vector<std::string> tuningNotes(const tuning::TuneOptions& options, const t
                ? ", smoothness " + std::to_string(options.objective.smoothnessWeight).substr(0, 4)
                : "")
        << (options.gridOverModel ? ", grids over the model's input ranges" : "")
+       << (options.map.freeWeights ? ", rule weights free" : "")
        << ", " << result.evaluations << " evaluations in " << result.seconds
        << " s (" << result.stopReason << "); objective " << result.startObjective << " -> " << result.finalObjective
        << " cm^2" << (options.objective.huberDeltaCm ? " (Huber)" : "") << ". Start: " << startName << ".";
@@ -414,7 +423,7 @@ int cmdTune(const std::vector<std::string>& argv) {
                    "min-width", "huber", "pull", "transient-weight", "smoothness", "strength-power", "anchor", "starts", "ensemble",
                    "workers", "pull-cv", "pull-cv-folds"},
                   {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended", "fit-scales",
-                   "scales-only", "one-per-length", "grid-over-model", "law-first", "law-only"});
+                   "scales-only", "one-per-length", "grid-over-model", "law-first", "law-only", "free-weights"});
   if (args.help()) {
     printTuneHelp();
     return 0;

@@ -23,11 +23,14 @@ int RuleTable::ruleCount() const noexcept {
   return n;
 }
 
-std::optional<RuleTable> ruleTableOf(const Engine& engine) {
+namespace {
+
+// The table of the rules, with any weight when `anyWeight`, else only weight 1.
+std::optional<RuleTable> tableOf(const Engine& engine, bool anyWeight) {
   if (engine.inputCount() != 2) return std::nullopt;
   RuleTable table(engine.inputs[0].termCount(), engine.inputs[1].termCount());
   for (const Rule& r : engine.rules) {
-    if (r.antecedents.size() != 2 || r.weight != 1.0 || r.connective != Connective::And) return std::nullopt;
+    if (r.antecedents.size() != 2 || (!anyWeight && r.weight != 1.0) || r.connective != Connective::And) return std::nullopt;
     const Antecedent& f = r.antecedents[0];
     const Antecedent& s = r.antecedents[1];
     if (f.negated || s.negated || f.term < 0 || s.term < 0) return std::nullopt;
@@ -37,6 +40,23 @@ std::optional<RuleTable> ruleTableOf(const Engine& engine) {
     table.set(f.term, s.term, r.outputTerm);
   }
   return table;
+}
+
+}  // namespace
+
+std::optional<RuleTable> ruleTableOf(const Engine& engine) { return tableOf(engine, false); }
+
+std::optional<RuleTable> consequentTableOf(const Engine& engine) { return tableOf(engine, true); }
+
+void setConsequents(Engine& engine, const RuleTable& table) {
+  for (Rule& r : engine.rules) {
+    if (r.antecedents.size() != 2) throw std::invalid_argument("setConsequents: a rule without two antecedents");
+    const int out = table.at(r.antecedents[0].term, r.antecedents[1].term);
+    if (out == kNoRule)
+      throw std::invalid_argument("setConsequents: cell (" + std::to_string(r.antecedents[0].term) + ", " +
+                                  std::to_string(r.antecedents[1].term) + ") has a rule but no consequent in the table");
+    r.outputTerm = out;
+  }
 }
 
 void setRuleTable(Engine& engine, const RuleTable& table) {

@@ -39,9 +39,26 @@ class RuleTable {
 // Replaces the rules with the table's (row-major, weight 1, AND).
 void setRuleTable(Engine& engine, const RuleTable& table);
 
+// The consequents of a two-input model whose rules would be a table but for
+// their weights (any weight: a model whose per-cell weights were tuned).
+// nullopt when the rule list cannot be shown as a table.
+[[nodiscard]] std::optional<RuleTable> consequentTableOf(const Engine& engine);
+
+// Writes the table's consequents into the rules of their cells, in place:
+// each rule keeps its position and weight. The table must have a consequent
+// in every cell that has a rule (consequentTableOf's table, edited). Throws
+// std::invalid_argument otherwise.
+void setConsequents(Engine& engine, const RuleTable& table);
+
 // A monotonicity check for the table: step length should not fall as strength
 // (columns) rises nor rise as frequency (rows) rises. Output terms are compared
 // by their peak. Returns the cells that break it.
+// Rule weights do not change the order of distinct consequents: clipped at
+// any height, the centroids of two terms whose feet and peaks are both in
+// order stay in order (each lies between its full triangle's centroid and its
+// support's middle, and those are ordered). Cells sharing a consequent with
+// unequal weights can differ where the term is asymmetric; the check does
+// not see that.
 struct TableCell {
   int row;
   int col;

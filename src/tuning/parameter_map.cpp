@@ -29,6 +29,7 @@ ParameterMap::ParameterMap(const fis::Engine& start, ParameterMapOptions options
   for (std::size_t k = 0; k < options_.freeInputs.size(); ++k)
     if (options_.freeInputs[k]) addBlock(static_cast<int>(k));
   if (options_.freeOutput) addBlock(-1);
+  if (options_.freeWeights) addWeights();
   // How far the start moves when sent through the map.
   const fis::Engine projected = apply(initial_);
   for (const Block& b : blocks_) {
@@ -38,6 +39,19 @@ ParameterMap::ParameterMap(const fis::Engine& start, ParameterMapOptions options
       for (std::size_t i = 0; i < 3; ++i)
         projectionError_ =
             std::max(projectionError_, std::abs(a.terms[t].params[i] - p.terms[t].params[i]) / (a.max - a.min));
+  }
+  if (options_.freeWeights)
+    for (std::size_t r = 0; r < start_.rules.size(); ++r)
+      projectionError_ = std::max(projectionError_, std::abs(start_.rules[r].weight - projected.rules[r].weight));
+}
+
+void ParameterMap::addWeights() {
+  firstWeight_ = lower_.size();
+  for (std::size_t r = 0; r < start_.rules.size(); ++r) {
+    lower_.push_back(kMinRuleWeight);
+    upper_.push_back(1.0);
+    initial_.push_back(clampTo(start_.rules[r].weight, kMinRuleWeight, 1.0));
+    names_.push_back("rule[" + std::to_string(r) + "].weight");
   }
 }
 
@@ -169,6 +183,12 @@ void ParameterMap::applyTo(std::span<const double> x, fis::Engine& engine) const
     throw std::invalid_argument("parameter vector has " + std::to_string(x.size()) + " values, the map has " +
                                 std::to_string(size()));
   for (const Block& b : blocks_) writeBlock(b, x, variableOf(engine, b.variable));
+  if (!options_.freeWeights) return;
+  if (engine.rules.size() != start_.rules.size())
+    throw std::invalid_argument("the model has " + std::to_string(engine.rules.size()) + " rules, the map's weights are for " +
+                                std::to_string(start_.rules.size()));
+  for (std::size_t r = 0; r < engine.rules.size(); ++r)
+    engine.rules[r].weight = clampTo(x[firstWeight_ + r], kMinRuleWeight, 1.0);
 }
 
 }  // namespace stepfis::tuning

@@ -14,6 +14,13 @@
 //    neighbours always overlap (h > 0), so no input value is uncovered.
 //    u = 0.5, v = 1 is the Ruspini partition (feet at the neighbours' peaks);
 //    with feet fixed the partition stays Ruspini.
+//  - rule weights (optional): one per rule, in [kMinRuleWeight, 1], the
+//    factor on its firing strength. Clipping a cell's consequent lower moves
+//    its centroid where the term is asymmetric (the shoulders above all) and
+//    shifts the blend with the neighbouring cells, so a table's weights are
+//    one continuous degree of freedom per cell inside its structure (the
+//    rules and output terms stay). The weight i belongs to rule i: the rule
+//    search changes consequents in place, never the rule list.
 //
 // Only triangular terms can be free. Variables that are not free keep the
 // starting model's terms untouched.
@@ -31,6 +38,7 @@ struct ParameterMapOptions {
   bool freeOutput = true;                       // the step-length terms
   bool freeFeet = true;                         // false: only the peaks move (Ruspini partitions)
   double minWidth = 0.02;                       // minimum peak spacing, as a fraction of the range
+  bool freeWeights = false;                     // also each rule's weight
 };
 
 class ParameterMap {
@@ -47,18 +55,21 @@ class ParameterMap {
   // exactly representable: see projectionError()).
   [[nodiscard]] const std::vector<double>& initial() const noexcept { return initial_; }
   // Largest change, as a fraction of the variable's range, of any term
-  // parameter when the starting model is sent through the map: 0 when the
-  // start is exactly representable.
+  // parameter (or of any free rule weight) when the starting model is sent
+  // through the map: 0 when the start is exactly representable.
   [[nodiscard]] double projectionError() const noexcept { return projectionError_; }
-  // Names such as "strength.gap[2]", "step_length.crossing[0].u", for reports.
+  // Names such as "strength.gap[2]", "step_length.crossing[0].u",
+  // "rule[12].weight", for reports.
   [[nodiscard]] const std::vector<std::string>& names() const noexcept { return names_; }
   [[nodiscard]] const fis::Engine& start() const noexcept { return start_; }
 
   // The model for x (x.size() == size(), each within its bounds; values
   // outside are clamped to the bounds).
   [[nodiscard]] fis::Engine apply(std::span<const double> x) const;
-  // Same, writing only the free variables' term parameters of `engine`,
-  // which must have the starting model's structure. No allocation.
+  // Same, writing only the free variables' term parameters (and the free
+  // weights) of `engine`, which must have the starting model's structure
+  // (its rule list as long as the start's; consequents may differ). No
+  // allocation.
   void applyTo(std::span<const double> x, fis::Engine& engine) const;
 
  private:
@@ -71,10 +82,12 @@ class ParameterMap {
   [[nodiscard]] static const fis::Variable& variableOf(const fis::Engine& e, int variable);
   void writeBlock(const Block& b, std::span<const double> x, fis::Variable& v) const;
   void addBlock(int variable);
+  void addWeights();
 
   fis::Engine start_;
   ParameterMapOptions options_;
   std::vector<Block> blocks_;
+  std::size_t firstWeight_ = 0;  // index in x of rule 0's weight, when weights are free
   std::vector<double> lower_;
   std::vector<double> upper_;
   std::vector<double> initial_;
@@ -87,5 +100,11 @@ inline constexpr double kMinGapShare = 0.05;
 inline constexpr double kStartShare = 0.5;  // the start's largest gap share: room to grow and shrink
 inline constexpr double kMinCrossingWidth = 0.1;
 inline constexpr double kCrossingMargin = 0.05;  // e: a crossing's centre stays this fraction of the gap off a peak
+// The lowest free rule weight. A weight of 0 switches a cell off: where its
+// rule alone fires the model would have no output (validate() refuses it).
+// Near 0 the clipped consequent is a flat box whose centroid hardly moves any
+// more, while the neighbouring cells' blend swings on a weak rule: the floor
+// keeps the parameter where it changes the centroid.
+inline constexpr double kMinRuleWeight = 0.05;
 
 }  // namespace stepfis::tuning

@@ -59,6 +59,7 @@ std::optional<std::string> valueText(const TuneOptions& o, TuneOptionField field
     case F::LawFirst: return o.lawFirst ? std::optional<std::string>("") : std::nullopt;
     case F::LawOnly: return o.lawOnly ? std::optional<std::string>("") : std::nullopt;
     case F::PullFolds: return std::string(pullFoldsName(o.pullFolds));
+    case F::FreeWeights: return o.map.freeWeights ? std::optional<std::string>("") : std::nullopt;
     case F::PullCandidates: {
       if (o.pullCandidates.empty()) return std::nullopt;
       std::string list;

@@ -115,6 +115,7 @@ std::string tuneOptionName(TuneOptionField field) {
     case TuneOptionField::LawFirst: return "law first";
     case TuneOptionField::LawOnly: return "law only";
     case TuneOptionField::PullFolds: return "pull CV folds";
+    case TuneOptionField::FreeWeights: return "free rule weights";
   }
   return "option";
 }
@@ -142,6 +143,7 @@ std::string cliOptionName(TuneOptionField field) {
     case TuneOptionField::LawFirst: return "--law-first";
     case TuneOptionField::LawOnly: return "--law-only";
     case TuneOptionField::PullFolds: return "--pull-cv-folds";
+    case TuneOptionField::FreeWeights: return "--free-weights";
     case TuneOptionField::Rounds:
     case TuneOptionField::StartSpread:
     case TuneOptionField::MemberSpread:

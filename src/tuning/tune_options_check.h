@@ -41,6 +41,7 @@ enum class TuneOptionField {
   LawFirst,
   LawOnly,
   PullFolds,
+  FreeWeights,
 };
 
 struct IntegerLimits {

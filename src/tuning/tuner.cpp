@@ -172,8 +172,9 @@ class Search {
 
   // Coordinate descent over the rule table's cells: try each output term in
   // each cell, keep what lowers J. Returns the number of cells changed.
+  // Consequents change in place, so each rule keeps its weight (the map's).
   int ruleSweep() {
-    std::optional<fis::RuleTable> table = fis::ruleTableOf(work_);
+    std::optional<fis::RuleTable> table = fis::consequentTableOf(work_);
     if (!table) return 0;
     int changes = 0;
     const int outTerms = work_.output.termCount();
@@ -188,7 +189,7 @@ class Search {
           if (t == was || outOfBudget() || progress_.cancelled()) continue;
           table->set(r, c, t);
           if (options_.monotone && fis::monotonicityViolations(work_, *table).size() > violations) continue;
-          fis::setRuleTable(work_, *table);
+          fis::setConsequents(work_, *table);
           const double f = value(x_, work_);
           if (f < current - 1e-12 * std::abs(current)) {
             current = f;
@@ -197,7 +198,7 @@ class Search {
           report("rule search");
         }
         table->set(r, c, bestTerm);
-        fis::setRuleTable(work_, *table);
+        fis::setConsequents(work_, *table);
         if (bestTerm != was) {
           ++changes;
           if (options_.monotone) violations = fis::monotonicityViolations(work_, *table).size();
@@ -544,8 +545,8 @@ void checkTuneInputs(const fis::Engine& given, const std::vector<TrialData>& tri
   if (given.inputCount() != 2)
     throw std::invalid_argument("the tuner needs a two-input model (frequency, strength); this one has " +
                                 std::to_string(given.inputCount()) + " inputs");
-  if (options.searchRules && !fis::ruleTableOf(given))
-    throw std::invalid_argument("the rule search needs rules that form a frequency x strength table (plain AND rules, weight 1, "
+  if (options.searchRules && !fis::consequentTableOf(given))
+    throw std::invalid_argument("the rule search needs rules that form a frequency x strength table (plain AND rules, "
                                 "one per cell); this model's rules do not");
 }
 

@@ -111,6 +111,7 @@ QString TuningPanel::fieldLabel(tuning::TuneOptionField field) {
     case F::LawFirst: return tr("start from the subject's law");
     case F::LawOnly:
     case F::PullFolds:
+    case F::FreeWeights:
     case F::StrengthSpacing:
     case F::Anchor: break;  // not on the panel
   }
