@@ -134,6 +134,39 @@ TEST(CExport, ExactHeaderWithWeightsOrNotAndHolesMatchesTheEngine) {
   EXPECT_FLOAT_EQ(e.stepLength(3.0f, 10.0f), 62.5f);
 }
 
+namespace {
+
+// The paper table with a weight on every cell (a model tuned with free
+// weights): not a plain table, so each variant takes the weighted rule list.
+fis::Engine weightedTableModel() {
+  fis::Engine e = fis::paperTargetSubjectModel();
+  for (std::size_t r = 0; r < e.rules.size(); ++r) e.rules[r].weight = 0.05 + 0.95 * static_cast<double>((r * 13) % 35) / 34.0;
+  return e;
+}
+
+}  // namespace
+
+TEST(CExport, EveryVariantOfAModelWithWeightedCellsMatchesTheEngine) {
+  const fis::Engine engine = weightedTableModel();
+  ASSERT_FALSE(fis::ruleTableOf(engine).has_value());
+  const CExport exact = exportC(engine, optionsFor(CVariant::Exact));
+  EXPECT_NE(exact.header.find("StepFisRuleWeights"), std::string::npos);
+  const Compiled ce = compileAndCompare("exact_weighted", engine, exact);
+  report("exact, weighted cells", exact, ce);
+  EXPECT_LT(ce.c99.maxVsEngine, 0.01);
+  EXPECT_LT(ce.cxx17.maxVsEngine, 0.01);
+  // The weights matter: the same header without them would be another model.
+  EXPECT_GT(std::abs(exact.stepLength(1.2f, 6.0f) - exportC(fis::paperTargetSubjectModel(), optionsFor(CVariant::Exact)).stepLength(1.2f, 6.0f)),
+            0.05f);
+  for (CVariant v : {CVariant::Lut, CVariant::Q15}) {
+    const CExport e = exportC(engine, optionsFor(v, 33));
+    const Compiled c = compileAndCompare(v == CVariant::Lut ? "lut_weighted" : "q15_weighted", engine, e);
+    report(v == CVariant::Lut ? "lut 33x33, weighted cells" : "q15 33x33, weighted cells", e, c);
+    EXPECT_LE(c.c99.maxVsEngine, e.reportedMaxError);
+    EXPECT_LE(c.cxx17.maxVsEngine, e.reportedMaxError);
+  }
+}
+
 TEST(CExport, ExactHeaderOfASampledCentroidModelMatchesTheEngine) {
   // What a MATLAB .fis import gives: the discrete centroid over 101 points.
   fis::Engine engine = fis::paperTargetSubjectModel();

@@ -11,6 +11,7 @@ stepfis_add_gtest(test_tuning
   test_scale_fit.cpp
   test_walk_selection.cpp
   test_grid_cover.cpp
+  test_rule_weights.cpp
   test_demo_subject.cpp
 )
 stepfis_add_gtest(test_tuning_cli test_cli_tune.cpp)
