@@ -1,4 +1,5 @@
-// Evaluator::evaluate on the paper model: exact, sampled-101 (MATLAB) and
+// Evaluator::evaluate on the paper model: exact (also with a weight on every
+// cell), sampled-101 (MATLAB) and
 // sampled-trapz-101 (Octave) centroid, over a fixed set of random in-range
 // inputs (one evaluation per iteration); and the cost of reload() (what the
 // tuner does per candidate), which rebuilds the fast path's cells.
@@ -17,9 +18,12 @@ namespace {
 
 using stepfis::bench::fixedInputs;
 
-void run(benchmark::State& state, stepfis::fis::DefuzzMode mode, int samples) {
+void run(benchmark::State& state, stepfis::fis::DefuzzMode mode, int samples, bool weighted = false) {
   auto model = stepfis::fis::paperTargetSubjectModel();
   model.defuzzifier = {mode, samples};
+  // A weight on every cell (free rule weights in tuning): one multiply per fired cell.
+  if (weighted)
+    for (std::size_t r = 0; r < model.rules.size(); ++r) model.rules[r].weight = 0.05 + 0.9 * static_cast<double>(r % 7) / 6.0;
   stepfis::fis::Evaluator ev(model);
   const auto inputs = fixedInputs();
   std::size_t i = 0;
@@ -31,6 +35,7 @@ void run(benchmark::State& state, stepfis::fis::DefuzzMode mode, int samples) {
 }
 
 void BM_EvaluateExact(benchmark::State& state) { run(state, stepfis::fis::DefuzzMode::CentroidExact, 101); }
+void BM_EvaluateExactWeighted(benchmark::State& state) { run(state, stepfis::fis::DefuzzMode::CentroidExact, 101, true); }
 void BM_EvaluateSampled101(benchmark::State& state) { run(state, stepfis::fis::DefuzzMode::CentroidSampled, 101); }
 void BM_EvaluateSampledTrapz101(benchmark::State& state) {
   run(state, stepfis::fis::DefuzzMode::CentroidSampledTrapz, 101);
@@ -62,6 +67,7 @@ void BM_Validate(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_EvaluateExact);
+BENCHMARK(BM_EvaluateExactWeighted);
 BENCHMARK(BM_EvaluateSampled101);
 BENCHMARK(BM_EvaluateSampledTrapz101);
 BENCHMARK(BM_ReloadSameShape);

@@ -30,7 +30,12 @@ Evaluator::Evaluator(Engine engine) : engine_(std::move(engine)) {
 Evaluator::Evaluator(Engine engine, AssumeValid) : engine_(std::move(engine)) { compile(); }
 
 void Evaluator::reload(const Engine& engine, AssumeValid) {
-  const bool sameShape = engine.inputs.size() == engine_.inputs.size() && engine.rules == engine_.rules &&
+  // Rules that differ only in their weights (a tuner moving them) keep the compiled rule list.
+  const auto sameButWeight = [](const Rule& a, const Rule& b) {
+    return a.antecedents == b.antecedents && a.outputTerm == b.outputTerm && a.connective == b.connective;
+  };
+  const bool sameShape = engine.inputs.size() == engine_.inputs.size() && engine.rules.size() == engine_.rules.size() &&
+                         std::equal(engine.rules.begin(), engine.rules.end(), engine_.rules.begin(), sameButWeight) &&
                          engine.output.terms.size() == engine_.output.terms.size() &&
                          std::equal(engine.inputs.begin(), engine.inputs.end(), engine_.inputs.begin(),
                                     [](const Variable& a, const Variable& b) { return a.terms.size() == b.terms.size(); });
@@ -56,7 +61,17 @@ void Evaluator::reload(const Engine& engine, AssumeValid) {
     engine_.output.terms[i].params = engine.output.terms[i].params;
   }
   engine_.defuzzifier = engine.defuzzifier;
+  for (std::size_t r = 0; r < engine_.rules.size(); ++r) engine_.rules[r].weight = engine.rules[r].weight;
+  takeTableWeights();
   prepareTerms();
+}
+
+void Evaluator::takeTableWeights() {
+  if (tableCells_.empty()) return;
+  const auto cols = static_cast<std::size_t>(tableCols_);
+  for (const Rule& r : engine_.rules)
+    tableWeights_[static_cast<std::size_t>(r.antecedents[0].term) * cols + static_cast<std::size_t>(r.antecedents[1].term)] =
+        r.weight;
 }
 
 void Evaluator::prepareTerms() {
@@ -191,11 +206,13 @@ void Evaluator::compile() {
   clamped_.assign(nIn, 0.0);
   tableCells_.clear();
   tableCols_ = 0;
-  if (const auto table = ruleTableOf(engine_)) {
+  if (const auto table = consequentTableOf(engine_)) {
     tableCols_ = table->cols();
     firedCols_.assign(static_cast<std::size_t>(tableCols_), 0);
     for (int r = 0; r < table->rows(); ++r)
       for (int c = 0; c < table->cols(); ++c) tableCells_.push_back(table->at(r, c));
+    tableWeights_.assign(tableCells_.size(), 1.0);
+    takeTableWeights();
   }
   prepareTerms();
 }
@@ -237,12 +254,16 @@ double Evaluator::runTable(double x0, double x1, Flags& flags) {
   std::uint32_t fired = 0;
   const auto cols = static_cast<std::size_t>(tableCols_);
   for (std::size_t r = 0; r < n0; ++r) {
-    const int* row = tableCells_.data() + static_cast<std::size_t>(firedRows_[r]) * cols;
+    const std::size_t rowStart = static_cast<std::size_t>(firedRows_[r]) * cols;
+    const int* row = tableCells_.data() + rowStart;
+    const double* weight = tableWeights_.data() + rowStart;
     const double m0 = firedMu0_[r];
     for (std::size_t c = 0; c < n1; ++c) {
-      const int out = row[firedCols_[c]];
+      const auto col = static_cast<std::size_t>(firedCols_[c]);
+      const int out = row[col];
       if (out == kNoRule) continue;
-      const double w = std::min(m0, firedMu1_[c]);
+      const double w = std::min(m0, firedMu1_[c]) * weight[col];  // times 1 is exact: unweighted tables as before
+      if (!(w > 0.0)) continue;  // a weight of 0 fires nothing, as on the general path
       const std::uint32_t bit = std::uint32_t{1} << out;
       double& h = clip_[static_cast<std::size_t>(out)];
       const double prev = (fired & bit) ? h : 0.0;
@@ -332,13 +353,14 @@ inline bool Evaluator::fireRuleTable() {
   for (int i = 0; i < rows; ++i) {
     if (!(mu0[i] > 0.0)) continue;
     const int* row = tableCells_.data() + static_cast<std::size_t>(i) * cols;
+    const double* weight = tableWeights_.data() + static_cast<std::size_t>(i) * cols;
     for (std::size_t n = 0; n < nCols; ++n) {
       const auto j = static_cast<std::size_t>(firedCols_[n]);
       if (row[j] == kNoRule) continue;
-      const double w = std::min(mu0[i], mu1[j]);
+      const double w = std::min(mu0[i], mu1[j]) * weight[j];
       double& c = clip_[static_cast<std::size_t>(row[j])];
       if (w > c) c = w;
-      anyFired = true;
+      anyFired = anyFired || w > 0.0;
     }
   }
   return anyFired;

@@ -136,7 +136,9 @@ class Evaluator {
   // Two-input rule-table models (the paper's shape): cell -> output term or
   // kNoRule. Only the few cells whose two terms are both non-zero are visited.
   std::vector<int> tableCells_;
+  std::vector<double> tableWeights_;  // per cell: its rule's weight (1 for a plain table)
   int tableCols_ = 0;
+  void takeTableWeights();  // tableWeights_ from engine_'s rules
 };
 
 // Grid points (of an n x n grid over the two input ranges) where no rule fires.

@@ -326,6 +326,33 @@ TEST(FastEvaluation, ReloadAsTheTunerDoesStaysBitIdentical) {
   expectSameBits(ev, other, testInputs(other, 3000, 1), "reloaded other shape", tally);
 }
 
+TEST(FastEvaluation, WeightedTablesStayOnTheFastPathBitIdentical) {
+  // A table whose cells carry weights (free rule weights in tuning): the
+  // fast path multiplies each cell's firing by its weight, as the general
+  // path does; the tuner's reloads change only the weights (and terms).
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<double> weight(0.05, 1.0);
+  const auto models = testModels();
+  for (std::size_t m : {std::size_t{0}, std::size_t{2}, std::size_t{3}, std::size_t{11}, std::size_t{25}}) {
+    Engine e = models[m];
+    for (Rule& r : e.rules) r.weight = weight(rng);
+    e.rules.front().weight = 0.0;  // a cell switched off fires nothing
+    ASSERT_FALSE(ruleTableOf(e).has_value());
+    ASSERT_TRUE(consequentTableOf(e).has_value());
+    Evaluator ev(e, AssumeValid{});
+    Tally tally;
+    expectSameBits(ev, e, testInputs(e, 8000, static_cast<unsigned>(300 + m)), "weighted model " + std::to_string(m), tally);
+    if (HasFailure()) return;
+    for (int i = 0; i < 5; ++i) {
+      for (Rule& r : e.rules) r.weight = weight(rng);
+      ev.reload(e, AssumeValid{});
+      expectSameBits(ev, e, testInputs(e, 2000, static_cast<unsigned>(400 + i)), "reweighted model " + std::to_string(m),
+                     tally);
+      if (HasFailure()) return;
+    }
+  }
+}
+
 TEST(FastEvaluation, MergedCentroidMatchesTheSweepBitForBit) {
   // exactCentroidMerged against exactCentroid directly: random term sets
   // (up to 32, many overlapping at once, out of order, vertical edges, beyond
