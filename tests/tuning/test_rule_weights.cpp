@@ -150,6 +150,7 @@ TEST(RuleWeights, TheRuleSearchKeepsEachWeightWithItsCell) {
     moved = moved || r.model.rules[k].weight < 1.0;
   }
   EXPECT_TRUE(moved) << "no weight moved from 1";
+  EXPECT_GT(r.ruleChanges, 0) << "the rule search changed no consequent";
   EXPECT_LT(r.finalObjective, r.startObjective);
   EXPECT_TRUE(fis::monotonicityViolations(r.model, *fis::consequentTableOf(r.model)).empty());
 }

@@ -93,11 +93,17 @@ TEST(Tuner, RuleSearchWithMonotonicityKeepsTheTableMonotone) {
 
 TEST(Tuner, RuleSearchNeedsATableModel) {
   fis::Engine e = fis::paperTargetSubjectModel();
-  e.rules[0].weight = 0.5;
+  e.rules[0].connective = fis::Connective::Or;
   TuneOptions o;
   o.searchRules = true;
+  o.maxEvaluations = 200;
   NullProgress quiet;
   EXPECT_THROW((void)tune(e, trials(), o, quiet), std::invalid_argument);
+  // A table whose cells carry weights is still a table (free rule weights).
+  e = fis::paperTargetSubjectModel();
+  e.rules[0].weight = 0.5;
+  const TuneResult r = tune(e, trials(), o, quiet);
+  EXPECT_EQ(r.model.rules[0].weight, 0.5) << "weights not free: the start's stay";
 }
 
 TEST(Tuner, CancellationStopsEarlyWithAValidModel) {
