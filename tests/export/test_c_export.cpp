@@ -101,6 +101,27 @@ fis::Engine generalRuleModel() {
   return e;
 }
 
+// The paper table with a weight on every cell (a model tuned with free
+// weights): not a plain table, so each variant takes the weighted rule list.
+fis::Engine weightedTableModel() {
+  fis::Engine e = fis::paperTargetSubjectModel();
+  for (std::size_t r = 0; r < e.rules.size(); ++r) e.rules[r].weight = 0.05 + 0.95 * static_cast<double>((r * 13) % 35) / 34.0;
+  return e;
+}
+
+// The exact header of a model whose rules are not a plain table (they carry
+// weights), compiled and compared with the engine.
+CExport exactRuleListHeader(const std::string& name, const fis::Engine& engine) {
+  EXPECT_FALSE(fis::ruleTableOf(engine).has_value());
+  const CExport e = exportC(engine, optionsFor(CVariant::Exact));
+  EXPECT_NE(e.header.find("StepFisRuleWeights"), std::string::npos);
+  const Compiled c = compileAndCompare(name, engine, e);
+  report(name.c_str(), e, c);
+  EXPECT_LT(c.c99.maxVsEngine, 0.01);
+  EXPECT_LT(c.cxx17.maxVsEngine, 0.01);
+  return e;
+}
+
 std::string withoutTimeLine(const std::string& header) {
   const auto at = header.find(" * Exported:");
   if (at == std::string::npos) return header;
@@ -122,42 +143,17 @@ TEST(CExport, ExactHeaderCompilesAsC99AndCxx17AndMatchesTheEngineWithin001Cm) {
 }
 
 TEST(CExport, ExactHeaderWithWeightsOrNotAndHolesMatchesTheEngine) {
-  const fis::Engine engine = generalRuleModel();
-  ASSERT_FALSE(fis::ruleTableOf(engine).has_value());
-  const CExport e = exportC(engine, optionsFor(CVariant::Exact));
-  EXPECT_NE(e.header.find("StepFisRuleWeights"), std::string::npos);
-  const Compiled c = compileAndCompare("exact_rules", engine, e);
-  report("exact, general rules", e, c);
-  EXPECT_LT(c.c99.maxVsEngine, 0.01);
-  EXPECT_LT(c.cxx17.maxVsEngine, 0.01);
+  const CExport e = exactRuleListHeader("exact_rules", generalRuleModel());
   // No rule fires at 3 Hz: the engine's fallback, the middle of the output range.
   EXPECT_FLOAT_EQ(e.stepLength(3.0f, 10.0f), 62.5f);
 }
 
-namespace {
-
-// The paper table with a weight on every cell (a model tuned with free
-// weights): not a plain table, so each variant takes the weighted rule list.
-fis::Engine weightedTableModel() {
-  fis::Engine e = fis::paperTargetSubjectModel();
-  for (std::size_t r = 0; r < e.rules.size(); ++r) e.rules[r].weight = 0.05 + 0.95 * static_cast<double>((r * 13) % 35) / 34.0;
-  return e;
-}
-
-}  // namespace
-
 TEST(CExport, EveryVariantOfAModelWithWeightedCellsMatchesTheEngine) {
   const fis::Engine engine = weightedTableModel();
-  ASSERT_FALSE(fis::ruleTableOf(engine).has_value());
-  const CExport exact = exportC(engine, optionsFor(CVariant::Exact));
-  EXPECT_NE(exact.header.find("StepFisRuleWeights"), std::string::npos);
-  const Compiled ce = compileAndCompare("exact_weighted", engine, exact);
-  report("exact, weighted cells", exact, ce);
-  EXPECT_LT(ce.c99.maxVsEngine, 0.01);
-  EXPECT_LT(ce.cxx17.maxVsEngine, 0.01);
+  const CExport exact = exactRuleListHeader("exact_weighted", engine);
   // The weights matter: the same header without them would be another model.
-  EXPECT_GT(std::abs(exact.stepLength(1.2f, 6.0f) - exportC(fis::paperTargetSubjectModel(), optionsFor(CVariant::Exact)).stepLength(1.2f, 6.0f)),
-            0.05f);
+  const CExport plain = exportC(fis::paperTargetSubjectModel(), optionsFor(CVariant::Exact));
+  EXPECT_GT(std::abs(exact.stepLength(1.2f, 6.0f) - plain.stepLength(1.2f, 6.0f)), 0.05f);
   for (CVariant v : {CVariant::Lut, CVariant::Q15}) {
     const CExport e = exportC(engine, optionsFor(v, 33));
     const Compiled c = compileAndCompare(v == CVariant::Lut ? "lut_weighted" : "q15_weighted", engine, e);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <vector>
 
@@ -86,6 +87,24 @@ TEST(LawFit, TheStartFollowsAKnownLawOverTheRegion) {
   EXPECT_LT(fit.rmsCm, 0.5 * startRms);
   EXPECT_LT(fit.maxCm, startMax);
   EXPECT_GT(fit.evaluations, 100);
+}
+
+TEST(LawFit, FreeRuleWeightsBringTheCopyCloserThanTheTermsAlone) {
+  // 35 cells share 7 output levels; a weight per cell moves each cell's centroid.
+  const AnchorSurface law = knownLaw();
+  const LawRegion region = operatingRegion(trials());
+  TuneOptions o = lawOptions();
+  o.maxEvaluations = 6000;
+  NullProgress quiet;
+  const LawFit terms = fitModelToLaw(wideOutputModel(), law, region, o, quiet);
+  o.map.freeWeights = true;
+  const LawFit weighted = fitModelToLaw(wideOutputModel(), law, region, o, quiet);
+  std::printf("law copy: terms only %.3f cm RMS (max %.3f), with weights %.3f cm RMS (max %.3f)\n", terms.rmsCm, terms.maxCm,
+              weighted.rmsCm, weighted.maxCm);
+  EXPECT_LT(weighted.rmsCm, 0.9 * terms.rmsCm);
+  bool moved = false;
+  for (const fis::Rule& r : weighted.model.rules) moved = moved || r.weight < 1.0;
+  EXPECT_TRUE(moved);
 }
 
 TEST(LawFirst, LawOnlyReturnsTheCopyAndTheStagedTuningStartsFromIt) {

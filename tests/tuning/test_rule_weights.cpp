@@ -1,10 +1,9 @@
 // Free rule weights (ParameterMapOptions::freeWeights): the map carries them
 // within their bounds, the rule search keeps them with their cells, a weighted
-// model survives its files, and they give the law's copy room the terms lack.
+// model survives its files (the law's copy with weights: test_law_fit.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -16,7 +15,6 @@
 #include "fis/rule_table.h"
 #include "fis/validation.h"
 #include "io/model_file.h"
-#include "tuning/law_fit.h"
 #include "tuning/parameter_map.h"
 #include "tuning/tuner.h"
 
@@ -43,17 +41,6 @@ std::size_t firstWeightIndex(const ParameterMap& map) {
   for (std::size_t i = 0; i < map.size(); ++i)
     if (map.names()[i] == "rule[0].weight") return i;
   return map.size();
-}
-
-// The wide-output paper structure (as fis_models/paper-structure-wide-output.json).
-fis::Engine wideOutputModel() {
-  fis::Engine e = fis::paperTargetSubjectModel();
-  std::vector<std::string> names;
-  for (const fis::Term& t : e.output.terms) names.push_back(t.name);
-  e.output.min = 0.0;
-  e.output.max = 130.0;
-  e.output.terms = fis::evenTriangles(0.0, 130.0, names);
-  return e;
 }
 
 }  // namespace
@@ -173,24 +160,4 @@ TEST(RuleWeights, AWeightedModelSurvivesTheModelFiles) {
       for (double g = 3.0; g <= 20.0; g += 2.5) EXPECT_NEAR(a.stepLength(f, g), b.stepLength(f, g), 1e-9) << name;
   }
   std::filesystem::remove_all(dir);
-}
-
-TEST(RuleWeights, FreeWeightsBringTheLawsCopyCloserThanTheTermsAlone) {
-  AnchorSurface law;
-  law.terms = 4;
-  law.coefficients = {-60.0, 75.0, 10.0, -9.0};
-  const LawRegion region = operatingRegion(trials());
-  TuneOptions o;
-  o.searchRules = true;
-  o.monotone = true;
-  o.maxEvaluations = 6000;
-  o.objective.threads = 1;
-  NullProgress quiet;
-  const LawFit terms = fitModelToLaw(wideOutputModel(), law, region, o, quiet);
-  o.map.freeWeights = true;
-  const LawFit weighted = fitModelToLaw(wideOutputModel(), law, region, o, quiet);
-  std::printf("law copy: terms only %.3f cm RMS (max %.3f), with weights %.3f cm RMS (max %.3f)\n", terms.rmsCm, terms.maxCm,
-              weighted.rmsCm, weighted.maxCm);
-  EXPECT_LT(weighted.rmsCm, 0.9 * terms.rmsCm);
-  EXPECT_TRUE(fis::validate(weighted.model).ok());
 }
