@@ -35,7 +35,8 @@ QString tuneOptionLabel(tuning::TuneOptionField field) {
     case F::StartSpread:
     case F::MemberSpread:
     case F::DistillGrid:
-    case F::Workers: break;  // not on the panel
+    case F::Workers:
+    case F::FreeWeights: break;  // not on the panel
   }
   return QString::fromStdString(tuning::tuneOptionName(field));
 }
