@@ -18,10 +18,17 @@ std::vector<FoldResult> crossValidate(const fis::Engine& start, const std::vecto
     SubProgress sub(progress, static_cast<double>(out) / n, static_cast<double>(out + 1) / n,
                     "fold " + std::to_string(out + 1) + "/" + std::to_string(trials.size()) + " (without " +
                         trials[out].name + "): ");
-    const TuneResult tuned = tune(start, train, options, sub);
-    if (tuned.cancelled) break;
     FoldResult f;
     f.trial = trials[out].name;
+    TuneResult tuned;
+    try {
+      tuned = tune(start, train, options, sub);
+    } catch (const TrainingDataError& e) {
+      f.failure = e.what();
+      folds.push_back(std::move(f));
+      continue;
+    }
+    if (tuned.cancelled) break;
     f.fuzzy = estimateFuzzy(tuned.model, trials[out]);
     f.weinbergK = fitWeinberg(train).k;
     f.weinberg = estimateWeinberg(f.weinbergK, trials[out]);

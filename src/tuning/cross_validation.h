@@ -19,10 +19,17 @@ struct FoldResult {
   TrialEstimate weinberg;   // by K fitted without it
   double weinbergK = 0.0;
   double trainObjective = 0.0;
+  // Why the trials kept could not be tuned on (the TrainingDataError's text;
+  // e.g. too few steady steps left for the subject's law); empty: tuned.
+  // A failed fold has no estimates, for either method.
+  std::string failure;
+  [[nodiscard]] bool tuned() const noexcept { return failure.empty(); }
 };
 
-// Throws TrainingDataError with fewer than 2 trials. Cancelling stops after
-// the running fold; the folds done so far are returned.
+// Throws TrainingDataError with fewer than 2 trials. A fold whose trials
+// cannot be tuned on is returned with its failure (the others still run: a
+// small fold must not cost the whole tuning). Cancelling stops after the
+// running fold; the folds done so far are returned.
 [[nodiscard]] std::vector<FoldResult> crossValidate(const fis::Engine& start, const std::vector<TrialData>& trials,
                                                     const TuneOptions& options, ProgressSink& progress);
 

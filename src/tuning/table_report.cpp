@@ -90,12 +90,17 @@ Table4Report buildReport(const fis::Engine& model, double weinbergK, const std::
     row.referenceDistanceM = t.referenceDistanceM;
     row.fuzzy = estimateFuzzy(model, t);
     row.weinberg = estimateWeinberg(weinbergK, t);
+    bool failed = false;
     for (const FoldResult& f : cv)
-      if (f.trial == t.name) {
+      if (f.trial == t.name && f.tuned()) {
         row.cvFuzzy = f.fuzzy;
         row.cvWeinberg = f.weinberg;
+      } else if (f.trial == t.name) {
+        failed = true;
+        rep.notes.push_back("cross-validation: the fold without " + t.name + " could not be tuned (" + f.failure +
+                            "); the held-out totals leave " + t.name + " out for both methods");
       }
-    allCv = allCv && row.cvFuzzy.has_value();
+    allCv = allCv && (row.cvFuzzy.has_value() || failed);
     if (row.referenceSteps) rep.referenceSteps += *row.referenceSteps;
     rep.detectedSteps += row.detectedSteps;
     if (row.referenceDistanceM) rep.referenceDistanceM += *row.referenceDistanceM;

@@ -2,6 +2,9 @@
 // model, keeps it valid, honours the rule constraints, stops when asked.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "synthetic_fixture.h"
@@ -197,6 +200,42 @@ TEST(CrossValidation, OneFoldPerTrialAndAReport) {
   const std::string csv = toCsv(rep);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), static_cast<long>(small.size()) + 1);
   EXPECT_THROW((void)crossValidate(fis::paperTargetSubjectModel(), {small[0]}, o, quiet), TrainingDataError);
+}
+
+TEST(CrossValidation, AFoldThatCannotBeTunedIsReportedAndTheOthersRun) {
+  SyntheticOptions so;
+  so.frequenciesHz = {1.5};
+  so.stepsPerTrial = 30;
+  std::vector<TrialData> trials = syntheticTrials(so);
+  ASSERT_GE(trials.size(), 2U);
+  // A walk with no reference at all: tuned on alone, the objective has nothing to fit.
+  TrialData bare = trials.back();
+  bare.name = "bare";
+  std::fill(bare.targetCm.begin(), bare.targetCm.end(), std::nan(""));
+  bare.truth = TruthKind::DistanceOnly;
+  bare.markerStepLengthCm.reset();
+  bare.referenceDistanceM.reset();
+  bare.referenceStepCount.reset();
+  bare.matchedSteps = 0;
+  const std::vector<TrialData> two = {trials.front(), bare};
+  TuneOptions o;
+  o.maxEvaluations = 200;
+  NullProgress quiet;
+  const auto folds = crossValidate(fis::paperTargetSubjectModel(), two, o, quiet);
+  ASSERT_EQ(folds.size(), 2U);
+  EXPECT_TRUE(folds[1].tuned());  // without "bare": tuned on the walk with a reference
+  ASSERT_FALSE(folds[0].tuned());  // without the walk with a reference: nothing to tune on
+  EXPECT_NE(folds[0].failure.find("reference"), std::string::npos) << folds[0].failure;
+  const Table4Report rep = buildReport(fis::paperTargetSubjectModel(), 48.0, two, folds);
+  EXPECT_FALSE(rep.rows[0].cvFuzzy.has_value());
+  EXPECT_FALSE(rep.rows[0].cvWeinberg.has_value());  // both methods leave it out
+  EXPECT_TRUE(rep.rows[1].cvFuzzy.has_value());
+  bool named = false;
+  for (const std::string& n : rep.notes) {
+    named = named || (n.find("without " + two[0].name + " could not be tuned") != std::string::npos);
+    EXPECT_EQ(n.find("cancelled"), std::string::npos) << n;  // a failure, not a cancel
+  }
+  EXPECT_TRUE(named) << toMarkdown(rep);
 }
 
 TEST(Tuner, ReachesThePaperTargetsOnSyntheticData) {

@@ -567,9 +567,15 @@ void TuningPanel::onCrossValidationDone(std::unique_ptr<TuningRun> run) {
   } else {
     progress_->setValue(1000);
     cvReport_ = out.after;
-    status_->setText(tr("Cross-validated on %1 walks: 'held out' is each walk's error when tuned without it. Apply "
+    QString status = tr("Cross-validated on %1 walks: 'held out' is each walk's error when tuned without it. Apply "
                         "or Discard the tuned model.")
-                         .arg(run->trials().size()));
+                         .arg(run->trials().size());
+    for (const tuning::FoldResult& f : out.folds)
+      if (!f.tuned())
+        status += tr(" Without %1 the other walks could not be tuned on (%2): it has no held-out error, and the "
+                     "held-out totals leave it out.")
+                      .arg(qstring(f.trial), qstring(f.failure));
+    status_->setText(status);
   }
   fillWalkErrors();
   updateButtons();
