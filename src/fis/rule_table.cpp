@@ -1,5 +1,6 @@
 #include "fis/rule_table.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace stepfis::fis {
@@ -57,6 +58,41 @@ void setConsequents(Engine& engine, const RuleTable& table) {
                                   std::to_string(r.antecedents[1].term) + ") has a rule but no consequent in the table");
     r.outputTerm = out;
   }
+}
+
+namespace {
+bool inCell(const Rule& r, int row, int col) noexcept {
+  return r.antecedents.size() == 2 && r.antecedents[0].term == row && r.antecedents[1].term == col;
+}
+}  // namespace
+
+void setTableCell(Engine& engine, int row, int col, int outputTerm) {
+  if (engine.inputCount() != 2 || row < 0 || row >= engine.inputs[0].termCount() || col < 0 ||
+      col >= engine.inputs[1].termCount())
+    throw std::out_of_range("setTableCell: no cell (" + std::to_string(row) + ", " + std::to_string(col) + ")");
+  if (outputTerm != kNoRule && (outputTerm < 0 || outputTerm >= engine.output.termCount()))
+    throw std::out_of_range("setTableCell: no output term " + std::to_string(outputTerm));
+  const auto it = std::find_if(engine.rules.begin(), engine.rules.end(), [&](const Rule& r) { return inCell(r, row, col); });
+  if (outputTerm == kNoRule) {
+    if (it != engine.rules.end()) engine.rules.erase(it);
+  } else if (it != engine.rules.end()) {
+    it->outputTerm = outputTerm;
+  } else {
+    engine.rules.push_back(Rule{{Antecedent{row, false}, Antecedent{col, false}}, outputTerm, 1.0, Connective::And});
+  }
+}
+
+std::vector<double> cellWeights(const Engine& engine) {
+  if (engine.inputCount() != 2) return {};
+  const int cols = engine.inputs[1].termCount();
+  std::vector<double> w(static_cast<std::size_t>(engine.inputs[0].termCount() * cols), 1.0);
+  for (const Rule& r : engine.rules) {
+    if (r.antecedents.size() != 2) continue;
+    const int row = r.antecedents[0].term, col = r.antecedents[1].term;
+    if (row >= 0 && col >= 0 && row < engine.inputs[0].termCount() && col < cols)
+      w[static_cast<std::size_t>(row * cols + col)] = r.weight;
+  }
+  return w;
 }
 
 void setRuleTable(Engine& engine, const RuleTable& table) {

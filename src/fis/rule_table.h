@@ -50,6 +50,17 @@ void setRuleTable(Engine& engine, const RuleTable& table);
 // std::invalid_argument otherwise.
 void setConsequents(Engine& engine, const RuleTable& table);
 
+// One cell of a table (weighted or not) edited in place: the cell's rule gets
+// `outputTerm` and keeps its weight, or is removed (kNoRule); an empty cell
+// gets a new AND rule of weight 1 at the end. The other rules keep their
+// order and weights. Throws std::out_of_range for a cell or term outside the
+// model.
+void setTableCell(Engine& engine, int row, int col, int outputTerm);
+
+// The weight of each cell's rule, row-major over rows x cols of input 0's and
+// input 1's terms (1 where the cell has no rule). For consequentTableOf's tables.
+[[nodiscard]] std::vector<double> cellWeights(const Engine& engine);
+
 // A monotonicity check for the table: step length should not fall as strength
 // (columns) rises nor rise as frequency (rows) rises. Output terms are compared
 // by their peak. Returns the cells that break it.

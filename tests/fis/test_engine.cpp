@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "fis/centroid.h"
 #include "fis/evaluator.h"
@@ -198,4 +199,28 @@ TEST(Engine, ReloadGivesTheSameValuesAsAFreshEvaluator) {
   setRuleTable(e, t);
   reused.reload(e, AssumeValid{});
   EXPECT_DOUBLE_EQ(reused.stepLength(1.5, 12.0), Evaluator(e).stepLength(1.5, 12.0));
+}
+
+TEST(RuleTableCell, EditsOneCellInPlaceAndKeepsTheWeights) {
+  Engine e = paperTargetSubjectModel();
+  for (std::size_t i = 0; i < e.rules.size(); ++i) e.rules[i].weight = 0.2 + 0.02 * static_cast<double>(i);
+  const Engine before = e;
+  const Rule target = e.rules[12];
+  const int row = target.antecedents[0].term, col = target.antecedents[1].term;
+  setTableCell(e, row, col, (target.outputTerm + 1) % e.output.termCount());
+  ASSERT_EQ(e.rules.size(), before.rules.size());
+  EXPECT_EQ(e.rules[12].weight, target.weight);
+  EXPECT_NE(e.rules[12].outputTerm, target.outputTerm);
+  const std::vector<double> w = cellWeights(e);
+  ASSERT_EQ(w.size(), 35U);
+  EXPECT_EQ(w[static_cast<std::size_t>(row * 7 + col)], target.weight);
+  setTableCell(e, row, col, kNoRule);
+  EXPECT_EQ(e.rules.size(), before.rules.size() - 1);
+  EXPECT_EQ(cellWeights(e)[static_cast<std::size_t>(row * 7 + col)], 1.0);  // no rule: weight 1
+  setTableCell(e, row, col, target.outputTerm);
+  EXPECT_EQ(e.rules.back().weight, 1.0);
+  EXPECT_EQ(e.rules.back().outputTerm, target.outputTerm);
+  EXPECT_TRUE(consequentTableOf(e).has_value());
+  EXPECT_THROW(setTableCell(e, 5, 0, 0), std::out_of_range);
+  EXPECT_THROW(setTableCell(e, 0, 0, 7), std::out_of_range);
 }

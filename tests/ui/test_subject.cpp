@@ -772,6 +772,11 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(o.pullCandidates, (std::vector<double>{5.0, 1000.0}));
     QCOMPARE(o.pullFolds, tuning::PullFolds::Lengths);
     QVERIFY(!tuning::validateTuneOptions(o));
+    auto* weights = panel->findChild<QCheckBox*>(QStringLiteral("freeWeights"));  // stepfis tune --free-weights
+    QVERIFY(weights);
+    QVERIFY(!o.map.freeWeights);
+    weights->setChecked(true);
+    QVERIFY(panel->options().map.freeWeights);
     scales->setCurrentIndex(2);
     QVERIFY(panel->options().fitScales && panel->options().scalesOnly);
     // A list that does not read is refused before a run, naming the field and the item.
@@ -792,6 +797,7 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(o.gridOverModel, r.gridOverModel);
     QCOMPARE(o.pullCandidates, r.pullCandidates);
     QCOMPARE(o.pullFolds, r.pullFolds);
+    QCOMPARE(o.map.freeWeights, r.map.freeWeights);
     QVERIFY(pulls->text().isEmpty());
     more->click();
     QVERIFY(box->isHidden());

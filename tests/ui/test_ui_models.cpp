@@ -55,6 +55,40 @@ class TestUiModels : public QObject {
     QVERIFY(!doc.isModified());
   }
 
+  void ruleTableModelShowsAWeightedTableAndKeepsTheWeights() {
+    // A model tuned with free rule weights (stepfis tune --free-weights) is still a table.
+    fis::Engine weighted = fis::paperTargetSubjectModel();
+    for (std::size_t i = 0; i < weighted.rules.size(); ++i) weighted.rules[i].weight = 0.5 + 0.01 * static_cast<double>(i);
+    ModelDocument doc;
+    doc.reset(weighted, {}, false);
+    RuleTableModel model(&doc);
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    QVERIFY(model.isTable());
+    const fis::Rule& r = weighted.rules[9];
+    const QModelIndex cell = model.index(r.antecedents[0].term, r.antecedents[1].term);
+    QCOMPARE(cell.data(RuleTableModel::WeightRole).toDouble(), r.weight);
+    QVERIFY2(cell.data().toString().contains(QStringLiteral("0.59")), qPrintable(cell.data().toString()));
+    QVERIFY(cell.data(Qt::ToolTipRole).toString().contains(QStringLiteral("Weight 0.590")));
+    // A new consequent keeps the cell's weight, and every other rule keeps its own and its place.
+    const int other = (r.outputTerm + 1) % weighted.output.termCount();
+    QVERIFY(model.setData(cell, other));
+    QCOMPARE(doc.engine().rules.size(), weighted.rules.size());
+    for (std::size_t i = 0; i < weighted.rules.size(); ++i) {
+      QCOMPARE(doc.engine().rules[i].weight, weighted.rules[i].weight);
+      QCOMPARE(doc.engine().rules[i].outputTerm, i == 9 ? other : weighted.rules[i].outputTerm);
+    }
+    // Removing the rule and adding it back: weight 1 for the new one, the rest untouched.
+    QVERIFY(model.setData(cell, fis::kNoRule));
+    QCOMPARE(doc.engine().rules.size(), weighted.rules.size() - 1);
+    QVERIFY(model.setData(cell, r.outputTerm));
+    QCOMPARE(doc.engine().rules.back().weight, 1.0);
+    QCOMPARE(cell.data(RuleTableModel::WeightRole).toDouble(), 1.0);
+    doc.undoStack()->undo();
+    doc.undoStack()->undo();
+    doc.undoStack()->undo();
+    QVERIFY(doc.engine() == weighted);
+  }
+
   void ruleTableModelPassesTheTesterAndFlagsCells() {
     ModelDocument doc;
     doc.reset(fis::paperTargetSubjectModel(), {}, false);

@@ -92,7 +92,7 @@ void ModelDocument::setDirty(bool dirty) {
 void ModelDocument::apply(const fis::Engine& engine) {
   engine_ = engine;
   validation_ = fis::validate(engine_);
-  table_ = fis::ruleTableOf(engine_);
+  table_ = fis::consequentTableOf(engine_);  // weighted tables too (stepfis tune --free-weights)
   evaluator_.reset();
   if (validation_.ok()) evaluator_ = std::make_unique<fis::Evaluator>(engine_);
   ++revision_;
@@ -131,11 +131,15 @@ void ModelDocument::renameTerm(int variableIndex, int term, const QString& name)
 
 void ModelDocument::setRuleCell(int row, int col, int outputTerm) {
   if (!table_) return;
-  fis::RuleTable table = *table_;
   if (outputTerm != fis::kNoRule && (outputTerm < 0 || outputTerm >= engine_.output.termCount())) return;
-  table.set(row, col, outputTerm);
   fis::Engine e = engine_;
-  fis::setRuleTable(e, table);
+  if (fis::ruleTableOf(engine_)) {  // weight 1 everywhere: the table form, rules row-major
+    fis::RuleTable table = *table_;
+    table.set(row, col, outputTerm);
+    fis::setRuleTable(e, table);
+  } else {  // weighted cells: edit the one rule in place, the weights stay
+    fis::setTableCell(e, row, col, outputTerm);
+  }
   const QString rowName = QString::fromStdString(engine_.inputs[0].terms.at(static_cast<std::size_t>(row)).name);
   const QString colName = QString::fromStdString(engine_.inputs[1].terms.at(static_cast<std::size_t>(col)).name);
   const QString out = outputTerm == fis::kNoRule

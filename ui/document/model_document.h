@@ -27,7 +27,8 @@ class ModelDocument : public QObject {
 
   [[nodiscard]] const fis::Engine& engine() const noexcept { return engine_; }
   [[nodiscard]] const fis::ValidationReport& validation() const noexcept { return validation_; }
-  // The rule table of a two-input table-shaped model, else nullopt.
+  // The rule table (consequents) of a two-input table-shaped model, its cells
+  // weighted or not, else nullopt. setRuleCell keeps a cell's weight.
   [[nodiscard]] const std::optional<fis::RuleTable>& ruleTable() const noexcept { return table_; }
   [[nodiscard]] QUndoStack* undoStack() noexcept { return &undo_; }
   // Bumps on every change; views use it to skip redundant work.

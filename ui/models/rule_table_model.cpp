@@ -53,14 +53,17 @@ void RuleTableModel::recomputeFlags() {
   const auto n = static_cast<std::size_t>(rows_ * cols_);
   violation_.assign(n, 0);
   noRule_.assign(n, 0);
+  weight_.clear();
   const auto& table = doc_->ruleTable();
   if (!table || n == 0) return;
   const fis::Engine& e = doc_->engine();
+  weight_ = fis::cellWeights(e);
   // monotonicityViolations compares output peaks, so it needs valid output term indices,
-  // which ruleTableOf guarantees.
+  // which consequentTableOf guarantees.
   for (const fis::TableCell& c : fis::monotonicityViolations(e, *table))
     violation_[static_cast<std::size_t>(c.row * cols_ + c.col)] = 1;
-  // The table's rules are plain AND rules (ruleTableOf guarantees it): firing = min of the two memberships.
+  // The table's rules are plain AND rules (consequentTableOf guarantees it): firing = weight * min of the
+  // two memberships.
   const std::vector<double> fs = samplePoints(e.inputs[0]);
   const std::vector<double> ss = samplePoints(e.inputs[1]);
   std::vector<double> muS(static_cast<std::size_t>(cols_));
@@ -72,7 +75,8 @@ void RuleTableModel::recomputeFlags() {
         const double muF = e.inputs[0].terms[static_cast<std::size_t>(r)].membership(f);
         if (muF < kNoFiring) continue;
         for (int c = 0; c < cols_; ++c)
-          if (table->at(r, c) != fis::kNoRule) best = std::max(best, std::min(muF, muS[static_cast<std::size_t>(c)]));
+          if (table->at(r, c) != fis::kNoRule)
+            best = std::max(best, weight_[static_cast<std::size_t>(r * cols_ + c)] * std::min(muF, muS[static_cast<std::size_t>(c)]));
       }
       if (best < kNoFiring) noRule_[static_cast<std::size_t>(strongestTerm(e.inputs[0], f) * cols_ + strongestTerm(e.inputs[1], s))] = 1;
     }
@@ -109,9 +113,18 @@ QVariant RuleTableModel::data(const QModelIndex& index, int role) const {
   const fis::Engine& e = doc_->engine();
   const int out = table->at(index.row(), index.column());
   const auto k = static_cast<std::size_t>(index.row() * cols_ + index.column());
+  const double weight = k < weight_.size() ? weight_[k] : 1.0;
   switch (role) {
-    case Qt::DisplayRole:
-      return out == fis::kNoRule ? QStringLiteral("-") : QString::fromStdString(e.output.terms[static_cast<std::size_t>(out)].name);
+    case Qt::DisplayRole: {
+      if (out == fis::kNoRule) return QStringLiteral("-");
+      const QString term = QString::fromStdString(e.output.terms[static_cast<std::size_t>(out)].name);
+      if (weight == 1.0) return term;
+      QString w = QString::number(weight, 'f', 2);
+      if (w == QLatin1String("1.00")) w = QString::number(weight, 'f', 3);  // below 1, but not by 0.005
+      return tr("%1 ×%2").arg(term, w);
+    }
+    case WeightRole:
+      return weight;
     case Qt::EditRole:
     case OutputTermRole:
       return out;
@@ -134,6 +147,10 @@ QVariant RuleTableModel::data(const QModelIndex& index, int role) const {
                              out == fis::kNoRule ? tr("(no rule)")
                                                  : QString::fromStdString(e.output.name) + tr(" is ") +
                                                        QString::fromStdString(e.output.terms[static_cast<std::size_t>(out)].name));
+      if (out != fis::kNoRule && weight != 1.0)
+        tip += tr("\nWeight %1: the rule's firing strength is scaled by it (a tuning with free rule weights); a new "
+                  "consequent keeps it.")
+                   .arg(weight, 0, 'f', 3);
       if (violation_[k] != 0) tip += tr("\nBreaks monotonicity: a neighbour to the right is shorter or the one below is longer.");
       if (noRule_[k] != 0) tip += tr("\nNo rule fires in part of this cell's region (the output falls back to mid-range).");
       tip += tr("\nKeys: 1..%1 or the term name; 0 or Delete = no rule").arg(e.output.termCount());

@@ -19,6 +19,7 @@ class RuleTableModel : public QAbstractTableModel {
     OutputTermRole = Qt::UserRole + 1,  // int: output term index, -1 = no rule
     MonotonicityViolationRole,          // bool
     NoRuleFiresRole,                    // bool: part of this cell's region fires no rule
+    WeightRole,                         // double: the cell's rule weight (1 without a rule)
   };
 
   explicit RuleTableModel(ModelDocument* doc, QObject* parent = nullptr);
@@ -47,6 +48,7 @@ class RuleTableModel : public QAbstractTableModel {
   int cols_ = 0;
   std::vector<char> violation_;
   std::vector<char> noRule_;
+  std::vector<double> weight_;  // per cell, row-major (fis::cellWeights)
 };
 
 }  // namespace stepfis::ui

@@ -175,24 +175,33 @@ void RuleTableView::refreshSummary() {
                                            .arg(name(e.inputs[0]), name(e.inputs[1]), name(e.output))
                                      : QString());
   if (!doc_->ruleTable()) {
-    summary_->setText(tr("The rules of this model cannot be shown as a table (they need two inputs, AND, weight 1, "
-                         "no negation, at most one rule per cell). Its %1 rules are kept as they are.")
+    summary_->setText(tr("The rules of this model cannot be shown as a table (they need two inputs, AND, no "
+                         "negation, at most one rule per cell). Its %1 rules are kept as they are.")
                           .arg(e.rules.size()));
     return;
   }
-  int bad = 0, holes = 0;
+  int bad = 0, holes = 0, weighted = 0;
   for (int r = 0; r < model_->rowCount(); ++r) {
     for (int c = 0; c < model_->columnCount(); ++c) {
       const QModelIndex i = model_->index(r, c);
       bad += i.data(RuleTableModel::MonotonicityViolationRole).toBool() ? 1 : 0;
       holes += i.data(RuleTableModel::NoRuleFiresRole).toBool() ? 1 : 0;
+      weighted += i.data(RuleTableModel::OutputTermRole).toInt() != fis::kNoRule &&
+                          i.data(RuleTableModel::WeightRole).toDouble() != 1.0
+                      ? 1
+                      : 0;
     }
   }
-  summary_->setText(tr("%1 rules. %2 cell(s) break monotonicity (red frame: step length should rise with strength "
+  QString summary = tr("%1 rules. %2 cell(s) break monotonicity (red frame: step length should rise with strength "
                        "and fall with frequency). %3 cell(s) contain inputs where no rule fires (hatched).")
                         .arg(doc_->ruleTable()->ruleCount())
                         .arg(bad)
-                        .arg(holes));
+                        .arg(holes);
+  if (weighted > 0)
+    summary += tr(" %1 rule(s) have a weight below 1 (×w after the term: the firing strength is scaled by it; the "
+                  "check compares the terms only).")
+                   .arg(weighted);
+  summary_->setText(summary);
 }
 
 }  // namespace stepfis::ui

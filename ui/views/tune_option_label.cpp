@@ -31,12 +31,12 @@ QString tuneOptionLabel(tuning::TuneOptionField field) {
     case F::PullFolds: return tr("cross-validation leaves out");
     case F::LawFirst:
     case F::LawOnly: return tr("start from the subject's law");
+    case F::FreeWeights: return tr("rule weights (opt-in)");
     case F::Rounds:
     case F::StartSpread:
     case F::MemberSpread:
     case F::DistillGrid:
-    case F::Workers:
-    case F::FreeWeights: break;  // not on the panel
+    case F::Workers: break;  // not on the panel
   }
   return QString::fromStdString(tuning::tuneOptionName(field));
 }

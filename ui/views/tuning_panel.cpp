@@ -90,6 +90,14 @@ QGroupBox* TuningPanel::buildFreeBox(const tuning::TuneOptions& defaults) {
   freeOutput_ = new QCheckBox(tr("step-length terms"), freeBox);
   freeFeet_ = new QCheckBox(tr("feet move too (else peaks only, Ruspini partitions)"), freeBox);
   for (QCheckBox* c : {freeFrequency_, freeStrength_, freeOutput_, freeFeet_}) c->setChecked(true);
+  freeWeights_ = new QCheckBox(fieldLabel(tuning::TuneOptionField::FreeWeights), freeBox);
+  freeWeights_->setObjectName(QStringLiteral("freeWeights"));
+  freeWeights_->setChecked(defaults.map.freeWeights);
+  freeWeights_->setToolTip(tr("Each rule's weight moves too, in [%1, 1] (stepfis tune --free-weights): 35 more "
+                              "parameters. Opt-in: with 'copy of the subject's law only' it follows the law more "
+                              "closely; with the search on the steps it did no better (docs/tuning.md, \"Free rule "
+                              "weights\")")
+                               .arg(tuning::kMinRuleWeight));
   minWidth_ = new QDoubleSpinBox(freeBox);
   setLimits(minWidth_, tuning::kMinWidthLimits, 3);
   minWidth_->setSingleStep(0.01);
@@ -104,6 +112,7 @@ QGroupBox* TuningPanel::buildFreeBox(const tuning::TuneOptions& defaults) {
   freeLayout->addRow(freeStrength_);
   freeLayout->addRow(freeOutput_);
   freeLayout->addRow(freeFeet_);
+  freeLayout->addRow(freeWeights_);
   freeLayout->addRow(fieldLabel(tuning::TuneOptionField::MinWidth), minWidth_);
   freeLayout->addRow(rules_);
   freeLayout->addRow(monotone_);
@@ -370,6 +379,7 @@ tuning::TuneOptions TuningPanel::options() const {
   o.map.freeInputs = {freeFrequency_->isChecked(), freeStrength_->isChecked()};
   o.map.freeOutput = freeOutput_->isChecked();
   o.map.freeFeet = freeFeet_->isChecked();
+  o.map.freeWeights = freeWeights_->isChecked();
   o.map.minWidth = minWidth_->value();
   if (huber_->value() > 0) o.objective.huberDeltaCm = huber_->value();
   o.objective.pullWeight = pull_->value();
@@ -390,6 +400,7 @@ void TuningPanel::setRecommended() {
   freeStrength_->setChecked(r.map.freeInputs[1]);
   freeOutput_->setChecked(r.map.freeOutput);
   freeFeet_->setChecked(r.map.freeFeet);
+  freeWeights_->setChecked(r.map.freeWeights);
   minWidth_->setValue(r.map.minWidth);
   algorithm_->setCurrentText(QString::fromStdString(r.algorithm));
   huber_->setValue(r.objective.huberDeltaCm.value_or(0.0));

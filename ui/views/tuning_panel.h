@@ -131,6 +131,7 @@ class TuningPanel : public QWidget {
   QCheckBox* freeStrength_;
   QCheckBox* freeOutput_;
   QCheckBox* freeFeet_;
+  QCheckBox* freeWeights_;
   QDoubleSpinBox* minWidth_;
   QComboBox* algorithm_;
   QDoubleSpinBox* huber_;
