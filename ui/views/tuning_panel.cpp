@@ -209,9 +209,10 @@ QGroupBox* TuningPanel::buildLimitBox(const tuning::TuneOptions& defaults) {
   return limitBox;
 }
 
-// The options' column: free variables, algorithm, limits, the opt-in
+// The options' column: free variables, algorithm, limits and the opt-in
 // options behind a disclosure button (shut: most runs need none of them),
-// and Run / Cancel / Apply / Discard. It scrolls when the window is short.
+// scrolling when the window is short, and Run / Cancel / Apply / Discard
+// below, always in view.
 QWidget* TuningPanel::buildOptionColumn(const tuning::TuneOptions& defaults) {
   auto* column = new QWidget;
   auto* layout = new QVBoxLayout(column);
@@ -234,9 +235,8 @@ QWidget* TuningPanel::buildOptionColumn(const tuning::TuneOptions& defaults) {
   });
   layout->addWidget(more);
   layout->addWidget(optIn_);
-  layout->addLayout(buildButtons());
   layout->addStretch();
-  auto* scroll = new QScrollArea(this);
+  auto* scroll = new QScrollArea;
   scroll->setWidget(column);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
@@ -244,7 +244,13 @@ QWidget* TuningPanel::buildOptionColumn(const tuning::TuneOptions& defaults) {
   scroll->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Expanding);
   // As wide as the column, plus the scroll bar it may need.
   scroll->setMinimumWidth(column->sizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
-  return scroll;
+  // Run / Cancel / Apply / Discard stay in view below the scrolling options.
+  auto* withButtons = new QWidget(this);
+  auto* outer = new QVBoxLayout(withButtons);
+  outer->setContentsMargins(0, 0, 0, 0);
+  outer->addWidget(scroll, 1);
+  outer->addLayout(buildButtons());
+  return withButtons;
 }
 
 // Run, Cancel, Apply, Discard.
