@@ -10,8 +10,9 @@
 //   study_population [--population development|held-out] [--gait-model pendulum|fitted] [--people N] [--first K]
 //                    [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE]
 //                    [--start MODEL] [--pull W] [--pull-cv W1,W2,...] [--pull-cv-folds trials|lengths] [--scales | --scales-only]
-//                    [--smoothness W] [--strength-power P] [--anchor W] [--anchor-reach CELLS]
-//                    [--steps-csv FILE] [--feature-span step|pair|centred] [--no-merge] [--no-stride-split] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only]
+//                    [--smoothness W] [--strength-power P] [--anchor W] [--anchor-reach CELLS] [--free-weights]
+//                    [--steps-csv FILE] [--feature-span step|pair|centred] [--no-merge] [--no-stride-split] [--grid-over-model]
+//                    [--law-first | --law-first-only] [--law-copy | --law-only]
 //                    [--law-fixed-rules] [--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE]
 //   study_population --fit-prior OUT.json [--population development] [--people N] [--options ...]
 //
@@ -27,6 +28,8 @@
 // --no-merge: the chain without its merge of short intervals
 // (mergeShortIntervalRatio = mergeStrideStepRatio = 0); --no-stride-split:
 // splitStrideStepRatio = 0. Both for the diagnosis in docs/signal-chain.md.
+// --free-weights: the rule weights move too (stepfis tune --free-weights), in
+// every tuning and in the law copy.
 // The "anchor" columns: the subject's anchor surface alone (tuning::subjectAnchor)
 // as the step-length model. --law-copy: also the start fitted to that anchor
 // alone over the marker steps' operating region (tuning::fitModelToLaw; rules
@@ -95,6 +98,7 @@ struct Settings {
   double strengthPower = -1.0;  // < 0: the options' own smoothness-grid spacing
   signal::SignalConfig chain;  // --feature-span
   std::string stepsCsv;  // every step of every walk: inputs, target, tuned estimates
+  bool freeWeights = false;  // the rule weights move too (ParameterMapOptions::freeWeights)
   tuning::PullFolds pullFolds = tuning::PullFolds::Trials;  // what --pull-cv leaves out
   bool lawFirst = false;  // the staged tuning (TuneOptions::lawFirst)
   bool lawFirstOnly = false;  // ... its stages 1 and 2 only (TuneOptions::lawOnly)
@@ -112,7 +116,7 @@ constexpr const char* kUsage =
     "usage: study_population [--population development|held-out] [--gait-model pendulum|fitted] [--people N] "
                "[--first K] [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE] [--start MODEL] "
                "[--pull W] [--pull-cv W1,W2,...] [--pull-cv-folds trials|lengths] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
-               "[--anchor W] [--anchor-reach CELLS] [--steps-csv FILE] [--feature-span step|pair|centred] [--no-merge] [--no-stride-split] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] "
+               "[--anchor W] [--anchor-reach CELLS] [--free-weights] [--steps-csv FILE] [--feature-span step|pair|centred] [--no-merge] [--no-stride-split] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] "
                "[--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE] [--fit-prior OUT.json]\n";
 
 [[noreturn]] void usage(const std::string& problem) {
@@ -174,6 +178,8 @@ bool parseRunOption(const std::string& a, const OptionValue& value, Settings& s)
     s.chain.splitStrideStepRatio = 0.0;
   } else if (a == "--steps-csv") {
     s.stepsCsv = value();
+  } else if (a == "--free-weights") {
+    s.freeWeights = true;
   } else {
     return false;
   }
@@ -350,6 +356,7 @@ tuning::TuneOptions optionsFor(const Settings& s) {
   options.pullFolds = s.pullFolds;
   options.lawFirst = s.lawFirst;
   options.lawOnly = s.lawFirstOnly;
+  options.map.freeWeights = s.freeWeights;
   return options;
 }
 

@@ -42,6 +42,7 @@ enum class TuneOptionField {
   LawFirst,
   LawOnly,
   PullFolds,
+  FreeWeights,
 };
 
 struct IntegerLimits {

@@ -31,6 +31,7 @@ QString tuneOptionLabel(tuning::TuneOptionField field) {
     case F::PullFolds: return tr("cross-validation leaves out");
     case F::LawFirst:
     case F::LawOnly: return tr("start from the subject's law");
+    case F::FreeWeights: return tr("rule weights (opt-in)");
     case F::Rounds:
     case F::StartSpread:
     case F::MemberSpread:

@@ -90,6 +90,14 @@ QGroupBox* TuningPanel::buildFreeBox(const tuning::TuneOptions& defaults) {
   freeOutput_ = new QCheckBox(tr("step-length terms"), freeBox);
   freeFeet_ = new QCheckBox(tr("feet move too (else peaks only, Ruspini partitions)"), freeBox);
   for (QCheckBox* c : {freeFrequency_, freeStrength_, freeOutput_, freeFeet_}) c->setChecked(true);
+  freeWeights_ = new QCheckBox(fieldLabel(tuning::TuneOptionField::FreeWeights), freeBox);
+  freeWeights_->setObjectName(QStringLiteral("freeWeights"));
+  freeWeights_->setChecked(defaults.map.freeWeights);
+  freeWeights_->setToolTip(tr("Each rule's weight moves too, in [%1, 1] (stepfis tune --free-weights): 35 more "
+                              "parameters. Opt-in: with 'copy of the subject's law only' it follows the law more "
+                              "closely; with the search on the steps it did no better (docs/tuning.md, \"Free rule "
+                              "weights\")")
+                               .arg(tuning::kMinRuleWeight));
   minWidth_ = new QDoubleSpinBox(freeBox);
   setLimits(minWidth_, tuning::kMinWidthLimits, 3);
   minWidth_->setSingleStep(0.01);
@@ -104,6 +112,7 @@ QGroupBox* TuningPanel::buildFreeBox(const tuning::TuneOptions& defaults) {
   freeLayout->addRow(freeStrength_);
   freeLayout->addRow(freeOutput_);
   freeLayout->addRow(freeFeet_);
+  freeLayout->addRow(freeWeights_);
   freeLayout->addRow(fieldLabel(tuning::TuneOptionField::MinWidth), minWidth_);
   freeLayout->addRow(rules_);
   freeLayout->addRow(monotone_);
@@ -200,9 +209,10 @@ QGroupBox* TuningPanel::buildLimitBox(const tuning::TuneOptions& defaults) {
   return limitBox;
 }
 
-// The options' column: free variables, algorithm, limits, the opt-in
+// The options' column: free variables, algorithm, limits and the opt-in
 // options behind a disclosure button (shut: most runs need none of them),
-// and Run / Cancel / Apply / Discard. It scrolls when the window is short.
+// scrolling when the window is short, and Run / Cancel / Apply / Discard
+// below, always in view.
 QWidget* TuningPanel::buildOptionColumn(const tuning::TuneOptions& defaults) {
   auto* column = new QWidget;
   auto* layout = new QVBoxLayout(column);
@@ -225,9 +235,8 @@ QWidget* TuningPanel::buildOptionColumn(const tuning::TuneOptions& defaults) {
   });
   layout->addWidget(more);
   layout->addWidget(optIn_);
-  layout->addLayout(buildButtons());
   layout->addStretch();
-  auto* scroll = new QScrollArea(this);
+  auto* scroll = new QScrollArea;
   scroll->setWidget(column);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
@@ -235,7 +244,13 @@ QWidget* TuningPanel::buildOptionColumn(const tuning::TuneOptions& defaults) {
   scroll->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Expanding);
   // As wide as the column, plus the scroll bar it may need.
   scroll->setMinimumWidth(column->sizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
-  return scroll;
+  // Run / Cancel / Apply / Discard stay in view below the scrolling options.
+  auto* withButtons = new QWidget(this);
+  auto* outer = new QVBoxLayout(withButtons);
+  outer->setContentsMargins(0, 0, 0, 0);
+  outer->addWidget(scroll, 1);
+  outer->addLayout(buildButtons());
+  return withButtons;
 }
 
 // Run, Cancel, Apply, Discard.
@@ -370,6 +385,7 @@ tuning::TuneOptions TuningPanel::options() const {
   o.map.freeInputs = {freeFrequency_->isChecked(), freeStrength_->isChecked()};
   o.map.freeOutput = freeOutput_->isChecked();
   o.map.freeFeet = freeFeet_->isChecked();
+  o.map.freeWeights = freeWeights_->isChecked();
   o.map.minWidth = minWidth_->value();
   if (huber_->value() > 0) o.objective.huberDeltaCm = huber_->value();
   o.objective.pullWeight = pull_->value();
@@ -390,6 +406,7 @@ void TuningPanel::setRecommended() {
   freeStrength_->setChecked(r.map.freeInputs[1]);
   freeOutput_->setChecked(r.map.freeOutput);
   freeFeet_->setChecked(r.map.freeFeet);
+  freeWeights_->setChecked(r.map.freeWeights);
   minWidth_->setValue(r.map.minWidth);
   algorithm_->setCurrentText(QString::fromStdString(r.algorithm));
   huber_->setValue(r.objective.huberDeltaCm.value_or(0.0));
@@ -567,9 +584,15 @@ void TuningPanel::onCrossValidationDone(std::unique_ptr<TuningRun> run) {
   } else {
     progress_->setValue(1000);
     cvReport_ = out.after;
-    status_->setText(tr("Cross-validated on %1 walks: 'held out' is each walk's error when tuned without it. Apply "
+    QString status = tr("Cross-validated on %1 walks: 'held out' is each walk's error when tuned without it. Apply "
                         "or Discard the tuned model.")
-                         .arg(run->trials().size()));
+                         .arg(run->trials().size());
+    for (const tuning::FoldResult& f : out.folds)
+      if (!f.tuned())
+        status += tr(" Without %1 the other walks could not be tuned on (%2): it has no held-out error, and the "
+                     "held-out totals leave it out.")
+                      .arg(qstring(f.trial), qstring(f.failure));
+    status_->setText(status);
   }
   fillWalkErrors();
   updateButtons();
