@@ -25,6 +25,7 @@
 #include "io/output_paths.h"
 #include "io/recording_reader.h"
 #include "io/subject_profile.h"
+#include "subject/model_feature_span.h"
 #include "tuning/algorithms.h"
 #include "tuning/cross_validation.h"
 #include "tuning/recommended_options.h"
@@ -446,7 +447,8 @@ int cmdTune(const std::vector<std::string>& argv) {
   if (!updateProfile) inputs.push_back(profileFile);  // else it is an output, checked against the others
   const StartModel start = startModelOf(who, inputs);
 
-  std::vector<tuning::TrialData> trials = loadTuningTrials(who, trialArgs, !quiet, inputs, signalConfigFromArgs(args));
+  const signal::SignalConfig chain = signalConfigFromArgs(args);
+  std::vector<tuning::TrialData> trials = loadTuningTrials(who, trialArgs, !quiet, inputs, chain);
   if (args.flag("one-per-length")) trials = onePerLengthOf(std::move(trials), quiet);
   std::vector<std::filesystem::path> outputs = {out};
   if (auto r = args.get("report")) outputs.emplace_back(*r);
@@ -473,6 +475,7 @@ int cmdTune(const std::vector<std::string>& argv) {
 
   // Every output's text first, then all files or none.
   result.model.metadata.subject = profile.id;
+  subject::recordFeatureSpan(result.model, chain.featureSpan);  // steps and pdr warn when run on another span
   io::OutputBatch batch;
   batch.add(out, io::modelText(result.model, out));
   if (auto r = args.get("report")) batch.add(*r, tuning::reportText(report, tuning::formatFromExtension(*r)));

@@ -7,5 +7,6 @@ stepfis_add_library(stepfis_subject SOURCES
   resolve.cpp
   process.cpp
   calibrate_recording.cpp
+  model_feature_span.cpp
   PUBLIC stepfis_io stepfis_signal stepfis_fis
 )

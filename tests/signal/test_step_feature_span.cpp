@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "fis/paper_model.h"
 #include "signal/step_feature_span.h"
+#include "subject/model_feature_span.h"
 
 using namespace stepfis::signal;
 
@@ -104,4 +107,24 @@ TEST(StepFeatureSpan, NamesRoundTrip) {
   for (StepFeatureSpan span : {StepFeatureSpan::Step, StepFeatureSpan::PreviousPair, StepFeatureSpan::CentredStride})
     EXPECT_EQ(parseStepFeatureSpan(stepFeatureSpanName(span)), span);
   EXPECT_FALSE(parseStepFeatureSpan("stride").has_value());
+}
+
+TEST(ModelFeatureSpan, ATunedSpanIsRecordedAndAMismatchNamesBothSpans) {
+  stepfis::fis::Engine model = stepfis::fis::paperTargetSubjectModel();
+  // A file without the record is for the paper's per-step features.
+  EXPECT_FALSE(stepfis::subject::featureSpanMismatch(model, StepFeatureSpan::Step));
+  const auto unrecorded = stepfis::subject::featureSpanMismatch(model, StepFeatureSpan::CentredStride);
+  ASSERT_TRUE(unrecorded);
+  EXPECT_NE(unrecorded->find("over 'step'"), std::string::npos) << *unrecorded;
+  EXPECT_NE(unrecorded->find("over 'centred'"), std::string::npos) << *unrecorded;
+
+  stepfis::subject::recordFeatureSpan(model, StepFeatureSpan::PreviousPair);
+  EXPECT_EQ(model.metadata.extra.at(stepfis::subject::kFeatureSpanKey), "pair");
+  EXPECT_FALSE(stepfis::subject::featureSpanMismatch(model, StepFeatureSpan::PreviousPair));
+  const auto perStep = stepfis::subject::featureSpanMismatch(model, StepFeatureSpan::Step);
+  ASSERT_TRUE(perStep);
+  EXPECT_NE(perStep->find("--feature-span pair"), std::string::npos) << *perStep;
+  // Back to the paper's features: no record left behind.
+  stepfis::subject::recordFeatureSpan(model, StepFeatureSpan::Step);
+  EXPECT_EQ(model.metadata.extra.count(stepfis::subject::kFeatureSpanKey), 0U);
 }

@@ -7,6 +7,8 @@
 #include <QVBoxLayout>
 
 #include "document/model_document.h"
+#include "signal/signal_config.h"
+#include "subject/model_feature_span.h"
 
 namespace stepfis::ui {
 
@@ -38,7 +40,16 @@ void ValidationPanel::refresh() {
     item->setToolTip(QString::fromStdString(issue.toString()));
     list_->addItem(item);  // the list owns its items
   }
-  if (report.issues.empty()) {
+  // The workbench computes the paper's per-step features (the default chain).
+  if (const auto why = subject::featureSpanMismatch(doc_->engine(), signal::SignalConfig{}.featureSpan)) {
+    ++warnings;
+    auto* item = new QListWidgetItem(style()->standardIcon(QStyle::SP_MessageBoxWarning),
+                                     tr("features: tuned on step features over several steps; the workbench's panels "
+                                        "compute them per step, so their lengths are not the ones it was tuned to give"));
+    item->setToolTip(QString::fromStdString(*why));
+    list_->addItem(item);
+  }
+  if (errors + warnings == 0) {
     status_->setText(tr("The model is valid: no errors, no warnings."));
   } else {
     status_->setText(tr("%1 error(s), %2 warning(s)%3")
