@@ -36,6 +36,7 @@ using nlohmann::json;
 constexpr std::string_view kCommentTag = "% stepfis: ";
 constexpr std::size_t kCommentChunk = 100;  // short comment lines: some .fis readers use fixed line buffers
 constexpr double kMaxCount = 100000;  // NumInputs, NumMFs, NumRules: far beyond any hand-made model
+constexpr long long kMaxFisSamples = 1'000'000;  // the centroid's samples: the JSON model reader's integer range
 
 std::string num(double v) {
   char buf[64];
@@ -564,7 +565,14 @@ void FisReader::applyStepfisComment(FisImport& imp) const {
       const std::string mode = d->value("mode", "centroid-sampled");
       if (const auto m = fis::defuzzModeFromString(mode)) e.defuzzifier.mode = *m;
       else bad("unknown defuzzifier mode '" + mode + "' (expected " + std::string(fis::kDefuzzModeNames) + ")");
-      e.defuzzifier.samples = d->value("samples", 101);
+      if (auto n = d->find("samples"); n != d->end()) {
+        // value<int>() would convert 1e51 (or -3.5) to int: undefined, not an error.
+        if (!n->is_number_integer()) bad("defuzzifier samples: expected an integer, got " + n->dump());
+        const auto samples = n->get<long long>();
+        if (samples < 2 || samples > kMaxFisSamples)
+          bad("defuzzifier samples: " + std::to_string(samples) + " is outside [2, " + std::to_string(kMaxFisSamples) + "]");
+        e.defuzzifier.samples = static_cast<int>(samples);
+      }
     }
     // Shoulders were written with a vertex moved outside the range; restore
     // the exact vertices, but only if the term in the file is still the one we

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "fis/paper_model.h"
 #include "fis/validation.h"
@@ -228,4 +230,19 @@ TEST(ModelValidation, RangesTheArithmeticCannotCarryAreRefused) {
   fis::Engine param = fis::paperTargetSubjectModel();
   param.output.terms[0].params[0] = -1e200;
   EXPECT_TRUE(contains(fis::validate(param).summary(), "arithmetic")) << fis::validate(param).summary();
+}
+
+TEST(FisMessages, DefuzzifierSamplesThatAreNoIntegerOrOutOfRangeAreRefused) {
+  const std::string text = paperFis();
+  const std::string field = "\"samples\":101";
+  const auto at = text.find(field);
+  ASSERT_NE(at, std::string::npos) << "the '% stepfis:' line no longer writes " << field << " in one piece";
+  for (const auto& [value, says] : std::vector<std::pair<std::string, std::string>>{
+           {"1e51", "expected an integer"}, {"-3.5", "expected an integer"}, {"1", "outside [2, 1000000]"},
+           {"99999999999", "outside [2, 1000000]"}}) {
+    std::string bad = text;
+    bad.replace(at, field.size(), "\"samples\":" + value);
+    const IoError e = fisError(bad);
+    EXPECT_TRUE(contains(e.problem(), says)) << value << ": " << e.what();
+  }
 }
