@@ -169,7 +169,7 @@ bool parseRunOption(const std::string& a, const OptionValue& value, Settings& s)
   } else if (a == "--feature-span") {
     const std::string name = value();
     const auto span = signal::parseStepFeatureSpan(name);
-    if (!span) usage("--feature-span is step, pair or centred, not '" + name + "'");
+    if (!span) usage("--feature-span is one of " + std::string(signal::kStepFeatureSpanList) + ", not '" + name + "'");
     s.chain.featureSpan = *span;
   } else if (a == "--no-merge") {
     s.chain.mergeShortIntervalRatio = 0.0;
@@ -214,7 +214,6 @@ bool parseLawOption(const std::string& a, const OptionValue& value, Settings& s)
   return true;
 }
 
-// "W1,W2,...": each field as atof reads it.
 // The start, its scales and the pull towards it; false: not one of them.
 bool parseStartOption(const std::string& a, const OptionValue& value, Settings& s) {
   if (a == "--start") {

@@ -11,7 +11,7 @@ signal::SignalConfig signalConfigFromArgs(const Args& args) {
   signal::SignalConfig config;
   if (const auto name = args.get("feature-span")) {
     const auto span = signal::parseStepFeatureSpan(*name);
-    if (!span) throw UsageError("--feature-span is 'step', 'pair' or 'centred', not '" + *name + "'");
+    if (!span) throw UsageError("--feature-span is one of " + std::string(signal::kStepFeatureSpanList) + ", not '" + *name + "'");
     config.featureSpan = *span;
   }
   return config;

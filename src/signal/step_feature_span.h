@@ -23,6 +23,7 @@ enum class StepFeatureSpan : unsigned char {
 };
 
 // "step", "pair", "centred" (the command-line names); nullopt for another.
+inline constexpr const char* kStepFeatureSpanList = "step, pair, centred";  // for messages
 [[nodiscard]] std::optional<StepFeatureSpan> parseStepFeatureSpan(std::string_view name) noexcept;
 [[nodiscard]] const char* stepFeatureSpanName(StepFeatureSpan span) noexcept;
 
