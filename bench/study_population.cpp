@@ -14,6 +14,7 @@
 //                    [--steps-csv FILE] [--feature-span step|pair|centred] [--no-merge] [--no-stride-split] [--grid-over-model]
 //                    [--law-first | --law-first-only] [--law-copy | --law-only]
 //                    [--law-fixed-rules] [--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE]
+//                    [--extra-length CM]...
 //   study_population --fit-prior OUT.json [--population development] [--people N] [--options ...]
 //
 // --gait-model: how the simulated people walk (sim::GaitModel; default
@@ -28,6 +29,9 @@
 // --no-merge: the chain without its merge of short intervals
 // (mergeShortIntervalRatio = mergeStrideStepRatio = 0); --no-stride-split:
 // splitStrideStepRatio = 0. Both for the diagnosis in docs/signal-chain.md.
+// --extra-length CM (repeatable): the 11-walk tuning (and Weinberg's K) also
+// gets marker walks at CM, 20 steps at 1.5 and 2.0 Hz
+// (sim::intermediateMarkerWalks); the 3-walk tuning keeps the design lengths.
 // --free-weights: the rule weights move too (stepfis tune --free-weights), in
 // every tuning and in the law copy.
 // The "anchor" columns: the subject's anchor surface alone (tuning::subjectAnchor)
@@ -110,6 +114,7 @@ struct Settings {
   long lawEvals = 3000;
   int lawEnsemble = 1;  // the law copy as an ensemble's median (TuneOptions::ensemble)
   std::string lawCsv;  // the law and its copy on the region's grid and at the free steps
+  std::vector<double> extraLengthsCm;  // marker walks between the design lengths, in the 11-walk tuning
 };
 
 constexpr const char* kUsage =
@@ -117,7 +122,8 @@ constexpr const char* kUsage =
                "[--first K] [--options recommended|default] [--workers W] [--no-three] [--three-by-natural-cadence] [--csv FILE] [--start MODEL] "
                "[--pull W] [--pull-cv W1,W2,...] [--pull-cv-folds trials|lengths] [--scales | --scales-only] [--smoothness W] [--strength-power P] "
                "[--anchor W] [--anchor-reach CELLS] [--free-weights] [--steps-csv FILE] [--feature-span step|pair|centred] [--no-merge] [--no-stride-split] [--grid-over-model] [--law-first | --law-first-only] [--law-copy | --law-only] [--law-fixed-rules] "
-               "[--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE] [--fit-prior OUT.json]\n";
+               "[--law-grid N] [--law-margin M] [--law-evals N] [--law-ensemble N] [--law-csv FILE] [--fit-prior OUT.json] "
+               "[--extra-length CM]...\n";
 
 [[noreturn]] void usage(const std::string& problem) {
   std::fprintf(stderr, "study_population: %s\n%s", problem.c_str(), kUsage);
@@ -180,6 +186,10 @@ bool parseRunOption(const std::string& a, const OptionValue& value, Settings& s)
     s.stepsCsv = value();
   } else if (a == "--free-weights") {
     s.freeWeights = true;
+  } else if (a == "--extra-length") {
+    const double cm = std::atof(value().c_str());
+    if (!(cm >= 20.0 && cm <= 150.0)) usage("--extra-length must be a step length in 20..150 cm");
+    s.extraLengthsCm.push_back(cm);
   } else {
     return false;
   }
@@ -507,6 +517,9 @@ PersonResult study(const sim::Person& person, const Settings& s) {
   const std::vector<Walk> free = simulateWalks(sim::freeWalks(person), s.chain);
   std::vector<tuning::TrialData> design;
   for (const Walk& w : markers) design.push_back(w.trial);
+  for (std::size_t k = 0; k < s.extraLengthsCm.size(); ++k)
+    for (const Walk& w : simulateWalks(sim::intermediateMarkerWalks(person, s.extraLengthsCm[k], static_cast<int>(k)), s.chain))
+      design.push_back(w.trial);
   const tuning::TuneOptions options = optionsFor(s);
   const fis::Engine start = startModel(s);
   tuning::NullProgress quiet;
@@ -573,6 +586,8 @@ void summary(const std::vector<PersonResult>& results, const Settings& s) {
               s.first + s.people, s.recommended ? "recommended" : "default", s.scalesOnly ? " + scales only" : (s.scales ? " + scales" : ""),
               s.pull >= 0.0 ? (", pull " + std::to_string(s.pull)).c_str() : "",
               s.start.empty() ? "paper-structure model" : s.start.c_str());
+  for (double cm : s.extraLengthsCm)
+    std::printf("- the 11-walk tuning and Weinberg's K also on marker walks at %g cm (1.5 and 2.0 Hz)\n", cm);
   std::printf("- fuzzy (11 marker walks): mean |free-walk distance error| %.2f %%, <= 1.4 %% for %d / %zu (%.0f %%)\n", fl / n,
               flIn, results.size(), 100.0 * flIn / n);
   std::printf("- Weinberg, K fitted on the same walks: mean %.2f %%, <= 1.4 %% for %d / %zu; fuzzy ahead for %d / %zu\n", w / n,

@@ -92,24 +92,40 @@ Person drawPerson(PopulationKind kind, int index, GaitModel gait) {
   return p;
 }
 
+namespace {
+
+// One 20-step walk on markers `lengthCm` apart to a metronome at `cadenceHz`.
+PlannedWalk markerWalk(const Person& person, double lengthCm, double cadenceHz, std::uint64_t seed) {
+  PlannedWalk w;
+  w.name = format("marker-%gcm-%.1fhz", lengthCm, cadenceHz);
+  w.marker = true;
+  w.markerStepLengthCm = lengthCm;
+  w.cadenceHz = cadenceHz;
+  w.options = walkOptions(person, seed);
+  w.options.kind = io::RecordingKind::Marker;
+  w.options.stepLengthCm = lengthCm;
+  w.options.cadenceHz = cadenceHz;
+  w.options.steps = 20;
+  return w;
+}
+
+}  // namespace
+
 std::vector<PlannedWalk> markerWalks(const Person& person) {
   std::vector<PlannedWalk> out;
   std::uint64_t seed = person.seed + 1;
   for (double len : {30.0, 60.0, 90.0})
     for (double f : {1.0, 1.5, 2.0, 2.5}) {
       if (len == 90.0 && f == 2.5) continue;
-      PlannedWalk w;
-      w.name = format("marker-%.0fcm-%.1fhz", len, f);
-      w.marker = true;
-      w.markerStepLengthCm = len;
-      w.cadenceHz = f;
-      w.options = walkOptions(person, seed++);
-      w.options.kind = io::RecordingKind::Marker;
-      w.options.stepLengthCm = len;
-      w.options.cadenceHz = f;
-      w.options.steps = 20;
-      out.push_back(std::move(w));
+      out.push_back(markerWalk(person, len, f, seed++));
     }
+  return out;
+}
+
+std::vector<PlannedWalk> intermediateMarkerWalks(const Person& person, double lengthCm, int index) {
+  std::vector<PlannedWalk> out;
+  std::uint64_t seed = person.seed + 201 + 2 * static_cast<std::uint64_t>(index);
+  for (double f : {1.5, 2.0}) out.push_back(markerWalk(person, lengthCm, f, seed++));
   return out;
 }
 

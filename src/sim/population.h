@@ -64,6 +64,10 @@ inline constexpr const char* kPopulationMounting = "-z,+y,+x";
 // The person's marker walks: 20 steps at 30 / 60 / 90 cm and 1.0 / 1.5 / 2.0 /
 // 2.5 Hz (90 cm at 2.5 Hz left out: past the walk-to-run transition).
 [[nodiscard]] std::vector<PlannedWalk> markerWalks(const Person& person);
+// Marker walks at a length between the design lengths: 20 steps at 1.5 and
+// 2.0 Hz, seeded apart from every other walk of the person (the `index`-th
+// such length: person.seed + 201 + 2 * index and the next).
+[[nodiscard]] std::vector<PlannedWalk> intermediateMarkerWalks(const Person& person, double lengthCm, int index = 0);
 // Self-paced free walks: twice round a loop of 40-80 m, and a path with left
 // and right turns, at the person's free step length and cadence.
 [[nodiscard]] std::vector<PlannedWalk> freeWalks(const Person& person);
