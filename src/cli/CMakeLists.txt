@@ -6,6 +6,7 @@ add_executable(stepfis
   subject_args.cpp
   signal_args.cpp
   tuning_trials.cpp
+  coverage_output.cpp
   cmd_eval.cpp
   cmd_surface.cpp
   cmd_convert.cpp

@@ -11,6 +11,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/coverage_output.h"
 #include "cli/signal_args.h"
 #include "cli/subject_args.h"
 #include "io/atomic_file.h"
@@ -101,8 +102,10 @@ pdr::StepLengthModel weinbergModel(const subject::Subject& who) {
 
 // The step-length model --length asks for; a model file read is added to `inputs`
 // so that --out cannot overwrite it.
+// A fuzzy model's tuning walks go to `tuningWalks` (the walk is placed against them).
 pdr::StepLengthModel stepLengthModel(const std::string& lengthSource, const subject::Subject& who, const io::Recording& rec,
-                                     std::vector<std::filesystem::path>& inputs, const signal::SignalConfig& chain) {
+                                     std::vector<std::filesystem::path>& inputs, const signal::SignalConfig& chain,
+                                     std::vector<fis::TuningWalk>& tuningWalks) {
   if (lengthSource == "truth") {
     try {
       return pdr::trueStepLengths(rec.info);
@@ -114,6 +117,7 @@ pdr::StepLengthModel stepLengthModel(const std::string& lengthSource, const subj
   subject::ModelChoice m = subject::resolveModel(who);
   if (!m.file.empty()) inputs.push_back(m.file);
   warnOnFeatureSpanMismatch(m.engine, chain, "pdr");
+  tuningWalks = m.engine.metadata.tuningWalks;
   const std::string label = m.file.empty() ? "fuzzy: built-in paper-target-subject model" : "fuzzy: " + m.file.string();
   return pdr::StepLengthModel::fuzzy(std::move(m.engine), label);
 }
@@ -140,10 +144,11 @@ nlohmann::json boutsJson(const std::vector<pdr::BoutHeading>& bouts) {
 
 // `bouts` is null when --bouts was not given (no "bouts" key then).
 nlohmann::json pdrJson(const io::Recording& rec, const pdr::PdrResult& r, const std::vector<pdr::BoutHeading>* bouts,
-                       const std::vector<std::string>& notes) {
+                       const std::vector<std::string>& notes, const std::optional<tuning::WalkCoverage>& coverage) {
   nlohmann::json j;
   j["recording"] = rec.csvPath.string();
   j["length_model"] = r.lengthModel;
+  if (coverage) j["tuning_coverage"] = coverageJson(*coverage);
   j["sample_rate_hz"] = r.sampleRateHz;
   j["mounting_source"] = std::string(signal::mountingSourceName(r.mounting.source));
   j["gyro_bias"] = {{"source", biasText(r.biasSource)}, {"bias_dps", r.bias.biasDps}, {"static_s", r.bias.staticSeconds}};
@@ -182,9 +187,11 @@ void printBoutsTable(const std::vector<pdr::BoutHeading>& bouts) {
 
 // The summary of Tables 6 and 7 for one recording; `bouts` and `trackFile` are null when not asked for.
 void printPdrText(const io::Recording& rec, const pdr::PdrResult& r, const std::vector<pdr::BoutHeading>* bouts,
-                  const std::string* trackFile, const std::vector<std::string>& notes) {
+                  const std::string* trackFile, const std::vector<std::string>& notes,
+                  const std::optional<tuning::WalkCoverage>& coverage) {
   std::printf("recording:  %s\n", rec.csvPath.string().c_str());
   std::printf("length:     %s\n", r.lengthModel.c_str());
+  if (coverage) std::printf("coverage:   %s\n", tuning::coverageText(*coverage).c_str());
   std::printf("mounting:   %s; %.6g Hz\n", std::string(signal::mountingSourceName(r.mounting.source)).c_str(), r.sampleRateHz);
   if (r.biasSource == pdr::BiasSource::StaticStart)
     std::printf("gyro bias:  [%+.4f %+.4f %+.4f] deg/s from %.2f s of quiet standing before the walk\n", r.bias.biasDps[0],
@@ -239,9 +246,13 @@ int cmdPdr(const std::vector<std::string>& argv) {
 
   std::vector<std::filesystem::path> inputs = {rec.csvPath, rec.jsonPath};
   if (who.profile) inputs.push_back(who.profileFile);
-  pdr::StepLengthModel model = stepLengthModel(cli.lengthSource, who, rec, inputs, options.signal);
+  std::vector<fis::TuningWalk> tuningWalks;
+  pdr::StepLengthModel model = stepLengthModel(cli.lengthSource, who, rec, inputs, options.signal, tuningWalks);
 
   const pdr::PdrResult r = pdr::runPdr(rec, who, std::move(model), options);
+  std::vector<signal::StepFeatures> features;
+  for (const auto& s : r.steps) features.push_back(s.features);
+  const std::optional<tuning::WalkCoverage> coverage = coverageOf(tuningWalks, features);
   std::vector<pdr::BoutHeading> bouts;
   const bool withBouts = args.flag("bouts");
   if (withBouts) {
@@ -257,10 +268,10 @@ int cmdPdr(const std::vector<std::string>& argv) {
   if (r.mounting.lowConfidence())
     std::fprintf(stderr, "stepfis pdr: warning: %s\n", signal::lowMountingConfidenceWarning(*r.mounting.estimate).c_str());
   if (args.flag("json")) {
-    std::printf("%s\n", pdrJson(rec, r, withBouts ? &bouts : nullptr, notes).dump(2).c_str());
+    std::printf("%s\n", pdrJson(rec, r, withBouts ? &bouts : nullptr, notes, coverage).dump(2).c_str());
     return 0;
   }
-  printPdrText(rec, r, withBouts ? &bouts : nullptr, out ? &*out : nullptr, notes);
+  printPdrText(rec, r, withBouts ? &bouts : nullptr, out ? &*out : nullptr, notes, coverage);
   return 0;
 }
 

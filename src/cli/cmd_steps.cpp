@@ -12,6 +12,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/coverage_output.h"
 #include "cli/signal_args.h"
 #include "cli/subject_args.h"
 #include "fis/evaluator.h"
@@ -79,6 +80,7 @@ struct StepsReport {
   const subject::ProcessedRecording& result;
   std::string mountingText, mountingSource;
   const StepTable& table;
+  std::optional<tuning::WalkCoverage> coverage;  // where the walk lies against the model's tuning walks
 
   [[nodiscard]] const signal::SensorCalibration& calibration() const { return result.setup.calibration.value; }
 };
@@ -131,6 +133,7 @@ nlohmann::json stepsJson(const StepsReport& report) {
                       {"steps", steps}};
   if (rec.info.referenceStepCount) j["reference_step_count"] = *rec.info.referenceStepCount;
   if (rec.info.referenceDistanceM) j["reference_distance_m"] = *rec.info.referenceDistanceM;
+  if (report.coverage) j["tuning_coverage"] = coverageJson(*report.coverage);
   return j;
 }
 
@@ -154,6 +157,7 @@ void printStepsText(const StepsReport& report) {
   if (rec.info.referenceStepCount) std::printf("; reference %d steps", *rec.info.referenceStepCount);
   if (rec.info.referenceDistanceM) std::printf(", %.2f m", *rec.info.referenceDistanceM);
   std::printf("\n");
+  if (report.coverage) std::printf("tuning walks: %s\n", tuning::coverageText(*report.coverage).c_str());
 }
 
 }  // namespace
@@ -185,7 +189,8 @@ int cmdSteps(const std::vector<std::string>& argv) {
                            result,
                            mounting.text(),
                            std::string(signal::mountingSourceName(mounting.source)),
-                           table};
+                           table,
+                           coverageOf(model.engine.metadata.tuningWalks, result.steps)};
 
   if (args.flag("json")) {
     std::printf("%s\n", stepsJson(report).dump(2).c_str());

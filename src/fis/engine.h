@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fis/rule.h"
+#include "fis/tuning_walk.h"
 #include "fis/variable.h"
 
 namespace stepfis::fis {
@@ -54,6 +55,7 @@ struct ModelMetadata {
   std::string notes;
   std::string provenance;
   std::map<std::string, std::string> extra;  // kept on rewrite
+  std::vector<TuningWalk> tuningWalks;       // the walks it was tuned on; empty: not recorded
   friend bool operator==(const ModelMetadata&, const ModelMetadata&) = default;
 };
 

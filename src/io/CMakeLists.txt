@@ -13,6 +13,7 @@ stepfis_add_library(stepfis_io SOURCES
   subject_profile.cpp
   model_file.cpp
   fis_file.cpp
+  tuning_walks_json.cpp
   import/import_options.cpp
   import/text_table.cpp
   import/imported_stream.cpp

@@ -14,6 +14,7 @@
 #include "io/io_error.h"
 #include "io/json_fields.h"
 #include "io/model_file.h"
+#include "io/tuning_walks_json.h"
 
 // The MATLAB .fis text format, as written by MATLAB's writefis and read by
 // MATLAB's readfis and the Octave fuzzy-logic-toolkit's readfis:
@@ -555,6 +556,7 @@ void FisReader::applyStepfisComment(FisImport& imp) const {
       if (auto x = m->find("extra"); x != m->end())
         for (auto it = x->begin(); it != x->end(); ++it) e.metadata.extra[it.key()] = it.value().get<std::string>();
     }
+    if (auto w = j.find("tuning_walks"); w != j.end()) e.metadata.tuningWalks = tuningWalksFromJson(*w, src, stepfisLine_);
     if (auto u = j.find("units"); u != j.end()) {
       // Inputs added or removed in MATLAB since: the units no longer apply.
       if (u->is_array() && u->size() == e.inputs.size())
@@ -702,6 +704,11 @@ std::string fisText(const fis::Engine& e) {
   meta["defuzzifier"] = {{"mode", std::string(fis::toString(e.defuzzifier.mode))},
                          {"samples", e.defuzzifier.samples}};
   meta["shoulders"] = shoulders;
+  if (!e.metadata.tuningWalks.empty()) {
+    json walks = json::array();
+    for (const fis::TuningWalk& w : e.metadata.tuningWalks) walks.push_back(json::parse(tuningWalkJson(w).dump()));
+    meta["tuning_walks"] = walks;
+  }
   std::string metaText;
   try {
     metaText = meta.dump(-1, ' ', true);  // one line, ASCII only

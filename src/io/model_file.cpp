@@ -15,6 +15,7 @@
 #include "io/fis_file.h"
 #include "io/io_error.h"
 #include "io/json_fields.h"
+#include "io/tuning_walks_json.h"
 
 namespace stepfis::io {
 
@@ -367,10 +368,11 @@ fis::Engine parseModelJson(std::string_view text, const std::string& sourceName)
   const std::string fmt = r.string(*format, "format");
   if (fmt != kModelFormat)
     r.fail("format", "unsupported format '" + fmt + "' (this version of stepfis reads '" + std::string(kModelFormat) + "')");
-  r.onlyKeys(doc, "", {"format", "metadata", "inputs", "output", "methods", "defuzzifier", "rules", "rule_table"});
+  r.onlyKeys(doc, "", {"format", "metadata", "tuning_walks", "inputs", "output", "methods", "defuzzifier", "rules", "rule_table"});
 
   fis::Engine e;
   if (const json* m = r.member(doc, "", "metadata", false)) e.metadata = readMetadata(r, *m, "metadata");
+  if (const json* w = r.member(doc, "", "tuning_walks", false)) e.metadata.tuningWalks = tuningWalksFromJson(*w, sourceName);
   const json& inputs = r.array(*r.member(doc, "", "inputs", true), "inputs");
   for (std::size_t i = 0; i < inputs.size(); ++i) e.inputs.push_back(readVariable(r, inputs[i], item("inputs", i)));
   e.output = readVariable(r, *r.member(doc, "", "output", true), "output");
@@ -384,6 +386,17 @@ fis::Engine parseModelJson(std::string_view text, const std::string& sourceName)
 
   validateLoaded(e, sourceName);
   return e;
+}
+
+// One walk per line; nothing when the model records none (files of untuned
+// models stay as they were).
+void writeTuningWalks(std::string& out, const std::vector<fis::TuningWalk>& walks) {
+  if (walks.empty()) return;
+  out += "  \"tuning_walks\": [";
+  for (std::size_t i = 0; i < walks.size(); ++i) {
+    out += (i ? ",\n    " : "\n    ") + compact(tuningWalkJson(walks[i]));
+  }
+  out += "\n  ],\n";
 }
 
 std::string modelToJson(const fis::Engine& e) {
@@ -406,6 +419,7 @@ std::string modelToJson(const fis::Engine& e) {
     first = false;
   }
   out += "\n  },\n";
+  writeTuningWalks(out, e.metadata.tuningWalks);
   out += "  \"inputs\": [";
   for (std::size_t i = 0; i < e.inputs.size(); ++i) {
     out += i ? ", " : "\n    ";

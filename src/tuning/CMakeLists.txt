@@ -18,6 +18,7 @@ stepfis_add_library(stepfis_tuning SOURCES
   trial_loader.cpp
   tune_options_check.cpp
   tuner.cpp
+  walk_coverage.cpp
   walk_selection.cpp
   weinberg.cpp
   PUBLIC stepfis_subject

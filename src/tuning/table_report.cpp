@@ -90,6 +90,7 @@ Table4Report buildReport(const fis::Engine& model, double weinbergK, const std::
     row.referenceDistanceM = t.referenceDistanceM;
     row.fuzzy = estimateFuzzy(model, t);
     row.weinberg = estimateWeinberg(weinbergK, t);
+    if (!model.metadata.tuningWalks.empty()) row.coverage = walkCoverage(model.metadata.tuningWalks, t.steps);
     bool failed = false;
     for (const FoldResult& f : cv)
       if (f.trial == t.name && f.tuned()) {
@@ -115,6 +116,24 @@ Table4Report buildReport(const fis::Engine& model, double weinbergK, const std::
     if (!allCv) rep.notes.push_back("cross-validation is incomplete: some trials have no fold (cancelled)");
   }
   return rep;
+}
+
+// The trials that do not lie on a tuning length, one line each; one line when all do.
+void coverageMarkdown(std::ostringstream& o, const Table4Report& r) {
+  int rated = 0, held = 0;
+  for (const ReportRow& row : r.rows) {
+    if (!row.coverage) continue;
+    ++rated;
+    if (row.coverage->heldByTuningWalks()) ++held;
+  }
+  if (rated == 0) return;
+  if (held == rated) {
+    o << "\nAgainst the model's tuning walks: all " << rated << " trials lie on their lengths.\n";
+    return;
+  }
+  o << "\nAgainst the model's tuning walks (" << held << " of " << rated << " trials on their lengths):\n";
+  for (const ReportRow& row : r.rows)
+    if (row.coverage && !row.coverage->heldByTuningWalks()) o << "- " << row.trial << ": " << coverageText(*row.coverage) << "\n";
 }
 
 std::string toMarkdown(const Table4Report& r) {
@@ -163,6 +182,7 @@ std::string toMarkdown(const Table4Report& r) {
   line("per-step RMSE (cm)", [](const MethodSummary& s) {
     return fixed(s.perStepRmseCm) + " (" + std::to_string(s.perStepCount) + " steps)";
   });
+  coverageMarkdown(o, r);
   for (const std::string& n : r.notes) o << "\n" << n << "\n";
   return o.str();
 }
@@ -187,6 +207,10 @@ std::string toJson(const Table4Report& r) {
       x["cv_fuzzy"] = estimateJson(*row.cvFuzzy);
       x["cv_weinberg"] = estimateJson(*row.cvWeinberg);
     }
+    if (row.coverage)
+      x["tuning_coverage"] = {{"kind", std::string(coverageKindName(row.coverage->kind))},
+                              {"label", coverageLabel(*row.coverage)},
+                              {"text", coverageText(*row.coverage)}};
     rows.push_back(std::move(x));
   }
   j["trials"] = std::move(rows);

@@ -13,6 +13,7 @@
 #include "tuning/cross_validation.h"
 #include "tuning/trial_data.h"
 #include "tuning/trial_estimate.h"
+#include "tuning/walk_coverage.h"
 
 namespace stepfis::tuning {
 
@@ -26,6 +27,9 @@ struct ReportRow {
   TrialEstimate weinberg;
   std::optional<TrialEstimate> cvFuzzy;     // leave-one-trial-out
   std::optional<TrialEstimate> cvWeinberg;
+  // Where the trial lies against the model's tuning walks; none when the
+  // model records none.
+  std::optional<WalkCoverage> coverage;
 };
 
 // Errors of one method over the rows (fitted or cross-validated).

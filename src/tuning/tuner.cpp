@@ -20,6 +20,7 @@
 #include "tuning/law_fit.h"
 #include "tuning/median.h"
 #include "tuning/tune_options_check.h"
+#include "tuning/walk_coverage.h"
 #include "tuning/walk_selection.h"
 #include "tuning/parallel_runs.h"
 #include "tuning/scale_fit.h"
@@ -650,15 +651,12 @@ TuneResult tuneByRuns(const fis::Engine& start, const std::vector<TrialData>& tr
   return result;
 }
 
-}  // namespace
-
-TuneResult tune(const fis::Engine& given, const std::vector<TrialData>& trials, const TuneOptions& options,
-                ProgressSink& progress) {
-  checkTuneInputs(given, trials, options);
+TuneResult tuneStages(const fis::Engine& given, const std::vector<TrialData>& trials, const TuneOptions& options,
+                      ProgressSink& progress) {
   if (options.gridOverModel && !options.objective.gridCover) {
     TuneOptions covered = options;
     covered.objective.gridCover = inputBoxOf(given);
-    return tune(given, trials, covered, progress);
+    return tuneStages(given, trials, covered, progress);
   }
 
   TuneResult result;
@@ -678,6 +676,17 @@ TuneResult tune(const fis::Engine& given, const std::vector<TrialData>& trials, 
   // After the pull's cross-validation: each fold makes its own law and copy.
   if (options.lawFirst) return tuneFromLaw(start, trials, options, std::move(result), began, progress);
   return tuneByRuns(start, trials, options, std::move(result), began, progress);
+}
+
+}  // namespace
+
+TuneResult tune(const fis::Engine& given, const std::vector<TrialData>& trials, const TuneOptions& options,
+                ProgressSink& progress) {
+  checkTuneInputs(given, trials, options);
+  TuneResult result = tuneStages(given, trials, options, progress);
+  // Kept with the model, so that a walk it is run on can be placed against them (walk_coverage.h).
+  result.model.metadata.tuningWalks = summarizeTuningWalks(trials);
+  return result;
 }
 
 }  // namespace stepfis::tuning

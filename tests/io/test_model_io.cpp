@@ -519,3 +519,38 @@ TEST(ModelFiles, EveryTruncationOrCorruptionIsAnIoErrorNeverACrash) {
   EXPECT_GT(errors, 1000);
   RecordProperty("parsed", parsed);
 }
+
+// The walks a model was tuned on travel with it (tuning/walk_coverage.h);
+// models without them are written as before.
+TEST(ModelJson, TuningWalksRoundTripAndAreCheckedFieldByField) {
+  Engine e = fis::paperTargetSubjectModel();
+  EXPECT_EQ(io::modelToJson(e).find("tuning_walks"), std::string::npos);
+  e.metadata.tuningWalks = {{29.76, 1.4925373134328, 3.9039795045005556, 0.0796, 0.0339, 17},
+                            {89.72, 1.96, 24.137165982986865, 0.1015, 0.0439, 47}};
+  const std::string text = io::modelToJson(e);
+  const Engine back = io::parseModelJson(text, "tuned.json");
+  EXPECT_TRUE(back == e);
+  EXPECT_EQ(io::modelToJson(back), text);
+  // .fis keeps them in its '% stepfis:' lines.
+  EXPECT_EQ(io::parseFis(io::fisText(e), "tuned.fis").engine.metadata.tuningWalks, e.metadata.tuningWalks);
+
+  struct Case {
+    std::string from, to, field, words;
+  };
+  const Case cases[] = {
+      {"\"strength_g\": 24.137165982986865", "\"strength_g\": -1.0", "tuning_walks[1].strength_g", "must be > 0"},
+      {"\"steps\": 47", "\"steps\": 0", "tuning_walks[1].steps", "must be >= 1"},
+      {"\"steps\": 47", "\"steps\": 47, \"colour\": 1", "tuning_walks[1].colour", "unknown field"},
+      {"\"log_strength_sd\": 0.0796", "\"log_strength_sd\": -0.1", "tuning_walks[0].log_strength_sd", "must be >= 0"},
+      {", \"frequency_sd_hz\": 0.0339", "", "tuning_walks[0].frequency_sd_hz", "missing"},
+  };
+  for (const Case& c : cases) {
+    std::string bad = text;
+    const auto at = bad.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    bad.replace(at, c.from.size(), c.to);
+    const io::IoError err = ioErrorOf([&] { (void)io::parseModelJson(bad, "tuned.json"); });
+    EXPECT_EQ(err.field(), c.field) << err.what();
+    EXPECT_TRUE(contains(err.what(), c.words)) << err.what();
+  }
+}

@@ -10,6 +10,7 @@ stepfis_add_gtest(test_tuning
   test_tune_options_check.cpp
   test_scale_fit.cpp
   test_walk_selection.cpp
+  test_walk_coverage.cpp
   test_grid_cover.cpp
   test_rule_weights.cpp
   test_demo_subject.cpp

@@ -53,6 +53,7 @@
 #include "tuning/table_report.h"
 #include "tuning/trial_loader.h"
 #include "tuning/tune_options_check.h"
+#include "tuning/walk_coverage.h"
 #include "tuning/walk_selection.h"
 #include "tuning/weinberg.h"
 #include "document/tuning_run.h"
@@ -365,6 +366,34 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
       QCOMPARE(!warning->isHidden(), low);
       if (low) QVERIFY2(warning->text().contains(QString::number(estimate->confidence, 'f', 2)), qPrintable(warning->text()));
     }
+  }
+
+  // A model that records its tuning walks (the demo's 11 design walks): the recording view says
+  // where the shown walk lies against them, as `stepfis steps` does; a model without them says nothing.
+  void recordingViewSaysWhereAWalkLiesAgainstTheTuningWalks() {
+    openDemo();
+    std::vector<tuning::TrialData> design;
+    for (const tuning::TrialData& t : window_->session()->walkTrials())
+      if (t.name.rfind("design-", 0) == 0) design.push_back(t);
+    QCOMPARE(design.size(), std::size_t{11});
+    fis::Engine tuned = window_->document()->engine();
+    tuned.metadata.tuningWalks = tuning::summarizeTuningWalks(design);
+    window_->showPanel(MainWindow::Panel::Recording);
+    RecordingView* view = window_->recordingView();
+    const auto show = [&](const QString& stem) {
+      const auto& entries = window_->session()->entries();
+      for (int k = 0; k < static_cast<int>(entries.size()); ++k)
+        if (entries[static_cast<std::size_t>(k)].name == stem) view->showRecording(k);
+    };
+    show(QStringLiteral("free-course-1"));
+    QVERIFY(view->coverageLine()->isHidden());  // the profile's model records no tuning walks
+    window_->document()->reset(tuned, {}, false);
+    QVERIFY(!view->coverageLine()->isHidden());
+    QVERIFY2(view->coverageLine()->text().contains(QStringLiteral("between the 60 and 90 cm tuning walks")),
+             qPrintable(view->coverageLine()->text()));
+    show(QStringLiteral("validation-61cm-1"));
+    QVERIFY2(view->coverageLine()->text().contains(QStringLiteral("on the 60 cm tuning walks")),
+             qPrintable(view->coverageLine()->text()));
   }
 
   void reloadRereadsChangedFilesAndKeepsTheSelection() {

@@ -11,6 +11,7 @@
 #include "fis/paper_model.h"
 #include "models/rule_table_model.h"
 #include "models/surface_grid.h"
+#include "models/table4_model.h"
 #include "models/term_table_model.h"
 
 using namespace stepfis;
@@ -177,6 +178,29 @@ class TestUiModels : public QObject {
     QCOMPARE(g.x(40), 3.0);
     QCOMPARE(g.y(0), 2.0);
     for (char c : g.noRule) QCOMPARE(c, char{0});
+  }
+
+  // The Table 4 view's last column: where each trial lies against the model's tuning walks.
+  void table4ModelShowsWhereEachTrialLiesAgainstTheTuningWalks() {
+    tuning::Table4Report report;
+    tuning::ReportRow on, between, none;
+    on.trial = "validation-61cm-1";
+    on.coverage = tuning::WalkCoverage{tuning::CoverageKind::OnLength, 1.72, 10.4, 59.6, 0.0, 0.0, 0.7, 47};
+    between.trial = "free-course-1";
+    between.coverage = tuning::WalkCoverage{tuning::CoverageKind::BetweenLengths, 1.79, 13.6, 59.6, 89.7, 0.38, 2.5, 170};
+    none.trial = "untold";
+    report.rows = {on, between, none};
+    Table4Model model;
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    model.setReport(report);
+    QCOMPARE(model.headerData(Table4Model::Coverage, Qt::Horizontal).toString(), QStringLiteral("Tuning\nwalks"));
+    QCOMPARE(model.index(0, Table4Model::Coverage).data().toString(), QStringLiteral("on 60 cm"));
+    QCOMPARE(model.index(1, Table4Model::Coverage).data().toString(), QStringLiteral("60-90 cm (38 %)"));
+    QVERIFY(model.index(1, Table4Model::Coverage).data(Qt::ToolTipRole).toString().contains(QStringLiteral("interpolation")));
+    QVERIFY(model.index(1, Table4Model::Coverage).data(Qt::ForegroundRole).isValid());   // marked
+    QVERIFY(!model.index(0, Table4Model::Coverage).data(Qt::ForegroundRole).isValid());  // on a length: plain
+    QCOMPARE(model.index(2, Table4Model::Coverage).data().toString(), QStringLiteral("-"));
+    QVERIFY(!model.index(3, Table4Model::Coverage).data().isValid());  // the total row
   }
 };
 

@@ -1,5 +1,6 @@
 #include "models/table4_model.h"
 
+#include <QColor>
 #include <QFont>
 #include <cmath>
 #include <limits>
@@ -76,6 +77,19 @@ double Table4Model::value(int row, int column) const {
   }
 }
 
+// "on 60 cm", "60-90 cm (38 %)", ... with the whole sentence as its tooltip;
+// "-" when the model records no tuning walks.
+QVariant Table4Model::coverageData(int row, int role) const {
+  if (row >= static_cast<int>(report_->rows.size())) return {};
+  const auto& coverage = report_->rows[static_cast<std::size_t>(row)].coverage;
+  if (role == Qt::DisplayRole) return coverage ? QString::fromStdString(tuning::coverageLabel(*coverage)) : QStringLiteral("-");
+  if (role == Qt::ToolTipRole)
+    return coverage ? QString::fromStdString(tuning::coverageText(*coverage))
+                    : tr("The model records no tuning walks (not tuned by this version of stepfis).");
+  if (role == Qt::ForegroundRole && coverage && !coverage->heldByTuningWalks()) return QColor(170, 90, 0);
+  return {};
+}
+
 QVariant Table4Model::data(const QModelIndex& index, int role) const {
   if (!report_ || !index.isValid() || index.row() >= rowCount() || index.column() >= ColumnCount) return {};
   const bool total = index.row() == static_cast<int>(report_->rows.size());
@@ -85,8 +99,9 @@ QVariant Table4Model::data(const QModelIndex& index, int role) const {
     return f;
   }
   if (role == Qt::TextAlignmentRole)
-    return index.column() == Trial ? QVariant(Qt::AlignLeft | Qt::AlignVCenter)
+    return index.column() == Trial || index.column() == Coverage ? QVariant(Qt::AlignLeft | Qt::AlignVCenter)
                                    : QVariant(Qt::AlignRight | Qt::AlignVCenter);
+  if (index.column() == Coverage) return coverageData(index.row(), role);
   if (index.column() == Trial) {
     if (role != Qt::DisplayRole) return {};
     return total ? tr("Total")
@@ -131,6 +146,8 @@ QVariant Table4Model::headerData(int section, Qt::Orientation orientation, int r
       return tr("FL dist\n(m)");
     case FuzzyError:
       return tr("FL dist\nerr (%)");
+    case Coverage:
+      return tr("Tuning\nwalks");
     default:
       return {};
   }

@@ -26,6 +26,7 @@ class Table4Model : public QAbstractTableModel {
     RefDistance,
     FuzzyDistance,
     FuzzyError,
+    Coverage,  // where the trial lies against the model's tuning walks (tuning::walkCoverage)
     ColumnCount
   };
 
@@ -42,6 +43,7 @@ class Table4Model : public QAbstractTableModel {
 
  private:
   [[nodiscard]] double value(int row, int column) const;  // NaN where unknown
+  [[nodiscard]] QVariant coverageData(int row, int role) const;
 
   std::optional<tuning::Table4Report> report_;
 };

@@ -13,6 +13,7 @@
 
 #include "document/model_document.h"
 #include "document/subject_session.h"
+#include "tuning/walk_coverage.h"
 #include "views/plot_area_aligner.h"
 #include "views/time_series_chart.h"
 
@@ -55,6 +56,10 @@ QHBoxLayout* RecordingView::buildTopRow() {
   mountingWarning_->setWordWrap(true);
   mountingWarning_->setStyleSheet(QStringLiteral("color: rgb(170, 90, 0);"));
   mountingWarning_->hide();
+  coverage_ = new QLabel(this);
+  coverage_->setObjectName(QStringLiteral("tuningCoverage"));
+  coverage_->setWordWrap(true);
+  coverage_->hide();
   auto* reset = new QPushButton(tr("Reset zoom (Home)"), this);
   connect(reset, &QPushButton::clicked, this, &RecordingView::resetZoom);
   connect(box_, &QComboBox::activated, this, [this](int i) { showRecording(box_->itemData(i).toInt()); });
@@ -137,6 +142,7 @@ RecordingView::RecordingView(ModelDocument* doc, SubjectSession* session, QWidge
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(top);
   layout->addWidget(mountingWarning_);
+  layout->addWidget(coverage_);
   layout->addWidget(split, 1);
 
   connect(session_, &SubjectSession::recordingsChanged, this, &RecordingView::onRecordingsChanged);
@@ -202,6 +208,7 @@ void RecordingView::fillCharts() {
   for (TimeSeriesChart* c : charts_) c->clear();
   steps_->setRowCount(0);
   mountingWarning_->hide();
+  coverage_->hide();
   if (current_ < 0) {
     info_->setText(session_->isOpen() ? tr("Pick a recording.") : tr("No subject open (File > Open Subject)."));
     return;
@@ -293,9 +300,23 @@ void RecordingView::fillStepTable(const RecordingEntry& e, const std::vector<sig
   }
 }
 
+// The same sentence `stepfis steps`, `pdr` and `report` give (tuning::coverageText).
+void RecordingView::fillCoverage(const RecordingEntry& e) {
+  const auto& walks = doc_->engine().metadata.tuningWalks;
+  if (walks.empty() || !e.isWalk() || !e.processedOk) {
+    coverage_->hide();
+    return;
+  }
+  const tuning::WalkCoverage c = tuning::walkCoverage(walks, shownSteps(e));
+  coverage_->setText(tr("Against the model's tuning walks: %1.").arg(QString::fromStdString(tuning::coverageText(c))));
+  coverage_->setStyleSheet(c.heldByTuningWalks() ? QString() : QStringLiteral("color: rgb(170, 90, 0);"));
+  coverage_->setVisible(true);
+}
+
 void RecordingView::fillStepLengths() {
   if (current_ < 0 || current_ >= static_cast<int>(session_->entries().size())) return;
   const RecordingEntry& e = session_->entries()[static_cast<std::size_t>(current_)];
+  fillCoverage(e);
   const auto& steps = shownSteps(e);
   const double k = session_->weinbergK();
   for (int r = 0; r < steps_->rowCount() && r < static_cast<int>(steps.size()); ++r) {

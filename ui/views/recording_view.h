@@ -46,6 +46,9 @@ class RecordingView : public QWidget {
   [[nodiscard]] QComboBox* recordingBox() const noexcept { return box_; }
   // Shown when the recording's mounting was estimated with low confidence.
   [[nodiscard]] QLabel* mountingWarning() const noexcept { return mountingWarning_; }
+  // Where the shown walk lies against the current model's tuning walks; hidden
+  // when the model records none or the recording is not a walk.
+  [[nodiscard]] QLabel* coverageLine() const noexcept { return coverage_; }
   void resetZoom();
   // The charts wait to be shown (the session changed while the view was hidden).
   [[nodiscard]] bool isStale() const noexcept { return stale_; }
@@ -60,7 +63,8 @@ class RecordingView : public QWidget {
   void onRecordingsChanged();
   void rebuildList();
   void fillCharts();
-  void fillStepLengths();  // the model-dependent columns only
+  void fillStepLengths();  // the model-dependent columns and the coverage line only
+  void fillCoverage(const RecordingEntry& e);
   // The pieces of fillCharts.
   void addTraceSeries(const std::vector<signal::ChainSample>& traces);
   void markStillAndSteps(const std::vector<std::pair<double, double>>& still,
@@ -72,6 +76,7 @@ class RecordingView : public QWidget {
   QComboBox* box_;
   QLabel* info_;
   QLabel* mountingWarning_;
+  QLabel* coverage_;
   std::array<TimeSeriesChart*, ChartCount> charts_{};
   QTableWidget* steps_;
   int current_ = -1;
