@@ -13,6 +13,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/signal_args.h"
 #include "cli/subject_args.h"
 #include "io/import/read_any.h"
 #include "evaluate/evaluate_recording.h"
@@ -33,7 +34,7 @@ using evaluate::RecordingEvaluation;
 constexpr const char* kEvaluateHelp =
     "usage: stepfis evaluate RECORDING_OR_DIR... [--profile P] [--model M]\n"
     "                        [--sensor-to-body AXES] [--estimate-mounting]\n"
-    "                        [--per-subject] [--json | --csv]\n"
+    "                        [--per-subject] [--json | --csv] [--feature-span S]\n"
     "\n"
     "Runs the step-detection chain over recordings that carry references and\n"
     "scores it: one row per recording, then a summary per folder. A folder\n"
@@ -214,9 +215,10 @@ void printTable(const std::vector<RecordingEvaluation>& rows) {
 }  // namespace
 
 int cmdEvaluate(const std::vector<std::string>& argv) {
-  const Args args(argv, {"profile", "model", "sensor-to-body"}, {"estimate-mounting", "per-subject", "json", "csv"});
+  const Args args(argv, {"profile", "model", "sensor-to-body", "feature-span"}, {"estimate-mounting", "per-subject", "json", "csv"});
   if (args.help()) {
     std::fputs(kEvaluateHelp, stdout);
+    std::fputs(kFeatureSpanHelp, stdout);
     return 0;
   }
   if (args.positionals().empty()) throw UsageError("missing RECORDING_OR_DIR (see stepfis evaluate --help)");
@@ -230,6 +232,7 @@ int cmdEvaluate(const std::vector<std::string>& argv) {
     throw UsageError("--estimate-mounting and --sensor-to-body exclude each other");
   subject::ModelChoice choice = subject::resolveModel(who);
   const std::string modelName = choice.file.empty() ? choice.label() : choice.file.string();
+  options.config = signalConfigFor(args, choice, "evaluate");
   fis::Evaluator model(std::move(choice.engine));
 
   std::vector<RecordingEvaluation> rows;

@@ -100,9 +100,10 @@ pdr::StepLengthModel weinbergModel(const subject::Subject& who) {
 }
 
 // The step-length model --length asks for; a model file read is added to `inputs`
-// so that --out cannot overwrite it.
+// so that --out cannot overwrite it. A fuzzy model sets the chain's feature span
+// (signalConfigFor); the others run on --feature-span's.
 pdr::StepLengthModel stepLengthModel(const std::string& lengthSource, const subject::Subject& who, const io::Recording& rec,
-                                     std::vector<std::filesystem::path>& inputs, const signal::SignalConfig& chain) {
+                                     std::vector<std::filesystem::path>& inputs, const Args& args, signal::SignalConfig& chain) {
   if (lengthSource == "truth") {
     try {
       return pdr::trueStepLengths(rec.info);
@@ -113,7 +114,7 @@ pdr::StepLengthModel stepLengthModel(const std::string& lengthSource, const subj
   if (lengthSource == "weinberg") return weinbergModel(who);
   subject::ModelChoice m = subject::resolveModel(who);
   if (!m.file.empty()) inputs.push_back(m.file);
-  warnOnFeatureSpanMismatch(m.engine, chain, "pdr");
+  chain = signalConfigFor(args, m, "pdr");
   const std::string label = m.file.empty() ? "fuzzy: built-in paper-target-subject model" : "fuzzy: " + m.file.string();
   return pdr::StepLengthModel::fuzzy(std::move(m.engine), label);
 }
@@ -239,7 +240,7 @@ int cmdPdr(const std::vector<std::string>& argv) {
 
   std::vector<std::filesystem::path> inputs = {rec.csvPath, rec.jsonPath};
   if (who.profile) inputs.push_back(who.profileFile);
-  pdr::StepLengthModel model = stepLengthModel(cli.lengthSource, who, rec, inputs, options.signal);
+  pdr::StepLengthModel model = stepLengthModel(cli.lengthSource, who, rec, inputs, args, options.signal);
 
   const pdr::PdrResult r = pdr::runPdr(rec, who, std::move(model), options);
   std::vector<pdr::BoutHeading> bouts;

@@ -8,6 +8,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/signal_args.h"
 #include "cli/subject_args.h"
 #include "cli/tuning_trials.h"
 #include "fis/validation.h"
@@ -27,7 +28,7 @@ namespace {
 
 constexpr const char* kReportHelp =
     "usage: stepfis report --profile P --model M [TRIALS...] [--json|--csv] [--out FILE]\n"
-    "                      [--weinberg-k K] [--quiet]\n"
+    "                      [--weinberg-k K] [--quiet] [--feature-span S]\n"
     "\n"
     "Estimates every step of the given trials (recordings or folders of recordings;\n"
     "default: the profile's trials) with the fuzzy model M and with Weinberg's\n"
@@ -59,9 +60,10 @@ std::string weinbergKNote(subject::ValueSource source) {
 }  // namespace
 
 int cmdReport(const std::vector<std::string>& argv) {
-  const Args args(argv, {"profile", "sensor-to-body", "model", "out", "weinberg-k"}, {"json", "csv", "quiet"});
+  const Args args(argv, {"profile", "sensor-to-body", "model", "out", "weinberg-k", "feature-span"}, {"json", "csv", "quiet"});
   if (args.help()) {
     std::fputs(kReportHelp, stdout);
+    std::fputs(kFeatureSpanHelp, stdout);
     return 0;
   }
   if (args.flag("json") && args.flag("csv")) throw UsageError("give --json or --csv, not both");
@@ -78,7 +80,8 @@ int cmdReport(const std::vector<std::string>& argv) {
   if (model.metadata.name.empty()) model.metadata.name = std::filesystem::path(modelPath).filename().string();
 
   std::vector<std::filesystem::path> inputs = {profileFile, modelPath};
-  const std::vector<tuning::TrialData> trials = loadTuningTrials(who, args.positionals(), !args.flag("quiet"), inputs);
+  const signal::SignalConfig chain = signalConfigFor(args, model, modelPath, "report");
+  const std::vector<tuning::TrialData> trials = loadTuningTrials(who, args.positionals(), !args.flag("quiet"), inputs, chain);
   if (auto out = args.get("out")) io::refuseOutputsOverInputs(std::vector<std::filesystem::path>{*out}, inputs);
   const subject::Sourced<double> weinberg =
       subject::resolveWeinbergK(who, [&]() -> std::optional<double> {

@@ -173,8 +173,7 @@ int cmdSteps(const std::vector<std::string>& argv) {
   fis::Evaluator fuzzy(model.engine);
   const subject::Sourced<double> weinberg = subject::resolveWeinbergK(who);
 
-  const signal::SignalConfig chain = signalConfigFromArgs(args);
-  warnOnFeatureSpanMismatch(model.engine, chain, "steps");
+  const signal::SignalConfig chain = signalConfigFor(args, model, "steps");
   const subject::ProcessedRecording result = subject::processRecording(rec, who, subject::ProcessOptions{chain});
   const signal::Mounting& mounting = result.mounting();
   const StepTable table = stepLengths(result.steps, fuzzy, weinberg.value);

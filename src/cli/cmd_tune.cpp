@@ -447,7 +447,7 @@ int cmdTune(const std::vector<std::string>& argv) {
   if (!updateProfile) inputs.push_back(profileFile);  // else it is an output, checked against the others
   const StartModel start = startModelOf(who, inputs);
 
-  const signal::SignalConfig chain = signalConfigFromArgs(args);
+  const signal::SignalConfig chain = signalConfigFor(args, start.engine, start.name, "tune");
   std::vector<tuning::TrialData> trials = loadTuningTrials(who, trialArgs, !quiet, inputs, chain);
   if (args.flag("one-per-length")) trials = onePerLengthOf(std::move(trials), quiet);
   std::vector<std::filesystem::path> outputs = {out};
@@ -475,7 +475,7 @@ int cmdTune(const std::vector<std::string>& argv) {
 
   // Every output's text first, then all files or none.
   result.model.metadata.subject = profile.id;
-  subject::recordFeatureSpan(result.model, chain.featureSpan);  // steps and pdr warn when run on another span
+  subject::recordFeatureSpan(result.model, chain.featureSpan);  // what steps, pdr and the workbench then run it with
   io::OutputBatch batch;
   batch.add(out, io::modelText(result.model, out));
   if (auto r = args.get("report")) batch.add(*r, tuning::reportText(report, tuning::formatFromExtension(*r)));

@@ -1,5 +1,7 @@
 #include "subject/model_feature_span.h"
 
+#include <stdexcept>
+
 namespace stepfis::subject {
 
 void recordFeatureSpan(fis::Engine& model, signal::StepFeatureSpan span) {
@@ -7,6 +9,15 @@ void recordFeatureSpan(fis::Engine& model, signal::StepFeatureSpan span) {
     model.metadata.extra.erase(kFeatureSpanKey);
   else
     model.metadata.extra[kFeatureSpanKey] = signal::stepFeatureSpanName(span);
+}
+
+signal::StepFeatureSpan featureSpanFor(const fis::Engine& model, std::optional<signal::StepFeatureSpan> requested) {
+  if (requested) return *requested;
+  const auto it = model.metadata.extra.find(kFeatureSpanKey);
+  if (it == model.metadata.extra.end()) return signal::StepFeatureSpan::Step;  // the paper's per-step features
+  if (const auto span = signal::parseStepFeatureSpan(it->second)) return *span;
+  throw std::invalid_argument(std::string("model metadata '") + kFeatureSpanKey + "': '" + it->second + "' is not one of " +
+                              signal::kStepFeatureSpanList);
 }
 
 std::optional<std::string> featureSpanMismatch(const fis::Engine& model, signal::StepFeatureSpan used) {

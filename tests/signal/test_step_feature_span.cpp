@@ -128,3 +128,32 @@ TEST(ModelFeatureSpan, ATunedSpanIsRecordedAndAMismatchNamesBothSpans) {
   stepfis::subject::recordFeatureSpan(model, StepFeatureSpan::Step);
   EXPECT_EQ(model.metadata.extra.count(stepfis::subject::kFeatureSpanKey), 0U);
 }
+
+TEST(ModelFeatureSpan, ARequestWinsThenTheRecordThenTheStep) {
+  using stepfis::subject::featureSpanFor;
+  stepfis::fis::Engine model = stepfis::fis::paperTargetSubjectModel();
+  EXPECT_EQ(featureSpanFor(model), StepFeatureSpan::Step);  // no record: the paper's
+  EXPECT_EQ(featureSpanFor(model, StepFeatureSpan::CentredStride), StepFeatureSpan::CentredStride);
+  stepfis::subject::recordFeatureSpan(model, StepFeatureSpan::PreviousPair);
+  EXPECT_EQ(featureSpanFor(model), StepFeatureSpan::PreviousPair);
+  EXPECT_EQ(featureSpanFor(model, StepFeatureSpan::Step), StepFeatureSpan::Step);
+  EXPECT_EQ(featureSpanFor(model, StepFeatureSpan::CentredStride), StepFeatureSpan::CentredStride);
+  // A request other than the record keeps its warning.
+  EXPECT_TRUE(stepfis::subject::featureSpanMismatch(model, featureSpanFor(model, StepFeatureSpan::Step)));
+  EXPECT_FALSE(stepfis::subject::featureSpanMismatch(model, featureSpanFor(model)));
+}
+
+TEST(ModelFeatureSpan, AnUnreadableRecordIsAnErrorNamingTheFieldAndTheValue) {
+  stepfis::fis::Engine model = stepfis::fis::paperTargetSubjectModel();
+  model.metadata.extra[stepfis::subject::kFeatureSpanKey] = "stride";
+  try {
+    (void)stepfis::subject::featureSpanFor(model);
+    FAIL() << "an unknown span was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("feature_span"), std::string::npos) << what;
+    EXPECT_NE(what.find("'stride'"), std::string::npos) << what;
+  }
+  // A request does not read the record.
+  EXPECT_EQ(stepfis::subject::featureSpanFor(model, StepFeatureSpan::PreviousPair), StepFeatureSpan::PreviousPair);
+}
