@@ -65,6 +65,8 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
                            options.autosaveIntervalMs, this);
 
   session_ = new SubjectSession(this);
+  // The steps' features over the span the model was tuned on (before the panels hear of the model).
+  connect(doc_, &ModelDocument::modelChanged, session_, [this] { session_->followModel(doc_->engine()); });
   tabs_ = new QTabWidget(this);
   tabs_->setDocumentMode(true);
   createPanels();

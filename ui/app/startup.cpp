@@ -10,6 +10,7 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QSpinBox>
+#include <QToolButton>
 #include <QTimer>
 #include <cstdio>
 #include <memory>
@@ -66,7 +67,10 @@ std::optional<StartupOptions> parseStartupOptions(const QStringList& arguments, 
   const QCommandLineOption noRecovery(QStringLiteral("no-recovery"), QStringLiteral("Don't offer to recover crashed sessions."));
   const QCommandLineOption compareWith(QStringLiteral("compare-with"),
                                        QStringLiteral("Model B of the Compare tab (.json or MATLAB .fis)."), QStringLiteral("B"));
-  p.addOptions({model, profile, shot, panel, noRecovery, compareWith});
+  const QCommandLineOption moreOptions(QStringLiteral("more-options"),
+                                       QStringLiteral("Open the tuning panel's 'More options (opt-in)' section (e.g. for "
+                                                      "a screenshot of it)."));
+  p.addOptions({model, profile, shot, panel, noRecovery, compareWith, moreOptions});
   p.addPositionalArgument(QStringLiteral("file"), QStringLiteral("Model to open (same as --model)."), QStringLiteral("[FILE]"));
   if (!p.parse(arguments)) {
     std::fprintf(stderr, "stepfis-workbench: %s\n", qPrintable(p.errorText()));
@@ -95,6 +99,7 @@ std::optional<StartupOptions> parseStartupOptions(const QStringList& arguments, 
   o.screenshot = p.value(shot);
   o.noRecovery = p.isSet(noRecovery) || !o.screenshot.isEmpty();
   o.compareWith = p.value(compareWith);
+  o.moreOptions = p.isSet(moreOptions);
   if (const QString name = p.value(panel); !name.isEmpty()) {
     const PanelSpec* spec = findPanel(name);
     if (spec == nullptr) {
@@ -229,6 +234,7 @@ int runWorkbench(const StartupOptions& options) {
   if (!options.screenshot.isEmpty()) window.setMessageSink(std::make_unique<ConsoleMessageSink>());
   if (const auto exitCode = openStartupFiles(window, options)) return *exitCode;
   if (options.screenshotPanel) window.showPanel(*options.screenshotPanel);
+  if (options.moreOptions) window.tuningPanel()->moreOptionsButton()->setChecked(true);
   window.show();
 
   if (options.screenshot.isEmpty()) {

@@ -19,6 +19,7 @@ struct StartupOptions {
   std::optional<Panel> screenshotPanel;  // which panel to show (for the screenshot)
   bool noRecovery = false;  // --no-recovery: don't offer crashed sessions
   QString compareWith;      // --compare-with: model B of the compare tab
+  bool moreOptions = false;  // --more-options: the tuning panel's opt-in section open
 };
 
 class MainWindow;

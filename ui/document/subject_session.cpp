@@ -5,12 +5,14 @@
 #include <QFileInfo>
 #include <QThread>
 #include <filesystem>
+#include <stdexcept>
 
 #include "io/io_error.h"
 #include "io/import/import_target.h"
 #include "io/import/read_any.h"
 #include "io/recording_reader.h"
 #include "io/recording_writer.h"
+#include "subject/model_feature_span.h"
 #include "tuning/weinberg.h"
 
 namespace stepfis::ui {
@@ -74,7 +76,8 @@ bool SubjectSession::open(const QString& profilePath, QString* error) {
   try {
     const std::filesystem::path file = fsPath(profilePath);
     io::SubjectProfile profile = io::loadProfile(file);
-    const tuning::LoadOptions options = tuning::loadOptionsFor(profile, file);
+    tuning::LoadOptions options = tuning::loadOptionsFor(profile, file);
+    options.signal.featureSpan = featureSpan();  // the model's: it stays open
     std::vector<RecordingEntry> entries;
     for (const std::string& t : profile.trials) {
       const std::filesystem::path p = io::resolveProfilePath(file, t);
@@ -132,10 +135,7 @@ bool SubjectSession::addRecording(const QString& path, QString* error) {
   e.fromProfile = false;
   const bool walk = e.trial.has_value();
   entries_.push_back(std::move(e));
-  if (worker_ != nullptr) {
-    rerun_ = true;  // a running calibration write must process it too
-    cancel_->store(true);
-  }
+  outdateRunningWrite();  // it must process this one too
   if (walk) updateWeinberg();
   emit recordingsChanged();
   if (walk) emit trialDataChanged();
@@ -149,25 +149,55 @@ int SubjectSession::reloadChanged(QStringList* errors) {
     const QDateTime csv = QFileInfo(qs(rp.csv.string())).lastModified();
     const QDateTime json = QFileInfo(qs(rp.json.string())).lastModified();
     if (csv == e.csvModified && json == e.jsonModified) continue;
-    try {
-      RecordingEntry fresh = loadEntry(e.path, options_);
-      fresh.fromProfile = e.fromProfile;
-      e = std::move(fresh);
-      ++reloaded;
-    } catch (const std::exception& ex) {
-      if (errors) *errors << qs(ex.what());
-    }
+    if (reloadEntry(e, errors)) ++reloaded;
   }
   if (reloaded > 0) {
-    if (worker_ != nullptr) {
-      rerun_ = true;  // a running calibration write must read them again
-      cancel_->store(true);
-    }
+    outdateRunningWrite();  // it must read them again
     updateWeinberg();
     emit recordingsChanged();
     emit trialDataChanged();
   }
   return reloaded;
+}
+
+bool SubjectSession::reloadEntry(RecordingEntry& e, QStringList* errors) {
+  try {
+    RecordingEntry fresh = loadEntry(e.path, options_);
+    fresh.fromProfile = e.fromProfile;
+    e = std::move(fresh);
+    return true;
+  } catch (const std::exception& ex) {
+    if (errors) *errors << qs(ex.what());
+    return false;
+  }
+}
+
+void SubjectSession::outdateRunningWrite() {
+  if (worker_ == nullptr) return;
+  rerun_ = true;  // its result is out of date: process again when it ends
+  cancel_->store(true);
+}
+
+bool SubjectSession::setFeatureSpan(signal::StepFeatureSpan span, QStringList* failed) {
+  if (span == featureSpan()) return false;
+  options_.signal.featureSpan = span;
+  if (!open_) return true;
+  for (RecordingEntry& e : entries_) (void)reloadEntry(e, failed);
+  outdateRunningWrite();  // a calibration write's recordings must be processed over the span too
+  updateWeinberg();
+  emit recordingsChanged();
+  emit trialDataChanged();
+  return true;
+}
+
+void SubjectSession::followModel(const fis::Engine& model) {
+  signal::StepFeatureSpan span = signal::StepFeatureSpan::Step;
+  try {
+    span = subject::featureSpanFor(model);
+  } catch (const std::invalid_argument&) {
+    // an unreadable record: per-step features, and the Validation panel says why
+  }
+  (void)setFeatureSpan(span);
 }
 
 bool SubjectSession::startCalibrationWrite(const signal::SensorCalibration& calibration, QString* error) {
@@ -186,8 +216,7 @@ bool SubjectSession::startCalibrationWrite(const signal::SensorCalibration& cali
   }
   written_ = std::move(profile);
   if (worker_ != nullptr) {
-    rerun_ = true;  // the running result is out of date: drop it, process this one
-    cancel_->store(true);
+    outdateRunningWrite();  // drop its result, process this one
     return true;
   }
   emit reprocessStarted(static_cast<int>(entries_.size()));
@@ -203,7 +232,8 @@ QStringList SubjectSession::entryPaths() const {
 
 SubjectSession::Reprocessed SubjectSession::reprocess(io::SubjectProfile profile, const QStringList& paths,
                                                       const std::atomic<bool>* cancel,
-                                                      const std::function<void(int)>& progress) {
+                                                      const std::function<void(int)>& progress,
+                                                      signal::StepFeatureSpan span) {
   QElapsedTimer clock;
   clock.start();
   Reprocessed r;
@@ -211,7 +241,8 @@ SubjectSession::Reprocessed SubjectSession::reprocess(io::SubjectProfile profile
   r.paths = paths;
   // Only the recordings are processed: the profile's calibration and mounting
   // matter, its relative paths (model, trials) do not.
-  const tuning::LoadOptions options = tuning::loadOptionsFor(r.profile);
+  tuning::LoadOptions options = tuning::loadOptionsFor(r.profile);
+  options.signal.featureSpan = span;
   for (const QString& path : paths) {
     if (cancel != nullptr && cancel->load()) {
       r.cancelled = true;
@@ -237,14 +268,16 @@ void SubjectSession::launchReprocess() {
   const int total = static_cast<int>(paths.size());
   // The worker owns copies of what it reads; it reports progress through
   // queued calls (dropped if the session is gone by then).
-  worker_.reset(QThread::create([this, out = running_, cancel = cancel_, profile = *written_, paths, total]() mutable {
-    *out = reprocess(std::move(profile), paths, cancel.get(), [this, cancel, total](int done) {
+  worker_.reset(QThread::create([this, out = running_, cancel = cancel_, profile = *written_, paths, total,
+                                  span = featureSpan()]() mutable {
+    const auto progress = [this, cancel, total](int done) {
       QMetaObject::invokeMethod(
           this, [this, cancel, done, total] {
             if (cancel == cancel_) emit reprocessProgress(done, total);  // not from a dropped run
           },
           Qt::QueuedConnection);
-    });
+    };
+    *out = reprocess(std::move(profile), paths, cancel.get(), progress, span);
   }));
   connect(worker_.get(), &QThread::finished, this, &SubjectSession::onReprocessDone, Qt::QueuedConnection);
   worker_->start(QThread::LowPriority);
@@ -278,7 +311,9 @@ void SubjectSession::onReprocessDone() {
 
 void SubjectSession::adopt(Reprocessed result) {
   profile_ = std::move(result.profile);
+  const signal::StepFeatureSpan span = featureSpan();  // the result's: a change of it meanwhile reran it
   options_ = tuning::loadOptionsFor(profile_, fsPath(profilePath_));
+  options_.signal.featureSpan = span;
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     if (!result.entries[i]) continue;  // no longer reads: the old entry stays
     RecordingEntry fresh = std::move(*result.entries[i]);
@@ -300,6 +335,16 @@ std::vector<tuning::TrialData> SubjectSession::walkTrials() const {
   std::vector<tuning::TrialData> out;
   for (const RecordingEntry& e : entries_)
     if (e.trial) out.push_back(*e.trial);
+  return out;
+}
+
+std::vector<tuning::TrialData> SubjectSession::walkTrials(signal::StepFeatureSpan span) const {
+  if (span == featureSpan()) return walkTrials();
+  tuning::LoadOptions options = options_;
+  options.signal.featureSpan = span;
+  std::vector<tuning::TrialData> out;
+  for (const RecordingEntry& e : entries_)
+    if (e.trial) out.push_back(tuning::loadTrial(fsPath(e.path), options));
   return out;
 }
 

@@ -20,8 +20,10 @@
 #include <optional>
 #include <vector>
 
+#include "fis/engine.h"
 #include "io/recording.h"
 #include "io/subject_profile.h"
+#include "signal/step_feature_span.h"
 #include "subject/process.h"
 #include "subject/subject.h"
 #include "tuning/trial_data.h"
@@ -108,7 +110,24 @@ class SubjectSession : public QObject {
   };
   [[nodiscard]] static Reprocessed reprocess(io::SubjectProfile profile, const QStringList& paths,
                                              const std::atomic<bool>* cancel = nullptr,
-                                             const std::function<void(int done)>& progress = {});
+                                             const std::function<void(int done)>& progress = {},
+                                             signal::StepFeatureSpan span = signal::StepFeatureSpan::Step);
+
+  // The span the steps' features are computed over (loadOptions().signal):
+  // the model's, by subject::featureSpanFor. It outlives opening another
+  // subject (the model stays). Changing it processes every recording again
+  // (reading + the chain, on this thread, as open() does) and emits
+  // recordingsChanged and trialDataChanged; a recording that no longer reads
+  // keeps its old entry and is named in *failed. Returns whether it changed.
+  [[nodiscard]] signal::StepFeatureSpan featureSpan() const noexcept { return options_.signal.featureSpan; }
+  bool setFeatureSpan(signal::StepFeatureSpan span, QStringList* failed = nullptr);
+  // setFeatureSpan with the span `model` records (Step for an unreadable
+  // record: the Validation panel names it).
+  void followModel(const fis::Engine& model);
+  // The walks of walkTrials() with features over `span`: those when it is
+  // featureSpan(), else each read and processed again (tuning::loadTrial, as
+  // `stepfis tune --feature-span` loads them). Throws what loadTrial throws.
+  [[nodiscard]] std::vector<tuning::TrialData> walkTrials(signal::StepFeatureSpan span) const;
 
   [[nodiscard]] bool isOpen() const noexcept { return open_; }
   [[nodiscard]] const io::SubjectProfile& profile() const noexcept { return profile_; }
@@ -149,6 +168,10 @@ class SubjectSession : public QObject {
   // A vendor file imported into the profile's folder (its new sidecar); a stepfis trial as it is.
   [[nodiscard]] QString importIntoSubjectFolder(const QString& path) const;
   [[nodiscard]] QStringList entryPaths() const;
+  // One entry read and processed again; false (the old entry stays, *errors names it) when it no longer reads.
+  bool reloadEntry(RecordingEntry& e, QStringList* errors);
+  // A running calibration write's result no longer fits the entries: it is processed again when it ends.
+  void outdateRunningWrite();
   void launchReprocess();
   void onReprocessDone();
   void adopt(Reprocessed result);

@@ -22,6 +22,7 @@ stepfis_ui_library(stepfis_ui_views
   compare_difference_map.cpp
   compare_view.cpp
   tune_option_label.cpp
+  feature_span_text.cpp
   opt_in_tuning_box.cpp
   tuning_panel.cpp
   export_panel.cpp

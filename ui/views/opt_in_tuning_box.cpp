@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "tuning/tune_options_check.h"
+#include "views/feature_span_text.h"
 #include "views/limit_spin_boxes.h"
 #include "views/tune_option_label.h"
 
@@ -46,6 +47,7 @@ OptInTuningBox::OptInTuningBox(const tuning::TuneOptions& defaults, QWidget* par
   buildPullChoice();
   layout->addRow(tuneOptionLabel(F::PullCandidates), pullCandidates_);
   layout->addRow(tuneOptionLabel(F::PullFolds), pullFolds_);
+  layout->addRow(tr("Step features over"), buildFeatureSpanChoice());
   setFrom(defaults);
 }
 
@@ -92,6 +94,42 @@ void OptInTuningBox::buildPullChoice() {
                             "for that interpolation)"));
 }
 
+// stepfis tune --feature-span: a setting of the chain the walks are loaded with, not of the tuner.
+QComboBox* OptInTuningBox::buildFeatureSpanChoice() {
+  using S = signal::StepFeatureSpan;
+  featureSpan_ = new QComboBox(this);
+  featureSpan_->setObjectName(QStringLiteral("featureSpan"));
+  featureSpan_->addItem(QString(), -1);
+  for (S span : {S::Step, S::PreviousPair, S::CentredStride}) {
+    featureSpan_->addItem(featureSpanText(span), static_cast<int>(span));
+    featureSpan_->setItemData(featureSpan_->count() - 1, featureSpanHelp(span), Qt::ToolTipRole);
+  }
+  featureSpan_->setToolTip(
+      tr("Which steps each walk step's frequency and strength are taken over for this run: the step alone (the "
+         "paper), the step and the one before, or the centred stride (stepfis tune --feature-span). A valley that "
+         "comes late makes one step long and the next short; over two steps that cancels. Apply records the span "
+         "in the model, and the panels then compute the subject's steps over it. Not a default: on mobgap-lab's "
+         "real steps, chosen leave-one-person-out, it helped 1 of 3 people (docs/signal-chain.md)"));
+  showModelFeatureSpan(S::Step);
+  return featureSpan_;
+}
+
+std::optional<signal::StepFeatureSpan> OptInTuningBox::requestedFeatureSpan() const {
+  const int chosen = featureSpan_->currentData().toInt();
+  if (chosen < 0) return std::nullopt;
+  return static_cast<signal::StepFeatureSpan>(chosen);
+}
+
+void OptInTuningBox::setRequestedFeatureSpan(std::optional<signal::StepFeatureSpan> span) {
+  featureSpan_->setCurrentIndex(featureSpan_->findData(span ? static_cast<int>(*span) : -1));
+}
+
+void OptInTuningBox::showModelFeatureSpan(signal::StepFeatureSpan span) {
+  featureSpan_->setItemText(0, tr("as the model was tuned (%1)").arg(featureSpanText(span)));
+  featureSpan_->setItemData(0, tr("The span the current model records (else the step): %1").arg(featureSpanHelp(span)),
+                            Qt::ToolTipRole);
+}
+
 void OptInTuningBox::writeTo(tuning::TuneOptions& o) const {
   o.lawFirst = lawStart_->currentIndex() > 0;
   o.lawOnly = lawStart_->currentIndex() == 2;
@@ -113,6 +151,7 @@ void OptInTuningBox::setFrom(const tuning::TuneOptions& o) {
   gridOverModel_->setChecked(o.gridOverModel);
   pullCandidates_->setText(QString::fromStdString(tuning::weightListText(o.pullCandidates)));
   pullFolds_->setCurrentIndex(pullFolds_->findData(static_cast<int>(o.pullFolds)));
+  setRequestedFeatureSpan(std::nullopt);
 }
 
 std::optional<QString> OptInTuningBox::problem() const {

@@ -14,6 +14,7 @@
 #include <QScrollBar>
 #include <QSpinBox>
 #include <QTableWidget>
+#include <QTimer>
 #include <QToolButton>
 #include <QTreeWidget>
 #include <QVBoxLayout>
@@ -24,11 +25,13 @@
 #include "document/model_document.h"
 #include "document/subject_session.h"
 #include "document/tuning_run.h"
+#include "subject/model_feature_span.h"
 #include "tuning/algorithms.h"
 #include "tuning/recommended_options.h"
 #include "tuning/tune_options_check.h"
 #include "tuning/walk_selection.h"
 #include "tuning/weinberg.h"
+#include "views/feature_span_text.h"
 #include "views/limit_spin_boxes.h"
 #include "views/opt_in_tuning_box.h"
 #include "views/time_series_chart.h"
@@ -220,7 +223,7 @@ QWidget* TuningPanel::buildOptionColumn(const tuning::TuneOptions& defaults) {
   layout->addWidget(buildFreeBox(defaults));
   layout->addWidget(buildAlgorithmBox(defaults));
   layout->addWidget(buildLimitBox(defaults));
-  auto* more = new QToolButton(column);
+  auto* more = more_ = new QToolButton(column);
   more->setObjectName(QStringLiteral("moreOptions"));
   more->setText(tr("&More options (opt-in)"));
   more->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
@@ -229,10 +232,6 @@ QWidget* TuningPanel::buildOptionColumn(const tuning::TuneOptions& defaults) {
   more->setAutoRaise(true);
   optIn_ = new OptInTuningBox(defaults, column);
   optIn_->setVisible(false);
-  connect(more, &QToolButton::toggled, this, [this, more](bool open) {
-    more->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
-    optIn_->setVisible(open);
-  });
   layout->addWidget(more);
   layout->addWidget(optIn_);
   layout->addStretch();
@@ -242,6 +241,12 @@ QWidget* TuningPanel::buildOptionColumn(const tuning::TuneOptions& defaults) {
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   scroll->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Expanding);
+  connect(more, &QToolButton::toggled, this, [this, more, scroll](bool open) {
+    more->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
+    optIn_->setVisible(open);
+    // Opened: scrolled into view once the column has laid it out.
+    if (open) QTimer::singleShot(0, scroll, [this, scroll] { scroll->ensureWidgetVisible(optIn_, 0, 0); });
+  });
   // As wide as the column, plus the scroll bar it may need.
   scroll->setMinimumWidth(column->sizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
   // Run / Cancel / Apply / Discard stay in view below the scrolling options.
@@ -318,6 +323,11 @@ TuningPanel::TuningPanel(ModelDocument* doc, SubjectSession* session, QWidget* p
   connect(session_, &SubjectSession::subjectChanged, this, [this] { unticked_.clear(); });  // a new subject: all ticked
   connect(session_, &SubjectSession::trialDataChanged, this, &TuningPanel::fillWalkList);
   connect(doc_, &ModelDocument::modelChanged, this, &TuningPanel::updateButtons);
+  // The span the session computes the steps over: the model's (MainWindow links them).
+  const auto showSpan = [this] { optIn_->showModelFeatureSpan(session_->featureSpan()); };
+  connect(doc_, &ModelDocument::modelChanged, this, showSpan);
+  connect(session_, &SubjectSession::trialDataChanged, this, showSpan);
+  showSpan();
   status_->setText(tr("Tunes the current model on the subject's walks (features extracted once). The window stays "
                       "usable while it runs."));
   fillComparison();
@@ -448,6 +458,7 @@ bool TuningPanel::startTuning() {
     status_->setText(tr("Cannot tune: %1.").arg(*problem));
     return false;
   }
+  if (!loadRunWalks(trials)) return false;
   const tuning::TuneOptions chosen = options();
   if (const auto problem = tuning::validateTuneOptions(chosen, [](tuning::TuneOptionField f) {
         return QStringLiteral("'%1'").arg(fieldLabel(f)).toStdString();
@@ -471,10 +482,25 @@ bool TuningPanel::startTuning() {
     return false;
   }
   launch(std::make_unique<TuningRun>(doc_->engine(), std::move(trials), chosen, k));
-  status_->setText(tr("Running %1 on %2 walks...").arg(algorithm_->currentText()).arg(walks));
+  status_->setText(tr("Running %1 on %2 walks (step features over %3)...")
+                       .arg(algorithm_->currentText())
+                       .arg(walks)
+                       .arg(featureSpanText(runSpan_)));
   fillComparison();
   fillWalkErrors();
   updateButtons();
+  return true;
+}
+
+// As `stepfis tune --feature-span` loads its trials; the span Apply records.
+bool TuningPanel::loadRunWalks(std::vector<tuning::TrialData>& trials) {
+  try {
+    runSpan_ = subject::featureSpanFor(doc_->engine(), optIn_->requestedFeatureSpan());
+    if (runSpan_ != session_->featureSpan()) trials = chosenWalks(runSpan_);
+  } catch (const std::exception& e) {
+    status_->setText(tr("Cannot tune: %1.").arg(qstring(e.what())));
+    return false;
+  }
   return true;
 }
 
@@ -601,8 +627,11 @@ void TuningPanel::onCrossValidationDone(std::unique_ptr<TuningRun> run) {
 
 bool TuningPanel::applyResult() {
   if (!result_ || !result_->outcome().result) return false;
-  doc_->replaceEngine(result_->outcome().result->model, tr("Apply tuning"));
-  status_->setText(tr("Applied the tuned model (Ctrl+Z undoes it)."));
+  fis::Engine tuned = result_->outcome().result->model;
+  subject::recordFeatureSpan(tuned, runSpan_);  // as stepfis tune records it: the panels then compute over it
+  doc_->replaceEngine(std::move(tuned), tr("Apply tuning"));
+  status_->setText(tr("Applied the tuned model, tuned on step features over %1 (Ctrl+Z undoes it).")
+                       .arg(featureSpanText(runSpan_)));
   result_.reset();
   cvReport_.reset();
   fillWalkErrors();
@@ -641,8 +670,10 @@ std::vector<int> TuningPanel::tickedRows() const {
   return rows;
 }
 
-std::vector<tuning::TrialData> TuningPanel::chosenWalks() const {
-  std::vector<tuning::TrialData> all = session_->walkTrials();
+std::vector<tuning::TrialData> TuningPanel::chosenWalks() const { return chosenWalks(session_->featureSpan()); }
+
+std::vector<tuning::TrialData> TuningPanel::chosenWalks(signal::StepFeatureSpan span) const {
+  std::vector<tuning::TrialData> all = session_->walkTrials(span);
   std::vector<tuning::TrialData> out;
   for (int i : tickedRows())
     if (i < static_cast<int>(all.size())) out.push_back(std::move(all[static_cast<std::size_t>(i)]));

@@ -15,6 +15,7 @@
 #include <optional>
 #include <vector>
 
+#include "signal/step_feature_span.h"
 #include "tuning/table_report.h"
 #include "tuning/trial_data.h"
 #include "tuning/tune_options_check.h"
@@ -30,6 +31,7 @@ class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
+class QToolButton;
 class QTreeWidget;
 class QVBoxLayout;
 
@@ -74,8 +76,14 @@ class TuningPanel : public QWidget {
   // The totals line under the walk list (in-sample and held out).
   [[nodiscard]] QLabel* crossValidationSummary() const noexcept { return cvSummary_; }
 
-  // The ticked walks, in list order (what Run tunes on).
+  // The ticked walks, in list order, as the session computes them.
   [[nodiscard]] std::vector<tuning::TrialData> chosenWalks() const;
+  // The same with features over `span` (what Run tunes on; see runFeatureSpan).
+  [[nodiscard]] std::vector<tuning::TrialData> chosenWalks(signal::StepFeatureSpan span) const;
+  // The span the last run started with (that of a pending result): the opt-in
+  // choice, else the model's, by subject::featureSpanFor; Apply records it.
+  [[nodiscard]] signal::StepFeatureSpan runFeatureSpan() const noexcept { return runSpan_; }
+  [[nodiscard]] QToolButton* moreOptionsButton() const noexcept { return more_; }
   void tickAllWalks();
   void tickOnePerLength();  // tuning::onePerLength on the subject's walks
   // The finished run awaiting Apply or Discard (nullptr when none).
@@ -124,6 +132,8 @@ class TuningPanel : public QWidget {
   void fillWalkList();  // keeps the ticks by walk name
   void fillWalkErrors();  // the list's error columns from the pending result
   [[nodiscard]] std::vector<int> tickedRows() const;
+  // The ticked walks over the run's span (runSpan_ set); false with the reason in the status line.
+  bool loadRunWalks(std::vector<tuning::TrialData>& trials);
 
   ModelDocument* doc_;
   SubjectSession* session_;
@@ -141,6 +151,8 @@ class TuningPanel : public QWidget {
   QSpinBox* starts_;
   QSpinBox* ensemble_;
   OptInTuningBox* optIn_;
+  QToolButton* more_;
+  signal::StepFeatureSpan runSpan_ = signal::StepFeatureSpan::Step;
   QPushButton* recommended_;
   QSpinBox* maxEvals_;
   QDoubleSpinBox* maxTime_;

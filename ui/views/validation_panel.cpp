@@ -7,8 +7,8 @@
 #include <QVBoxLayout>
 
 #include "document/model_document.h"
-#include "signal/signal_config.h"
 #include "subject/model_feature_span.h"
+#include "views/feature_span_text.h"
 
 namespace stepfis::ui {
 
@@ -27,6 +27,31 @@ ValidationPanel::ValidationPanel(ModelDocument* doc, QWidget* parent) : QWidget(
 
 QString ValidationPanel::statusText() const { return status_->text(); }
 
+// The span the subject's steps are computed over for this model (the
+// session follows subject::featureSpanFor): a line when it is not the
+// paper's per-step one, a warning when the record does not read. Returns the
+// warnings added.
+int ValidationPanel::addFeatureSpanLine() {
+  try {
+    const signal::StepFeatureSpan span = subject::featureSpanFor(doc_->engine());
+    if (span == signal::StepFeatureSpan::Step) return 0;
+    auto* item = new QListWidgetItem(
+        style()->standardIcon(QStyle::SP_MessageBoxInformation),
+        tr("features: the model was tuned on step features over %1; the panels compute the subject's steps so")
+            .arg(featureSpanText(span)));
+    item->setToolTip(tr("Recorded in the model file (metadata feature_span = '%1'), as stepfis tune --feature-span "
+                        "writes it; stepfis steps and pdr use it too")
+                         .arg(QString::fromUtf8(signal::stepFeatureSpanName(span))));
+    list_->addItem(item);
+    return 0;
+  } catch (const std::invalid_argument& e) {
+    auto* item = new QListWidgetItem(style()->standardIcon(QStyle::SP_MessageBoxWarning),
+                                     tr("features: %1; the panels compute them per step").arg(QString::fromUtf8(e.what())));
+    list_->addItem(item);
+    return 1;
+  }
+}
+
 void ValidationPanel::refresh() {
   const fis::ValidationReport& report = doc_->validation();
   list_->clear();
@@ -40,15 +65,7 @@ void ValidationPanel::refresh() {
     item->setToolTip(QString::fromStdString(issue.toString()));
     list_->addItem(item);  // the list owns its items
   }
-  // The workbench computes the paper's per-step features (the default chain).
-  if (const auto why = subject::featureSpanMismatch(doc_->engine(), signal::SignalConfig{}.featureSpan)) {
-    ++warnings;
-    auto* item = new QListWidgetItem(style()->standardIcon(QStyle::SP_MessageBoxWarning),
-                                     tr("features: tuned on step features over several steps; the workbench's panels "
-                                        "compute them per step, so their lengths are not the ones it was tuned to give"));
-    item->setToolTip(QString::fromStdString(*why));
-    list_->addItem(item);
-  }
+  warnings += addFeatureSpanLine();
   if (errors + warnings == 0) {
     status_->setText(tr("The model is valid: no errors, no warnings."));
   } else {

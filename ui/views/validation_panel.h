@@ -1,5 +1,7 @@
 #pragma once
-// What fis::validate() says about the current model, refreshed on every change.
+// What fis::validate() says about the current model, refreshed on every change,
+// and the step-feature span the model was tuned on (feature_span) when it is not
+// the paper's per-step one.
 
 #include <QWidget>
 
@@ -22,6 +24,7 @@ class ValidationPanel : public QWidget {
 
  private:
   void refresh();
+  int addFeatureSpanLine();
   ModelDocument* doc_;
   QLabel* status_;
   QListWidget* list_;
