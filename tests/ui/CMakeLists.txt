@@ -19,6 +19,8 @@ endfunction()
 stepfis_add_qttest(test_ui_models LIBS stepfis_ui_models SOURCES test_ui_models.cpp)
 stepfis_add_qttest(test_workbench LIBS stepfis_ui_app SOURCES test_workbench.cpp)
 stepfis_add_qttest(test_subject LIBS stepfis_ui_app SOURCES test_subject.cpp)
+# A model's step-feature span: the session, the Validation panel, the tuning panel.
+stepfis_add_qttest(test_feature_span LIBS stepfis_ui_app SOURCES test_feature_span.cpp)
 # Steps on the model views, calibration residuals (compared with the stepfis CLI).
 stepfis_add_qttest(test_model_steps LIBS stepfis_ui_app SOURCES test_model_steps.cpp)
 target_compile_definitions(test_model_steps PRIVATE STEPFIS_CLI="$<TARGET_FILE:stepfis>")

@@ -1,0 +1,183 @@
+// The workbench runs a model with the step-feature span it was tuned on
+// (subject::featureSpanFor, metadata feature_span): the subject session
+// computes the steps over it when such a model is opened and back when
+// another is; the Validation panel states it; the tuning panel's "Step
+// features over" choice loads the run's walks over a span as `stepfis tune
+// --feature-span` loads them, and Apply records it in the model.
+// Offscreen (QT_QPA_PLATFORM=offscreen, STEPFIS_NO_GL=1).
+
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QtTest>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/main_window.h"
+#include "document/model_document.h"
+#include "document/subject_session.h"
+#include "document/tuning_run.h"
+#include "io/model_file.h"
+#include "io/subject_profile.h"
+#include "subject/model_feature_span.h"
+#include "tuning/trial_loader.h"
+#include "views/tuning_panel.h"
+#include "views/validation_panel.h"
+#include "workbench_fixture.h"
+
+using namespace stepfis;
+using namespace stepfis::ui;
+using signal::StepFeatureSpan;
+
+namespace {
+
+// The walks as `stepfis tune --profile demo --feature-span S` loads them (cli::loadTuningTrials).
+std::vector<tuning::TrialData> cliWalks(const SubjectSession& session, StepFeatureSpan span) {
+  const std::filesystem::path file = session.profilePath().toStdString();
+  tuning::LoadOptions options = tuning::loadOptionsFor(io::loadProfile(file), file);
+  options.signal.featureSpan = span;
+  std::vector<tuning::TrialData> out;
+  for (const RecordingEntry& e : session.entries())
+    if (e.trial) out.push_back(tuning::loadTrial(e.path.toStdString(), options));
+  return out;
+}
+
+QStringList validationLines(const ValidationPanel* panel) {
+  QStringList lines;
+  for (int i = 0; i < panel->list()->count(); ++i) lines << panel->list()->item(i)->text();
+  return lines;
+}
+
+}  // namespace
+
+class TestFeatureSpan : public QObject, protected test::WorkbenchFixture {
+  Q_OBJECT
+
+ private:
+  // The demo model with a span recorded (as stepfis tune --feature-span writes it), saved in the scratch folder.
+  QString demoModelWith(const std::string& span) {
+    fis::Engine model = io::loadModel(window_->session()->modelPath().toStdString());
+    model.metadata.extra[subject::kFeatureSpanKey] = span;
+    const QString file = path(QString::fromStdString("demo-" + span + ".json"));
+    io::saveModel(model, file.toStdString());
+    return file;
+  }
+  void openDemo() {
+    QVERIFY(openSubjectAndModel());
+    QVERIFY(waitForLiveFit());
+  }
+
+ private slots:
+  void initTestCase() { QVERIFY(prepareFixture()); }
+  void init() { createWindow(); }
+  void cleanup() { destroyWindow(); }
+
+  void sessionComputesTheStepsOverTheOpenedModelsSpan() {
+    openDemo();
+    SubjectSession* session = window_->session();
+    QCOMPARE(session->featureSpan(), StepFeatureSpan::Step);
+    const std::vector<tuning::TrialData> perStep = session->walkTrials();
+    QVERIFY(!perStep.empty());
+    QSignalSpy trialData(session, &SubjectSession::trialDataChanged);
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY(window_->openFile(demoModelWith("pair")));
+    qInfo("the demo subject's %zu recordings processed again over the pair: %lld ms", session->entries().size(),
+          static_cast<long long>(clock.elapsed()));
+    QCOMPARE(session->featureSpan(), StepFeatureSpan::PreviousPair);
+    QCOMPARE(trialData.count(), 1);
+    const QString againstCli = test::stepDifference(session->walkTrials(), cliWalks(*session, StepFeatureSpan::PreviousPair));
+    QVERIFY2(againstCli.isEmpty(), qPrintable(againstCli));
+    QVERIFY(!test::stepDifference(session->walkTrials(), perStep).isEmpty());
+    // A model without the record: the paper's per-step features again.
+    QVERIFY(window_->openFile(session->modelPath()));
+    QCOMPARE(session->featureSpan(), StepFeatureSpan::Step);
+    const QString back = test::stepDifference(session->walkTrials(), perStep);
+    QVERIFY2(back.isEmpty(), qPrintable(back));
+  }
+
+  void aSubjectOpenedAfterTheModelGetsItsSpan() {
+    QVERIFY(openSubjectAndModel());
+    QVERIFY(window_->openFile(demoModelWith("centred")));
+    QVERIFY(window_->openSubject(test::demoProfilePath()));  // again, as a new subject
+    SubjectSession* session = window_->session();
+    QCOMPARE(session->featureSpan(), StepFeatureSpan::CentredStride);
+    const QString diff = test::stepDifference(session->walkTrials(), cliWalks(*session, StepFeatureSpan::CentredStride));
+    QVERIFY2(diff.isEmpty(), qPrintable(diff));
+  }
+
+  void validationStatesTheSpanAndWarnsOfAnUnreadableOne() {
+    openDemo();
+    ValidationPanel* validation = window_->validationPanel();
+    QVERIFY(window_->openFile(demoModelWith("pair")));
+    QVERIFY2(validationLines(validation).join('\n').contains(QStringLiteral("step pair")),
+             qPrintable(validationLines(validation).join('\n')));
+    QVERIFY2(validation->statusText().contains(QStringLiteral("no warnings")), qPrintable(validation->statusText()));
+    QVERIFY(window_->openFile(demoModelWith("stride")));
+    QCOMPARE(window_->session()->featureSpan(), StepFeatureSpan::Step);
+    const QString lines = validationLines(validation).join('\n');
+    QVERIFY2(lines.contains(QStringLiteral("feature_span")) && lines.contains(QStringLiteral("'stride'")), qPrintable(lines));
+    QVERIFY2(validation->statusText().contains(QStringLiteral("1 warning")), qPrintable(validation->statusText()));
+    // The tuning panel refuses to guess: a span must be chosen.
+    QVERIFY(!window_->tuningPanel()->startTuning());
+    QVERIFY(window_->tuningPanel()->statusLabel()->text().contains(QStringLiteral("feature_span")));
+  }
+
+  void tuningPanelsSpanChoiceReachesTheRunAndApplyRecordsIt() {
+    openDemo();
+    TuningPanel* panel = window_->tuningPanel();
+    SubjectSession* session = window_->session();
+    auto* span = panel->findChild<QComboBox*>(QStringLiteral("featureSpan"));
+    QVERIFY(span);
+    QCOMPARE(span->currentIndex(), 0);  // the model's (no request), as stepfis tune without --feature-span
+    QVERIFY(span->currentText().contains(QStringLiteral("the step")));
+    span->setCurrentIndex(span->findData(static_cast<int>(StepFeatureSpan::CentredStride)));
+    panel->maxEvaluationsBox()->setValue(60);
+    QSignalSpy finished(panel, &TuningPanel::tuningFinished);
+    QVERIFY(panel->startTuning());
+    qInfo("Run with the walks loaded over the centred stride: longest panel handler %.1f ms", panel->maxHandlerMs());
+    QVERIFY(finished.wait(120000));
+    QVERIFY(panel->hasResult());
+    QCOMPARE(panel->runFeatureSpan(), StepFeatureSpan::CentredStride);
+    const std::vector<tuning::TrialData>& tuned = panel->pendingResult()->trials();
+    const QString diff = test::stepDifference(tuned, cliWalks(*session, StepFeatureSpan::CentredStride));
+    QVERIFY2(diff.isEmpty(), qPrintable(diff));
+    QVERIFY(!test::stepDifference(tuned, session->walkTrials()).isEmpty());
+    QCOMPARE(session->featureSpan(), StepFeatureSpan::Step);  // nothing changes before Apply
+
+    QVERIFY(panel->applyResult());
+    QCOMPARE(window_->document()->engine().metadata.extra.at(subject::kFeatureSpanKey), std::string("centred"));
+    QCOMPARE(session->featureSpan(), StepFeatureSpan::CentredStride);
+    span->setCurrentIndex(0);
+    QVERIFY(span->currentText().contains(QStringLiteral("centred stride")));
+    window_->document()->undoStack()->undo();
+    QCOMPARE(session->featureSpan(), StepFeatureSpan::Step);
+  }
+
+  void applyRecordsTheStepWhenAStrideModelIsTunedPerStep() {
+    openDemo();
+    QVERIFY(window_->openFile(demoModelWith("pair")));
+    TuningPanel* panel = window_->tuningPanel();
+    auto* span = panel->findChild<QComboBox*>(QStringLiteral("featureSpan"));
+    QVERIFY(span);
+    span->setCurrentIndex(span->findData(static_cast<int>(StepFeatureSpan::Step)));
+    panel->maxEvaluationsBox()->setValue(60);
+    QSignalSpy finished(panel, &TuningPanel::tuningFinished);
+    QVERIFY(panel->startTuning());
+    QVERIFY(finished.wait(120000));
+    QVERIFY(panel->hasResult());
+    const QString diff = test::stepDifference(panel->pendingResult()->trials(), cliWalks(*window_->session(), StepFeatureSpan::Step));
+    QVERIFY2(diff.isEmpty(), qPrintable(diff));
+    QVERIFY(panel->applyResult());
+    // The start's record does not survive into a model tuned on per-step features.
+    QCOMPARE(window_->document()->engine().metadata.extra.count(subject::kFeatureSpanKey), std::size_t{0});
+    QCOMPARE(window_->session()->featureSpan(), StepFeatureSpan::Step);
+  }
+};
+
+QTEST_MAIN(TestFeatureSpan)
+#include "test_feature_span.moc"
