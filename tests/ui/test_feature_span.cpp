@@ -66,10 +66,6 @@ class TestFeatureSpan : public QObject, protected test::WorkbenchFixture {
     io::saveModel(model, file.toStdString());
     return file;
   }
-  void openDemo() {
-    QVERIFY(openSubjectAndModel());
-    QVERIFY(waitForLiveFit());
-  }
 
  private slots:
   void initTestCase() { QVERIFY(prepareFixture()); }
@@ -77,7 +73,7 @@ class TestFeatureSpan : public QObject, protected test::WorkbenchFixture {
   void cleanup() { destroyWindow(); }
 
   void sessionComputesTheStepsOverTheOpenedModelsSpan() {
-    openDemo();
+    QVERIFY(openDemoSubject());
     SubjectSession* session = window_->session();
     QCOMPARE(session->featureSpan(), StepFeatureSpan::Step);
     const std::vector<tuning::TrialData> perStep = session->walkTrials();
@@ -111,7 +107,7 @@ class TestFeatureSpan : public QObject, protected test::WorkbenchFixture {
   }
 
   void validationStatesTheSpanAndWarnsOfAnUnreadableOne() {
-    openDemo();
+    QVERIFY(openDemoSubject());
     ValidationPanel* validation = window_->validationPanel();
     QVERIFY(window_->openFile(demoModelWith("pair")));
     QVERIFY2(validationLines(validation).join('\n').contains(QStringLiteral("step pair")),
@@ -128,7 +124,7 @@ class TestFeatureSpan : public QObject, protected test::WorkbenchFixture {
   }
 
   void tuningPanelsSpanChoiceReachesTheRunAndApplyRecordsIt() {
-    openDemo();
+    QVERIFY(openDemoSubject());
     TuningPanel* panel = window_->tuningPanel();
     SubjectSession* session = window_->session();
     auto* span = panel->findChild<QComboBox*>(QStringLiteral("featureSpan"));
@@ -159,7 +155,7 @@ class TestFeatureSpan : public QObject, protected test::WorkbenchFixture {
   }
 
   void applyRecordsTheStepWhenAStrideModelIsTunedPerStep() {
-    openDemo();
+    QVERIFY(openDemoSubject());
     QVERIFY(window_->openFile(demoModelWith("pair")));
     TuningPanel* panel = window_->tuningPanel();
     auto* span = panel->findChild<QComboBox*>(QStringLiteral("featureSpan"));

@@ -101,6 +101,8 @@ class WorkbenchFixture {
   [[nodiscard]] bool openSubjectAndModel(const QString& profile = demoProfilePath()) {
     return window_->openSubject(profile) && window_->openFile(window_->session()->modelPath());
   }
+  // The demo subject and its model, the live fit's table drawn.
+  [[nodiscard]] bool openDemoSubject() { return openSubjectAndModel() && waitForLiveFit(); }
 };
 
 }  // namespace stepfis::ui::test
