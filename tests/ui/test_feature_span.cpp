@@ -146,6 +146,7 @@ class TestFeatureSpan : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(session->featureSpan(), StepFeatureSpan::Step);  // nothing changes before Apply
 
     QVERIFY(panel->applyResult());
+    QCOMPARE(window_->document()->engine().metadata.extra.count(subject::kFeatureSpanKey), std::size_t{1});
     QCOMPARE(window_->document()->engine().metadata.extra.at(subject::kFeatureSpanKey), std::string("centred"));
     QCOMPARE(session->featureSpan(), StepFeatureSpan::CentredStride);
     span->setCurrentIndex(0);
@@ -161,6 +162,10 @@ class TestFeatureSpan : public QObject, protected test::WorkbenchFixture {
     auto* span = panel->findChild<QComboBox*>(QStringLiteral("featureSpan"));
     QVERIFY(span);
     span->setCurrentIndex(span->findData(static_cast<int>(StepFeatureSpan::Step)));
+    // "Fit its scales only": the result is the start model scaled, its metadata (the record) kept.
+    auto* scales = panel->findChild<QComboBox*>(QStringLiteral("scales"));
+    QVERIFY(scales);
+    scales->setCurrentIndex(2);
     panel->maxEvaluationsBox()->setValue(60);
     QSignalSpy finished(panel, &TuningPanel::tuningFinished);
     QVERIFY(panel->startTuning());
@@ -168,6 +173,7 @@ class TestFeatureSpan : public QObject, protected test::WorkbenchFixture {
     QVERIFY(panel->hasResult());
     const QString diff = test::stepDifference(panel->pendingResult()->trials(), cliWalks(*window_->session(), StepFeatureSpan::Step));
     QVERIFY2(diff.isEmpty(), qPrintable(diff));
+    QCOMPARE(panel->pendingResult()->outcome().result->model.metadata.extra.count(subject::kFeatureSpanKey), std::size_t{1});
     QVERIFY(panel->applyResult());
     // The start's record does not survive into a model tuned on per-step features.
     QCOMPARE(window_->document()->engine().metadata.extra.count(subject::kFeatureSpanKey), std::size_t{0});
