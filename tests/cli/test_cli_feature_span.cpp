@@ -88,6 +88,17 @@ TEST_F(CliFeatureSpan, PdrAndReportFollowTheRecordToo) {
   EXPECT_NE(r.out, runStepfis(report + " --feature-span step").out);
 }
 
+TEST_F(CliFeatureSpan, TuneFromASpanModelTunesOnItsSpanAndRecordsIt) {
+  const std::string start = tunedOn("pair");
+  const fs::path out = dir_ / "again.json";
+  const CliRun r = runStepfis("tune --quiet --profile " + shellQuote(kProfile.string()) + " --trials " + kWalk +
+                              " --no-cv --ensemble 1 --max-evals 30 --model " + start + " --out " + shellQuote(out.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("'pair'"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(stepfis::io::readTextFile(out));
+  EXPECT_EQ(j.at("metadata").at("feature_span"), "pair");
+}
+
 TEST_F(CliFeatureSpan, AnOrdinaryModelRunsOnStepFeaturesWithoutANote) {
   const std::string model = shellQuote((fs::path(STEPFIS_SOURCE_DIR) / "fis_models/paper-target-subject.json").string());
   CliRun plain;
