@@ -52,6 +52,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -68,6 +69,7 @@
 #include "tuning/trial_loader.h"
 #include "tuning/tune_options_check.h"
 #include "tuning/tuner.h"
+#include "tuning/walk_coverage.h"
 #include "tuning/walk_selection.h"
 #include "tuning/weinberg.h"
 
@@ -400,6 +402,7 @@ struct PersonResult {
   std::vector<double> fuzzy, weinberg, fuzzyThree;  // per free walk, signed %
   std::vector<double> anchor, anchorThree;  // the subject's anchor surface (tuning/anchor_surface.h) alone
   std::vector<double> lawCopy;  // the start fitted to the anchor alone (--law-copy)
+  std::vector<tuning::CoverageKind> freeCoverage;  // each free walk against the 11-walk model's tuning walks
   double lawRms = NAN, lawMax = NAN;
   double k = 0.0;
   double seconds = 0.0;
@@ -502,7 +505,7 @@ void lawCopy(PersonResult& r, const fis::Engine& start, const std::vector<tuning
 }
 
 PersonResult study(const sim::Person& person, const Settings& s) {
-  PersonResult r{person, {}, {}, {}, {}, {}, {}, NAN, NAN, 0.0, 0.0, 1.0, 1.0, 0.0, {}, {}};
+  PersonResult r{person, {}, {}, {}, {}, {}, {}, {}, NAN, NAN, 0.0, 0.0, 1.0, 1.0, 0.0, {}, {}};
   const std::vector<Walk> markers = simulateWalks(sim::markerWalks(person), s.chain);
   const std::vector<Walk> free = simulateWalks(sim::freeWalks(person), s.chain);
   std::vector<tuning::TrialData> design;
@@ -519,6 +522,7 @@ PersonResult study(const sim::Person& person, const Settings& s) {
   const tuning::TuneResult tuned = tuning::tune(start, design, options, quiet);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   r.fuzzy = freeErrors(free, pdr::StepLengthModel::fuzzy(tuned.model, "tuned"));
+  for (const Walk& w : free) r.freeCoverage.push_back(tuning::walkCoverage(tuned.model.metadata.tuningWalks, w.trial.steps).kind);
   r.lengthScale = tuned.lengthScale;
   r.strengthScale = tuned.strengthScale;
   r.pull = tuned.pullWeight;
@@ -545,6 +549,26 @@ std::string list(const std::vector<double>& v) {
     out += buf;
   }
   return out.empty() ? "-" : out;
+}
+
+// The free walks by where they lie against the tuning walks (tuning::walkCoverage), with their mean |error|.
+void coverageSummary(const std::vector<PersonResult>& results) {
+  std::map<tuning::CoverageKind, std::pair<int, double>> byKind;
+  for (const PersonResult& r : results)
+    for (std::size_t i = 0; i < r.freeCoverage.size() && i < r.fuzzy.size(); ++i) {
+      auto& [count, sum] = byKind[r.freeCoverage[i]];
+      ++count;
+      sum += std::abs(r.fuzzy[i]);
+    }
+  if (byKind.empty()) return;
+  std::string line;
+  for (const auto& [kind, cs] : byKind) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%s%s %d (mean |error| %.2f %%)", line.empty() ? "" : ", ",
+                  std::string(tuning::coverageKindName(kind)).c_str(), cs.first, cs.second / cs.first);
+    line += buf;
+  }
+  std::printf("- free walks against the 11-walk model's tuning walks: %s\n", line.c_str());
 }
 
 void summary(const std::vector<PersonResult>& results, const Settings& s) {
@@ -582,6 +606,7 @@ void summary(const std::vector<PersonResult>& results, const Settings& s) {
                 100.0 * threeIn / n);
   std::printf("- the anchor surface alone (11 marker walks): mean %.2f %%, <= 1.4 %% for %d / %zu\n", an / n, anIn,
               results.size());
+  coverageSummary(results);
   if (s.three)
     std::printf("- the anchor surface alone (3 marker walks): mean %.2f %%, <= 2 %% for %d / %zu\n", anThree / n, anThreeIn,
                 results.size());
