@@ -527,6 +527,9 @@ class TestWorkbench : public QObject {
                                  exitCode));
     QCOMPARE(exitCode, 2);
     QVERIFY(!window_->showPanel(QStringLiteral("nosuch")));
+    const auto withRecording = parseStartupOptions(
+        {QStringLiteral("stepfis-workbench"), QStringLiteral("--recording"), QStringLiteral("free-course-1")}, exitCode);
+    QVERIFY(withRecording && withRecording->recording == QStringLiteral("free-course-1"));
   }
 
   // Without a display: --help, --version and --screenshot go offscreen; a

@@ -21,6 +21,7 @@
 #include "document/subject_session.h"
 #include "models/trajectory_model.h"
 #include "views/compare_view.h"
+#include "views/recording_view.h"
 #include "views/trajectory_view.h"
 #include "views/tuning_panel.h"
 
@@ -70,7 +71,11 @@ std::optional<StartupOptions> parseStartupOptions(const QStringList& arguments, 
   const QCommandLineOption moreOptions(QStringLiteral("more-options"),
                                        QStringLiteral("Open the tuning panel's 'More options (opt-in)' section (e.g. for "
                                                       "a screenshot of it)."));
-  p.addOptions({model, profile, shot, panel, noRecovery, compareWith, moreOptions});
+  const QCommandLineOption recording(QStringLiteral("recording"),
+                                     QStringLiteral("Show this recording of the subject in the Recording tab (its name, e.g. "
+                                                    "free-course-1)."),
+                                     QStringLiteral("STEM"));
+  p.addOptions({model, profile, shot, panel, noRecovery, compareWith, moreOptions, recording});
   p.addPositionalArgument(QStringLiteral("file"), QStringLiteral("Model to open (same as --model)."), QStringLiteral("[FILE]"));
   if (!p.parse(arguments)) {
     std::fprintf(stderr, "stepfis-workbench: %s\n", qPrintable(p.errorText()));
@@ -100,6 +105,7 @@ std::optional<StartupOptions> parseStartupOptions(const QStringList& arguments, 
   o.noRecovery = p.isSet(noRecovery) || !o.screenshot.isEmpty();
   o.compareWith = p.value(compareWith);
   o.moreOptions = p.isSet(moreOptions);
+  o.recording = p.value(recording);
   if (const QString name = p.value(panel); !name.isEmpty()) {
     const PanelSpec* spec = findPanel(name);
     if (spec == nullptr) {
@@ -206,6 +212,20 @@ bool prepareStartupPanels(MainWindow& window, const StartupOptions& options, con
 
 namespace {
 
+// --recording: the entry of that name in the Recording tab; an unknown name is an error (2).
+std::optional<int> showStartupRecording(MainWindow& window, const QString& stem) {
+  if (stem.isEmpty()) return std::nullopt;
+  const auto& entries = window.session()->entries();
+  for (int k = 0; k < static_cast<int>(entries.size()); ++k)
+    if (entries[static_cast<std::size_t>(k)].name == stem) {
+      window.recordingView()->showRecording(k);
+      return std::nullopt;
+    }
+  std::fprintf(stderr, "stepfis-workbench: --recording %s: the subject has no recording of that name%s\n", qPrintable(stem),
+               window.session()->isOpen() ? "" : " (no subject open: give --profile)");
+  return 2;
+}
+
 // The subject, then the model by the CLI's rule (subject::resolveModelFile):
 // --model, else the one the profile names, else the built-in model the window
 // starts with. A file that cannot be opened ends an unattended run (1).
@@ -223,7 +243,7 @@ std::optional<int> openStartupFiles(MainWindow& window, const StartupOptions& op
     std::fprintf(stderr, "stepfis-workbench: cannot open %s\n", qPrintable(model));
     return 1;
   }
-  return std::nullopt;
+  return showStartupRecording(window, options.recording);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #pragma once
 // The command line, where the default model comes from, and the run itself.
 //   stepfis-workbench [--model M] [--profile P] [--screenshot FILE.png]
-//                     [--screenshot-panel NAME (a PanelSpec::name)] [--compare-with B] [FILE]
+//                     [--screenshot-panel NAME (a PanelSpec::name)] [--compare-with B]
+//                     [--more-options] [--recording STEM] [FILE]
 
 #include <QString>
 #include <QStringList>
@@ -20,6 +21,7 @@ struct StartupOptions {
   bool noRecovery = false;  // --no-recovery: don't offer crashed sessions
   QString compareWith;      // --compare-with: model B of the compare tab
   bool moreOptions = false;  // --more-options: the tuning panel's opt-in section open
+  QString recording;        // --recording: the subject's recording the Recording tab shows (its stem)
 };
 
 class MainWindow;
