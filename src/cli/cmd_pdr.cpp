@@ -253,7 +253,7 @@ int cmdPdr(const std::vector<std::string>& argv) {
   const pdr::PdrResult r = pdr::runPdr(rec, who, std::move(model), options);
   std::vector<signal::StepFeatures> features;
   for (const auto& s : r.steps) features.push_back(s.features);
-  const std::optional<tuning::WalkCoverage> coverage = coverageOf(tuningWalks, features);
+  const std::optional<tuning::WalkCoverage> coverage = coverageOf(tuningWalks, features, rec.info);
   std::vector<pdr::BoutHeading> bouts;
   const bool withBouts = args.flag("bouts");
   if (withBouts) {

@@ -189,7 +189,7 @@ int cmdSteps(const std::vector<std::string>& argv) {
                            mounting.text(),
                            std::string(signal::mountingSourceName(mounting.source)),
                            table,
-                           coverageOf(model.engine.metadata.tuningWalks, result.steps)};
+                           coverageOf(model.engine.metadata.tuningWalks, result.steps, rec.info)};
 
   if (args.flag("json")) {
     std::printf("%s\n", stepsJson(report).dump(2).c_str());

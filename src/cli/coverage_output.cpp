@@ -1,11 +1,13 @@
 #include "cli/coverage_output.h"
 
+#include "subject/process.h"
+
 namespace stepfis::cli {
 
 std::optional<tuning::WalkCoverage> coverageOf(std::span<const fis::TuningWalk> tuningWalks,
-                                               std::span<const signal::StepFeatures> steps) {
+                                               std::span<const signal::StepFeatures> steps, const io::TrialInfo& info) {
   if (tuningWalks.empty()) return std::nullopt;
-  return tuning::walkCoverage(tuningWalks, steps);
+  return tuning::walkCoverage(tuningWalks, subject::stepsInWalkWindow(steps, info));
 }
 
 nlohmann::json coverageJson(const tuning::WalkCoverage& c) {
