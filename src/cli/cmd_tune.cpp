@@ -47,7 +47,7 @@ constexpr const char* kTuneHelp =
     "                    [--seed S] [--free frequency,strength,length] [--fixed-feet] [--min-width F]\n"
     "                    [--recommended] [--rules] [--monotone] [--huber DELTA] [--pull W]\n"
     "                    [--transient-weight W] [--smoothness W] [--strength-power P] [--anchor W]\n"
-    "                    [--starts N] [--ensemble N] [--workers N] [--fit-scales] [--scales-only] [--pull-cv W1,W2,...]\n"
+    "                    [--starts N] [--ensemble N] [--member-evals N] [--workers N] [--fit-scales] [--scales-only] [--pull-cv W1,W2,...]\n"
     "                    [--pull-cv-folds trials|lengths] [--grid-over-model] [--law-first] [--law-only]\n"
     "                    [--free-weights] [--feature-span step|pair|centred]\n"
     "                    [--no-cv] [--one-per-length]\n"
@@ -106,6 +106,9 @@ constexpr const char* kTuneHelp =
     "                     1 % of each parameter's range), take their median surface and\n"
     "                     fit one model to it (1: off); the result moves much less with\n"
     "                     small changes than one run does\n"
+    "  --member-evals N   each ensemble member's evaluation budget (default: --max-evals,\n"
+    "                     which the fit to the median keeps); members stopped early\n"
+    "                     scatter less between the design lengths\n"
     "  --workers N        threads the members (or starts) run on, each on one; 0: one\n"
     "                     per core (default). The result is the same for any N\n"
     "  --fit-scales       first fit a step-length scale and a strength scale of the\n"
@@ -280,6 +283,7 @@ tuning::TuneOptions tuneOptionsFromArgs(const Args& args) {
     if (options.starts > 1) options.ensemble = 1;  // replaces --recommended's ensemble (an explicit --ensemble is checked below)
   }
   if (auto n = args.optionalInteger("ensemble")) options.ensemble = clampToInt(*n);
+  if (auto n = args.optionalInteger("member-evals")) options.memberEvaluations = *n;
   if (auto n = args.optionalInteger("workers")) options.workers = clampToInt(*n);
   if (args.flag("rules")) options.searchRules = true;
   if (args.flag("monotone")) options.monotone = true;
@@ -314,6 +318,7 @@ std::vector<std::string> tuningNotes(const tuning::TuneOptions& options, const t
        << (options.monotone ? " (monotone)" : "")
        << (options.starts > 1 ? ", best of " + std::to_string(options.starts) + " starts" : "")
        << (options.ensemble > 1 ? ", ensemble of " + std::to_string(options.ensemble) + " members" : "")
+       << (options.memberEvaluations > 0 ? " (" + std::to_string(options.memberEvaluations) + " evaluations each)" : "")
        << (options.objective.transientWeight != 1.0
                ? ", transient-step weight " + std::to_string(options.objective.transientWeight).substr(0, 4)
                : "")
@@ -424,7 +429,7 @@ TuneRun tuneAndCrossValidate(const fis::Engine& start, const std::vector<tuning:
 
 int cmdTune(const std::vector<std::string>& argv) {
   const Args args(argv,
-                  {"profile", "sensor-to-body", "trials", "model", "out", "report", "algorithm", "max-evals", "max-time", "seed", "free",
+                  {"profile", "sensor-to-body", "trials", "model", "out", "report", "algorithm", "max-evals", "member-evals", "max-time", "seed", "free",
                    "min-width", "huber", "pull", "transient-weight", "smoothness", "strength-power", "anchor", "starts", "ensemble",
                    "workers", "pull-cv", "pull-cv-folds", "feature-span"},
                   {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended", "fit-scales",

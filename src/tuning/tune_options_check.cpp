@@ -62,6 +62,7 @@ Problem checkFields(const TuneOptions& o, const TuneOptionNamer& name) {
   if (auto p = checkNumber(o.startSpread, kSpreadLimits, F::StartSpread, name)) return p;
   if (auto p = checkInteger(o.ensemble, kEnsembleLimits, F::Ensemble, name)) return p;
   if (auto p = checkNumber(o.memberSpread, kSpreadLimits, F::MemberSpread, name)) return p;
+  if (auto p = checkInteger(o.memberEvaluations, kMemberEvaluationsLimits, F::MemberEvaluations, name)) return p;
   if (o.ensemble > 1)
     if (auto p = checkInteger(o.distillGrid, kDistillGridLimits, F::DistillGrid, name)) return p;
   if (auto p = checkInteger(o.workers, kWorkersLimits, F::Workers, name)) return p;
@@ -75,6 +76,9 @@ Problem checkCombinations(const TuneOptions& o, const TuneOptionNamer& name) {
   using F = TuneOptionField;
   if (o.ensemble > 1 && o.starts > 1)
     return TuneOptionProblem{F::Ensemble, name(F::Ensemble) + " and " + name(F::Starts) + " do not combine: give one"};
+  if (o.memberEvaluations > 0 && o.ensemble < 2)
+    return TuneOptionProblem{F::MemberEvaluations,
+                             name(F::MemberEvaluations) + " needs an ensemble (" + name(F::Ensemble) + " 2 or more)"};
   if (o.scalesOnly && !o.fitScales)
     return TuneOptionProblem{F::ScalesOnly, name(F::ScalesOnly) + " needs the scales fitted (--fit-scales)"};
   if (o.lawOnly && !o.lawFirst)
@@ -109,6 +113,7 @@ std::string tuneOptionName(TuneOptionField field) {
     case TuneOptionField::StartSpread: return "start spread";
     case TuneOptionField::Ensemble: return "ensemble";
     case TuneOptionField::MemberSpread: return "member spread";
+    case TuneOptionField::MemberEvaluations: return "evaluations per member";
     case TuneOptionField::DistillGrid: return "ensemble grid";
     case TuneOptionField::Workers: return "worker threads";
     case TuneOptionField::ScalesOnly: return "scales only";
@@ -138,6 +143,7 @@ std::string cliOptionName(TuneOptionField field) {
     case TuneOptionField::Monotone: return "--monotone";
     case TuneOptionField::Starts: return "--starts";
     case TuneOptionField::Ensemble: return "--ensemble";
+    case TuneOptionField::MemberEvaluations: return "--member-evals";
     case TuneOptionField::Workers: return "--workers";
     case TuneOptionField::ScalesOnly: return "--scales-only";
     case TuneOptionField::PullCandidates: return "--pull-cv";

@@ -35,6 +35,7 @@ enum class TuneOptionField {
   StartSpread,
   Ensemble,
   MemberSpread,
+  MemberEvaluations,
   DistillGrid,
   Workers,
   ScalesOnly,
@@ -74,6 +75,7 @@ inline constexpr IntegerLimits kRoundsLimits{1, 1000};
 inline constexpr IntegerLimits kStartsLimits{1, 1000};
 inline constexpr NumberLimits kSpreadLimits{0.0, 1.0};  // startSpread and memberSpread
 inline constexpr IntegerLimits kEnsembleLimits{1, 100};
+inline constexpr IntegerLimits kMemberEvaluationsLimits{0, 100'000'000};  // 0: maxEvaluations
 inline constexpr IntegerLimits kDistillGridLimits{3, 200};  // checked only with an ensemble
 inline constexpr IntegerLimits kWorkersLimits{0, 256};      // 0: one thread per core
 

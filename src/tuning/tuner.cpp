@@ -281,6 +281,16 @@ struct Run {
   double startObjective = 0.0;  // J where the run began
 };
 
+// The options of one run that stands for an ensemble member on its own (a
+// pull-CV fold): no ensemble, and a member's evaluation budget.
+TuneOptions memberOptions(const TuneOptions& options) {
+  TuneOptions member = options;
+  if (options.memberEvaluations > 0) member.maxEvaluations = options.memberEvaluations;
+  member.memberEvaluations = 0;
+  member.ensemble = 1;
+  return member;
+}
+
 // One run of the search: from the start (index 0) or a seeded move of it.
 Run searchRun(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options, ProgressSink& sink,
               int index) {
@@ -357,6 +367,7 @@ Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, cons
   fit.searchRules = false;
   fit.starts = 1;
   fit.ensemble = 1;
+  fit.memberEvaluations = 0;  // the fit has the full budget
   Search search(start, {target}, fit, progress, members[closest].x, members[closest].model);
   search.report("fit to the members' median", true);
   (void)runRounds(search, fit, progress);
@@ -402,10 +413,9 @@ std::vector<double> pullScores(const fis::Engine& start, const std::vector<Trial
     if (progress.cancelled()) return;
     const int c = job / folds;
     const auto out = static_cast<std::size_t>(job % folds);
-    TuneOptions fold = options;
+    TuneOptions fold = memberOptions(options);
     fold.pullCandidates.clear();
     fold.objective.pullWeight = candidates[static_cast<std::size_t>(c)];
-    fold.ensemble = 1;
     fold.workers = 1;
     if (threads > 1) fold.objective.threads = 1;
     std::vector<bool> leftOut(trials.size(), false);
@@ -495,6 +505,7 @@ fis::Engine lawCopy(const fis::Engine& start, const std::vector<TrialData>& tria
   TuneOptions fit = options;
   fit.maxEvaluations = std::max(options.maxEvaluations, kLawFitEvaluations);
   fit.ensemble = 1;  // one run (an ensemble of copies: see docs/tuning.md)
+  fit.memberEvaluations = 0;
   LawFit copy = fitModelToLaw(start, *law, operatingRegion(trials), fit, progress);
   result.lawDepartureCm = copy.rmsCm;
   result.evaluations = copy.evaluations;  // counted in the run's total
@@ -560,6 +571,7 @@ std::vector<std::optional<Run>> searchRuns(const fis::Engine& start, const std::
   const int threads = workerCount(options.workers, runs);
   // Runs on several threads each evaluate on one: the cores are taken.
   TuneOptions runOptions = options;
+  if (isEnsemble && options.memberEvaluations > 0) runOptions.maxEvaluations = options.memberEvaluations;
   if (threads > 1) runOptions.objective.threads = 1;
   ParallelProgress shares(progress, 0.0, static_cast<double>(runs) / slots, runs);
   const std::string kind = isEnsemble ? "member " : "start ";

@@ -61,6 +61,11 @@ struct TuneOptions {
   int ensemble = 1;
   double memberSpread = 0.01;
   int distillGrid = 16;
+  // Each member's evaluation budget (0: maxEvaluations, as the fit's). Members
+  // stopped early scatter less between the design lengths than members run to
+  // the full budget, which end in many nearby optima (docs/tuning.md,
+  // "Stability: what moves").
+  long memberEvaluations = 0;
   // Threads the starts or the ensemble's members run on (each member on one
   // thread, its objective then on one too); 0: one per hardware thread.
   // The members are independent and seeded by their index, so the result is

@@ -113,6 +113,41 @@ TEST(Ensemble, BadEnsembleOptionsAreRefused) {
   EXPECT_THROW((void)tune(start, trials(), o, quiet), std::invalid_argument);
 }
 
+// TuneOptions::memberEvaluations: the members stop at their own budget, the
+// fit to their median keeps maxEvaluations.
+TEST(Ensemble, MembersStopAtTheirOwnBudget) {
+  TuneOptions o = smallEnsemble();
+  NullProgress quiet;
+  const TuneResult full = tune(fis::paperTargetSubjectModel(), trials(), o, quiet);
+  o.memberEvaluations = 100;
+  const TuneResult early = tune(fis::paperTargetSubjectModel(), trials(), o, quiet);
+  EXPECT_TRUE(fis::validate(early.model).ok());
+  EXPECT_LE(early.evaluations, o.ensemble * 100 + o.maxEvaluations);
+  EXPECT_GT(full.evaluations, o.ensemble * 100 + o.maxEvaluations);  // the bound above says something
+  EXPECT_NE(early.parameters, full.parameters);
+  // A member budget equal to the limit is the ordinary ensemble.
+  o.memberEvaluations = o.maxEvaluations;
+  const TuneResult same = tune(fis::paperTargetSubjectModel(), trials(), o, quiet);
+  EXPECT_EQ(io::modelToJson(same.model), io::modelToJson(full.model));
+}
+
+TEST(Ensemble, MemberBudgetNeedsAnEnsembleAndHoldsInThePullFolds) {
+  NullProgress quiet;
+  const fis::Engine start = fis::paperTargetSubjectModel();
+  TuneOptions o = smallEnsemble();
+  o.memberEvaluations = -1;
+  EXPECT_THROW((void)tune(start, trials(), o, quiet), std::invalid_argument);
+  o.memberEvaluations = 100;
+  o.ensemble = 1;
+  EXPECT_THROW((void)tune(start, trials(), o, quiet), std::invalid_argument);
+  // The pull's cross-validation runs one member per fold, with the member's budget.
+  o.ensemble = 2;
+  o.pullCandidates = {1.0, 5.0};
+  const TuneResult r = tune(start, trials(), o, quiet);
+  EXPECT_EQ(r.pullScores.size(), 2u);
+  EXPECT_TRUE(fis::validate(r.model).ok());
+}
+
 // The members run on several threads; each is seeded by its index and writes
 // only its own slot, so the model (its file, byte for byte) is the one the
 // sequential run gives.

@@ -35,6 +35,7 @@ QString tuneOptionLabel(tuning::TuneOptionField field) {
     case F::Rounds:
     case F::StartSpread:
     case F::MemberSpread:
+    case F::MemberEvaluations:
     case F::DistillGrid:
     case F::Workers: break;  // not on the panel
   }
