@@ -36,6 +36,7 @@ enum class TuneOptionField {
   Ensemble,
   MemberSpread,
   MemberEvaluations,
+  EnsembleTrim,
   DistillGrid,
   Workers,
   ScalesOnly,
@@ -76,6 +77,7 @@ inline constexpr IntegerLimits kStartsLimits{1, 1000};
 inline constexpr NumberLimits kSpreadLimits{0.0, 1.0};  // startSpread and memberSpread
 inline constexpr IntegerLimits kEnsembleLimits{1, 100};
 inline constexpr IntegerLimits kMemberEvaluationsLimits{0, 100'000'000};  // 0: maxEvaluations
+inline constexpr NumberLimits kEnsembleTrimLimits{0.0, 0.5};  // 0.5: the median
 inline constexpr IntegerLimits kDistillGridLimits{3, 200};  // checked only with an ensemble
 inline constexpr IntegerLimits kWorkersLimits{0, 256};      // 0: one thread per core
 

@@ -18,7 +18,7 @@
 #include "fis/validation.h"
 #include "tuning/algorithms.h"
 #include "tuning/law_fit.h"
-#include "tuning/median.h"
+#include "tuning/trimmed_mean.h"
 #include "tuning/tune_options_check.h"
 #include "tuning/walk_selection.h"
 #include "tuning/parallel_runs.h"
@@ -319,12 +319,13 @@ double rms(std::span<const double> a, std::span<const double> b) {
 }
 
 // The ensemble's surface at the trials' steps and on a grid over them, as one
-// trial with a per-step target at each point: the members' median there (an
+// trial with a per-step target at each point: the members' median there, or
+// their trimmed mean (TuneOptions::ensembleTrim; the median: an
 // occasional member from a worse optimum does not drag it; with 8 members the
 // mean was 0.68 % long on the demo validation walks where one member was
 // 3.5 % long, the median 0.08 %).
 TrialData medianSurfaceTrial(const std::vector<Run>& members, const std::vector<std::pair<double, double>>& points,
-                           const std::vector<std::vector<double>>& predicted) {
+                           const std::vector<std::vector<double>>& predicted, double trim) {
   TrialData target;
   target.name = "ensemble median";
   target.truth = TruthKind::TrueSteps;
@@ -335,7 +336,7 @@ TrialData medianSurfaceTrial(const std::vector<Run>& members, const std::vector<
     target.steps.push_back(f);
     std::vector<double> at(members.size());
     for (std::size_t m = 0; m < members.size(); ++m) at[m] = predicted[m][p];
-    target.targetCm.push_back(median(at));
+    target.targetCm.push_back(trimmedMean(std::move(at), trim));
   }
   target.matchedSteps = target.stepCount();
   return target;
@@ -351,7 +352,7 @@ Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, cons
   points.insert(points.end(), grid.begin(), grid.end());
   std::vector<std::vector<double>> predicted;  // members x points
   for (const Run& m : members) predicted.push_back(predict(m.model, points));
-  const TrialData target = medianSurfaceTrial(members, points, predicted);
+  const TrialData target = medianSurfaceTrial(members, points, predicted, options.ensembleTrim);
   std::vector<double> distance(members.size());
   double spreadSum = 0.0;
   for (std::size_t m = 0; m < members.size(); ++m) {
@@ -609,7 +610,9 @@ std::string tunedNote(const TuneOptions& options, const TuneResult& result, std:
   std::ostringstream note;
   note.precision(4);
   note << "tuned by stepfis (" << options.algorithm << (options.searchRules ? " + rule search" : "")
-       << (isEnsemble ? ", fitted to the median of " + std::to_string(options.ensemble) + " members" : "")
+       << (isEnsemble ? std::string(options.ensembleTrim < 0.5 ? ", fitted to the trimmed mean of " : ", fitted to the median of ") +
+                            std::to_string(options.ensemble) + " members"
+                      : "")
        << (options.fitScales
                ? ", from the start scaled (step length x " + std::to_string(result.lengthScale).substr(0, 5) +
                      ", strength x " + std::to_string(result.strengthScale).substr(0, 5) + ")"

@@ -66,6 +66,11 @@ struct TuneOptions {
   // the full budget, which end in many nearby optima (docs/tuning.md,
   // "Stability: what moves").
   long memberEvaluations = 0;
+  // How the members' step lengths are combined at each point: their mean
+  // with this fraction dropped from each end (tuning/trimmed_mean.h); 0.5 is
+  // the median. Where the members' values fall in two groups, the median
+  // jumps between them with the count on each side.
+  double ensembleTrim = 0.5;
   // Threads the starts or the ensemble's members run on (each member on one
   // thread, its objective then on one too); 0: one per hardware thread.
   // The members are independent and seeded by their index, so the result is
@@ -112,7 +117,7 @@ struct TuneResult {
   double seconds = 0.0;
   double projectionError = 0.0;    // see ParameterMap::projectionError
   // With an ensemble: the RMS over the fit's points of the members' deviation
-  // from their median (how much the runs disagree), and of the returned
+  // from their median (or trimmed mean, TuneOptions::ensembleTrim) (how much the runs disagree), and of the returned
   // model's deviation from it (how well one model holds it), cm.
   double ensembleSpreadCm = 0.0;
   double distillationErrorCm = 0.0;

@@ -7,6 +7,7 @@ stepfis_add_gtest(test_tuning
   test_anchor_surface.cpp
   test_law_fit.cpp
   test_ensemble.cpp
+  test_trimmed_mean.cpp
   test_tune_options_check.cpp
   test_scale_fit.cpp
   test_walk_selection.cpp

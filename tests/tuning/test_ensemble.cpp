@@ -148,6 +148,25 @@ TEST(Ensemble, MemberBudgetNeedsAnEnsembleAndHoldsInThePullFolds) {
   EXPECT_TRUE(fis::validate(r.model).ok());
 }
 
+// TuneOptions::ensembleTrim: 0.5 is the median (the ordinary ensemble), 0 the
+// members' mean surface, which the fit then follows.
+TEST(Ensemble, TrimRunsFromTheMedianToTheMeanSurface) {
+  TuneOptions o = smallEnsemble();
+  NullProgress quiet;
+  const TuneResult median = tune(fis::paperTargetSubjectModel(), trials(), o, quiet);
+  o.ensembleTrim = 0.5;
+  EXPECT_EQ(io::modelToJson(tune(fis::paperTargetSubjectModel(), trials(), o, quiet).model), io::modelToJson(median.model));
+  o.ensembleTrim = 0.0;
+  const TuneResult mean = tune(fis::paperTargetSubjectModel(), trials(), o, quiet);
+  EXPECT_TRUE(fis::validate(mean.model).ok());
+  EXPECT_NE(mean.parameters, median.parameters);
+  EXPECT_LE(mean.distillationErrorCm, mean.ensembleSpreadCm);
+  for (double bad : {-0.1, 0.6}) {
+    o.ensembleTrim = bad;
+    EXPECT_THROW((void)tune(fis::paperTargetSubjectModel(), trials(), o, quiet), std::invalid_argument) << bad;
+  }
+}
+
 // The members run on several threads; each is seeded by its index and writes
 // only its own slot, so the model (its file, byte for byte) is the one the
 // sequential run gives.

@@ -36,6 +36,7 @@ QString tuneOptionLabel(tuning::TuneOptionField field) {
     case F::StartSpread:
     case F::MemberSpread:
     case F::MemberEvaluations:
+    case F::EnsembleTrim:
     case F::DistillGrid:
     case F::Workers: break;  // not on the panel
   }
