@@ -47,7 +47,8 @@ constexpr const char* kTuneHelp =
     "                    [--seed S] [--free frequency,strength,length] [--fixed-feet] [--min-width F]\n"
     "                    [--recommended] [--rules] [--monotone] [--huber DELTA] [--pull W]\n"
     "                    [--transient-weight W] [--smoothness W] [--strength-power P] [--anchor W]\n"
-    "                    [--starts N] [--ensemble N] [--member-evals N] [--ensemble-trim F] [--workers N]\n"
+    "                    [--starts N] [--ensemble N] [--member-evals N] [--ensemble-trim F]\n"
+    "                    [--fit-starts N] [--workers N]\n"
     "                    [--fit-scales] [--scales-only] [--pull-cv W1,W2,...]\n"
     "                    [--pull-cv-folds trials|lengths] [--grid-over-model] [--law-first] [--law-only]\n"
     "                    [--free-weights] [--feature-span step|pair|centred]\n"
@@ -112,6 +113,8 @@ constexpr const char* kTuneHelp =
     "                     scatter less between the design lengths\n"
     "  --ensemble-trim F  combine the members by their mean with the fraction F dropped\n"
     "                     at each end, at every point (0: the mean; 0.5, default: the median)\n"
+    "  --fit-starts N     fit the one model from the N members closest to the ensemble's\n"
+    "                     surface and keep the fit nearest it (1)\n"
     "  --workers N        threads the members (or starts) run on, each on one; 0: one\n"
     "                     per core (default). The result is the same for any N\n"
     "  --fit-scales       first fit a step-length scale and a strength scale of the\n"
@@ -288,6 +291,7 @@ tuning::TuneOptions tuneOptionsFromArgs(const Args& args) {
   if (auto n = args.optionalInteger("ensemble")) options.ensemble = clampToInt(*n);
   if (auto n = args.optionalInteger("member-evals")) options.memberEvaluations = *n;
   if (auto t = args.optionalNumber("ensemble-trim")) options.ensembleTrim = *t;
+  if (auto n = args.optionalInteger("fit-starts")) options.fitStarts = clampToInt(*n);
   if (auto n = args.optionalInteger("workers")) options.workers = clampToInt(*n);
   if (args.flag("rules")) options.searchRules = true;
   if (args.flag("monotone")) options.monotone = true;
@@ -324,6 +328,7 @@ std::vector<std::string> tuningNotes(const tuning::TuneOptions& options, const t
        << (options.ensemble > 1 ? ", ensemble of " + std::to_string(options.ensemble) + " members" : "")
        << (options.memberEvaluations > 0 ? " (" + std::to_string(options.memberEvaluations) + " evaluations each)" : "")
        << (options.ensembleTrim < 0.5 ? ", trimmed mean " + std::to_string(options.ensembleTrim).substr(0, 5) : "")
+       << (options.fitStarts > 1 ? ", fit from " + std::to_string(options.fitStarts) + " members" : "")
        << (options.objective.transientWeight != 1.0
                ? ", transient-step weight " + std::to_string(options.objective.transientWeight).substr(0, 4)
                : "")
@@ -435,7 +440,7 @@ TuneRun tuneAndCrossValidate(const fis::Engine& start, const std::vector<tuning:
 
 int cmdTune(const std::vector<std::string>& argv) {
   const Args args(argv,
-                  {"profile", "sensor-to-body", "trials", "model", "out", "report", "algorithm", "max-evals", "member-evals", "ensemble-trim", "max-time", "seed", "free",
+                  {"profile", "sensor-to-body", "trials", "model", "out", "report", "algorithm", "max-evals", "member-evals", "ensemble-trim", "fit-starts", "max-time", "seed", "free",
                    "min-width", "huber", "pull", "transient-weight", "smoothness", "strength-power", "anchor", "starts", "ensemble",
                    "workers", "pull-cv", "pull-cv-folds", "feature-span"},
                   {"rules", "monotone", "no-cv", "update-profile", "quiet", "fixed-feet", "recommended", "fit-scales",

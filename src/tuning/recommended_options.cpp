@@ -55,6 +55,7 @@ std::optional<std::string> valueText(const TuneOptions& o, TuneOptionField field
     case F::MemberSpread: return number(o.memberSpread);
     case F::MemberEvaluations: return std::to_string(o.memberEvaluations);
     case F::EnsembleTrim: return number(o.ensembleTrim);
+    case F::FitStarts: return std::to_string(o.fitStarts);
     case F::DistillGrid: return std::to_string(o.distillGrid);
     case F::Workers: return std::to_string(o.workers);
     case F::ScalesOnly: return o.scalesOnly ? std::optional<std::string>("") : std::nullopt;
@@ -76,7 +77,7 @@ std::vector<OptionSetting> recommendedSettings() {
   using F = TuneOptionField;
   // The order a reader meets them in: the rule search, then the objective, then the runs.
   constexpr F kOrder[] = {F::SearchRules, F::Monotone, F::HuberDelta, F::Pull,      F::Smoothness, F::StrengthSpacing, F::Anchor, F::TransientWeight,
-                          F::Ensemble,    F::MemberEvaluations, F::EnsembleTrim, F::Starts,   F::Algorithm,  F::MinWidth,  F::MaxEvaluations, F::MaxTime,
+                          F::Ensemble,    F::MemberEvaluations, F::EnsembleTrim, F::FitStarts, F::Starts,   F::Algorithm,  F::MinWidth,  F::MaxEvaluations, F::MaxTime,
                           F::Seed,        F::Rounds,   F::StartSpread, F::MemberSpread, F::DistillGrid};
   const TuneOptions defaults;
   const TuneOptions recommended = recommendedOptions();

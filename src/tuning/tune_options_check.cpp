@@ -64,6 +64,7 @@ Problem checkFields(const TuneOptions& o, const TuneOptionNamer& name) {
   if (auto p = checkNumber(o.memberSpread, kSpreadLimits, F::MemberSpread, name)) return p;
   if (auto p = checkInteger(o.memberEvaluations, kMemberEvaluationsLimits, F::MemberEvaluations, name)) return p;
   if (auto p = checkNumber(o.ensembleTrim, kEnsembleTrimLimits, F::EnsembleTrim, name)) return p;
+  if (auto p = checkInteger(o.fitStarts, kFitStartsLimits, F::FitStarts, name)) return p;
   if (o.ensemble > 1)
     if (auto p = checkInteger(o.distillGrid, kDistillGridLimits, F::DistillGrid, name)) return p;
   if (auto p = checkInteger(o.workers, kWorkersLimits, F::Workers, name)) return p;
@@ -116,6 +117,7 @@ std::string tuneOptionName(TuneOptionField field) {
     case TuneOptionField::MemberSpread: return "member spread";
     case TuneOptionField::MemberEvaluations: return "evaluations per member";
     case TuneOptionField::EnsembleTrim: return "ensemble trim";
+    case TuneOptionField::FitStarts: return "fit starts";
     case TuneOptionField::DistillGrid: return "ensemble grid";
     case TuneOptionField::Workers: return "worker threads";
     case TuneOptionField::ScalesOnly: return "scales only";
@@ -147,6 +149,7 @@ std::string cliOptionName(TuneOptionField field) {
     case TuneOptionField::Ensemble: return "--ensemble";
     case TuneOptionField::MemberEvaluations: return "--member-evals";
     case TuneOptionField::EnsembleTrim: return "--ensemble-trim";
+    case TuneOptionField::FitStarts: return "--fit-starts";
     case TuneOptionField::Workers: return "--workers";
     case TuneOptionField::ScalesOnly: return "--scales-only";
     case TuneOptionField::PullCandidates: return "--pull-cv";

@@ -37,6 +37,7 @@ enum class TuneOptionField {
   MemberSpread,
   MemberEvaluations,
   EnsembleTrim,
+  FitStarts,
   DistillGrid,
   Workers,
   ScalesOnly,
@@ -78,6 +79,7 @@ inline constexpr NumberLimits kSpreadLimits{0.0, 1.0};  // startSpread and membe
 inline constexpr IntegerLimits kEnsembleLimits{1, 100};
 inline constexpr IntegerLimits kMemberEvaluationsLimits{0, 100'000'000};  // 0: maxEvaluations
 inline constexpr NumberLimits kEnsembleTrimLimits{0.0, 0.5};  // 0.5: the median
+inline constexpr IntegerLimits kFitStartsLimits{1, 100};
 inline constexpr IntegerLimits kDistillGridLimits{3, 200};  // checked only with an ensemble
 inline constexpr IntegerLimits kWorkersLimits{0, 256};      // 0: one thread per core
 

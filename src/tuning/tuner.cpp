@@ -342,9 +342,38 @@ TrialData medianSurfaceTrial(const std::vector<Run>& members, const std::vector<
   return target;
 }
 
+// One fit of the ensemble's fit (distill): a continuous search on the squared
+// difference from the target, from `member`, its rules kept.
+Run fitFromMember(const fis::Engine& start, const TrialData& target, const Run& member, const TuneOptions& options,
+                  int threads, ProgressSink& progress) {
+  TuneOptions fit = options;
+  fit.objective = ObjectiveOptions{};
+  fit.objective.threads = threads;
+  fit.searchRules = false;
+  fit.starts = 1;
+  fit.ensemble = 1;
+  fit.memberEvaluations = 0;  // the fit has the full budget
+  Search search(start, {target}, fit, progress, member.x, member.model);
+  search.report("fit to the members' median", true);
+  (void)runRounds(search, fit, progress);
+  return Run{search.model(), search.x(), 0.0, member.ruleChanges, search.stopReason(), search.objective().evaluations(),
+             search.startObjective()};
+}
+
+// The indices of the `count` members closest to the target, closest first
+// (the lower index first among equals).
+std::vector<std::size_t> closestMembers(const std::vector<double>& distance, int count) {
+  std::vector<std::size_t> order(distance.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return distance[a] < distance[b]; });
+  order.resize(std::min(order.size(), static_cast<std::size_t>(std::max(count, 1))));
+  return order;
+}
+
 // Fits one model to the members' median surface (TuneOptions::ensemble): a
-// continuous search on the squared difference, from the member closest to it,
-// that member's rules kept. Fills `spread` and `error` (RMS, cm).
+// continuous search on the squared difference from the member closest to it,
+// that member's rules kept; with fitStarts > 1 from that many of the closest
+// members, the fit nearest the surface kept. Fills `spread` and `error` (RMS, cm).
 Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, const std::vector<Run>& members,
             const TuneOptions& options, ProgressSink& progress, double& spread, double& error) {
   auto points = Objective::gather(trials, ObjectiveOptions{});  // the steps
@@ -360,21 +389,26 @@ Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, cons
     spreadSum += distance[m] * distance[m];
   }
   spread = std::sqrt(spreadSum / static_cast<double>(members.size()));
-  const auto closest = static_cast<std::size_t>(std::min_element(distance.begin(), distance.end()) - distance.begin());
 
-  TuneOptions fit = options;
-  fit.objective = ObjectiveOptions{};
-  fit.objective.threads = options.objective.threads;
-  fit.searchRules = false;
-  fit.starts = 1;
-  fit.ensemble = 1;
-  fit.memberEvaluations = 0;  // the fit has the full budget
-  Search search(start, {target}, fit, progress, members[closest].x, members[closest].model);
-  search.report("fit to the members' median", true);
-  (void)runRounds(search, fit, progress);
-  Run out{search.model(), search.x(), 0.0, members[closest].ruleChanges, search.stopReason(), search.objective().evaluations(),
-          search.startObjective()};
-  error = rms(predict(out.model, points), target.targetCm);
+  const std::vector<std::size_t> from = closestMembers(distance, options.fitStarts);
+  const int fits = static_cast<int>(from.size());
+  const int threads = workerCount(options.workers, fits);
+  std::vector<std::optional<Run>> fitted(from.size());
+  std::vector<double> fitError(from.size(), std::numeric_limits<double>::infinity());
+  ParallelProgress shares(progress, 0.0, 1.0, fits);
+  runParallel(fits, threads, [&](int k) {
+    if (k > 0 && progress.cancelled()) return;
+    ProgressSink& sink = fits == 1 ? progress : shares.slot(k, "fit " + std::to_string(k + 1) + "/" + std::to_string(fits) + ": ");
+    const auto i = static_cast<std::size_t>(k);
+    fitted[i] = fitFromMember(start, target, members[from[i]], options, threads > 1 ? 1 : options.objective.threads, sink);
+    fitError[i] = rms(predict(fitted[i]->model, points), target.targetCm);
+  });
+  const auto best = static_cast<std::size_t>(std::min_element(fitError.begin(), fitError.end()) - fitError.begin());
+  error = fitError[best];
+  long evaluations = 0;
+  for (const auto& f : fitted) evaluations += f ? f->evaluations : 0;
+  Run out = std::move(*fitted[best]);
+  out.evaluations = evaluations;
   return out;
 }
 

@@ -71,6 +71,10 @@ struct TuneOptions {
   // the median. Where the members' values fall in two groups, the median
   // jumps between them with the count on each side.
   double ensembleTrim = 0.5;
+  // The fit to the members' surface runs from this many of the members
+  // closest to it (in parallel, as the members), and the fit nearest the
+  // surface is the result: one fit ends in one of many nearby optima.
+  int fitStarts = 1;
   // Threads the starts or the ensemble's members run on (each member on one
   // thread, its objective then on one too); 0: one per hardware thread.
   // The members are independent and seeded by their index, so the result is

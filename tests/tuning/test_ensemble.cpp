@@ -167,6 +167,27 @@ TEST(Ensemble, TrimRunsFromTheMedianToTheMeanSurface) {
   }
 }
 
+// TuneOptions::fitStarts: fits from the closest members, the nearest kept.
+// The first is the single fit, so the result is at least as close to the
+// members' surface; and it is the same on any number of workers.
+TEST(Ensemble, FitsFromSeveralMembersKeepTheNearest) {
+  TuneOptions o = smallEnsemble();
+  NullProgress quiet;
+  const TuneResult one = tune(fis::paperTargetSubjectModel(), trials(), o, quiet);
+  o.fitStarts = 3;
+  o.workers = 1;
+  const TuneResult three = tune(fis::paperTargetSubjectModel(), trials(), o, quiet);
+  EXPECT_TRUE(fis::validate(three.model).ok());
+  EXPECT_LE(three.distillationErrorCm, one.distillationErrorCm);
+  EXPECT_GT(three.evaluations, one.evaluations);  // three fits counted
+  o.workers = 3;
+  const TuneResult parallel = tune(fis::paperTargetSubjectModel(), trials(), o, quiet);
+  EXPECT_EQ(io::modelToJson(parallel.model), io::modelToJson(three.model));
+  EXPECT_EQ(parallel.evaluations, three.evaluations);
+  o.fitStarts = 0;
+  EXPECT_THROW((void)tune(fis::paperTargetSubjectModel(), trials(), o, quiet), std::invalid_argument);
+}
+
 // The members run on several threads; each is seeded by its index and writes
 // only its own slot, so the model (its file, byte for byte) is the one the
 // sequential run gives.

@@ -37,6 +37,7 @@ QString tuneOptionLabel(tuning::TuneOptionField field) {
     case F::MemberSpread:
     case F::MemberEvaluations:
     case F::EnsembleTrim:
+    case F::FitStarts:
     case F::DistillGrid:
     case F::Workers: break;  // not on the panel
   }
