@@ -35,6 +35,9 @@ enum class TuneOptionField {
   StartSpread,
   Ensemble,
   MemberSpread,
+  MemberEvaluations,
+  EnsembleTrim,
+  FitStarts,
   DistillGrid,
   Workers,
   ScalesOnly,
@@ -74,6 +77,9 @@ inline constexpr IntegerLimits kRoundsLimits{1, 1000};
 inline constexpr IntegerLimits kStartsLimits{1, 1000};
 inline constexpr NumberLimits kSpreadLimits{0.0, 1.0};  // startSpread and memberSpread
 inline constexpr IntegerLimits kEnsembleLimits{1, 100};
+inline constexpr IntegerLimits kMemberEvaluationsLimits{0, 100'000'000};  // 0: maxEvaluations
+inline constexpr NumberLimits kEnsembleTrimLimits{0.0, 0.5};  // 0.5: the median
+inline constexpr IntegerLimits kFitStartsLimits{1, 100};
 inline constexpr IntegerLimits kDistillGridLimits{3, 200};  // checked only with an ensemble
 inline constexpr IntegerLimits kWorkersLimits{0, 256};      // 0: one thread per core
 

@@ -18,7 +18,7 @@
 #include "fis/validation.h"
 #include "tuning/algorithms.h"
 #include "tuning/law_fit.h"
-#include "tuning/median.h"
+#include "tuning/trimmed_mean.h"
 #include "tuning/tune_options_check.h"
 #include "tuning/walk_coverage.h"
 #include "tuning/walk_selection.h"
@@ -282,6 +282,16 @@ struct Run {
   double startObjective = 0.0;  // J where the run began
 };
 
+// The options of one run that stands for an ensemble member on its own (a
+// pull-CV fold): no ensemble, and a member's evaluation budget.
+TuneOptions memberOptions(const TuneOptions& options) {
+  TuneOptions member = options;
+  if (options.memberEvaluations > 0) member.maxEvaluations = options.memberEvaluations;
+  member.memberEvaluations = 0;
+  member.ensemble = 1;
+  return member;
+}
+
 // One run of the search: from the start (index 0) or a seeded move of it.
 Run searchRun(const fis::Engine& start, const std::vector<TrialData>& trials, const TuneOptions& options, ProgressSink& sink,
               int index) {
@@ -310,12 +320,13 @@ double rms(std::span<const double> a, std::span<const double> b) {
 }
 
 // The ensemble's surface at the trials' steps and on a grid over them, as one
-// trial with a per-step target at each point: the members' median there (an
+// trial with a per-step target at each point: the members' median there, or
+// their trimmed mean (TuneOptions::ensembleTrim; the median: an
 // occasional member from a worse optimum does not drag it; with 8 members the
 // mean was 0.68 % long on the demo validation walks where one member was
 // 3.5 % long, the median 0.08 %).
 TrialData medianSurfaceTrial(const std::vector<Run>& members, const std::vector<std::pair<double, double>>& points,
-                           const std::vector<std::vector<double>>& predicted) {
+                           const std::vector<std::vector<double>>& predicted, double trim) {
   TrialData target;
   target.name = "ensemble median";
   target.truth = TruthKind::TrueSteps;
@@ -326,15 +337,44 @@ TrialData medianSurfaceTrial(const std::vector<Run>& members, const std::vector<
     target.steps.push_back(f);
     std::vector<double> at(members.size());
     for (std::size_t m = 0; m < members.size(); ++m) at[m] = predicted[m][p];
-    target.targetCm.push_back(median(at));
+    target.targetCm.push_back(trimmedMean(std::move(at), trim));
   }
   target.matchedSteps = target.stepCount();
   return target;
 }
 
+// One fit of the ensemble's fit (distill): a continuous search on the squared
+// difference from the target, from `member`, its rules kept.
+Run fitFromMember(const fis::Engine& start, const TrialData& target, const Run& member, const TuneOptions& options,
+                  int threads, ProgressSink& progress) {
+  TuneOptions fit = options;
+  fit.objective = ObjectiveOptions{};
+  fit.objective.threads = threads;
+  fit.searchRules = false;
+  fit.starts = 1;
+  fit.ensemble = 1;
+  fit.memberEvaluations = 0;  // the fit has the full budget
+  Search search(start, {target}, fit, progress, member.x, member.model);
+  search.report("fit to the members' median", true);
+  (void)runRounds(search, fit, progress);
+  return Run{search.model(), search.x(), 0.0, member.ruleChanges, search.stopReason(), search.objective().evaluations(),
+             search.startObjective()};
+}
+
+// The indices of the `count` members closest to the target, closest first
+// (the lower index first among equals).
+std::vector<std::size_t> closestMembers(const std::vector<double>& distance, int count) {
+  std::vector<std::size_t> order(distance.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return distance[a] < distance[b]; });
+  order.resize(std::min(order.size(), static_cast<std::size_t>(std::max(count, 1))));
+  return order;
+}
+
 // Fits one model to the members' median surface (TuneOptions::ensemble): a
-// continuous search on the squared difference, from the member closest to it,
-// that member's rules kept. Fills `spread` and `error` (RMS, cm).
+// continuous search on the squared difference from the member closest to it,
+// that member's rules kept; with fitStarts > 1 from that many of the closest
+// members, the fit nearest the surface kept. Fills `spread` and `error` (RMS, cm).
 Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, const std::vector<Run>& members,
             const TuneOptions& options, ProgressSink& progress, double& spread, double& error) {
   auto points = Objective::gather(trials, ObjectiveOptions{});  // the steps
@@ -342,7 +382,7 @@ Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, cons
   points.insert(points.end(), grid.begin(), grid.end());
   std::vector<std::vector<double>> predicted;  // members x points
   for (const Run& m : members) predicted.push_back(predict(m.model, points));
-  const TrialData target = medianSurfaceTrial(members, points, predicted);
+  const TrialData target = medianSurfaceTrial(members, points, predicted, options.ensembleTrim);
   std::vector<double> distance(members.size());
   double spreadSum = 0.0;
   for (std::size_t m = 0; m < members.size(); ++m) {
@@ -350,20 +390,26 @@ Run distill(const fis::Engine& start, const std::vector<TrialData>& trials, cons
     spreadSum += distance[m] * distance[m];
   }
   spread = std::sqrt(spreadSum / static_cast<double>(members.size()));
-  const auto closest = static_cast<std::size_t>(std::min_element(distance.begin(), distance.end()) - distance.begin());
 
-  TuneOptions fit = options;
-  fit.objective = ObjectiveOptions{};
-  fit.objective.threads = options.objective.threads;
-  fit.searchRules = false;
-  fit.starts = 1;
-  fit.ensemble = 1;
-  Search search(start, {target}, fit, progress, members[closest].x, members[closest].model);
-  search.report("fit to the members' median", true);
-  (void)runRounds(search, fit, progress);
-  Run out{search.model(), search.x(), 0.0, members[closest].ruleChanges, search.stopReason(), search.objective().evaluations(),
-          search.startObjective()};
-  error = rms(predict(out.model, points), target.targetCm);
+  const std::vector<std::size_t> from = closestMembers(distance, options.fitStarts);
+  const int fits = static_cast<int>(from.size());
+  const int threads = workerCount(options.workers, fits);
+  std::vector<std::optional<Run>> fitted(from.size());
+  std::vector<double> fitError(from.size(), std::numeric_limits<double>::infinity());
+  ParallelProgress shares(progress, 0.0, 1.0, fits);
+  runParallel(fits, threads, [&](int k) {
+    if (k > 0 && progress.cancelled()) return;
+    ProgressSink& sink = fits == 1 ? progress : shares.slot(k, "fit " + std::to_string(k + 1) + "/" + std::to_string(fits) + ": ");
+    const auto i = static_cast<std::size_t>(k);
+    fitted[i] = fitFromMember(start, target, members[from[i]], options, threads > 1 ? 1 : options.objective.threads, sink);
+    fitError[i] = rms(predict(fitted[i]->model, points), target.targetCm);
+  });
+  const auto best = static_cast<std::size_t>(std::min_element(fitError.begin(), fitError.end()) - fitError.begin());
+  error = fitError[best];
+  long evaluations = 0;
+  for (const auto& f : fitted) evaluations += f ? f->evaluations : 0;
+  Run out = std::move(*fitted[best]);
+  out.evaluations = evaluations;
   return out;
 }
 
@@ -403,10 +449,9 @@ std::vector<double> pullScores(const fis::Engine& start, const std::vector<Trial
     if (progress.cancelled()) return;
     const int c = job / folds;
     const auto out = static_cast<std::size_t>(job % folds);
-    TuneOptions fold = options;
+    TuneOptions fold = memberOptions(options);
     fold.pullCandidates.clear();
     fold.objective.pullWeight = candidates[static_cast<std::size_t>(c)];
-    fold.ensemble = 1;
     fold.workers = 1;
     if (threads > 1) fold.objective.threads = 1;
     std::vector<bool> leftOut(trials.size(), false);
@@ -496,6 +541,7 @@ fis::Engine lawCopy(const fis::Engine& start, const std::vector<TrialData>& tria
   TuneOptions fit = options;
   fit.maxEvaluations = std::max(options.maxEvaluations, kLawFitEvaluations);
   fit.ensemble = 1;  // one run (an ensemble of copies: see docs/tuning.md)
+  fit.memberEvaluations = 0;
   LawFit copy = fitModelToLaw(start, *law, operatingRegion(trials), fit, progress);
   result.lawDepartureCm = copy.rmsCm;
   result.evaluations = copy.evaluations;  // counted in the run's total
@@ -561,6 +607,7 @@ std::vector<std::optional<Run>> searchRuns(const fis::Engine& start, const std::
   const int threads = workerCount(options.workers, runs);
   // Runs on several threads each evaluate on one: the cores are taken.
   TuneOptions runOptions = options;
+  if (isEnsemble && options.memberEvaluations > 0) runOptions.maxEvaluations = options.memberEvaluations;
   if (threads > 1) runOptions.objective.threads = 1;
   ParallelProgress shares(progress, 0.0, static_cast<double>(runs) / slots, runs);
   const std::string kind = isEnsemble ? "member " : "start ";
@@ -598,7 +645,9 @@ std::string tunedNote(const TuneOptions& options, const TuneResult& result, std:
   std::ostringstream note;
   note.precision(4);
   note << "tuned by stepfis (" << options.algorithm << (options.searchRules ? " + rule search" : "")
-       << (isEnsemble ? ", fitted to the median of " + std::to_string(options.ensemble) + " members" : "")
+       << (isEnsemble ? std::string(options.ensembleTrim < 0.5 ? ", fitted to the trimmed mean of " : ", fitted to the median of ") +
+                            std::to_string(options.ensemble) + " members"
+                      : "")
        << (options.fitScales
                ? ", from the start scaled (step length x " + std::to_string(result.lengthScale).substr(0, 5) +
                      ", strength x " + std::to_string(result.strengthScale).substr(0, 5) + ")"
