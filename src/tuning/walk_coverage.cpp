@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "tuning/median.h"
 #include "tuning/objective.h"
 #include "tuning/walk_selection.h"
 
@@ -25,12 +26,6 @@ std::pair<std::size_t, std::size_t> steadyRange(std::size_t n) {
   const auto last = static_cast<std::size_t>(defaults.terminationSteps);
   if (n <= first + last) return {0, 0};
   return {first, n - last};
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 double sd(const std::vector<double>& v) {
