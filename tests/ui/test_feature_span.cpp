@@ -24,7 +24,10 @@
 #include "io/model_file.h"
 #include "io/subject_profile.h"
 #include "subject/model_feature_span.h"
+#include "tuning/table_report.h"
 #include "tuning/trial_loader.h"
+#include "views/compare_view.h"
+#include "models/table4_model.h"
 #include "views/tuning_panel.h"
 #include "views/validation_panel.h"
 #include "workbench_fixture.h"
@@ -104,6 +107,37 @@ class TestFeatureSpan : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(session->featureSpan(), StepFeatureSpan::CentredStride);
     const QString diff = test::stepDifference(session->walkTrials(), cliWalks(*session, StepFeatureSpan::CentredStride));
     QVERIFY2(diff.isEmpty(), qPrintable(diff));
+  }
+
+  // The Compare tab scores model B on the span B was tuned on, as `stepfis report --model B` does,
+  // not on model A's (the session's).
+  void compareScoresModelBOnItsOwnSpan() {
+    QVERIFY(openDemoSubject());
+    SubjectSession* session = window_->session();
+    QCOMPARE(session->featureSpan(), StepFeatureSpan::Step);
+    fis::Engine b = io::loadModel(session->modelPath().toStdString());
+    b.metadata.extra[subject::kFeatureSpanKey] = "pair";
+    CompareView* compare = window_->compareView();
+    compare->setModelB(b, QStringLiteral("pair model"));
+    window_->showPanel(MainWindow::Panel::Compare);
+    compare->refresh();
+    QVERIFY(QTest::qWaitFor([&] { return !compare->isBusy(); }, 60000));
+    const auto& reportA = compare->tableModelA()->report();
+    const auto& reportB = compare->tableModelB()->report();
+    QVERIFY(reportA && reportB);
+    const double k = session->weinbergK();
+    const auto expectedB = tuning::buildReport(b, k, cliWalks(*session, StepFeatureSpan::PreviousPair));
+    const auto overStep = tuning::buildReport(b, k, cliWalks(*session, StepFeatureSpan::Step));
+    QCOMPARE(reportB->rows.size(), expectedB.rows.size());
+    bool differsFromStep = false;
+    for (std::size_t i = 0; i < expectedB.rows.size(); ++i) {
+      QCOMPARE(reportB->rows[i].fuzzy.meanCm, expectedB.rows[i].fuzzy.meanCm);
+      differsFromStep = differsFromStep || reportB->rows[i].fuzzy.meanCm != overStep.rows[i].fuzzy.meanCm;
+    }
+    QVERIFY(differsFromStep);
+    QCOMPARE(session->featureSpan(), StepFeatureSpan::Step);  // A's side is untouched
+    QCOMPARE(reportA->rows.front().fuzzy.meanCm,
+             tuning::buildReport(window_->document()->engine(), k, session->walkTrials()).rows.front().fuzzy.meanCm);
   }
 
   void validationStatesTheSpanAndWarnsOfAnUnreadableOne() {

@@ -31,7 +31,7 @@ ComparisonResult compareModels(const ComparisonInput& in) {
   }
   if (in.computeB) {
     if (in.b && in.box && in.surfaces) r.gridB = computeSurfaceOver(*in.b, in.gridPoints, *in.box);
-    if (in.b && tables) r.reportB = reportOf(*in.b, in.weinbergK, *in.trials, r.reportErrorB);
+    if (in.b && tables) r.reportB = reportOf(*in.b, in.weinbergK, in.trialsB ? *in.trialsB : *in.trials, r.reportErrorB);
   } else {
     r.gridB = in.gridB;
     r.reportB = in.reportB;

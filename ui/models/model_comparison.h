@@ -30,6 +30,9 @@ struct ComparisonInput {
   int gridPoints = 41;
   bool surfaces = true;  // false: the tables only (the live fit draws its own grid at once)
   std::shared_ptr<const std::vector<tuning::TrialData>> trials;  // empty: no tables
+  // B's walks when B was tuned on another step-feature span than the one the
+  // trials are computed over (subject::featureSpanFor); empty: `trials`.
+  std::shared_ptr<const std::vector<tuning::TrialData>> trialsB;
   double weinbergK = 0.0;
   // B's side is recomputed only when asked; otherwise these come back as given.
   bool computeB = true;

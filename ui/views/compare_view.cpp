@@ -14,6 +14,7 @@
 #include <QVBoxLayout>
 #include <array>
 #include <cmath>
+#include <exception>
 
 #include "document/model_document.h"
 #include "document/subject_session.h"
@@ -24,7 +25,9 @@
 #include "io/model_file.h"
 #include "models/model_comparison.h"
 #include "models/table4_model.h"
+#include "subject/model_feature_span.h"
 #include "views/compare_difference_map.h"
+#include "views/feature_span_text.h"
 #include "views/heat_map_view.h"
 #include "views/surface_panel.h"
 
@@ -210,7 +213,25 @@ void CompareView::onUndoIndexChanged(int index) {
 
 void CompareView::reloadTrials() {
   trials_ = std::make_shared<const std::vector<tuning::TrialData>>(session_->walkTrials());
+  reloadTrialsB();
   markDirty(true);
+}
+
+// B is scored on the step features it was tuned on, as the CLI runs it
+// (subject::featureSpanFor): when they are not the session's (A's), its walks
+// are loaded again over B's span.
+void CompareView::reloadTrialsB() {
+  trialsB_.reset();
+  spanNoteB_.clear();
+  if (!modelB_ || !session_->isOpen()) return;
+  try {
+    const signal::StepFeatureSpan span = subject::featureSpanFor(*modelB_);
+    if (span == session_->featureSpan()) return;
+    trialsB_ = std::make_shared<const std::vector<tuning::TrialData>>(session_->walkTrials(span));
+    spanNoteB_ = tr(" (scored on step features over %1, the span it was tuned on)").arg(featureSpanText(span));
+  } catch (const std::exception& e) {
+    spanNoteB_ = tr(" (its walks could not be loaded over its span: %1)").arg(QString::fromStdString(e.what()));
+  }
 }
 
 bool CompareView::isBusy() const noexcept { return debounce_.isActive() || computing_->isBusy(); }
@@ -257,6 +278,7 @@ bool CompareView::loadModelB(const QString& path, QString* error) {
 void CompareView::setModelB(fis::Engine engine, const QString& label) {
   modelB_ = std::move(engine);
   labelB_ = label;
+  reloadTrialsB();
   updateLabels();
   markDirty(true);
 }
@@ -264,6 +286,7 @@ void CompareView::setModelB(fis::Engine engine, const QString& label) {
 void CompareView::clearModelB() {
   modelB_.reset();
   labelB_.clear();
+  reloadTrialsB();
   updateLabels();
   markDirty(true);
 }
@@ -280,7 +303,7 @@ void CompareView::updateLabels() {
   labelA_->setText(
       tr("<b>A</b>: the current model, %1%2 (every edit updates this tab)")
           .arg(doc_->displayName().toHtmlEscaped(), doc_->isModified() ? tr(" with unsaved changes") : QString()));
-  labelBText_->setText(modelB_ ? tr("<b>B</b>: %1").arg(labelB_.toHtmlEscaped()) : tr("<b>B</b>: none"));
+  labelBText_->setText(modelB_ ? tr("<b>B</b>: %1%2").arg(labelB_.toHtmlEscaped(), spanNoteB_.toHtmlEscaped()) : tr("<b>B</b>: none"));
   clear_->setEnabled(modelB_.has_value());
 }
 
@@ -296,7 +319,10 @@ void CompareView::recompute() {
   in.gridBox = in.box.value_or(
       a.inputCount() == 2 ? InputBox{a.inputs[0].min, a.inputs[0].max, a.inputs[1].min, a.inputs[1].max} : InputBox{});
   in.gridPoints = kSurfaceGridPoints;
-  if (session_->isOpen()) in.trials = trials_;
+  if (session_->isOpen()) {
+    in.trials = trials_;
+    in.trialsB = trialsB_;
+  }
   in.weinbergK = session_->weinbergK();
   in.computeB = dirtyB_ || in.box != boxB_;
   if (!in.computeB) {

@@ -88,6 +88,7 @@ class CompareView : public QWidget {
   void onModelChanged();
   void onUndoIndexChanged(int index);
   void reloadTrials();
+  void reloadTrialsB();
   void markDirty(bool bToo);
   void recompute();  // sends the inputs to the worker
   void showResult(const ComparisonResult& result);
@@ -104,6 +105,8 @@ class CompareView : public QWidget {
   std::optional<fis::Engine> beforeTuning_;  // A before the last applied tuning
   int lastUndoIndex_ = 0;
   std::shared_ptr<const std::vector<tuning::TrialData>> trials_;
+  std::shared_ptr<const std::vector<tuning::TrialData>> trialsB_;  // B's walks over its own span; empty: trials_
+  QString spanNoteB_;  // said after B's label when trialsB_ is used (or could not be loaded)
   ModelComparison* computing_;
 
   // Cached B side (recomputed only when B, the trials or the grid's box change).
