@@ -7,6 +7,8 @@
 // Offscreen (QT_QPA_PLATFORM=offscreen, STEPFIS_NO_GL=1).
 
 #include <QComboBox>
+#include <QDir>
+#include <QFile>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QListWidget>
@@ -138,6 +140,32 @@ class TestFeatureSpan : public QObject, protected test::WorkbenchFixture {
     QCOMPARE(session->featureSpan(), StepFeatureSpan::Step);  // A's side is untouched
     QCOMPARE(reportA->rows.front().fuzzy.meanCm,
              tuning::buildReport(window_->document()->engine(), k, session->walkTrials()).rows.front().fuzzy.meanCm);
+  }
+
+  // A recording that no longer reads when the model's span changes keeps its old steps, and the window says so.
+  void aRecordingThatNoLongerReadsOnASpanChangeIsNamed() {
+    QDir().mkpath(path(QStringLiteral("subj")));
+    const QString demo = QStringLiteral(STEPFIS_SOURCE_DIR) + QStringLiteral("/recordings/demo-subject/");
+    for (const QString& stem : {QStringLiteral("design-30cm-1.5hz"), QStringLiteral("design-60cm-1.5hz")})
+      for (const QString& ext : {QStringLiteral(".csv"), QStringLiteral(".json")})
+        QVERIFY(QFile::copy(demo + stem + ext, path(QStringLiteral("subj/") + stem + ext)));
+    io::SubjectProfile profile = io::loadProfile(test::demoProfilePath().toStdString());
+    profile.trials = {"design-30cm-1.5hz", "design-60cm-1.5hz"};
+    profile.model = (QStringLiteral(STEPFIS_SOURCE_DIR) + QStringLiteral("/fis_models/paper-target-subject.json")).toStdString();
+    const QString profilePath = path(QStringLiteral("subj/profile.json"));
+    io::saveProfile(profile, profilePath.toStdString());
+    QVERIFY(window_->openSubject(profilePath));
+    QVERIFY(QFile::remove(path(QStringLiteral("subj/design-60cm-1.5hz.csv"))));
+    const int errorsBefore = static_cast<int>(log_.errors.size());
+    fis::Engine pair = window_->document()->engine();
+    pair.metadata.extra[subject::kFeatureSpanKey] = "pair";
+    window_->document()->reset(pair, {}, false);
+    QCOMPARE(window_->session()->featureSpan(), StepFeatureSpan::PreviousPair);
+    QCOMPARE(static_cast<int>(log_.errors.size()), errorsBefore + 1);
+    QVERIFY2(log_.errors.back().contains(QStringLiteral("design-60cm-1.5hz")), qPrintable(log_.errors.back()));
+    // An edit that does not change the span reloads nothing and says nothing more.
+    window_->document()->reset(pair, {}, false);
+    QCOMPARE(static_cast<int>(log_.errors.size()), errorsBefore + 1);
   }
 
   void validationStatesTheSpanAndWarnsOfAnUnreadableOne() {

@@ -66,7 +66,13 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
 
   session_ = new SubjectSession(this);
   // The steps' features over the span the model was tuned on (before the panels hear of the model).
-  connect(doc_, &ModelDocument::modelChanged, session_, [this] { session_->followModel(doc_->engine()); });
+  connect(doc_, &ModelDocument::modelChanged, session_, [this] {
+    const QStringList failed = session_->followModel(doc_->engine());
+    if (!failed.isEmpty())
+      sink_->error(this, tr("Recordings not processed again"),
+                   tr("The model's step-feature span changed, but these recordings no longer read, so they keep their "
+                      "steps over the previous span:\n%1").arg(failed.join(QLatin1Char('\n'))));
+  });
   tabs_ = new QTabWidget(this);
   tabs_->setDocumentMode(true);
   createPanels();

@@ -190,14 +190,16 @@ bool SubjectSession::setFeatureSpan(signal::StepFeatureSpan span, QStringList* f
   return true;
 }
 
-void SubjectSession::followModel(const fis::Engine& model) {
+QStringList SubjectSession::followModel(const fis::Engine& model) {
   signal::StepFeatureSpan span = signal::StepFeatureSpan::Step;
   try {
     span = subject::featureSpanFor(model);
   } catch (const std::invalid_argument&) {
     // an unreadable record: per-step features, and the Validation panel says why
   }
-  (void)setFeatureSpan(span);
+  QStringList failed;
+  (void)setFeatureSpan(span, &failed);
+  return failed;
 }
 
 bool SubjectSession::startCalibrationWrite(const signal::SensorCalibration& calibration, QString* error) {

@@ -122,8 +122,9 @@ class SubjectSession : public QObject {
   [[nodiscard]] signal::StepFeatureSpan featureSpan() const noexcept { return options_.signal.featureSpan; }
   bool setFeatureSpan(signal::StepFeatureSpan span, QStringList* failed = nullptr);
   // setFeatureSpan with the span `model` records (Step for an unreadable
-  // record: the Validation panel names it).
-  void followModel(const fis::Engine& model);
+  // record: the Validation panel names it). Returns the recordings that no
+  // longer read and so keep their steps over the old span (for the window to say).
+  QStringList followModel(const fis::Engine& model);
   // The walks of walkTrials() with features over `span`: those when it is
   // featureSpan(), else each read and processed again (tuning::loadTrial, as
   // `stepfis tune --feature-span` loads them). Throws what loadTrial throws.
