@@ -79,6 +79,7 @@ Table4Report buildReport(const fis::Engine& model, double weinbergK, const std::
                          const std::vector<FoldResult>& cv) {
   Table4Report rep;
   rep.model = model.metadata.name;
+  rep.tuningWalks = model.metadata.tuningWalks;
   rep.weinbergK = weinbergK;
   bool allCv = !cv.empty();
   for (const TrialData& t : trials) {
@@ -120,6 +121,8 @@ Table4Report buildReport(const fis::Engine& model, double weinbergK, const std::
 
 // The trials that do not lie on a tuning length, one line each; one line when all do.
 void coverageMarkdown(std::ostringstream& o, const Table4Report& r) {
+  if (r.tuningWalks.empty()) return;
+  const std::string lengths = " (" + tuningLengthsText(r.tuningWalks) + ")";
   int rated = 0, held = 0;
   for (const ReportRow& row : r.rows) {
     if (!row.coverage) continue;
@@ -128,10 +131,10 @@ void coverageMarkdown(std::ostringstream& o, const Table4Report& r) {
   }
   if (rated == 0) return;
   if (held == rated) {
-    o << "\nAgainst the model's tuning walks: all " << rated << " trials lie on their lengths.\n";
+    o << "\nAgainst the model's tuning walks" << lengths << ": all " << rated << " trials lie on their lengths.\n";
     return;
   }
-  o << "\nAgainst the model's tuning walks (" << held << " of " << rated << " trials on their lengths):\n";
+  o << "\nAgainst the model's tuning walks" << lengths << ", " << held << " of " << rated << " trials on their lengths:\n";
   for (const ReportRow& row : r.rows)
     if (row.coverage && !row.coverage->heldByTuningWalks()) o << "- " << row.trial << ": " << coverageText(*row.coverage) << "\n";
 }

@@ -56,6 +56,7 @@ struct Table4Report {
   std::optional<MethodSummary> cvFuzzy;
   std::optional<MethodSummary> cvWeinberg;
   std::vector<std::string> notes;  // e.g. the command that made it
+  std::vector<fis::TuningWalk> tuningWalks;  // the model's (the rows' coverage is against them)
 };
 
 // cv: folds from crossValidate (matched by trial name), or empty.

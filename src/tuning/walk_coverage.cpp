@@ -163,6 +163,22 @@ std::vector<fis::TuningWalk> summarizeTuningWalks(const std::vector<TrialData>& 
   return walks;
 }
 
+std::vector<double> tuningLengthsCm(std::span<const fis::TuningWalk> tuningWalks) {
+  std::vector<double> lengths;
+  for (const LengthGroup& g : lengthGroupsOf(tuningWalks)) lengths.push_back(g.lengthCm);
+  return lengths;
+}
+
+std::string tuningLengthsText(std::span<const fis::TuningWalk> tuningWalks) {
+  const std::vector<double> lengths = tuningLengthsCm(tuningWalks);
+  std::string text;
+  for (std::size_t i = 0; i < lengths.size(); ++i) {
+    if (i > 0) text += i + 1 == lengths.size() ? " and " : ", ";
+    text += number("%.0f", lengths[i]);
+  }
+  return lengths.empty() ? text : text + " cm";
+}
+
 WalkCoverage pointCoverage(std::span<const fis::TuningWalk> tuningWalks, double frequencyHz, double strengthG, int steps) {
   WalkCoverage c;
   c.frequencyHz = frequencyHz;

@@ -40,6 +40,12 @@ inline constexpr int kMinCoverageSteps = 5;
 // out as ObjectiveOptions counts them), ordered by length.
 [[nodiscard]] std::vector<fis::TuningWalk> summarizeTuningWalks(const std::vector<TrialData>& trials);
 
+// The design lengths of a model's tuning walks (walks within
+// kSameMarkerLengthTolerance are one length, its walks' mean), shortest first;
+// and the same as words: "30, 60 and 90 cm".
+[[nodiscard]] std::vector<double> tuningLengthsCm(std::span<const fis::TuningWalk> tuningWalks);
+[[nodiscard]] std::string tuningLengthsText(std::span<const fis::TuningWalk> tuningWalks);
+
 enum class CoverageKind : unsigned char {
   OnLength,        // among the steps of one design length's walks
   BetweenLengths,  // between two design lengths: the model interpolates

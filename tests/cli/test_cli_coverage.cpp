@@ -96,7 +96,7 @@ TEST_F(CliCoverage, PdrAndReportSayItInWords) {
                                  quote((kDemo / "validation-61cm-1.json").string()) + " " +
                                  quote((kDemo / "free-course-1.json").string()));
   ASSERT_EQ(report.code, 0) << report.err;
-  EXPECT_TRUE(contains(report.out, "Against the model's tuning walks (1 of 2 trials on their lengths)")) << report.out;
+  EXPECT_TRUE(contains(report.out, "Against the model's tuning walks (30, 60 and 90 cm), 1 of 2 trials on their lengths:")) << report.out;
   EXPECT_TRUE(contains(report.out, "- free-course-1: steady steps")) << report.out;
 }
 

@@ -25,6 +25,16 @@ std::vector<fis::TuningWalk> design() {
 
 }  // namespace
 
+TEST(WalkCoverage, TheTuningLengthsAreTheGroupsMeans) {
+  std::vector<fis::TuningWalk> walks = design();
+  walks.push_back({30.5, 1.4, 3.6, 0.1, 0.04, 47});  // within 5 % of 30: the same length
+  const std::vector<double> lengths = tuning::tuningLengthsCm(walks);
+  ASSERT_EQ(lengths.size(), 3U);
+  EXPECT_NEAR(lengths[0], (30.0 + 30.0 + 30.5) / 3.0, 1e-12);
+  EXPECT_EQ(tuning::tuningLengthsText(walks), "30, 60 and 90 cm");
+  EXPECT_EQ(tuning::tuningLengthsText({}), "");
+}
+
 TEST(WalkCoverage, AWalkWithinOneStepSpreadOfALengthIsOnIt) {
   const auto c = tuning::pointCoverage(design(), 1.5, 8.0 * std::exp(0.09), 40);
   EXPECT_EQ(c.kind, CoverageKind::OnLength);

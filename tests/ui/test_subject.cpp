@@ -22,6 +22,7 @@
 #include <QDoubleSpinBox>
 #include <QToolButton>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QGroupBox>
 #include <QSignalSpy>
 #include <QStatusBar>
@@ -389,6 +390,12 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
     QVERIFY(view->coverageLine()->isHidden());  // the profile's model records no tuning walks
     window_->document()->reset(tuned, {}, false);
     QVERIFY(!view->coverageLine()->isHidden());
+    const QListWidget* validation = window_->findChild<QListWidget*>(QStringLiteral("validationList"));
+    QVERIFY(validation != nullptr);
+    bool listed = false;
+    for (int i = 0; i < validation->count(); ++i)
+      listed = listed || validation->item(i)->text().contains(QStringLiteral("tuned on 11 walks at 30, 60 and 90 cm"));
+    QVERIFY(listed);
     QVERIFY2(view->coverageLine()->text().contains(QStringLiteral("between the 60 and 90 cm tuning walks")),
              qPrintable(view->coverageLine()->text()));
     show(QStringLiteral("validation-61cm-1"));

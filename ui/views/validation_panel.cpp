@@ -8,6 +8,7 @@
 
 #include "document/model_document.h"
 #include "subject/model_feature_span.h"
+#include "tuning/walk_coverage.h"
 #include "views/feature_span_text.h"
 
 namespace stepfis::ui {
@@ -52,6 +53,20 @@ int ValidationPanel::addFeatureSpanLine() {
   }
 }
 
+// What the model was tuned on (its tuning_walks), as information: the
+// Recording tab and `stepfis pdr` place a walk against these lengths.
+void ValidationPanel::addTuningWalksLine() {
+  const auto& walks = doc_->engine().metadata.tuningWalks;
+  if (walks.empty()) return;
+  const QString count = walks.size() == 1 ? tr("1 walk") : tr("%1 walks").arg(walks.size());
+  auto* item = new QListWidgetItem(style()->standardIcon(QStyle::SP_MessageBoxInformation),
+                                   tr("tuning walks: tuned on %1 at %2; between these lengths the model "
+                                      "interpolates (the Recording tab says where a walk lies)")
+                                       .arg(count, QString::fromStdString(tuning::tuningLengthsText(walks))));
+  item->setToolTip(tr("Recorded in the model file (tuning_walks), as stepfis tune writes it"));
+  list_->addItem(item);
+}
+
 void ValidationPanel::refresh() {
   const fis::ValidationReport& report = doc_->validation();
   list_->clear();
@@ -66,6 +81,7 @@ void ValidationPanel::refresh() {
     list_->addItem(item);  // the list owns its items
   }
   warnings += addFeatureSpanLine();
+  addTuningWalksLine();
   if (errors + warnings == 0) {
     status_->setText(tr("The model is valid: no errors, no warnings."));
   } else {

@@ -25,6 +25,7 @@ class ValidationPanel : public QWidget {
  private:
   void refresh();
   int addFeatureSpanLine();
+  void addTuningWalksLine();
   ModelDocument* doc_;
   QLabel* status_;
   QListWidget* list_;
