@@ -7,7 +7,6 @@
 // Offscreen (QT_QPA_PLATFORM=offscreen, STEPFIS_NO_GL=1).
 
 #include <QComboBox>
-#include <QDir>
 #include <QFile>
 #include <QElapsedTimer>
 #include <QLabel>
@@ -144,16 +143,9 @@ class TestFeatureSpan : public QObject, protected test::WorkbenchFixture {
 
   // A recording that no longer reads when the model's span changes keeps its old steps, and the window says so.
   void aRecordingThatNoLongerReadsOnASpanChangeIsNamed() {
-    QDir().mkpath(path(QStringLiteral("subj")));
-    const QString demo = QStringLiteral(STEPFIS_SOURCE_DIR) + QStringLiteral("/recordings/demo-subject/");
-    for (const QString& stem : {QStringLiteral("design-30cm-1.5hz"), QStringLiteral("design-60cm-1.5hz")})
-      for (const QString& ext : {QStringLiteral(".csv"), QStringLiteral(".json")})
-        QVERIFY(QFile::copy(demo + stem + ext, path(QStringLiteral("subj/") + stem + ext)));
-    io::SubjectProfile profile = io::loadProfile(test::demoProfilePath().toStdString());
-    profile.trials = {"design-30cm-1.5hz", "design-60cm-1.5hz"};
-    profile.model = (QStringLiteral(STEPFIS_SOURCE_DIR) + QStringLiteral("/fis_models/paper-target-subject.json")).toStdString();
-    const QString profilePath = path(QStringLiteral("subj/profile.json"));
-    io::saveProfile(profile, profilePath.toStdString());
+    const QString profilePath =
+        copyOfDemoSubject(QStringLiteral("subj"), {QStringLiteral("design-30cm-1.5hz"), QStringLiteral("design-60cm-1.5hz")});
+    QVERIFY(!profilePath.isEmpty());
     QVERIFY(window_->openSubject(profilePath));
     QVERIFY(QFile::remove(path(QStringLiteral("subj/design-60cm-1.5hz.csv"))));
     const int errorsBefore = static_cast<int>(log_.errors.size());

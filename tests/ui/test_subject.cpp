@@ -405,15 +405,9 @@ class TestSubject : public QObject, protected test::WorkbenchFixture {
 
   void reloadRereadsChangedFilesAndKeepsTheSelection() {
     // A small subject of copies, so that a file can change on disk.
-    QDir().mkpath(path(QStringLiteral("subj")));
-    for (const QString& stem : {QStringLiteral("design-30cm-1.5hz"), QStringLiteral("design-60cm-1.5hz")})
-      for (const QString& ext : {QStringLiteral(".csv"), QStringLiteral(".json")})
-        QVERIFY(QFile::copy(demoRecording(stem + ext), path(QStringLiteral("subj/") + stem + ext)));
-    io::SubjectProfile profile = io::loadProfile(demoProfile().toStdString());
-    profile.trials = {"design-30cm-1.5hz", "design-60cm-1.5hz"};
-    profile.model = (kSource + QStringLiteral("/fis_models/paper-target-subject.json")).toStdString();
-    const QString profilePath = path(QStringLiteral("subj/profile.json"));
-    io::saveProfile(profile, profilePath.toStdString());
+    const QString profilePath =
+        copyOfDemoSubject(QStringLiteral("subj"), {QStringLiteral("design-30cm-1.5hz"), QStringLiteral("design-60cm-1.5hz")});
+    QVERIFY(!profilePath.isEmpty());
     QVERIFY(window_->openSubject(profilePath));
     window_->subjectPanel()->selectRecording(1);
     QCOMPARE(window_->reloadSubject(), 0);

@@ -6,6 +6,7 @@
 // from its own initTestCase / init / cleanup slots.
 
 #include <QDir>
+#include <QFile>
 #include <QStandardPaths>
 #include <QString>
 #include <QTemporaryDir>
@@ -103,6 +104,24 @@ class WorkbenchFixture {
   }
   // The demo subject and its model, the live fit's table drawn.
   [[nodiscard]] bool openDemoSubject() { return openSubjectAndModel() && waitForLiveFit(); }
+  // A small subject of copies of the demo's recordings `stems` in the scratch
+  // folder `folder` (so that a file can change or go away), with the paper
+  // model; returns its profile's path, or empty when a copy failed.
+  [[nodiscard]] QString copyOfDemoSubject(const QString& folder, const QStringList& stems) {
+    const QString demo = QStringLiteral(STEPFIS_SOURCE_DIR) + QStringLiteral("/recordings/demo-subject/");
+    QDir().mkpath(path(folder));
+    io::SubjectProfile profile = io::loadProfile(demoProfilePath().toStdString());
+    profile.trials.clear();
+    for (const QString& stem : stems) {
+      for (const QString& ext : {QStringLiteral(".csv"), QStringLiteral(".json")})
+        if (!QFile::copy(demo + stem + ext, path(folder + QLatin1Char('/') + stem + ext))) return {};
+      profile.trials.push_back(stem.toStdString());
+    }
+    profile.model = (QStringLiteral(STEPFIS_SOURCE_DIR) + QStringLiteral("/fis_models/paper-target-subject.json")).toStdString();
+    const QString profilePath = path(folder + QStringLiteral("/profile.json"));
+    io::saveProfile(profile, profilePath.toStdString());
+    return profilePath;
+  }
 };
 
 }  // namespace stepfis::ui::test
